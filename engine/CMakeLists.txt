@@ -1,0 +1,11 @@
+# engine/core: errors, JSON with locations, logging, image I/O.
+fx_module(fx_core engine/core)
+target_link_libraries(fx_core PUBLIC nlohmann_json::nlohmann_json)
+
+# engine/graph: the frame-graph compiler. Pure C++: it must never link GL.
+fx_module(fx_graph engine/graph)
+target_link_libraries(fx_graph PUBLIC fx_core)
+
+# engine/gl: the only module that calls OpenGL.
+fx_module(fx_gl engine/gl)
+target_link_libraries(fx_gl PUBLIC fx_core fx_graph fx_glad)

@@ -1,0 +1,63 @@
+// Errors as values. Every module returns these instead of throwing across its boundary, so the
+// CLI, the tests and the viewer can all print `file:line:col: error: message` and carry on.
+#pragma once
+
+#include <string>
+#include <utility>
+#include <variant>
+#include <vector>
+
+namespace fx {
+
+// A position in a user's file. line and col are 1-based; 0 means "unknown".
+struct SourceLoc {
+  std::string file;
+  int line = 0;
+  int col = 0;
+};
+
+struct Error {
+  SourceLoc loc;
+  std::string message;
+
+  // "file:line:col: error: message", dropping the parts of the location that are unknown.
+  [[nodiscard]] std::string str() const;
+};
+
+[[nodiscard]] Error makeError(SourceLoc loc, std::string message);
+
+// Several errors at once, for commands that report every problem (validate, graph checks).
+using Errors = std::vector<Error>;
+
+[[nodiscard]] std::string formatErrors(const Errors& errors);
+
+// Either a value or the errors that prevented it. Small on purpose: ok(), value(), errors().
+template <class T>
+class [[nodiscard]] Result {
+ public:
+  Result(T value) : data_(std::move(value)) {}
+  Result(Error error) : data_(Errors{std::move(error)}) {}
+  Result(Errors errors) : data_(std::move(errors)) {}
+
+  [[nodiscard]] bool ok() const { return data_.index() == 0; }
+  explicit operator bool() const { return ok(); }
+
+  T& value() & { return std::get<0>(data_); }
+  const T& value() const& { return std::get<0>(data_); }
+  T&& value() && { return std::get<0>(std::move(data_)); }
+  T* operator->() { return &value(); }
+  const T* operator->() const { return &value(); }
+
+  const Errors& errors() const { return std::get<1>(data_); }
+  // The first error; convenient where only one can occur.
+  const Error& error() const { return std::get<1>(data_).front(); }
+
+ private:
+  std::variant<T, Errors> data_;
+};
+
+// Result<void> equivalent.
+struct Ok {};
+using Status = Result<Ok>;
+
+}  // namespace fx

@@ -1,0 +1,71 @@
+// The compiler's input: passes and the virtual resources they read and write.
+//
+// Plain data, no GL. Effects expand into this structure and the raw graph file (docs/graph-format.md)
+// loads into it, so scheduling can be tested without a GPU.
+//
+// Resources are single-assignment: each resource has at most one writer per frame. A resource
+// marked `history` is read as the previous frame's value, so reading it creates no ordering edge
+// and a pass may read and write it (feedback).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "engine/core/error.h"
+#include "engine/graph/format.h"
+
+namespace fx::graph {
+
+enum class PassKind : uint8_t { scene, mask, fullscreen, masked };
+
+[[nodiscard]] std::string_view passKindName(PassKind k);
+
+// Size of a resource. Scales resolve as max(1, floor(base * scale)), the rule GL uses for mip
+// levels, so a pyramid of 0.5-scaled levels matches a mip chain exactly.
+struct SizeSpec {
+  enum class Mode : uint8_t { viewport, absolute, relative };
+  Mode mode = Mode::viewport;
+  double scaleX = 1.0, scaleY = 1.0;  // viewport and relative
+  int width = 0, height = 0;          // absolute
+  std::string relativeTo;             // relative: the resource whose resolved size is the base
+};
+
+struct ResourceDesc {
+  std::string name;
+  Format format = Format::rgba16f;
+  SizeSpec size;
+  bool history = false;  // read in frame N+1 as written in frame N; never aliased
+  bool imported = false; // owned outside the graph (scene buffers, output); never allocated
+  SourceLoc loc;
+};
+
+struct PassDesc {
+  std::string name;
+  PassKind kind = PassKind::fullscreen;
+  std::string effect;  // the effect instance this pass came from; may be empty
+  std::vector<std::string> reads;
+  std::vector<std::string> writes;
+  bool sideEffect = false;  // kept even when no output depends on it (readback, screenshot, ...)
+  SourceLoc loc;
+};
+
+// Names of the resources a scene provides. Their default descriptors are in importedDefaults().
+inline constexpr const char* kSceneColor = "scene.color";
+inline constexpr const char* kSceneDepth = "scene.depth";
+inline constexpr const char* kSceneVelocity = "scene.velocity";
+inline constexpr const char* kSceneNormal = "scene.normal";
+inline constexpr const char* kOutput = "output";
+
+// The standard imports with viewport size: scene.color rgba16f, scene.depth depth32f,
+// scene.velocity rg16f, scene.normal rgba16f, output rgba8.
+[[nodiscard]] const std::vector<ResourceDesc>& importedDefaults();
+
+struct Graph {
+  std::string file;  // where it came from, for messages; may be empty
+  std::vector<ResourceDesc> resources;  // declared and imported, each name once
+  std::vector<PassDesc> passes;         // in declaration order
+  std::vector<std::string> outputs;     // the roots culling keeps alive
+  int viewportWidth = 1920, viewportHeight = 1080;  // default; the caller may override
+};
+
+}  // namespace fx::graph

@@ -1,0 +1,22 @@
+include(${doctest_DIR}/doctest.cmake)
+
+# One doctest binary per engine module: tests/<module>/*.cpp -> fx_test_<module>.
+function(fx_test_suite module)
+  file(GLOB srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/*.cpp)
+  if(NOT srcs)
+    return()
+  endif()
+  add_executable(fx_test_${module} ${srcs} ${CMAKE_CURRENT_SOURCE_DIR}/doctest_main.cpp)
+  target_link_libraries(fx_test_${module} PRIVATE doctest::doctest fx_warnings ${ARGN})
+  target_include_directories(fx_test_${module} PRIVATE ${PROJECT_SOURCE_DIR})
+  target_compile_definitions(fx_test_${module} PRIVATE
+    FXGRAPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    FXGRAPH_CLI="$<TARGET_FILE:fxgraph>")
+  add_dependencies(fx_test_${module} fxgraph)
+  doctest_discover_tests(fx_test_${module} TEST_PREFIX "${module}: "
+    WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+endfunction()
+
+fx_test_suite(core fx_core)
+fx_test_suite(graph fx_graph)
+fx_test_suite(gl fx_gl)

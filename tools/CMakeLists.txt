@@ -1,0 +1,12 @@
+file(GLOB FXGRAPH_CLI_SRCS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/fxgraph/*.cpp)
+add_executable(fxgraph ${FXGRAPH_CLI_SRCS})
+target_link_libraries(fxgraph PRIVATE fx_graph fx_core CLI11::CLI11 fx_warnings)
+
+if(FXGRAPH_BENCH)
+  file(GLOB FXGRAPH_BENCH_SRCS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench/*.cpp)
+  foreach(src ${FXGRAPH_BENCH_SRCS})
+    get_filename_component(name ${src} NAME_WE)
+    add_executable(${name} ${src})
+    target_link_libraries(${name} PRIVATE fx_graph benchmark::benchmark fx_warnings)
+  endforeach()
+endif()

@@ -8,4 +8,10 @@ target_link_libraries(fx_graph PUBLIC fx_core)
 
 # engine/gl: the only module that calls OpenGL.
 fx_module(fx_gl engine/gl)
-target_link_libraries(fx_gl PUBLIC fx_core fx_graph fx_glad)
+target_link_libraries(fx_gl PUBLIC fx_core fx_glad)
+
+# engine/gl/window: the GLFW context, for the viewer only.
+if(FXGRAPH_VIEWER)
+  fx_module(fx_gl_window engine/gl/window)
+  target_link_libraries(fx_gl_window PUBLIC fx_gl glfw)
+endif()

@@ -9,10 +9,11 @@ function(fx_test_suite module)
   add_executable(fx_test_${module} ${srcs} ${CMAKE_CURRENT_SOURCE_DIR}/doctest_main.cpp)
   target_link_libraries(fx_test_${module} PRIVATE doctest::doctest fx_warnings ${ARGN})
   target_include_directories(fx_test_${module} PRIVATE ${PROJECT_SOURCE_DIR})
-  target_compile_definitions(fx_test_${module} PRIVATE
-    FXGRAPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-    FXGRAPH_CLI="$<TARGET_FILE:fxgraph>")
-  add_dependencies(fx_test_${module} fxgraph)
+  target_compile_definitions(fx_test_${module} PRIVATE FXGRAPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  if(TARGET fxgraph)
+    target_compile_definitions(fx_test_${module} PRIVATE FXGRAPH_CLI="$<TARGET_FILE:fxgraph>")
+    add_dependencies(fx_test_${module} fxgraph)
+  endif()
   doctest_discover_tests(fx_test_${module} TEST_PREFIX "${module}: "
     WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 endfunction()
@@ -20,3 +21,13 @@ endfunction()
 fx_test_suite(core fx_core)
 fx_test_suite(graph fx_graph)
 fx_test_suite(gl fx_gl)
+
+# Window tests open real GLFW windows, under Xvfb when there is no display.
+if(FXGRAPH_VIEWER)
+  add_executable(fx_test_window ${CMAKE_CURRENT_SOURCE_DIR}/window/test_window.cpp
+                                ${CMAKE_CURRENT_SOURCE_DIR}/doctest_main.cpp)
+  target_link_libraries(fx_test_window PRIVATE doctest::doctest fx_warnings fx_gl_window glfw)
+  target_include_directories(fx_test_window PRIVATE ${PROJECT_SOURCE_DIR})
+  add_test(NAME "window: GLFW context under a display"
+           COMMAND ${PROJECT_SOURCE_DIR}/tools/with-display.sh $<TARGET_FILE:fx_test_window>)
+endif()

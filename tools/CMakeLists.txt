@@ -1,6 +1,8 @@
 file(GLOB FXGRAPH_CLI_SRCS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/fxgraph/*.cpp)
-add_executable(fxgraph ${FXGRAPH_CLI_SRCS})
-target_link_libraries(fxgraph PRIVATE fx_graph fx_core CLI11::CLI11 fx_warnings)
+if(FXGRAPH_CLI_SRCS)
+  add_executable(fxgraph ${FXGRAPH_CLI_SRCS})
+  target_link_libraries(fxgraph PRIVATE fx_graph fx_core CLI11::CLI11 fx_warnings)
+endif()
 
 if(FXGRAPH_BENCH)
   file(GLOB FXGRAPH_BENCH_SRCS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench/*.cpp)

@@ -16,7 +16,9 @@ std::string Error::str() const {
   return out;
 }
 
-Error makeError(SourceLoc loc, std::string message) { return Error{std::move(loc), std::move(message)}; }
+Error makeError(SourceLoc loc, std::string message) {
+  return Error{std::move(loc), std::move(message)};
+}
 
 std::string formatErrors(const Errors& errors) {
   std::string out;

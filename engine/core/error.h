@@ -56,6 +56,13 @@ class [[nodiscard]] Result {
   std::variant<T, Errors> data_;
 };
 
+// The formatted errors of a failed result, or "" for a good one. Safe to call either way, e.g.
+// in test messages that are evaluated even when the check passes.
+template <class T>
+[[nodiscard]] std::string errorText(const Result<T>& r) {
+  return r.ok() ? std::string() : formatErrors(r.errors());
+}
+
 // Result<void> equivalent.
 struct Ok {};
 using Status = Result<Ok>;

@@ -11,11 +11,14 @@ struct FormatInfo {
 
 // Indexed by Format; keep in enum order.
 constexpr FormatInfo kFormats[] = {
-    {"rgba8", 4, false},       {"srgb8_alpha8", 4, false}, {"rgba16f", 8, false},
-    {"rgba32f", 16, false},    {"r8", 1, false},           {"rg8", 2, false},
-    {"r16f", 2, false},        {"rg16f", 4, false},        {"r32f", 4, false},
-    {"rg32f", 8, false},       {"r11g11b10f", 4, false},   {"rgb10a2", 4, false},
-    {"depth32f", 4, true},     {"depth24_stencil8", 4, true}, {"stencil8", 1, true},
+    {"rgba8", 4, false},      {"srgb8_alpha8", 4, false},
+    {"rgba16f", 8, false},    {"rgba32f", 16, false},
+    {"r8", 1, false},         {"rg8", 2, false},
+    {"r16f", 2, false},       {"rg16f", 4, false},
+    {"r32f", 4, false},       {"rg32f", 8, false},
+    {"r11g11b10f", 4, false}, {"rgb10a2", 4, false},
+    {"depth32f", 4, true},    {"depth24_stencil8", 4, true},
+    {"stencil8", 1, true},
 };
 constexpr int kFormatCount = int(sizeof(kFormats) / sizeof(kFormats[0]));
 

@@ -6,6 +6,10 @@ target_link_libraries(fx_core PUBLIC nlohmann_json::nlohmann_json)
 fx_module(fx_graph engine/graph)
 target_link_libraries(fx_graph PUBLIC fx_core)
 
+# engine/effect: effect and chain files, GLSL preprocessing, chain-to-graph expansion. No GL.
+fx_module(fx_effect engine/effect)
+target_link_libraries(fx_effect PUBLIC fx_graph fx_core)
+
 # engine/gl: the only module that calls OpenGL.
 fx_module(fx_gl engine/gl)
 target_link_libraries(fx_gl PUBLIC fx_core fx_glad)

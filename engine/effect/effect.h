@@ -1,0 +1,124 @@
+// An effect as loaded from its JSON file (docs/effect-format.md): parameters, inputs, passes and
+// textures. Plain data; effect_file.cpp fills it, chain_expand.cpp turns instances into graph
+// passes.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "engine/core/error.h"
+#include "engine/graph/format.h"
+#include "engine/graph/graph.h"
+
+namespace fx::effect {
+
+enum class ParamType : uint8_t { float_, int_, bool_, enum_, vec2, vec3, vec4, color3, color4, file };
+
+[[nodiscard]] std::string_view paramTypeName(ParamType t);
+[[nodiscard]] int paramComponents(ParamType t);  // 1 for scalars, enum, bool; 2..4 for vectors
+
+// A parameter value: up to four numbers, or a path for `file` parameters.
+struct ParamValue {
+  double v[4] = {0, 0, 0, 0};
+  std::string path;  // file parameters, resolved relative to the file that set it
+};
+
+struct ParamDesc {
+  std::string name;  // also the GLSL uniform name
+  ParamType type = ParamType::float_;
+  ParamValue defaultValue;
+  ParamValue min, max;  // per component; ignored for bool, enum and file
+  bool hasMin = false, hasMax = false;
+  double step = 0.0;  // 0: the UI chooses
+  std::string label, description;
+  std::vector<std::string> choices;  // enum: the value is the choice's index
+  SourceLoc loc;
+};
+
+enum class Filter : uint8_t { nearest, linear, mipmap };
+enum class Wrap : uint8_t { clamp, repeat, mirror };
+
+// Where a pass input comes from.
+enum class SourceKind : uint8_t {
+  input,         // the previous effect's output (the scene colour for the first effect)
+  scene,         // scene.color, scene.depth, scene.velocity or scene.normal (`name`)
+  intermediate,  // the output of a pass of this effect (`name`, with an optional `index`)
+  history,       // the previous frame of a resource of this effect (`name`, "output" allowed)
+  texture,       // one of the effect's textures (`name`)
+};
+
+// A reference into a repeated pass: "down[i-1]". The index is a small integer expression over
+// the iteration `i` and the count `N`, evaluated at expansion; out of range selects `fallback`.
+struct InputRef {
+  SourceKind kind = SourceKind::input;
+  std::string name;
+  std::string indexExpr;  // empty: not indexed
+  std::vector<InputRef> fallback;  // used when indexExpr evaluates out of range (0 or 1 entries)
+  SourceLoc loc;
+};
+
+struct PassInput {
+  std::string sampler;  // the GLSL sampler name
+  InputRef ref;
+  Filter filter = Filter::linear;
+  Wrap wrap = Wrap::clamp;
+  SourceLoc loc;
+};
+
+// Size of a pass output: a scale of the viewport, of an input sampler's texture, or absolute.
+struct OutputSize {
+  graph::SizeSpec::Mode mode = graph::SizeSpec::Mode::viewport;
+  double scaleX = 1.0, scaleY = 1.0;
+  int width = 0, height = 0;
+  std::string ofSampler;  // relative: the pass input whose texture gives the base size
+};
+
+enum class PassMode : uint8_t { auto_, compute, fragment };
+
+struct PassDesc {
+  std::string name;
+  std::string shader;  // path relative to the effect file
+  std::vector<PassInput> inputs;
+  std::string output;  // resource name, unique in the effect
+  graph::Format format = graph::Format::rgba16f;
+  OutputSize size;
+  std::string repeat;  // empty, or an int parameter (or literal) giving the instance count
+  PassMode mode = PassMode::auto_;
+  std::vector<std::pair<std::string, std::string>> defines;  // injected as #define NAME VALUE
+  SourceLoc loc;
+};
+
+struct TextureDesc {
+  std::string name;  // the sampler-facing name used by InputRef{texture}
+  std::string file;  // relative to the effect file, or empty when `param` names a file param
+  std::string param;
+  bool lut3d = false;  // a .cube file: a 3D texture
+  SourceLoc loc;
+};
+
+// Uniforms computed on the CPU from parameters.
+struct ComputedUniform {
+  enum class Function : uint8_t { gaussian };
+  std::string name;  // prefix: gaussian gives NAME_weights[], NAME_radius
+  Function function = Function::gaussian;
+  std::string sigmaParam;
+  SourceLoc loc;
+};
+
+struct EffectDesc {
+  std::string name;
+  std::string file;  // the effect.json path
+  std::string dir;   // its folder, for resolving shader and texture paths
+  std::string description;
+  std::vector<ParamDesc> params;
+  std::vector<TextureDesc> textures;
+  std::vector<ComputedUniform> computed;
+  std::vector<PassDesc> passes;  // the last pass's output is the effect's result
+  int footprint = 0;  // how far (in pixels) outside a region the effect reads; for masks
+  std::string footprintParam;  // optional: a parameter scaling the footprint (e.g. sigma * 3)
+  double footprintScale = 0.0;
+
+  [[nodiscard]] const ParamDesc* findParam(const std::string& n) const;
+};
+
+}  // namespace fx::effect

@@ -1,0 +1,69 @@
+// What a chain expands into: the graph for the compiler and, for every pass, what the GL
+// executor binds and runs. Plain data, no GL.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "engine/effect/chain.h"
+#include "engine/effect/effect.h"
+#include "engine/graph/graph.h"
+
+namespace fx::effect {
+
+// GLSL after #include expansion. Every line carries a `#line L F` mapping, where F indexes
+// `files`, so compile errors map back to the user's file and line (glsl_source.h).
+struct ShaderSource {
+  std::string text;
+  std::vector<std::string> files;  // source-string number -> path
+};
+
+struct UniformValue {
+  std::string name;
+  ParamType type = ParamType::float_;
+  float v[4] = {0, 0, 0, 0};
+  std::vector<float> array;  // computed arrays (gaussian weights); declared as float NAME[N]
+};
+
+struct SamplerBinding {
+  std::string sampler;   // GLSL name
+  std::string resource;  // graph resource name; empty for textures
+  int texture = -1;      // index into ExpandedChain::textures
+  bool history = false;  // bind the previous frame's texture of `resource`
+  Filter filter = Filter::linear;
+  Wrap wrap = Wrap::clamp;
+};
+
+struct PassProgram {
+  std::string pass;      // the graph pass name, e.g. "bloom/down[2]"
+  std::string instance;  // the effect instance, e.g. "bloom" or "bloom#2"
+  std::string effect;    // the effect name
+  ShaderSource source;
+  std::vector<std::pair<std::string, std::string>> defines;
+  std::vector<SamplerBinding> samplers;
+  std::vector<UniformValue> uniforms;  // parameters and computed uniforms
+  std::vector<std::string> enumConstants;  // "#define TONEMAP_OPERATOR_ACES_HILL 3" lines
+  int iteration = 0, iterations = 1;
+  PassMode mode = PassMode::auto_;
+  std::string output;  // graph resource written
+  graph::Format format = graph::Format::rgba16f;
+};
+
+struct TextureAsset {
+  std::string path;
+  bool lut3d = false;
+  Filter filter = Filter::linear;
+  Wrap wrap = Wrap::clamp;
+};
+
+struct ExpandedChain {
+  graph::Graph graph;
+  std::vector<PassProgram> programs;  // one per graph pass that runs a shader
+  std::vector<TextureAsset> textures;
+  std::vector<std::string> files;  // every file read (JSON, GLSL, includes, textures): to watch
+  std::vector<Warning> warnings;
+
+  [[nodiscard]] const PassProgram* findProgram(const std::string& pass) const;
+};
+
+}  // namespace fx::effect

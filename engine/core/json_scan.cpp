@@ -1,0 +1,188 @@
+#include "engine/core/json_scan.h"
+
+#include <algorithm>
+#include <map>
+#include <nlohmann/json.hpp>
+
+namespace fx::json {
+namespace {
+
+constexpr std::string_view kBom = "\xEF\xBB\xBF";
+
+bool isSpace(char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r'; }
+bool isDelimiter(char c) {
+  return isSpace(c) || c == ',' || c == ':' || c == '[' || c == ']' || c == '{' || c == '}' ||
+         c == '"';
+}
+
+size_t skipBom(std::string_view text) { return text.substr(0, 3) == kBom ? 3 : 0; }
+
+// Index just past the string token starting at `p` (a '"'); the text's end if unterminated.
+size_t skipString(std::string_view text, size_t p) {
+  ++p;
+  while (p < text.size() && text[p] != '"') p += text[p] == '\\' ? 2 : 1;
+  return std::min(p + 1, text.size());
+}
+
+class Scanner {
+ public:
+  Scanner(std::string_view text, const std::string& file, LocationMap* out)
+      : text_(text), file_(file), lines_(text), out_(out) {}
+
+  Errors run() {
+    pos_ = skipBom(text_);
+    value("", std::string::npos, 0);
+    return std::move(errors_);
+  }
+
+ private:
+  void skipSpace() {
+    while (pos_ < text_.size() && isSpace(text_[pos_])) ++pos_;
+  }
+
+  // `keyOffset` is npos for array elements and the root.
+  void value(const std::string& pointer, size_t keyOffset, int depth) {
+    skipSpace();
+    if (stopped_ || pos_ >= text_.size()) return;
+    const size_t start = pos_;
+    (*out_)[pointer] = {start, keyOffset == std::string::npos ? start : keyOffset};
+    if (depth > kMaxDepth) {
+      errors_.push_back(
+          makeError(lines_.at(start, file_),
+                    "JSON nesting is deeper than " + std::to_string(kMaxDepth) + " levels"));
+      stopped_ = true;
+      return;
+    }
+    const char c = text_[pos_];
+    if (c == '{') {
+      object(pointer, depth);
+    } else if (c == '[') {
+      array(pointer, depth);
+    } else if (c == '"') {
+      pos_ = skipString(text_, pos_);
+    } else {
+      while (pos_ < text_.size() && !isDelimiter(text_[pos_])) ++pos_;
+    }
+  }
+
+  void object(const std::string& pointer, int depth) {
+    ++pos_;                              // '{'
+    std::map<std::string, size_t> seen;  // key -> offset of its first occurrence
+    while (!stopped_) {
+      skipSpace();
+      if (pos_ >= text_.size() || text_[pos_] == '}') break;
+      const size_t keyStart = pos_;
+      pos_ = skipString(text_, pos_);
+      const std::string key = decodeKey(text_.substr(keyStart, pos_ - keyStart));
+      const auto [it, fresh] = seen.emplace(key, keyStart);
+      if (!fresh) {
+        const SourceLoc first = lines_.at(it->second, file_);
+        errors_.push_back(makeError(lines_.at(keyStart, file_),
+                                    "duplicate key '" + key + "' (first defined at line " +
+                                        std::to_string(first.line) + ", column " +
+                                        std::to_string(first.col) + ")"));
+      }
+      skipSpace();
+      ++pos_;  // ':'
+      value(pointerAppend(pointer, key), keyStart, depth + 1);
+      skipSpace();
+      if (pos_ < text_.size() && text_[pos_] == ',') ++pos_;
+    }
+    ++pos_;  // '}'
+  }
+
+  void array(const std::string& pointer, int depth) {
+    ++pos_;  // '['
+    for (size_t index = 0; !stopped_; ++index) {
+      skipSpace();
+      if (pos_ >= text_.size() || text_[pos_] == ']') break;
+      value(pointerAppend(pointer, index), std::string::npos, depth + 1);
+      skipSpace();
+      if (pos_ < text_.size() && text_[pos_] == ',') ++pos_;
+    }
+    ++pos_;  // ']'
+  }
+
+  // Keys with escapes ("\u00e9", "\/") decode exactly as nlohmann decodes them.
+  static std::string decodeKey(std::string_view quoted) {
+    if (quoted.find('\\') == std::string_view::npos)
+      return std::string(quoted.substr(1, quoted.size() >= 2 ? quoted.size() - 2 : 0));
+    try {
+      return nlohmann::json::parse(quoted).get<std::string>();
+    } catch (const nlohmann::json::exception&) {
+      return std::string(quoted);  // unreachable for validated text
+    }
+  }
+
+  std::string_view text_;
+  const std::string& file_;
+  LineIndex lines_;
+  LocationMap* out_;
+  Errors errors_;
+  size_t pos_ = 0;
+  bool stopped_ = false;
+};
+
+}  // namespace
+
+LineIndex::LineIndex(std::string_view text) : text_(text) {
+  lineStarts_.push_back(0);
+  for (size_t i = 0; i < text.size(); ++i)
+    if (text[i] == '\n') lineStarts_.push_back(i + 1);
+}
+
+SourceLoc LineIndex::at(size_t offset, const std::string& file) const {
+  offset = std::min(offset, text_.size());
+  const auto next = std::upper_bound(lineStarts_.begin(), lineStarts_.end(), offset);
+  const size_t line = size_t(next - lineStarts_.begin());
+  size_t start = lineStarts_[line - 1];
+  if (line == 1) start = std::min(offset, skipBom(text_));
+  int col = 1;
+  for (size_t i = start; i < offset; ++i)
+    if ((static_cast<unsigned char>(text_[i]) & 0xC0) != 0x80) ++col;  // skip continuation bytes
+  return SourceLoc{file, int(line), col};
+}
+
+std::string pointerAppend(const std::string& pointer, std::string_view key) {
+  std::string out = pointer + "/";
+  for (char c : key) {
+    if (c == '~')
+      out += "~0";
+    else if (c == '/')
+      out += "~1";
+    else
+      out += c;
+  }
+  return out;
+}
+
+std::string pointerAppend(const std::string& pointer, size_t index) {
+  return pointer + "/" + std::to_string(index);
+}
+
+Status scanLocations(std::string_view text, const std::string& file, LocationMap* out) {
+  Errors errors = Scanner(text, file, out).run();
+  if (!errors.empty()) return errors;
+  return Ok{};
+}
+
+size_t tokenStart(std::string_view text, size_t offset) {
+  size_t pos = skipBom(text);
+  while (pos < text.size()) {
+    while (pos < text.size() && isSpace(text[pos])) ++pos;
+    if (pos > offset || pos >= text.size()) break;
+    const size_t start = pos;
+    const char c = text[pos];
+    if (c == '"') {
+      pos = skipString(text, pos);
+    } else if (isDelimiter(c)) {
+      ++pos;
+    } else {
+      while (pos < text.size() && !isDelimiter(text[pos])) ++pos;
+    }
+    if (offset < pos) return start;
+  }
+  return offset;
+}
+
+}  // namespace fx::json

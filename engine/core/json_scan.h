@@ -1,0 +1,53 @@
+// Source positions for JSON text: byte offsets to line:col, and the offset of every value and key
+// by JSON pointer. nlohmann-json validates and builds the values; it keeps no positions, so this
+// scanner walks the same (already valid) text again and records them.
+#pragma once
+
+#include <cstddef>
+#include <string>
+#include <string_view>
+#include <unordered_map>
+#include <vector>
+
+#include "engine/core/error.h"
+
+namespace fx::json {
+
+// Maps byte offsets in a text to 1-based line and column. Columns count UTF-8 code points, so a
+// caret under "é" lands where an editor puts it. Lines end at '\n' (CRLF files work unchanged:
+// the '\r' is the line's last character). A leading UTF-8 byte order mark is not counted.
+class LineIndex {
+ public:
+  explicit LineIndex(std::string_view text);
+  [[nodiscard]] SourceLoc at(size_t offset, const std::string& file) const;
+
+ private:
+  std::string_view text_;
+  std::vector<size_t> lineStarts_;
+};
+
+// Byte offsets of one value: where the value starts and, for an object member, where its key's
+// opening quote is (equal to `value` for array elements and the root).
+struct ValueOffsets {
+  size_t value = 0;
+  size_t key = 0;
+};
+
+using LocationMap = std::unordered_map<std::string, ValueOffsets>;
+
+// RFC 6901 pointer building: "~" -> "~0", "/" -> "~1".
+[[nodiscard]] std::string pointerAppend(const std::string& pointer, std::string_view key);
+[[nodiscard]] std::string pointerAppend(const std::string& pointer, size_t index);
+
+// Scans valid JSON `text` and fills `out` with the offsets of every value, keyed by JSON pointer
+// ("" is the root). Reports each duplicate key in an object (nlohmann silently keeps the last)
+// and nesting deeper than kMaxDepth, at their locations in `file`.
+inline constexpr int kMaxDepth = 256;
+[[nodiscard]] Status scanLocations(std::string_view text, const std::string& file,
+                                   LocationMap* out);
+
+// Offset of the first byte of the JSON token containing `offset`, found by lexing from the start.
+// Used to point parse errors at the start of a bad token rather than where the lexer gave up.
+[[nodiscard]] size_t tokenStart(std::string_view text, size_t offset);
+
+}  // namespace fx::json

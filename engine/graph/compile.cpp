@@ -1,0 +1,98 @@
+// compile(): runs the phases of compile_state.h in order and assembles the Plan.
+//
+// validate, sizes and order always all run, so a broken graph reports every problem at once,
+// sorted by location; the plan-building phases (cull, lifetimes, alias) run only on a valid graph.
+#include <algorithm>
+#include <tuple>
+
+#include "engine/graph/compile_state.h"
+
+namespace fx::graph {
+namespace detail {
+
+void buildPlan(const CompileState& s, Plan& plan) {
+  plan.width = s.viewportWidth;
+  plan.height = s.viewportHeight;
+  plan.resources.reserve(s.resources.size());
+  for (int r = 0; r < s.resourceCount(); ++r) {
+    const ResourceDesc& desc = *s.resources[r];
+    PlanResource res;
+    res.name = desc.name;
+    res.format = desc.format;
+    res.width = s.width[r];
+    res.height = s.height[r];
+    res.history = desc.history;
+    res.imported = desc.imported;
+    res.culled = !s.resourceLive[r];
+    res.loc = desc.loc;
+    plan.resources.push_back(std::move(res));
+  }
+  plan.passes.reserve(s.order.size());
+  for (int p : s.order) {
+    const PassDesc& desc = s.graph->passes[p];
+    PlanPass pass;
+    pass.name = desc.name;
+    pass.effect = desc.effect;
+    pass.kind = desc.kind;
+    pass.reads = s.passReads[p];
+    pass.writes = s.passWrites[p];
+    pass.culled = !s.passLive[p];
+    pass.sideEffect = desc.sideEffect;
+    pass.declIndex = p;
+    pass.loc = desc.loc;
+    plan.passes.push_back(std::move(pass));
+  }
+}
+
+namespace {
+
+// Imported scene.* buffers that a live pass reads: what the scene pass has to render.
+std::vector<std::string> sceneBuffers(const Plan& plan) {
+  std::vector<char> read(plan.resources.size(), 0);
+  for (const PlanPass& pass : plan.passes)
+    if (!pass.culled)
+      for (int r : pass.reads) read[r] = 1;
+  std::vector<std::string> names;
+  for (size_t r = 0; r < plan.resources.size(); ++r) {
+    const PlanResource& res = plan.resources[r];
+    if (read[r] && res.imported && res.name.compare(0, 6, "scene.") == 0) names.push_back(res.name);
+  }
+  std::sort(names.begin(), names.end());
+  names.erase(std::unique(names.begin(), names.end()), names.end());
+  return names;
+}
+
+void sortByLocation(Errors& errors) {
+  std::stable_sort(errors.begin(), errors.end(), [](const Error& a, const Error& b) {
+    return std::tie(a.loc.file, a.loc.line, a.loc.col) <
+           std::tie(b.loc.file, b.loc.line, b.loc.col);
+  });
+}
+
+}  // namespace
+}  // namespace detail
+
+Result<Plan> compile(const Graph& graph, const CompileOptions& options) {
+  detail::CompileState s;
+  s.graph = &graph;
+  s.viewportWidth = options.viewportWidth > 0 ? options.viewportWidth : graph.viewportWidth;
+  s.viewportHeight = options.viewportHeight > 0 ? options.viewportHeight : graph.viewportHeight;
+
+  detail::validate(s);
+  detail::resolveSizes(s);
+  detail::orderPasses(s);
+  if (!s.errors.empty()) {
+    detail::sortByLocation(s.errors);
+    return std::move(s.errors);
+  }
+
+  detail::cull(s);
+  Plan plan;
+  detail::buildPlan(s, plan);
+  detail::computeLifetimes(s, plan);
+  detail::allocatePhysical(plan);
+  plan.sceneBuffers = detail::sceneBuffers(plan);
+  return plan;
+}
+
+}  // namespace fx::graph

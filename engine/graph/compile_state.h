@@ -1,0 +1,75 @@
+// Internal to the compiler: the state that compile() threads through its phases.
+//
+// compile() (compile.cpp) runs the phases below in order. Each phase lives in its own file,
+// reads what earlier phases left here and adds its own results, like Filament's frame graph:
+//
+//   validate   compile_validate.cpp   names -> indices, structural checks       (collects errors)
+//   sizes      compile_sizes.cpp      resolve every resource's width x height   (collects errors)
+//   order      compile_order.cpp      dependency edges, topological order, cycles (collects errors)
+//   cull       compile_cull.cpp       live passes and resources
+//   lifetimes  compile_lifetimes.cpp  first/last live pass using each resource
+//   alias      compile_alias.cpp      physical textures, memory totals
+//
+// The first three phases always all run so that one compile reports every problem; the rest run
+// only on a valid graph. Resources and passes are addressed by index everywhere: resource i is
+// Plan::resources[i]; pass p is Graph::passes[p] (declaration index) until the plan is built.
+#pragma once
+
+#include <string_view>
+#include <unordered_map>
+#include <vector>
+
+#include "engine/core/error.h"
+#include "engine/graph/graph.h"
+#include "engine/graph/plan.h"
+
+namespace fx::graph::detail {
+
+struct CompileState {
+  const Graph* graph = nullptr;
+  int viewportWidth = 0, viewportHeight = 0;
+
+  // validate: the resource table. Graph::resources in declaration order, then any standard import
+  // (importedDefaults()) that passes or outputs name without declaring it.
+  std::vector<ResourceDesc> implicitImports;
+  std::vector<const ResourceDesc*> resources;
+  std::unordered_map<std::string_view, int> resourceIndex;  // first declaration wins
+  std::vector<std::vector<int>> passReads, passWrites;      // per pass; unknown names dropped
+  std::vector<int> writer;   // per resource: declaration index of its writer, -1 for none
+  std::vector<int> outputs;  // resource indices of Graph::outputs that exist
+
+  // sizes
+  std::vector<int> width, height;  // 0 where resolution failed
+
+  // order
+  std::vector<int> order;     // declaration indices in execution order (empty on a cycle)
+  std::vector<int> position;  // declaration index -> position in `order`
+
+  // cull
+  std::vector<char> passLive;      // per declaration index
+  std::vector<char> resourceLive;  // per resource
+
+  Errors errors;
+
+  [[nodiscard]] int passCount() const { return int(graph->passes.size()); }
+  [[nodiscard]] int resourceCount() const { return int(resources.size()); }
+  void error(const SourceLoc& loc, std::string message) {
+    errors.push_back(makeError(loc, std::move(message)));
+  }
+};
+
+// Each returns nothing: problems go to state.errors.
+void validate(CompileState& state);
+void resolveSizes(CompileState& state);
+void orderPasses(CompileState& state);
+void cull(CompileState& state);
+
+// The plan-building phases run on a valid graph and fill `plan` (passes already in order).
+void buildPlan(const CompileState& state, Plan& plan);
+void computeLifetimes(const CompileState& state, Plan& plan);
+void allocatePhysical(Plan& plan);
+
+// "'name'" for messages.
+[[nodiscard]] std::string quoted(std::string_view name);
+
+}  // namespace fx::graph::detail

@@ -1,0 +1,190 @@
+// Phase 1, validate: turn names into indices and check the graph's structure.
+//
+// Builds the resource table (declared resources, then standard imports used without being
+// declared), each pass's read and write lists as resource indices, and each resource's single
+// writer. Every problem is reported at the pass or resource at fault and the phase carries on, so
+// one compile lists them all. Sizes and cycles are checked by the next two phases.
+#include <algorithm>
+
+#include "engine/graph/compile_state.h"
+
+namespace fx::graph::detail {
+namespace {
+
+bool formatKnown(Format f) {
+  int count = 0;
+  (void)allFormatNames(&count);
+  return int(f) < count;  // Format is unsigned
+}
+
+SourceLoc graphLoc(const Graph& g) { return SourceLoc{g.file, 0, 0}; }
+
+void checkViewport(CompileState& s) {
+  auto inRange = [](int v) { return v >= 1 && v <= kMaxTextureSide; };
+  if (!inRange(s.viewportWidth) || !inRange(s.viewportHeight))
+    s.error(graphLoc(*s.graph), "viewport " + std::to_string(s.viewportWidth) + "x" +
+                                    std::to_string(s.viewportHeight) + " is out of range (1 to " +
+                                    std::to_string(kMaxTextureSide) + " per side)");
+}
+
+void declareResources(CompileState& s) {
+  const Graph& g = *s.graph;
+  s.resourceIndex.reserve(g.resources.size() + 8);
+  for (const ResourceDesc& r : g.resources) {
+    int index = int(s.resources.size());
+    s.resources.push_back(&r);
+    if (r.name.empty()) {
+      s.error(r.loc, "resource with an empty name");
+      continue;
+    }
+    auto [it, added] = s.resourceIndex.emplace(r.name, index);
+    if (!added) {
+      const SourceLoc& first = s.resources[it->second]->loc;
+      std::string where =
+          first.line > 0 ? " (first declared at line " + std::to_string(first.line) + ")" : "";
+      s.error(r.loc, "resource " + quoted(r.name) + " is declared twice" + where);
+    }
+    if (!formatKnown(r.format))
+      s.error(r.loc, "resource " + quoted(r.name) + " has an unknown format (" +
+                         std::to_string(int(r.format)) + ")");
+    if (r.imported && r.history)
+      s.error(r.loc, "resource " + quoted(r.name) +
+                         " cannot be both imported and history: history textures are owned "
+                         "by the plan");
+  }
+
+  // Standard imports may be used without a declaration; they join the table in
+  // importedDefaults() order after everything declared.
+  const auto& defaults = importedDefaults();
+  std::vector<char> used(defaults.size(), 0);
+  auto note = [&](const std::string& name) {
+    if (s.resourceIndex.count(name)) return;
+    for (size_t i = 0; i < defaults.size(); ++i)
+      if (defaults[i].name == name) used[i] = 1;
+  };
+  for (const std::string& name : g.outputs) note(name);
+  for (const PassDesc& p : g.passes) {
+    for (const std::string& name : p.reads) note(name);
+    for (const std::string& name : p.writes) note(name);
+  }
+  s.implicitImports.reserve(defaults.size());  // pointers into it are kept below
+  for (size_t i = 0; i < defaults.size(); ++i)
+    if (used[i]) s.implicitImports.push_back(defaults[i]);
+  for (const ResourceDesc& r : s.implicitImports) {
+    s.resourceIndex.emplace(r.name, int(s.resources.size()));
+    s.resources.push_back(&r);
+  }
+}
+
+// Resolves one pass's read or write list, reporting unknown and repeated names.
+std::vector<int> resolveList(CompileState& s, const PassDesc& p,
+                             const std::vector<std::string>& names, const char* verb) {
+  std::vector<int> out;
+  out.reserve(names.size());
+  for (const std::string& name : names) {
+    auto it = s.resourceIndex.find(name);
+    if (it == s.resourceIndex.end()) {
+      s.error(p.loc,
+              "pass " + quoted(p.name) + " " + verb + " undeclared resource " + quoted(name));
+      continue;
+    }
+    if (std::find(out.begin(), out.end(), it->second) != out.end()) {
+      s.error(p.loc, "pass " + quoted(p.name) + " " + verb + " " + quoted(name) + " twice");
+      continue;
+    }
+    out.push_back(it->second);
+  }
+  return out;
+}
+
+void declarePasses(CompileState& s) {
+  const Graph& g = *s.graph;
+  const int n = s.passCount();
+  s.passReads.resize(n);
+  s.passWrites.resize(n);
+  s.writer.assign(s.resources.size(), -1);
+  std::unordered_map<std::string_view, int> passIndex;
+  passIndex.reserve(g.passes.size());
+
+  for (int p = 0; p < n; ++p) {
+    const PassDesc& pass = g.passes[p];
+    if (pass.name.empty())
+      s.error(pass.loc, "pass with an empty name");
+    else if (!passIndex.emplace(pass.name, p).second)
+      s.error(pass.loc, "pass " + quoted(pass.name) + " is declared twice");
+
+    s.passReads[p] = resolveList(s, pass, pass.reads, "reads");
+    s.passWrites[p] = resolveList(s, pass, pass.writes, "writes");
+    if (pass.writes.empty() && !pass.sideEffect)
+      s.error(pass.loc, "pass " + quoted(pass.name) +
+                            " writes nothing and has no side effect, so it can never run; "
+                            "give it a write or mark it side_effect");
+
+    for (int r : s.passWrites[p]) {
+      const ResourceDesc& res = *s.resources[r];
+      if (s.writer[r] >= 0) {
+        s.error(pass.loc, "resource " + quoted(res.name) + " is written by both " +
+                              quoted(g.passes[s.writer[r]].name) + " and " + quoted(pass.name));
+        continue;
+      }
+      s.writer[r] = p;
+      const std::vector<int>& reads = s.passReads[p];
+      if (!res.history && std::find(reads.begin(), reads.end(), r) != reads.end())
+        s.error(pass.loc, "pass " + quoted(pass.name) + " reads and writes " + quoted(res.name) +
+                              "; mark it history or write a new resource");
+    }
+  }
+}
+
+// Needs every writer known, so it runs after all passes are declared.
+void checkReadsHaveWriters(CompileState& s) {
+  const Graph& g = *s.graph;
+  for (int p = 0; p < s.passCount(); ++p)
+    for (int r : s.passReads[p]) {
+      const ResourceDesc& res = *s.resources[r];
+      if (s.writer[r] < 0 && !res.imported && !res.history)
+        s.error(g.passes[p].loc, "pass " + quoted(g.passes[p].name) + " reads " + quoted(res.name) +
+                                     ", which no pass writes and which is not imported");
+    }
+  for (int r = 0; r < s.resourceCount(); ++r)
+    if (s.resources[r]->history && s.writer[r] < 0)
+      s.error(s.resources[r]->loc, "history resource " + quoted(s.resources[r]->name) +
+                                       " has no writer; a history resource needs exactly one");
+}
+
+void checkOutputs(CompileState& s) {
+  const Graph& g = *s.graph;
+  for (const std::string& name : g.outputs) {
+    auto it = s.resourceIndex.find(name);
+    if (it == s.resourceIndex.end()) {
+      s.error(graphLoc(g), "output " + quoted(name) + " is not a declared resource");
+      continue;
+    }
+    int r = it->second;
+    if (std::find(s.outputs.begin(), s.outputs.end(), r) != s.outputs.end()) continue;
+    s.outputs.push_back(r);
+    if (s.writer[r] < 0 && !s.resources[r]->imported)
+      s.error(s.resources[r]->loc, "output " + quoted(name) + " is never written");
+  }
+}
+
+}  // namespace
+
+std::string quoted(std::string_view name) {
+  std::string out;
+  out.reserve(name.size() + 2);
+  out += '\'';
+  out += name;
+  out += '\'';
+  return out;
+}
+
+void validate(CompileState& s) {
+  checkViewport(s);
+  declareResources(s);
+  declarePasses(s);
+  checkReadsHaveWriters(s);
+  checkOutputs(s);
+}
+
+}  // namespace fx::graph::detail

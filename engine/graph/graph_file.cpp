@@ -1,0 +1,196 @@
+// The raw graph file loader: structure and types per key, then every resource name checked
+// against the declared and imported ones, so a typo is reported where it was typed.
+#include "engine/graph/graph_file.h"
+
+#include <algorithm>
+#include <set>
+
+#include "engine/core/names.h"
+#include "engine/graph/graph_file_internal.h"
+#include "engine/graph/plan.h"
+
+namespace fx::graph {
+namespace {
+
+using detail::NameRef;
+using json::Collector;
+using json::Node;
+
+const std::vector<std::string_view> kGraphKeys = {"$schema", "description", "viewport", "resources",
+                                                  "imports", "passes",      "outputs"};
+const std::vector<std::string_view> kPassKeys = {"name",  "kind",   "effect",
+                                                 "reads", "writes", "side_effect"};
+const std::vector<std::string_view> kPassKinds = {"scene", "mask", "fullscreen", "masked"};
+
+const ResourceDesc* standardImport(const std::string& name) {
+  for (const ResourceDesc& r : importedDefaults())
+    if (r.name == name) return &r;
+  return nullptr;
+}
+
+std::string standardImportList() {
+  std::string out;
+  for (const ResourceDesc& r : importedDefaults()) out += (out.empty() ? "" : ", ") + r.name;
+  return out;
+}
+
+// The elements of an array of names, each with its node for later checks.
+std::vector<std::pair<std::string, Node>> readNames(const Node& array, Collector& c) {
+  std::vector<std::pair<std::string, Node>> out;
+  if (!c.check(json::expectArray(array))) return out;
+  for (const Node& element : array.children())
+    if (auto name = c.take(json::get<std::string>(element))) out.emplace_back(*name, element);
+  return out;
+}
+
+void readViewport(const Node& node, Graph& g, Collector& c) {
+  if (!node.isArray() || node.size() != 2) {
+    c.add(json::typeError(node, "[width, height]"));
+    return;
+  }
+  const auto w = c.take(json::getInt(node.at(0), 1, kMaxTextureSide));
+  const auto h = c.take(json::getInt(node.at(1), 1, kMaxTextureSide));
+  if (w && h) {
+    g.viewportWidth = *w;
+    g.viewportHeight = *h;
+  }
+}
+
+std::optional<PassDesc> readPass(const Node& node, Collector& c, std::vector<NameRef>& refs) {
+  if (!node.isObject()) {
+    c.add(json::typeError(node, "a pass object"));
+    return std::nullopt;
+  }
+  PassDesc p;
+  p.loc = node.loc();
+  const size_t before = c.errors().size();
+  if (auto name = c.take(json::getRequired<std::string>(node, "name", "pass"))) {
+    p.name = *name;
+    if (p.name.empty()) c.add(node.find("name")->error("pass name must not be empty"));
+  }
+  const std::string what = p.name.empty() ? "pass" : "pass '" + p.name + "'";
+  c.check(json::checkKeys(node, kPassKeys, what));
+  if (auto kind = node.find("kind")) {
+    if (auto index = c.take(json::getChoice(*kind, kPassKinds, "pass kind")))
+      p.kind = PassKind(*index);
+  }
+  if (auto effect = c.take(json::getOr<std::string>(node, "effect", ""))) p.effect = *effect;
+  if (auto side = c.take(json::getOr(node, "side_effect", false))) p.sideEffect = *side;
+  for (const char* key : {"reads", "writes"}) {
+    const auto list = node.find(key);
+    if (!list) continue;
+    auto& names = std::string_view(key) == "reads" ? p.reads : p.writes;
+    for (auto& [name, element] : readNames(*list, c)) {
+      refs.push_back({name, element, what + " " + key});
+      names.push_back(name);
+    }
+  }
+  if (c.errors().size() != before) return std::nullopt;
+  return p;
+}
+
+// A name that is neither declared nor imported: say which, and suggest the nearest known one.
+void checkRef(const NameRef& ref, const std::set<std::string>& known, Collector& c) {
+  if (known.count(ref.name)) return;
+  if (standardImport(ref.name)) {
+    c.add(ref.node.error(ref.role + " '" + ref.name +
+                         "', which is not imported; add it to 'imports'"));
+    return;
+  }
+  const std::vector<std::string> candidates(known.begin(), known.end());
+  c.add(ref.node.error(ref.role + " unknown resource '" + ref.name + "'" +
+                       didYouMean(ref.name, candidates)));
+}
+
+}  // namespace
+
+Result<Graph> graphFromDocument(const json::Document& doc) {
+  const Node root = doc.root();
+  if (!root.isObject()) return json::typeError(root, "a graph object");
+  Collector c;
+  Graph g;
+  g.file = doc.file();
+  c.check(json::checkKeys(root, kGraphKeys, "graph"));
+  c.take(json::getOr<std::string>(root, "description", ""));
+  if (auto viewport = root.find("viewport")) readViewport(*viewport, g, c);
+
+  // Declared resources, by name; names with errors still count as known, to avoid follow-ups.
+  std::vector<NameRef> refs;
+  std::vector<ResourceDesc> declared;
+  std::set<std::string> known;
+  if (auto resources = root.find("resources");
+      resources && c.check(json::expectObject(*resources))) {
+    for (const Node& member : resources->children()) {
+      known.insert(member.key());
+      if (auto r = detail::readResource(member, c, refs)) declared.push_back(std::move(*r));
+    }
+  }
+
+  // Imports come first in Graph::resources, in the file's order; a declaration overrides the
+  // standard descriptor of a scene buffer.
+  std::set<std::string> imported;
+  if (auto imports = root.find("imports")) {
+    for (auto& [name, element] : readNames(*imports, c)) {
+      if (!imported.insert(name).second) {
+        c.add(element.error("duplicate import '" + name + "'"));
+        continue;
+      }
+      auto decl = std::find_if(declared.begin(), declared.end(),
+                               [&](const ResourceDesc& r) { return r.name == name; });
+      if (decl != declared.end()) {
+        ResourceDesc r = *decl;
+        r.imported = true;
+        g.resources.push_back(r);
+      } else if (const ResourceDesc* standard = standardImport(name)) {
+        ResourceDesc r = *standard;
+        r.loc = element.loc();
+        g.resources.push_back(r);
+        known.insert(name);
+      } else if (!known.count(name)) {  // declared but invalid: already reported
+        std::vector<std::string> standards;
+        for (const ResourceDesc& r : importedDefaults()) standards.push_back(r.name);
+        c.add(element.error("import '" + name + "' is neither a standard import (" +
+                            standardImportList() + ") nor declared in 'resources'" +
+                            didYouMean(name, standards)));
+      }
+    }
+  }
+  for (const ResourceDesc& r : declared)
+    if (!imported.count(r.name)) g.resources.push_back(r);
+
+  if (auto passes = c.take(json::require(root, "passes", "graph"));
+      passes && c.check(json::expectArray(*passes))) {
+    for (const Node& node : passes->children())
+      if (auto p = readPass(node, c, refs)) g.passes.push_back(std::move(*p));
+  }
+
+  if (auto outputs = c.take(json::require(root, "outputs", "graph"))) {
+    std::set<std::string> seen;
+    for (auto& [name, element] : readNames(*outputs, c)) {
+      if (!seen.insert(name).second) {
+        c.add(element.error("duplicate output '" + name + "'"));
+        continue;
+      }
+      refs.push_back({name, element, "'outputs' names"});
+      g.outputs.push_back(name);
+    }
+  }
+
+  for (const NameRef& ref : refs) checkRef(ref, known, c);
+  if (!c.ok()) return c.release();
+  return g;
+}
+
+Result<Graph> parseGraph(const std::string& text, const std::string& file) {
+  Result<json::Document> doc = json::Document::parse(text, file);
+  if (!doc) return doc.errors();
+  return graphFromDocument(doc.value());
+}
+
+Result<Graph> loadGraphFile(const std::string& path) {
+  Result<json::Document> doc = json::Document::load(path);
+  if (!doc) return doc.errors();
+  return graphFromDocument(doc.value());
+}
+
+}  // namespace fx::graph

@@ -1,0 +1,23 @@
+// Raw graph files: the compiler's input written by hand, for scheduling tests and users' own
+// regression tests. The format is documented in docs/graph-format.md (JSON Schema:
+// docs/schemas/graph.schema.json).
+//
+// Errors are reported all at once, each as `file:line:col: error: message` at the offending key
+// or value, sorted by position.
+#pragma once
+
+#include <string>
+
+#include "engine/core/error.h"
+#include "engine/core/json_doc.h"
+#include "engine/graph/graph.h"
+
+namespace fx::graph {
+
+[[nodiscard]] Result<Graph> loadGraphFile(const std::string& path);
+// `file` names the text in locations and becomes Graph::file.
+[[nodiscard]] Result<Graph> parseGraph(const std::string& text, const std::string& file);
+// For callers that have already parsed the file (e.g. to tell a graph from a chain).
+[[nodiscard]] Result<Graph> graphFromDocument(const json::Document& doc);
+
+}  // namespace fx::graph

@@ -1,0 +1,78 @@
+#include "engine/graph/plan_json.h"
+
+#include "engine/core/json_write.h"
+
+namespace fx::graph {
+namespace {
+
+// Out-of-range indices would be a compiler bug; name them so the JSON shows it instead of crashing.
+std::string resourceName(const Plan& plan, int index) {
+  if (index < 0 || index >= int(plan.resources.size()))
+    return "<bad resource " + std::to_string(index) + ">";
+  return plan.resources[size_t(index)].name;
+}
+
+json::Value names(const Plan& plan, const std::vector<int>& indices) {
+  json::Value out = json::Value::array();
+  for (int i : indices) out.push_back(resourceName(plan, i));
+  return out;
+}
+
+}  // namespace
+
+json::Value planToJson(const Plan& plan) {
+  json::Value out = json::Value::object();
+  out["size"] = {plan.width, plan.height};
+
+  json::Value& passes = out["passes"] = json::Value::array();
+  for (const PlanPass& p : plan.passes) {
+    json::Value j = json::Value::object();
+    j["name"] = p.name;
+    j["effect"] = p.effect;
+    j["kind"] = std::string(passKindName(p.kind));
+    j["reads"] = names(plan, p.reads);
+    j["writes"] = names(plan, p.writes);
+    j["culled"] = p.culled;
+    j["side_effect"] = p.sideEffect;
+    passes.push_back(std::move(j));
+  }
+
+  json::Value& resources = out["resources"] = json::Value::array();
+  for (const PlanResource& r : plan.resources) {
+    json::Value j = json::Value::object();
+    j["name"] = r.name;
+    j["format"] = std::string(formatName(r.format));
+    j["width"] = r.width;
+    j["height"] = r.height;
+    if (r.physical >= 0) j["physical"] = r.physical;
+    j["first"] = r.first;
+    j["last"] = r.last;
+    j["history"] = r.history;
+    j["imported"] = r.imported;
+    j["culled"] = r.culled;
+    resources.push_back(std::move(j));
+  }
+
+  json::Value& physical = out["physical"] = json::Value::array();
+  for (const PhysicalTexture& t : plan.physical) {
+    json::Value j = json::Value::object();
+    j["id"] = t.id;
+    j["format"] = std::string(formatName(t.format));
+    j["width"] = t.width;
+    j["height"] = t.height;
+    j["bytes"] = t.bytes;
+    j["history"] = t.history;
+    j["resources"] = names(plan, t.resources);
+    physical.push_back(std::move(j));
+  }
+
+  out["memory"] = json::Value::object();
+  out["memory"]["physical_bytes"] = plan.physicalBytes;
+  out["memory"]["unaliased_bytes"] = plan.unaliasedBytes;
+  out["scene_buffers"] = plan.sceneBuffers;
+  return out;
+}
+
+std::string planToJsonText(const Plan& plan) { return json::dumpPretty(planToJson(plan)); }
+
+}  // namespace fx::graph

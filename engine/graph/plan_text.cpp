@@ -1,0 +1,136 @@
+#include "engine/graph/plan_text.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <vector>
+
+namespace fx::graph {
+namespace {
+
+using Row = std::vector<std::string>;
+
+// Left-aligned columns two spaces apart, indented by two; no trailing spaces.
+std::string table(const std::vector<Row>& rows) {
+  std::vector<size_t> widths;
+  for (const Row& row : rows) {
+    widths.resize(std::max(widths.size(), row.size()));
+    for (size_t i = 0; i < row.size(); ++i) widths[i] = std::max(widths[i], row[i].size());
+  }
+  std::string out;
+  for (const Row& row : rows) {
+    std::string line = " ";
+    for (size_t i = 0; i < row.size(); ++i) {
+      line += " " + row[i];
+      if (i + 1 < row.size()) line += std::string(widths[i] - row[i].size() + 1, ' ');
+    }
+    while (!line.empty() && line.back() == ' ') line.pop_back();
+    out += line + "\n";
+  }
+  return out;
+}
+
+std::string join(const std::vector<std::string>& items) {
+  if (items.empty()) return "-";
+  std::string out;
+  for (const std::string& s : items) out += (out.empty() ? "" : ", ") + s;
+  return out;
+}
+
+std::string names(const Plan& plan, const std::vector<int>& indices) {
+  std::vector<std::string> out;
+  for (int i : indices)
+    out.push_back(i >= 0 && i < int(plan.resources.size()) ? plan.resources[size_t(i)].name : "?");
+  return join(out);
+}
+
+std::string size(int w, int h) { return std::to_string(w) + "x" + std::to_string(h); }
+
+std::string passesTable(const Plan& plan) {
+  std::vector<Row> rows = {{"#", "pass", "kind", "effect", "reads", "writes", "status"}};
+  for (size_t i = 0; i < plan.passes.size(); ++i) {
+    const PlanPass& p = plan.passes[i];
+    std::vector<std::string> status;
+    if (p.culled) status.push_back("culled");
+    if (p.sideEffect) status.push_back("side effect");
+    rows.push_back({std::to_string(i), p.name, std::string(passKindName(p.kind)),
+                    p.effect.empty() ? "-" : p.effect, names(plan, p.reads), names(plan, p.writes),
+                    status.empty() ? "" : join(status)});
+  }
+  return table(rows);
+}
+
+std::string resourcesTable(const Plan& plan) {
+  std::vector<Row> rows = {{"resource", "format", "size", "physical", "lifetime", "notes"}};
+  for (const PlanResource& r : plan.resources) {
+    std::vector<std::string> notes;
+    if (r.imported) notes.push_back("imported");
+    if (r.history) notes.push_back("history");
+    if (r.culled) notes.push_back("culled");
+    const std::string lifetime =
+        r.first < 0 ? "-" : std::to_string(r.first) + ".." + std::to_string(r.last);
+    rows.push_back({r.name, std::string(formatName(r.format)), size(r.width, r.height),
+                    r.physical >= 0 ? "#" + std::to_string(r.physical) : "-", lifetime,
+                    notes.empty() ? "" : join(notes)});
+  }
+  return table(rows);
+}
+
+std::string physicalTable(const Plan& plan) {
+  std::vector<Row> rows = {{"id", "format", "size", "bytes", "resources"}};
+  for (const PhysicalTexture& t : plan.physical) {
+    std::string placed = names(plan, t.resources);
+    if (t.history) placed += " (history, double-buffered)";
+    rows.push_back({"#" + std::to_string(t.id), std::string(formatName(t.format)),
+                    size(t.width, t.height), humanBytes(t.bytes), placed});
+  }
+  return table(rows);
+}
+
+std::string memoryLine(const Plan& plan) {
+  std::string out = "memory: " + humanBytes(plan.physicalBytes) + " physical, " +
+                    humanBytes(plan.unaliasedBytes) + " unaliased";
+  if (plan.unaliasedBytes > 0) {
+    char ratio[64];
+    std::snprintf(ratio, sizeof ratio, " (ratio %.2f",
+                  double(plan.physicalBytes) / double(plan.unaliasedBytes));
+    out += ratio;
+    if (plan.physicalBytes < plan.unaliasedBytes)
+      out += ", aliasing saves " + humanBytes(plan.unaliasedBytes - plan.physicalBytes);
+    out += ")";
+  }
+  return out + "\n";
+}
+
+}  // namespace
+
+std::string humanBytes(uint64_t bytes) {
+  if (bytes < 1024) return std::to_string(bytes) + " B";
+  const char* units[] = {"KiB", "MiB", "GiB", "TiB"};
+  double v = double(bytes) / 1024.0;
+  int unit = 0;
+  while (v >= 1024.0 && unit < 3) {
+    v /= 1024.0;
+    ++unit;
+  }
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.1f %s", v, units[unit]);
+  return buf;
+}
+
+std::string planToText(const Plan& plan) {
+  int culled = 0;
+  for (const PlanPass& p : plan.passes) culled += p.culled ? 1 : 0;
+  std::string out = "plan " + size(plan.width, plan.height) + ": " +
+                    std::to_string(plan.passes.size()) + " passes (" + std::to_string(culled) +
+                    " culled), " + std::to_string(plan.resources.size()) + " resources, " +
+                    std::to_string(plan.physical.size()) + " physical textures\n";
+  out += "\npasses (execution order)\n" + (plan.passes.empty() ? "  (none)\n" : passesTable(plan));
+  out += "\nresources\n" + (plan.resources.empty() ? "  (none)\n" : resourcesTable(plan));
+  out += "\nphysical textures\n" + (plan.physical.empty() ? "  (none)\n" : physicalTable(plan));
+  out += "\n" + memoryLine(plan);
+  std::vector<std::string> scene(plan.sceneBuffers.begin(), plan.sceneBuffers.end());
+  out += "scene buffers: " + (scene.empty() ? std::string("none") : join(scene)) + "\n";
+  return out;
+}
+
+}  // namespace fx::graph

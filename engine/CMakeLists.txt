@@ -1,6 +1,10 @@
 # engine/core: errors, JSON with locations, logging, image I/O.
 fx_module(fx_core engine/core)
 target_link_libraries(fx_core PUBLIC nlohmann_json::nlohmann_json)
+# stb: headers only (no -lstb); stb_impl.cpp compiles the implementations in, warnings off.
+target_include_directories(fx_core SYSTEM PRIVATE
+  $<TARGET_PROPERTY:PkgConfig::STB,INTERFACE_INCLUDE_DIRECTORIES>)
+set_source_files_properties(${PROJECT_SOURCE_DIR}/engine/core/stb_impl.cpp PROPERTIES COMPILE_OPTIONS -w)
 
 # engine/graph: the frame-graph compiler. Pure C++: it must never link GL.
 fx_module(fx_graph engine/graph)
@@ -9,6 +13,7 @@ target_link_libraries(fx_graph PUBLIC fx_core)
 # engine/effect: effect and chain files, GLSL preprocessing, chain-to-graph expansion. No GL.
 fx_module(fx_effect engine/effect)
 target_link_libraries(fx_effect PUBLIC fx_graph fx_core)
+target_compile_definitions(fx_effect PRIVATE FXGRAPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # engine/gl: the only module that calls OpenGL.
 fx_module(fx_gl engine/gl)

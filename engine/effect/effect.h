@@ -12,7 +12,18 @@
 
 namespace fx::effect {
 
-enum class ParamType : uint8_t { float_, int_, bool_, enum_, vec2, vec3, vec4, color3, color4, file };
+enum class ParamType : uint8_t {
+  float_,
+  int_,
+  bool_,
+  enum_,
+  vec2,
+  vec3,
+  vec4,
+  color3,
+  color4,
+  file
+};
 
 [[nodiscard]] std::string_view paramTypeName(ParamType t);
 [[nodiscard]] int paramComponents(ParamType t);  // 1 for scalars, enum, bool; 2..4 for vectors
@@ -52,7 +63,7 @@ enum class SourceKind : uint8_t {
 struct InputRef {
   SourceKind kind = SourceKind::input;
   std::string name;
-  std::string indexExpr;  // empty: not indexed
+  std::string indexExpr;           // empty: not indexed
   std::vector<InputRef> fallback;  // used when indexExpr evaluates out of range (0 or 1 entries)
   SourceLoc loc;
 };
@@ -77,7 +88,8 @@ enum class PassMode : uint8_t { auto_, compute, fragment };
 
 struct PassDesc {
   std::string name;
-  std::string shader;  // path relative to the effect file
+  std::string shader;  // path, resolved against the effect file's folder
+  SourceLoc shaderLoc;
   std::vector<PassInput> inputs;
   std::string output;  // resource name, unique in the effect
   graph::Format format = graph::Format::rgba16f;
@@ -93,6 +105,7 @@ struct TextureDesc {
   std::string file;  // relative to the effect file, or empty when `param` names a file param
   std::string param;
   bool lut3d = false;  // a .cube file: a 3D texture
+  bool srgb = false;   // decode sRGB PNGs to linear on load (colour images, not data)
   SourceLoc loc;
 };
 
@@ -114,8 +127,8 @@ struct EffectDesc {
   std::vector<TextureDesc> textures;
   std::vector<ComputedUniform> computed;
   std::vector<PassDesc> passes;  // the last pass's output is the effect's result
-  int footprint = 0;  // how far (in pixels) outside a region the effect reads; for masks
-  std::string footprintParam;  // optional: a parameter scaling the footprint (e.g. sigma * 3)
+  int footprint = 0;             // how far (in pixels) outside a region the effect reads; for masks
+  std::string footprintParam;    // optional: a parameter scaling the footprint (e.g. sigma * 3)
   double footprintScale = 0.0;
 
   [[nodiscard]] const ParamDesc* findParam(const std::string& n) const;

@@ -30,6 +30,7 @@ struct SamplerBinding {
   std::string resource;  // graph resource name; empty for textures
   int texture = -1;      // index into ExpandedChain::textures
   bool history = false;  // bind the previous frame's texture of `resource`
+  bool is3d = false;     // a 3D LUT: sampler3D
   Filter filter = Filter::linear;
   Wrap wrap = Wrap::clamp;
 };
@@ -41,7 +42,7 @@ struct PassProgram {
   ShaderSource source;
   std::vector<std::pair<std::string, std::string>> defines;
   std::vector<SamplerBinding> samplers;
-  std::vector<UniformValue> uniforms;  // parameters and computed uniforms
+  std::vector<UniformValue> uniforms;      // parameters and computed uniforms
   std::vector<std::string> enumConstants;  // "#define TONEMAP_OPERATOR_ACES_HILL 3" lines
   int iteration = 0, iterations = 1;
   PassMode mode = PassMode::auto_;
@@ -54,6 +55,12 @@ struct TextureAsset {
   bool lut3d = false;
   Filter filter = Filter::linear;
   Wrap wrap = Wrap::clamp;
+  bool srgb = false;
+
+  bool operator==(const TextureAsset& o) const {
+    return path == o.path && lut3d == o.lut3d && filter == o.filter && wrap == o.wrap &&
+           srgb == o.srgb;
+  }
 };
 
 struct ExpandedChain {
@@ -62,6 +69,8 @@ struct ExpandedChain {
   std::vector<TextureAsset> textures;
   std::vector<std::string> files;  // every file read (JSON, GLSL, includes, textures): to watch
   std::vector<Warning> warnings;
+  std::string inputImage;  // the chain's default input image, "" when none
+  std::string scenePath;   // the chain's scene, "" when none
 
   [[nodiscard]] const PassProgram* findProgram(const std::string& pass) const;
 };

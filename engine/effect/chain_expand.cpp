@@ -1,0 +1,359 @@
+#include "engine/effect/chain_expand.h"
+
+#include <algorithm>
+#include <map>
+
+#include "engine/effect/chain_file.h"
+#include "engine/effect/gaussian.h"
+#include "engine/effect/glsl_source.h"
+#include "engine/effect/index_expr.h"
+
+namespace fx::effect {
+namespace {
+
+std::string upper(std::string s) {
+  for (char& ch : s) ch = (ch >= 'a' && ch <= 'z') ? char(ch - 'a' + 'A') : (ch == '.' ? '_' : ch);
+  return s;
+}
+
+std::string indexed(const std::string& base, bool repeated, long i) {
+  return repeated ? base + "[" + std::to_string(i) + "]" : base;
+}
+
+// The built-in pass that copies the chain's result to `output` when the last effect's result
+// cannot be written there directly (it is a history resource, or there is no effect at all).
+const char* kPresentSource = "vec4 effect(vec2 uv, ivec2 pixel) { return fx_sample(src, uv); }\n";
+
+class Expander {
+ public:
+  Expander(const Chain& chain, EffectLibrary& library) : chain_(chain), library_(library) {}
+
+  Result<ExpandedChain> run(const ExpandOptions& options) {
+    out_.graph.file = chain_.file;
+    out_.files.push_back(chain_.file);
+    importResource(graph::kSceneColor);
+    graph::ResourceDesc output = *findImport(graph::kOutput);
+    output.format = chain_.outputFormat;
+    out_.graph.resources.push_back(output);
+    out_.graph.outputs.push_back(graph::kOutput);
+    if (options.scenePass) addScenePass();
+
+    std::map<std::string, int> uses;
+    std::string current = graph::kSceneColor;
+    for (const ChainEntry& entry : chain_.entries) {
+      if (!entry.enabled) continue;
+      if (!entry.mask.empty()) {
+        errors_.push_back(makeError(
+            entry.loc, "unknown mask '" + entry.mask + "': this input has no scene masks"));
+        continue;
+      }
+      auto effect = library_.find(entry.effect, entry.loc);
+      if (!effect) {
+        append(effect.errors());
+        continue;
+      }
+      const std::string base = entry.name.empty() ? entry.effect : entry.name;
+      const int n = ++uses[base];
+      const std::string instance = n == 1 ? base : base + "#" + std::to_string(n);
+      current = expandEffect(*effect.value(), entry, instance, current);
+    }
+    if (!errors_.empty()) return errors_;
+    finishOutput(current);
+    return std::move(out_);
+  }
+
+ private:
+  struct Instance {
+    const EffectDesc* effect;
+    const ChainEntry* entry;
+    std::string name;
+    std::string input;                   // the previous effect's result
+    std::map<std::string, long> counts;  // pass output -> instance count
+  };
+
+  static const graph::ResourceDesc* findImport(const std::string& name) {
+    for (const graph::ResourceDesc& r : graph::importedDefaults())
+      if (r.name == name) return &r;
+    return nullptr;
+  }
+
+  void importResource(const std::string& name) {
+    for (const graph::ResourceDesc& r : out_.graph.resources)
+      if (r.name == name) return;
+    out_.graph.resources.push_back(*findImport(name));
+  }
+
+  graph::ResourceDesc* findResource(const std::string& name) {
+    for (graph::ResourceDesc& r : out_.graph.resources)
+      if (r.name == name) return &r;
+    return nullptr;
+  }
+
+  void append(const Errors& errors) { errors_.insert(errors_.end(), errors.begin(), errors.end()); }
+
+  void addScenePass() {
+    graph::PassDesc scene;
+    scene.name = "scene";
+    scene.kind = graph::PassKind::scene;
+    for (const char* b :
+         {graph::kSceneColor, graph::kSceneDepth, graph::kSceneVelocity, graph::kSceneNormal}) {
+      importResource(b);
+      scene.writes.push_back(b);
+    }
+    out_.graph.passes.push_back(scene);
+  }
+
+  ParamValue paramValue(const Instance& inst, const ParamDesc& p) {
+    auto it = inst.entry->params.find(p.name);
+    return it != inst.entry->params.end() ? it->second : p.defaultValue;
+  }
+
+  long repeatCount(const Instance& inst, const PassDesc& p) {
+    if (p.repeat.empty()) return 1;
+    if (const ParamDesc* param = inst.effect->findParam(p.repeat))
+      return long(paramValue(inst, *param).v[0]);
+    return std::stol(p.repeat);
+  }
+
+  // The graph resource (or texture) an input reference names for iteration i.
+  bool resolveRef(Instance& inst, const InputRef& ref, long i, long n, SamplerBinding* out) {
+    switch (ref.kind) {
+      case SourceKind::input: out->resource = inst.input; return true;
+      case SourceKind::scene:
+        importResource(ref.name);
+        out->resource = ref.name;
+        return true;
+      case SourceKind::texture: return bindTexture(inst, ref, out);
+      case SourceKind::intermediate:
+      case SourceKind::history: break;
+    }
+    const long count = inst.counts.count(ref.name) ? inst.counts[ref.name] : 0;
+    long index = 0;
+    if (!ref.indexExpr.empty()) index = *evalIndexExpr(ref.indexExpr, i, n, nullptr);
+    if (index < 0 || index >= std::max(count, 1L) || count == 0) {
+      if (!ref.fallback.empty()) return resolveRef(inst, ref.fallback[0], i, n, out);
+      errors_.push_back(makeError(
+          ref.loc, "'" + ref.name + "[" + ref.indexExpr + "]' is " + std::to_string(index) +
+                       " at i=" + std::to_string(i) + ", outside 0.." + std::to_string(count - 1) +
+                       ", and the input has no 'fallback'"));
+      return false;
+    }
+    out->resource = indexed(inst.name + "/" + ref.name, !ref.indexExpr.empty(), index);
+    if (ref.kind == SourceKind::history) {
+      out->history = true;
+      if (graph::ResourceDesc* r = findResource(out->resource)) r->history = true;
+      pendingHistory_.push_back(out->resource);
+    }
+    return true;
+  }
+
+  bool bindTexture(const Instance& inst, const InputRef& ref, SamplerBinding* out) {
+    for (const TextureDesc& t : inst.effect->textures) {
+      if (t.name != ref.name) continue;
+      std::string path = t.file;
+      if (!t.param.empty()) path = paramValue(inst, *inst.effect->findParam(t.param)).path;
+      TextureAsset asset{path, path.size() > 5 && path.substr(path.size() - 5) == ".cube",
+                         out->filter, out->wrap, t.srgb};
+      out->is3d = asset.lut3d;
+      for (size_t k = 0; k < out_.textures.size(); ++k)
+        if (out_.textures[k] == asset) return out->texture = int(k), true;
+      out_.textures.push_back(asset);
+      out_.files.push_back(path);
+      out->texture = int(out_.textures.size()) - 1;
+      return true;
+    }
+    return false;  // checkEffectReferences() guarantees this is unreachable
+  }
+
+  const ShaderSource* shader(const PassDesc& p) {
+    auto it = shaders_.find(p.shader);
+    if (it != shaders_.end()) return &it->second;
+    auto src = loadGlsl(p.shader);
+    if (!src) {
+      for (Error e : src.errors()) {
+        if (e.loc.line == 0) e.loc = p.shaderLoc;
+        errors_.push_back(e);
+      }
+      return nullptr;
+    }
+    for (size_t k = 1; k < src->files.size(); ++k) out_.files.push_back(src->files[k]);
+    return &shaders_.emplace(p.shader, std::move(src.value())).first->second;
+  }
+
+  void addUniforms(const Instance& inst, PassProgram& prog) {
+    for (const ParamDesc& p : inst.effect->params) {
+      if (p.type == ParamType::file) continue;
+      UniformValue u;
+      u.name = p.name;
+      u.type = p.type;
+      const ParamValue v = paramValue(inst, p);
+      for (int k = 0; k < 4; ++k) u.v[k] = float(v.v[k]);
+      prog.uniforms.push_back(u);
+      for (size_t c = 0; c < p.choices.size(); ++c)
+        prog.enumConstants.push_back("#define " + upper(p.name) + "_" + upper(p.choices[c]) + " " +
+                                     std::to_string(c));
+    }
+    for (const ComputedUniform& cu : inst.effect->computed) {
+      const double sigma = paramValue(inst, *inst.effect->findParam(cu.sigmaParam)).v[0];
+      const std::vector<double> w = gaussianWeights(sigma);
+      UniformValue weights;
+      weights.name = cu.name + "_weights";
+      weights.array.assign(size_t(kMaxGaussianRadius) + 1, 0.0f);
+      for (size_t k = 0; k < w.size(); ++k) weights.array[k] = float(w[k]);
+      UniformValue radius;
+      radius.name = cu.name + "_radius";
+      radius.type = ParamType::int_;
+      radius.v[0] = float(w.size() - 1);
+      prog.uniforms.push_back(weights);
+      prog.uniforms.push_back(radius);
+    }
+  }
+
+  std::string expandEffect(const EffectDesc& effect, const ChainEntry& entry,
+                           const std::string& instance, const std::string& input) {
+    out_.files.push_back(effect.file);
+    Instance inst{&effect, &entry, instance, input, {}};
+    std::string result = input;
+    for (const PassDesc& p : effect.passes) inst.counts[p.output] = repeatCount(inst, p);
+    for (const PassDesc& p : effect.passes) {
+      const long n = inst.counts[p.output];
+      const ShaderSource* src = shader(p);
+      for (long i = 0; i < n; ++i) {
+        const bool repeated = !p.repeat.empty();
+        PassProgram prog;
+        prog.pass = indexed(instance + "/" + p.name, repeated, i);
+        prog.instance = instance;
+        prog.effect = effect.name;
+        prog.iteration = int(i);
+        prog.iterations = int(n);
+        prog.mode = p.mode;
+        prog.defines = p.defines;
+        prog.format = p.format;
+        prog.output = indexed(instance + "/" + p.output, repeated, i);
+        if (src) prog.source = *src;
+        graph::PassDesc gp;
+        gp.name = prog.pass;
+        gp.effect = instance;
+        gp.loc = p.loc;
+        for (const PassInput& in : p.inputs) {
+          SamplerBinding b;
+          b.sampler = in.sampler;
+          b.filter = in.filter;
+          b.wrap = in.wrap;
+          if (!resolveRef(inst, in.ref, i, n, &b)) continue;
+          if (!b.resource.empty() &&
+              std::find(gp.reads.begin(), gp.reads.end(), b.resource) == gp.reads.end())
+            gp.reads.push_back(b.resource);
+          prog.samplers.push_back(b);
+        }
+        gp.writes.push_back(prog.output);
+        graph::ResourceDesc res;
+        res.name = prog.output;
+        res.format = p.format;
+        res.loc = p.loc;
+        res.size.mode = p.size.mode;
+        res.size.scaleX = p.size.scaleX;
+        res.size.scaleY = p.size.scaleY;
+        res.size.width = p.size.width;
+        res.size.height = p.size.height;
+        if (p.size.mode == graph::SizeSpec::Mode::relative) {
+          for (const SamplerBinding& b : prog.samplers)
+            if (b.sampler == p.size.ofSampler) res.size.relativeTo = b.resource;
+          if (res.size.relativeTo.empty())
+            errors_.push_back(makeError(p.loc, "pass '" + p.name + "' sizes its output from '" +
+                                                   p.size.ofSampler + "', which is a texture"));
+        }
+        addUniforms(inst, prog);
+        out_.graph.resources.push_back(res);
+        out_.graph.passes.push_back(gp);
+        out_.programs.push_back(std::move(prog));
+        result = out_.programs.back().output;
+      }
+      if (n <= 0 && &p == &effect.passes.back())
+        errors_.push_back(makeError(p.loc, "the last pass of '" + effect.name + "' repeats " +
+                                               std::to_string(n) +
+                                               " times; it must run at least once"));
+    }
+    // History reads may name resources declared after the reading pass.
+    for (const std::string& name : pendingHistory_)
+      if (graph::ResourceDesc* r = findResource(name)) r->history = true;
+    pendingHistory_.clear();
+    return result;
+  }
+
+  // Point the last pass at `output`, or add a copy when its result must stay a resource.
+  void finishOutput(const std::string& result) {
+    graph::ResourceDesc* res = findResource(result);
+    const bool direct = !out_.programs.empty() && out_.programs.back().output == result && res &&
+                        !res->history && !res->imported;
+    if (direct) {
+      PassProgram& last = out_.programs.back();
+      last.output = graph::kOutput;
+      last.format = chain_.outputFormat;
+      out_.graph.passes.back().writes = {graph::kOutput};
+      out_.graph.resources.erase(out_.graph.resources.begin() +
+                                 (res - out_.graph.resources.data()));
+      return;
+    }
+    PassProgram prog;
+    prog.pass = "present";
+    prog.instance = prog.effect = "present";
+    prog.source.files = {kPreludeName, "<fxgraph present>"};
+    prog.source.text = std::string("#line 1 1\n") + kPresentSource;
+    prog.output = graph::kOutput;
+    prog.format = chain_.outputFormat;
+    SamplerBinding b;
+    b.sampler = "src";
+    b.resource = result;
+    prog.samplers.push_back(b);
+    graph::PassDesc gp;
+    gp.name = "present";
+    gp.effect = "present";
+    gp.reads = {result};
+    gp.writes = {graph::kOutput};
+    out_.graph.passes.push_back(gp);
+    out_.programs.push_back(std::move(prog));
+  }
+
+  const Chain& chain_;
+  EffectLibrary& library_;
+  ExpandedChain out_;
+  Errors errors_;
+  std::map<std::string, ShaderSource> shaders_;
+  std::vector<std::string> pendingHistory_;
+};
+
+}  // namespace
+
+const PassProgram* ExpandedChain::findProgram(const std::string& pass) const {
+  for (const PassProgram& p : programs)
+    if (p.pass == pass) return &p;
+  return nullptr;
+}
+
+Result<ExpandedChain> expandChain(const Chain& chain, EffectLibrary& library,
+                                  const ExpandOptions& options) {
+  auto out = Expander(chain, library).run(options);
+  if (out) {
+    out->inputImage = chain.input;
+    out->scenePath = chain.scene;
+  }
+  return out;
+}
+
+Result<ExpandedChain> loadAndExpandChain(const std::string& path,
+                                         const std::vector<std::string>& searchPath,
+                                         const ExpandOptions& options) {
+  auto chain = loadChainFile(path);
+  if (!chain) return chain.errors();
+  std::vector<std::string> dirs = chain->effectPath;
+  dirs.insert(dirs.end(), searchPath.begin(), searchPath.end());
+  EffectLibrary library(dirs);
+  std::vector<Warning> warnings;
+  if (Status st = resolveChain(chain.value(), library, &warnings); !st) return st.errors();
+  auto out = expandChain(chain.value(), library, options);
+  if (out) out->warnings.insert(out->warnings.begin(), warnings.begin(), warnings.end());
+  return out;
+}
+
+}  // namespace fx::effect

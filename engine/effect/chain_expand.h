@@ -1,0 +1,30 @@
+// Chain -> graph. Each enabled entry becomes an effect instance ("bloom", then "bloom#2"), each
+// pass (and each iteration of a repeated pass) a graph pass "INSTANCE/PASS[i]" writing the
+// resource "INSTANCE/OUTPUT[i]". The first effect reads scene.color; each next one reads its
+// predecessor's result; the last pass writes the imported `output`.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "engine/effect/chain.h"
+#include "engine/effect/library.h"
+#include "engine/effect/program.h"
+
+namespace fx::effect {
+
+struct ExpandOptions {
+  bool scenePass = false;  // add a `scene` pass writing the scene buffers (the scene issue)
+};
+
+// `chain` must have been through resolveChain().
+[[nodiscard]] Result<ExpandedChain> expandChain(const Chain& chain, EffectLibrary& library,
+                                                const ExpandOptions& options = {});
+
+// Loads, resolves and expands a chain file in one step, with the chain's own effect folders
+// searched before `searchPath`.
+[[nodiscard]] Result<ExpandedChain> loadAndExpandChain(const std::string& path,
+                                                       const std::vector<std::string>& searchPath,
+                                                       const ExpandOptions& options = {});
+
+}  // namespace fx::effect

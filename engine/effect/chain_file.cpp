@@ -1,0 +1,116 @@
+#include "engine/effect/chain_file.h"
+
+#include <filesystem>
+
+#include "engine/core/json_read.h"
+#include "engine/core/names.h"
+#include "engine/effect/params.h"
+
+namespace fx::effect {
+namespace {
+
+namespace fs = std::filesystem;
+
+const std::vector<std::string_view> kChainKeys = {"$schema",       "description", "scene",  "input",
+                                                  "output_format", "effect_path", "effects"};
+const std::vector<std::string_view> kEntryKeys = {"effect", "name", "params", "enabled", "mask"};
+const std::vector<std::string_view> kOutputFormats = {"rgba8", "rgba16f", "rgba32f"};
+
+std::string resolve(const std::string& dir, const std::string& rel) {
+  return (fs::path(dir) / rel).lexically_normal().generic_string();
+}
+
+Result<ChainEntry> parseEntry(const json::Node& node) {
+  ChainEntry e;
+  e.loc = node.loc();
+  json::Collector c;
+  if (!c.check(json::expectObject(node))) return c.release();
+  c.check(json::checkKeys(node, kEntryKeys, "chain entry"));
+  e.effect = c.take(json::getRequired<std::string>(node, "effect", "chain entry")).value_or("");
+  e.name = c.take(json::getOr<std::string>(node, "name", "")).value_or("");
+  e.enabled = c.take(json::getOr<bool>(node, "enabled", true)).value_or(true);
+  e.mask = c.take(json::getOr<std::string>(node, "mask", "")).value_or("");
+  if (auto params = node.find("params"); params && c.check(json::expectObject(*params)))
+    e.paramNodes = params->children();
+  if (e.name.find_first_of("/[]#") != std::string::npos)
+    c.add(node.find("name")->error("instance names may not contain '/', '[', ']' or '#'"));
+  if (!c.ok()) return c.release();
+  return e;
+}
+
+}  // namespace
+
+std::string Warning::str() const {
+  Error e{loc, message};
+  std::string s = e.str();
+  const size_t at = s.find("error: ");
+  return at == std::string::npos ? s : s.replace(at, 7, "warning: ");
+}
+
+bool looksLikeChain(const json::Document& doc) {
+  return doc.root().isObject() && doc.root().find("effects").has_value();
+}
+
+Result<Chain> parseChain(const json::Document& doc) {
+  Chain chain;
+  chain.file = doc.file();
+  chain.dir = fs::path(doc.file()).parent_path().generic_string();
+  const json::Node root = doc.root();
+  json::Collector c;
+  if (!c.check(json::expectObject(root))) return c.release();
+  c.check(json::checkKeys(root, kChainKeys, "chain"));
+  if (auto s = c.take(json::getOr<std::string>(root, "scene", "")); s && !s->empty())
+    chain.scene = resolve(chain.dir, *s);
+  if (auto s = c.take(json::getOr<std::string>(root, "input", "")); s && !s->empty())
+    chain.input = resolve(chain.dir, *s);
+  if (auto f = root.find("output_format"))
+    if (auto v = c.take(json::getChoice(*f, kOutputFormats, "output format")))
+      chain.outputFormat = *graph::parseFormat(kOutputFormats[size_t(*v)]);
+  if (auto p = root.find("effect_path"))
+    if (auto dirs = c.take(json::get<std::vector<std::string>>(*p)))
+      for (const std::string& d : *dirs) chain.effectPath.push_back(resolve(chain.dir, d));
+  if (auto effects = c.take(json::require(root, "effects", "chain")))
+    if (c.check(json::expectArray(*effects)))
+      for (const json::Node& n : effects->children())
+        if (auto e = c.take(parseEntry(n))) chain.entries.push_back(std::move(*e));
+  if (!c.ok()) return c.release();
+  return chain;
+}
+
+Result<Chain> loadChainFile(const std::string& path) {
+  auto doc = json::Document::load(path);
+  if (!doc) return doc.errors();
+  return parseChain(doc.value());
+}
+
+Status resolveChain(Chain& chain, EffectLibrary& library, std::vector<Warning>* warnings) {
+  json::Collector c;
+  for (ChainEntry& entry : chain.entries) {
+    auto effect = library.find(entry.effect, entry.loc);
+    if (!effect) {
+      c.add(effect.errors());
+      continue;
+    }
+    const EffectDesc& desc = *effect.value();
+    std::vector<std::string> names;
+    for (const ParamDesc& p : desc.params) names.push_back(p.name);
+    for (const json::Node& node : entry.paramNodes) {
+      const ParamDesc* p = desc.findParam(node.key());
+      if (!p) {
+        c.add(node.keyError("effect '" + desc.name + "' has no parameter '" + node.key() + "'" +
+                            didYouMean(node.key(), names)));
+        continue;
+      }
+      auto value = c.take(parseParamValue(node, *p, chain.dir));
+      if (!value) continue;
+      if (std::string change = clampParam(*value, *p); !change.empty() && warnings)
+        warnings->push_back({node.loc(), "'" + p->name + "' out of range: " + change});
+      entry.params[p->name] = *value;
+    }
+    entry.paramNodes.clear();
+  }
+  if (!c.ok()) return c.release();
+  return Ok{};
+}
+
+}  // namespace fx::effect

@@ -1,0 +1,265 @@
+// Loading effect.json (docs/effect-format.md). Every problem is reported at its file:line:col;
+// cross-references (inputs naming passes, repeat naming parameters) are checked here so a chain
+// never expands a broken effect.
+#include "engine/effect/effect_file.h"
+
+#include <filesystem>
+#include <set>
+
+#include "engine/core/json_read.h"
+#include "engine/core/names.h"
+#include "engine/effect/index_expr.h"
+#include "engine/effect/params.h"
+#include "engine/graph/plan.h"
+
+namespace fx::effect {
+namespace {
+
+namespace fs = std::filesystem;
+
+const std::vector<std::string_view> kEffectKeys = {
+    "$schema", "name", "description", "params", "textures", "computed", "passes", "footprint"};
+const std::vector<std::string_view> kPassKeys = {"name", "shader", "inputs", "output", "format",
+                                                 "size", "repeat", "mode",   "defines"};
+const std::vector<std::string_view> kInputKeys = {"from", "fallback", "filter", "wrap"};
+const std::vector<std::string_view> kTextureKeys = {"file", "param", "srgb"};
+const std::vector<std::string_view> kComputedKeys = {"function", "sigma"};
+const std::vector<std::string_view> kFootprintKeys = {"pixels", "param", "scale"};
+const std::vector<std::string_view> kSizeKeys = {"scale", "of", "width", "height"};
+const std::vector<std::string_view> kFilters = {"nearest", "linear", "mipmap"};
+const std::vector<std::string_view> kWraps = {"clamp", "repeat", "mirror"};
+const std::vector<std::string_view> kModes = {"auto", "compute", "fragment"};
+const std::vector<std::string_view> kPassFormats = {"rgba8", "srgb8_alpha8", "rgba16f", "rgba32f",
+                                                    "r16f",  "rg16f",        "r32f"};
+
+std::string resolve(const std::string& dir, const std::string& rel) {
+  return (fs::path(dir) / rel).lexically_normal().generic_string();
+}
+
+// "down[i-1]" -> name "down", index "i-1"; "history:accum", "texture:noise", "scene.depth".
+Result<InputRef> parseRefText(const json::Node& node) {
+  auto text = json::get<std::string>(node);
+  if (!text) return text.errors();
+  InputRef ref;
+  ref.loc = node.loc();
+  std::string s = text.value();
+  if (s == "input") return ref;
+  if (s == "scene.color" || s == "scene.depth" || s == "scene.velocity" || s == "scene.normal") {
+    ref.kind = SourceKind::scene;
+    ref.name = s;
+    return ref;
+  }
+  if (s.rfind("scene.", 0) == 0)
+    return node.error(
+        "unknown scene buffer '" + s + "'" +
+        didYouMean(s, std::vector<std::string_view>{"scene.color", "scene.depth", "scene.velocity",
+                                                    "scene.normal"}));
+  ref.kind = SourceKind::intermediate;
+  if (s.rfind("history:", 0) == 0) {
+    ref.kind = SourceKind::history;
+    s = s.substr(8);
+  } else if (s.rfind("texture:", 0) == 0) {
+    ref.kind = SourceKind::texture;
+    s = s.substr(8);
+  }
+  if (const size_t open = s.find('['); open != std::string::npos) {
+    if (s.back() != ']' || ref.kind == SourceKind::texture)
+      return node.error("malformed reference '" + text.value() + "'; expected NAME or NAME[EXPR]");
+    ref.indexExpr = s.substr(open + 1, s.size() - open - 2);
+    s = s.substr(0, open);
+    std::string why;
+    if (!evalIndexExpr(ref.indexExpr, 0, 1, &why))
+      return node.error("bad index in '" + text.value() + "': " + why);
+  }
+  if (s.empty()) return node.error("empty reference '" + text.value() + "'");
+  ref.name = s;
+  return ref;
+}
+
+Result<PassInput> parseInput(const json::Node& node) {
+  PassInput in;
+  in.sampler = node.key();
+  in.loc = node.keyLoc();
+  if (node.isString()) {
+    auto ref = parseRefText(node);
+    if (!ref) return ref.errors();
+    in.ref = ref.value();
+    return in;
+  }
+  json::Collector c;
+  if (!c.check(json::expectObject(node))) return c.release();
+  c.check(json::checkKeys(node, kInputKeys, "input '" + in.sampler + "'"));
+  if (auto from = c.take(json::require(node, "from", "input '" + in.sampler + "'")))
+    if (auto ref = c.take(parseRefText(*from))) in.ref = *ref;
+  if (auto fb = node.find("fallback"))
+    if (auto ref = c.take(parseRefText(*fb))) in.ref.fallback.push_back(*ref);
+  if (auto f = node.find("filter"))
+    if (auto v = c.take(json::getChoice(*f, kFilters, "filter"))) in.filter = Filter(*v);
+  if (auto w = node.find("wrap"))
+    if (auto v = c.take(json::getChoice(*w, kWraps, "wrap"))) in.wrap = Wrap(*v);
+  if (!c.ok()) return c.release();
+  return in;
+}
+
+Result<OutputSize> parseSize(const json::Node& node) {
+  OutputSize size;
+  json::Collector c;
+  if (!c.check(json::expectObject(node))) return c.release();
+  c.check(json::checkKeys(node, kSizeKeys, "size"));
+  const auto w = node.find("width"), h = node.find("height"), scale = node.find("scale");
+  if (w || h) {
+    if (scale) c.add(scale->keyError("a size is either 'scale' or 'width' and 'height'"));
+    if (!w || !h) c.add(node.error("an absolute size needs both 'width' and 'height'"));
+    if (!c.ok()) return c.release();
+    size.mode = graph::SizeSpec::Mode::absolute;
+    size.width = c.take(json::getInt(*w, 1, graph::kMaxTextureSide)).value_or(1);
+    size.height = c.take(json::getInt(*h, 1, graph::kMaxTextureSide)).value_or(1);
+  } else if (scale) {
+    if (scale->isArray() && scale->size() == 2) {
+      size.scaleX = c.take(json::get<double>(scale->at(0))).value_or(1);
+      size.scaleY = c.take(json::get<double>(scale->at(1))).value_or(1);
+    } else if (auto s = c.take(json::get<double>(*scale))) {
+      size.scaleX = size.scaleY = *s;
+    }
+    if (!(size.scaleX > 0 && size.scaleY > 0 && size.scaleX <= 16 && size.scaleY <= 16))
+      c.add(scale->error("scale must be in (0, 16]"));
+  }
+  if (auto of = node.find("of")) {
+    if (size.mode == graph::SizeSpec::Mode::absolute)
+      c.add(of->keyError("'of' goes with 'scale', not with an absolute size"));
+    if (auto s = c.take(json::get<std::string>(*of))) {
+      size.mode = graph::SizeSpec::Mode::relative;
+      size.ofSampler = *s;
+    }
+  }
+  if (!c.ok()) return c.release();
+  return size;
+}
+
+Result<PassDesc> parsePass(const json::Node& node, const std::string& dir) {
+  PassDesc p;
+  p.loc = node.loc();
+  json::Collector c;
+  if (!c.check(json::expectObject(node))) return c.release();
+  p.name = c.take(json::getRequired<std::string>(node, "name", "pass")).value_or("");
+  const std::string what = "pass '" + p.name + "'";
+  c.check(json::checkKeys(node, kPassKeys, what));
+  if (auto shaderNode = c.take(json::require(node, "shader", what)))
+    if (auto shader = c.take(json::get<std::string>(*shaderNode))) {
+      p.shader = resolve(dir, *shader);
+      p.shaderLoc = shaderNode->loc();
+      if (!fs::is_regular_file(p.shader))
+        c.add(shaderNode->error("shader file '" + p.shader + "' not found"));
+    }
+  p.output = c.take(json::getOr<std::string>(node, "output", p.name)).value_or(p.name);
+  if (auto f = node.find("format"))
+    if (auto v = c.take(json::getChoice(*f, kPassFormats, "output format")))
+      p.format = *graph::parseFormat(kPassFormats[size_t(*v)]);
+  if (auto s = node.find("size"))
+    if (auto v = c.take(parseSize(*s))) p.size = *v;
+  if (auto r = node.find("repeat")) {
+    if (r->value().is_number_integer())
+      p.repeat = std::to_string(r->value().get<long>());
+    else
+      p.repeat = c.take(json::get<std::string>(*r)).value_or("");
+  }
+  if (auto m = node.find("mode"))
+    if (auto v = c.take(json::getChoice(*m, kModes, "mode"))) p.mode = PassMode(*v);
+  if (auto ins = node.find("inputs")) {
+    if (c.check(json::expectObject(*ins)))
+      for (const json::Node& in : ins->children())
+        if (auto v = c.take(parseInput(in))) p.inputs.push_back(*v);
+  }
+  if (auto defs = node.find("defines")) {
+    if (c.check(json::expectObject(*defs)))
+      for (const json::Node& d : defs->children()) {
+        std::string value = d.value().is_number() ? d.value().dump() : "";
+        if (value.empty()) value = c.take(json::get<std::string>(d)).value_or("");
+        p.defines.emplace_back(d.key(), value);
+      }
+  }
+  if (!c.ok()) return c.release();
+  return p;
+}
+
+}  // namespace
+
+const ParamDesc* EffectDesc::findParam(const std::string& n) const {
+  for (const ParamDesc& p : params)
+    if (p.name == n) return &p;
+  return nullptr;
+}
+
+Result<EffectDesc> parseEffect(const json::Document& doc, const std::string& expectedName) {
+  EffectDesc e;
+  e.file = doc.file();
+  e.dir = fs::path(doc.file()).parent_path().generic_string();
+  e.name = expectedName;
+  const json::Node root = doc.root();
+  json::Collector c;
+  if (!c.check(json::expectObject(root))) return c.release();
+  c.check(json::checkKeys(root, kEffectKeys, "effect"));
+  if (auto n = root.find("name"))
+    if (auto name = c.take(json::get<std::string>(*n))) {
+      if (!expectedName.empty() && *name != expectedName)
+        c.add(n->error("effect name '" + *name + "' does not match its folder '" + expectedName +
+                       "'"));
+      e.name = *name;
+    }
+  e.description = c.take(json::getOr<std::string>(root, "description", "")).value_or("");
+  if (auto params = root.find("params"); params && c.check(json::expectObject(*params)))
+    for (const json::Node& p : params->children())
+      if (auto v = c.take(parseParamDesc(p, e.dir))) e.params.push_back(*v);
+  if (auto texs = root.find("textures"); texs && c.check(json::expectObject(*texs)))
+    for (const json::Node& t : texs->children()) {
+      TextureDesc td;
+      td.name = t.key();
+      td.loc = t.keyLoc();
+      if (!c.check(json::expectObject(t))) continue;
+      c.check(json::checkKeys(t, kTextureKeys, "texture '" + td.name + "'"));
+      if (auto f = t.find("file"))
+        td.file = resolve(e.dir, c.take(json::get<std::string>(*f)).value_or(""));
+      if (auto p = t.find("param")) td.param = c.take(json::get<std::string>(*p)).value_or("");
+      td.srgb = c.take(json::getOr<bool>(t, "srgb", false)).value_or(false);
+      if (td.file.empty() == td.param.empty())
+        c.add(t.error("texture '" + td.name + "' needs exactly one of 'file' or 'param'"));
+      td.lut3d = fs::path(td.file).extension() == ".cube";
+      e.textures.push_back(td);
+    }
+  if (auto comp = root.find("computed"); comp && c.check(json::expectObject(*comp)))
+    for (const json::Node& u : comp->children()) {
+      ComputedUniform cu;
+      cu.name = u.key();
+      cu.loc = u.keyLoc();
+      if (!c.check(json::expectObject(u))) continue;
+      c.check(json::checkKeys(u, kComputedKeys, "computed uniform '" + cu.name + "'"));
+      if (auto f = c.take(json::require(u, "function", "computed uniform '" + cu.name + "'")))
+        c.take(json::getChoice(*f, {"gaussian"}, "function"));
+      cu.sigmaParam = c.take(json::getRequired<std::string>(u, "sigma", cu.name)).value_or("");
+      e.computed.push_back(cu);
+    }
+  if (auto fp = root.find("footprint"); fp && c.check(json::expectObject(*fp))) {
+    c.check(json::checkKeys(*fp, kFootprintKeys, "footprint"));
+    e.footprint = c.take(json::getOr<int>(*fp, "pixels", 0)).value_or(0);
+    e.footprintParam = c.take(json::getOr<std::string>(*fp, "param", "")).value_or("");
+    e.footprintScale = c.take(json::getOr<double>(*fp, "scale", 1.0)).value_or(1.0);
+  }
+  if (auto passes = c.take(json::require(root, "passes", "effect"))) {
+    if (c.check(json::expectArray(*passes))) {
+      for (const json::Node& p : passes->children())
+        if (auto v = c.take(parsePass(p, e.dir))) e.passes.push_back(*v);
+      if (passes->size() == 0) c.add(passes->error("an effect needs at least one pass"));
+    }
+  }
+  if (!c.ok()) return c.release();
+  if (Status st = checkEffectReferences(e); !st) return st.errors();
+  return e;
+}
+
+Result<EffectDesc> loadEffectFile(const std::string& path, const std::string& expectedName) {
+  auto doc = json::Document::load(path);
+  if (!doc) return doc.errors();
+  return parseEffect(doc.value(), expectedName);
+}
+
+}  // namespace fx::effect

@@ -1,0 +1,128 @@
+#include "engine/effect/glsl_wrap.h"
+
+#include <set>
+
+namespace fx::effect {
+namespace {
+
+const char* glslType(ParamType t) {
+  switch (t) {
+    case ParamType::float_: return "float";
+    case ParamType::int_:
+    case ParamType::enum_: return "int";
+    case ParamType::bool_: return "bool";
+    case ParamType::vec2: return "vec2";
+    case ParamType::vec3:
+    case ParamType::color3: return "vec3";
+    case ParamType::vec4:
+    case ParamType::color4: return "vec4";
+    case ParamType::file: return "";
+  }
+  return "";
+}
+
+// Built-ins every pass can use; unused ones are optimised away by the driver.
+const char* kBuiltins = R"(uniform vec2 fx_resolution;   // output size in pixels
+uniform vec2 fx_texel;        // 1 / fx_resolution
+uniform float fx_time;        // seconds since the start
+uniform float fx_delta_time;  // seconds since the previous frame
+uniform int fx_frame;         // frame index, 0 first
+uniform int fx_iteration;     // this instance of a repeated pass, 0-based
+uniform int fx_iterations;    // how many instances the pass has
+uniform bool fx_history_valid;  // false while history textures hold no previous frame yet
+uniform float fx_near;
+uniform float fx_far;
+uniform mat4 fx_view_proj;
+uniform mat4 fx_prev_view_proj;
+uniform mat4 fx_inv_view_proj;
+vec4 fx_sample(sampler2D s, vec2 uv) { return textureLod(s, uv, 0.0); }
+vec4 fx_sample_lod(sampler2D s, vec2 uv, float lod) { return textureLod(s, uv, lod); }
+vec4 fx_sample(sampler3D s, vec3 uvw) { return textureLod(s, uvw, 0.0); }
+// texelFetch with clamp-to-edge addressing: reads outside the image repeat its border.
+vec4 fx_fetch(sampler2D s, ivec2 p) {
+  return texelFetch(s, clamp(p, ivec2(0), textureSize(s, 0) - 1), 0);
+}
+)";
+
+}  // namespace
+
+const char* imageFormatQualifier(graph::Format f) {
+  switch (f) {
+    case graph::Format::rgba8: return "rgba8";
+    case graph::Format::rgba16f: return "rgba16f";
+    case graph::Format::rgba32f: return "rgba32f";
+    case graph::Format::r8: return "r8";
+    case graph::Format::rg8: return "rg8";
+    case graph::Format::r16f: return "r16f";
+    case graph::Format::rg16f: return "rg16f";
+    case graph::Format::r32f: return "r32f";
+    case graph::Format::rg32f: return "rg32f";
+    case graph::Format::r11g11b10f: return "r11f_g11f_b10f";
+    case graph::Format::rgb10a2: return "rgb10_a2";
+    default: return "";
+  }
+}
+
+ExecMode chooseMode(const PassProgram& program, PassMode force, std::string* reason) {
+  if (*imageFormatQualifier(program.format) == '\0') {
+    if (reason)
+      *reason = std::string(graph::formatName(program.format)) + " cannot be written by imageStore";
+    return ExecMode::fragment;
+  }
+  const PassMode want = force != PassMode::auto_ ? force : program.mode;
+  if (want == PassMode::fragment) {
+    if (reason) *reason = force != PassMode::auto_ ? "forced by --mode" : "the effect asks for it";
+    return ExecMode::fragment;
+  }
+  if (reason) reason->clear();
+  return ExecMode::compute;
+}
+
+std::string wrapShader(const PassProgram& program, ExecMode mode) {
+  std::string s = "#version 450 core\n";
+  s += mode == ExecMode::compute ? "#define FX_COMPUTE 1\n" : "#define FX_FRAGMENT 1\n";
+  for (const auto& [name, value] : program.defines) s += "#define " + name + " " + value + "\n";
+  for (const std::string& line : program.enumConstants) s += line + "\n";
+  s += kBuiltins;
+  for (const UniformValue& u : program.uniforms) {
+    if (!u.array.empty())
+      s += "uniform float " + u.name + "[" + std::to_string(u.array.size()) + "];\n";
+    else
+      s += std::string("uniform ") + glslType(u.type) + " " + u.name + ";\n";
+  }
+  std::set<std::string> declared;
+  for (const SamplerBinding& b : program.samplers) {
+    if (!declared.insert(b.sampler).second) continue;
+    s += std::string("uniform ") + (b.is3d ? "sampler3D " : "sampler2D ") + b.sampler + ";\n";
+    s += "uniform vec4 " + b.sampler + "_size;  // (width, height, 1/width, 1/height)\n";
+  }
+  s += "vec4 effect(vec2 uv, ivec2 pixel);\n";
+  s += program.source.text;
+  // Wrapper lines report as the prelude's (source string 0), far from its real lines.
+  s += "#line 10000 0\n";
+  if (mode == ExecMode::compute) {
+    s += "layout(local_size_x = " + std::to_string(kGroupX) +
+         ", local_size_y = " + std::to_string(kGroupY) + ") in;\n";
+    s += std::string("layout(") + imageFormatQualifier(program.format) +
+         ", binding = 0) uniform writeonly image2D fx_out_image;\n";
+    s += R"(uniform ivec2 fx_origin;  // first pixel of the region this dispatch covers
+uniform ivec2 fx_extent;  // size of that region
+void main() {
+  ivec2 local = ivec2(gl_GlobalInvocationID.xy);
+  if (local.x >= fx_extent.x || local.y >= fx_extent.y) return;
+  ivec2 p = fx_origin + local;
+  imageStore(fx_out_image, p, effect((vec2(p) + 0.5) * fx_texel, p));
+}
+)";
+  } else {
+    s += R"(layout(location = 0) out vec4 fx_out;
+void main() {
+  ivec2 p = ivec2(gl_FragCoord.xy);
+  fx_out = effect((vec2(p) + 0.5) * fx_texel, p);
+}
+)";
+  }
+  return s;
+}
+
+}  // namespace fx::effect

@@ -1,0 +1,101 @@
+#include "engine/effect/index_expr.h"
+
+#include <cctype>
+
+namespace fx::effect {
+namespace {
+
+// Recursive descent over: expr = term (('+'|'-') term)*; term = unary ('*' unary)*;
+// unary = '-' unary | atom; atom = integer | 'i' | 'N' | '(' expr ')'.
+struct Parser {
+  const std::string& s;
+  size_t pos = 0;
+  long i = 0, n = 0;
+  std::string error;
+
+  void skip() {
+    while (pos < s.size() && std::isspace(static_cast<unsigned char>(s[pos]))) ++pos;
+  }
+  bool eat(char c) {
+    skip();
+    if (pos < s.size() && s[pos] == c) {
+      ++pos;
+      return true;
+    }
+    return false;
+  }
+  std::optional<long> fail(const std::string& what) {
+    if (error.empty()) error = what + " at position " + std::to_string(pos + 1) + " of '" + s + "'";
+    return std::nullopt;
+  }
+  std::optional<long> atom() {
+    skip();
+    if (pos >= s.size()) return fail("expected a number, 'i' or 'N'");
+    const char c = s[pos];
+    if (c == 'i') return ++pos, i;
+    if (c == 'N') return ++pos, n;
+    if (std::isdigit(static_cast<unsigned char>(c))) {
+      long v = 0;
+      while (pos < s.size() && std::isdigit(static_cast<unsigned char>(s[pos]))) {
+        v = v * 10 + (s[pos++] - '0');
+        if (v > 1000000) return fail("number too large");
+      }
+      return v;
+    }
+    if (eat('(')) {
+      auto v = expr();
+      if (!v) return v;
+      if (!eat(')')) return fail("expected ')'");
+      return v;
+    }
+    return fail(std::string("unexpected '") + c + "'");
+  }
+  std::optional<long> unary() {
+    if (eat('-')) {
+      auto v = unary();
+      return v ? std::optional<long>(-*v) : v;
+    }
+    return atom();
+  }
+  std::optional<long> term() {
+    auto v = unary();
+    while (v && eat('*')) {
+      auto r = unary();
+      if (!r) return r;
+      *v *= *r;
+    }
+    return v;
+  }
+  std::optional<long> expr() {
+    auto v = term();
+    while (v) {
+      if (eat('+')) {
+        auto r = term();
+        if (!r) return r;
+        *v += *r;
+      } else if (eat('-')) {
+        auto r = term();
+        if (!r) return r;
+        *v -= *r;
+      } else {
+        break;
+      }
+    }
+    return v;
+  }
+};
+
+}  // namespace
+
+std::optional<long> evalIndexExpr(const std::string& text, long i, long n, std::string* error) {
+  Parser p{text};
+  p.i = i;
+  p.n = n;
+  auto v = p.expr();
+  p.skip();
+  if (v && p.pos != text.size()) v = p.fail("unexpected text");
+  if (!v && error) *error = p.error;
+  return v;
+}
+
+}  // namespace fx::effect

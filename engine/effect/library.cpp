@@ -1,0 +1,63 @@
+#include "engine/effect/library.h"
+
+#include <algorithm>
+#include <cstdlib>
+#include <filesystem>
+
+#include "engine/core/names.h"
+#include "engine/effect/effect_file.h"
+
+namespace fx::effect {
+
+namespace fs = std::filesystem;
+
+Result<const EffectDesc*> EffectLibrary::find(const std::string& name,
+                                              const SourceLoc& requestedAt) {
+  if (auto it = cache_.find(name); it != cache_.end()) return &it->second;
+  for (const std::string& dir : searchPath_) {
+    const fs::path file = fs::path(dir) / name / "effect.json";
+    if (!fs::is_regular_file(file)) continue;
+    auto effect = loadEffectFile(file.lexically_normal().generic_string(), name);
+    if (!effect) return effect.errors();
+    return &cache_.emplace(name, std::move(effect.value())).first->second;
+  }
+  std::string where;
+  for (const std::string& dir : searchPath_) where += (where.empty() ? "" : ", ") + dir;
+  return makeError(requestedAt, "unknown effect '" + name + "'" + didYouMean(name, available()) +
+                                    " (search path: " + where + ")");
+}
+
+std::vector<std::string> EffectLibrary::available() const {
+  std::vector<std::string> names;
+  for (const std::string& dir : searchPath_) {
+    std::error_code ec;
+    for (const auto& entry : fs::directory_iterator(dir, ec))
+      if (entry.is_directory() && fs::is_regular_file(entry.path() / "effect.json"))
+        names.push_back(entry.path().filename().string());
+  }
+  std::sort(names.begin(), names.end());
+  names.erase(std::unique(names.begin(), names.end()), names.end());
+  return names;
+}
+
+std::vector<std::string> defaultEffectPath() {
+  std::vector<std::string> path;
+  if (const char* env = std::getenv("FXGRAPH_EFFECT_PATH")) {
+    std::string s = env;
+    size_t start = 0;
+    while (start <= s.size()) {
+      size_t end = s.find(':', start);
+      if (end == std::string::npos) end = s.size();
+      if (end > start) path.push_back(s.substr(start, end - start));
+      start = end + 1;
+    }
+    return path;
+  }
+  if (fs::is_directory("effects")) path.push_back("effects");
+#ifdef FXGRAPH_SOURCE_DIR
+  path.push_back(std::string(FXGRAPH_SOURCE_DIR) + "/effects");
+#endif
+  return path;
+}
+
+}  // namespace fx::effect

@@ -1,0 +1,206 @@
+#include "engine/effect/params.h"
+
+#include <cmath>
+#include <filesystem>
+#include <sstream>
+
+#include "engine/core/json_read.h"
+#include "engine/core/names.h"
+
+namespace fx::effect {
+namespace {
+
+const std::vector<std::string_view> kTypeNames = {"float", "int",  "bool",   "enum",   "vec2",
+                                                  "vec3",  "vec4", "color3", "color4", "file"};
+
+const std::vector<std::string_view> kParamKeys = {"type", "default", "min",         "max",
+                                                  "step", "label",   "description", "choices"};
+
+bool isVector(ParamType t) { return paramComponents(t) > 1; }
+bool isNumeric(ParamType t) {
+  return t == ParamType::float_ || t == ParamType::int_ || isVector(t);
+}
+
+std::string number(double v) {
+  std::ostringstream s;
+  s.precision(9);
+  s << v;
+  return s.str();
+}
+
+// A bound: a number (every component) or an array of as many numbers as the type has.
+Result<ParamValue> parseBound(const json::Node& node, ParamType type) {
+  ParamValue out;
+  const int n = paramComponents(type);
+  if (node.value().is_number()) {
+    for (int k = 0; k < n; ++k) out.v[k] = node.value().get<double>();
+    return out;
+  }
+  if (n > 1 && node.isArray() && int(node.size()) == n) {
+    for (int k = 0; k < n; ++k) {
+      auto x = json::get<double>(node.at(size_t(k)));
+      if (!x) return x.errors();
+      out.v[k] = x.value();
+    }
+    return out;
+  }
+  return json::typeError(node, n > 1 ? "a number or an array of " + std::to_string(n) + " numbers"
+                                     : std::string("a number"));
+}
+
+}  // namespace
+
+std::string_view paramTypeName(ParamType t) { return kTypeNames[size_t(t)]; }
+
+int paramComponents(ParamType t) {
+  switch (t) {
+    case ParamType::vec2: return 2;
+    case ParamType::vec3:
+    case ParamType::color3: return 3;
+    case ParamType::vec4:
+    case ParamType::color4: return 4;
+    default: return 1;
+  }
+}
+
+Result<ParamValue> parseParamValue(const json::Node& node, const ParamDesc& desc,
+                                   const std::string& baseDir) {
+  ParamValue out;
+  switch (desc.type) {
+    case ParamType::float_: {
+      auto v = json::get<double>(node);
+      if (!v) return v.errors();
+      out.v[0] = v.value();
+      return out;
+    }
+    case ParamType::int_: {
+      auto v = json::get<int>(node);
+      if (!v) return v.errors();
+      out.v[0] = v.value();
+      return out;
+    }
+    case ParamType::bool_: {
+      auto v = json::get<bool>(node);
+      if (!v) return v.errors();
+      out.v[0] = v.value() ? 1 : 0;
+      return out;
+    }
+    case ParamType::enum_: {
+      std::vector<std::string_view> choices(desc.choices.begin(), desc.choices.end());
+      auto v = json::getChoice(node, choices, "choice for '" + desc.name + "'");
+      if (!v) return v.errors();
+      out.v[0] = v.value();
+      return out;
+    }
+    case ParamType::file: {
+      auto v = json::get<std::string>(node);
+      if (!v) return v.errors();
+      if (v.value().empty()) return node.error("empty path for '" + desc.name + "'");
+      out.path = (std::filesystem::path(baseDir) / v.value()).lexically_normal().generic_string();
+      return out;
+    }
+    default: {
+      const int n = paramComponents(desc.type);
+      if (!node.isArray() || int(node.size()) != n)
+        return json::typeError(node, "an array of " + std::to_string(n) + " numbers");
+      for (int k = 0; k < n; ++k) {
+        auto x = json::get<double>(node.at(size_t(k)));
+        if (!x) return x.errors();
+        out.v[k] = x.value();
+      }
+      return out;
+    }
+  }
+}
+
+Result<ParamDesc> parseParamDesc(const json::Node& node, const std::string& baseDir) {
+  json::Collector c;
+  ParamDesc d;
+  d.name = node.key();
+  d.loc = node.keyLoc();
+  if (!c.check(json::expectObject(node))) return c.release();
+  c.check(json::checkKeys(node, kParamKeys, "parameter '" + d.name + "'"));
+  auto typeNode = c.take(json::require(node, "type", "parameter '" + d.name + "'"));
+  if (!typeNode) return c.release();
+  auto type = c.take(json::getChoice(*typeNode, kTypeNames, "parameter type"));
+  if (!type) return c.release();
+  d.type = ParamType(*type);
+  d.label = c.take(json::getOr<std::string>(node, "label", d.name)).value_or(d.name);
+  d.description = c.take(json::getOr<std::string>(node, "description", "")).value_or("");
+  d.step = c.take(json::getOr<double>(node, "step", 0.0)).value_or(0.0);
+
+  if (auto choices = node.find("choices")) {
+    if (d.type != ParamType::enum_) {
+      c.add(choices->keyError("'choices' is only for enum parameters"));
+    } else if (auto list = c.take(json::get<std::vector<std::string>>(*choices))) {
+      d.choices = *list;
+      if (d.choices.empty()) c.add(choices->error("an enum needs at least one choice"));
+    }
+  } else if (d.type == ParamType::enum_) {
+    c.add(node.error("enum parameter '" + d.name + "' is missing required key 'choices'"));
+  }
+  for (const char* key : {"min", "max"}) {
+    auto bound = node.find(key);
+    if (!bound) continue;
+    if (!isNumeric(d.type)) {
+      c.add(bound->keyError(std::string("'") + key + "' is only for numeric parameters"));
+      continue;
+    }
+    if (auto v = c.take(parseBound(*bound, d.type))) {
+      (key[1] == 'i' ? d.min : d.max) = *v;
+      (key[1] == 'i' ? d.hasMin : d.hasMax) = true;
+    }
+  }
+  if (d.hasMin && d.hasMax)
+    for (int k = 0; k < paramComponents(d.type); ++k)
+      if (d.min.v[k] > d.max.v[k]) c.add(node.error("'min' is above 'max' for '" + d.name + "'"));
+  if (!c.ok()) return c.release();
+
+  auto def = c.take(json::require(node, "default", "parameter '" + d.name + "'"));
+  if (!def) return c.release();
+  auto value = c.take(parseParamValue(*def, d, baseDir));
+  if (!value) return c.release();
+  d.defaultValue = *value;
+  ParamValue clamped = d.defaultValue;
+  if (std::string change = clampParam(clamped, d); !change.empty())
+    c.add(def->error("default of '" + d.name + "' is out of range: " + change));
+  if (!c.ok()) return c.release();
+  return d;
+}
+
+std::string clampParam(ParamValue& value, const ParamDesc& desc) {
+  if (!isNumeric(desc.type)) return "";
+  std::string change;
+  for (int k = 0; k < paramComponents(desc.type); ++k) {
+    double& x = value.v[k];
+    const double before = x;
+    if (desc.type == ParamType::int_) x = std::round(x);
+    if (desc.hasMin && !(x >= desc.min.v[k])) x = desc.min.v[k];  // NaN goes to min as well
+    if (desc.hasMax && x > desc.max.v[k]) x = desc.max.v[k];
+    if (x != before && change.empty()) {
+      const bool above = before > x;
+      change = number(before) + " is " + (above ? "above the maximum " : "below the minimum ") +
+               number(x) + "; clamped to " + number(x);
+    }
+  }
+  return change;
+}
+
+std::string formatParamValue(const ParamValue& value, const ParamDesc& desc) {
+  switch (desc.type) {
+    case ParamType::bool_: return value.v[0] != 0 ? "true" : "false";
+    case ParamType::enum_: {
+      const size_t k = size_t(value.v[0]);
+      return k < desc.choices.size() ? "'" + desc.choices[k] + "'" : number(value.v[0]);
+    }
+    case ParamType::file: return "'" + value.path + "'";
+    default: break;
+  }
+  const int n = paramComponents(desc.type);
+  if (n == 1) return number(value.v[0]);
+  std::string s = "[";
+  for (int k = 0; k < n; ++k) s += (k ? ", " : "") + number(value.v[k]);
+  return s + "]";
+}
+
+}  // namespace fx::effect

@@ -1,7 +1,7 @@
 // The compiler's input: passes and the virtual resources they read and write.
 //
-// Plain data, no GL. Effects expand into this structure and the raw graph file (docs/graph-format.md)
-// loads into it, so scheduling can be tested without a GPU.
+// Plain data, no GL. Effects expand into this structure and the raw graph file
+// (docs/graph-format.md) loads into it, so scheduling can be tested without a GPU.
 //
 // Resources are single-assignment: each resource has at most one writer per frame. A resource
 // marked `history` is read as the previous frame's value, so reading it creates no ordering edge
@@ -34,8 +34,8 @@ struct ResourceDesc {
   std::string name;
   Format format = Format::rgba16f;
   SizeSpec size;
-  bool history = false;  // read in frame N+1 as written in frame N; never aliased
-  bool imported = false; // owned outside the graph (scene buffers, output); never allocated
+  bool history = false;   // read in frame N+1 as written in frame N; never aliased
+  bool imported = false;  // owned outside the graph (scene buffers, output); never allocated
   SourceLoc loc;
 };
 
@@ -61,7 +61,7 @@ inline constexpr const char* kOutput = "output";
 [[nodiscard]] const std::vector<ResourceDesc>& importedDefaults();
 
 struct Graph {
-  std::string file;  // where it came from, for messages; may be empty
+  std::string file;                     // where it came from, for messages; may be empty
   std::vector<ResourceDesc> resources;  // declared and imported, each name once
   std::vector<PassDesc> passes;         // in declaration order
   std::vector<std::string> outputs;     // the roots culling keeps alive

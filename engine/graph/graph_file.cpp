@@ -37,7 +37,10 @@ std::string standardImportList() {
 // The elements of an array of names, each with its node for later checks.
 std::vector<std::pair<std::string, Node>> readNames(const Node& array, Collector& c) {
   std::vector<std::pair<std::string, Node>> out;
-  if (!c.check(json::expectArray(array))) return out;
+  if (!array.isArray()) {
+    c.add(json::typeError(array, "an array of resource names"));
+    return out;
+  }
   for (const Node& element : array.children())
     if (auto name = c.take(json::get<std::string>(element))) out.emplace_back(*name, element);
   return out;
@@ -89,14 +92,9 @@ std::optional<PassDesc> readPass(const Node& node, Collector& c, std::vector<Nam
   return p;
 }
 
-// A name that is neither declared nor imported: say which, and suggest the nearest known one.
+// A name that is neither declared nor a standard import: suggest the nearest known one.
 void checkRef(const NameRef& ref, const std::set<std::string>& known, Collector& c) {
   if (known.count(ref.name)) return;
-  if (standardImport(ref.name)) {
-    c.add(ref.node.error(ref.role + " '" + ref.name +
-                         "', which is not imported; add it to 'imports'"));
-    return;
-  }
   const std::vector<std::string> candidates(known.begin(), known.end());
   c.add(ref.node.error(ref.role + " unknown resource '" + ref.name + "'" +
                        didYouMean(ref.name, candidates)));
@@ -114,10 +112,12 @@ Result<Graph> graphFromDocument(const json::Document& doc) {
   c.take(json::getOr<std::string>(root, "description", ""));
   if (auto viewport = root.find("viewport")) readViewport(*viewport, g, c);
 
-  // Declared resources, by name; names with errors still count as known, to avoid follow-ups.
+  // Known names: the standard imports (usable without listing them, as compile() allows) and
+  // every declared resource, even one with errors, so a bad descriptor causes no follow-ups.
   std::vector<NameRef> refs;
   std::vector<ResourceDesc> declared;
   std::set<std::string> known;
+  for (const ResourceDesc& r : importedDefaults()) known.insert(r.name);
   if (auto resources = root.find("resources");
       resources && c.check(json::expectObject(*resources))) {
     for (const Node& member : resources->children()) {
@@ -127,7 +127,8 @@ Result<Graph> graphFromDocument(const json::Document& doc) {
   }
 
   // Imports come first in Graph::resources, in the file's order; a declaration overrides the
-  // standard descriptor of a scene buffer.
+  // standard descriptor of a scene buffer. Standard imports used but not listed are added by
+  // compile() after the declared resources.
   std::set<std::string> imported;
   if (auto imports = root.find("imports")) {
     for (auto& [name, element] : readNames(*imports, c)) {
@@ -145,7 +146,6 @@ Result<Graph> graphFromDocument(const json::Document& doc) {
         ResourceDesc r = *standard;
         r.loc = element.loc();
         g.resources.push_back(r);
-        known.insert(name);
       } else if (!known.count(name)) {  // declared but invalid: already reported
         std::vector<std::string> standards;
         for (const ResourceDesc& r : importedDefaults()) standards.push_back(r.name);
@@ -191,6 +191,12 @@ Result<Graph> loadGraphFile(const std::string& path) {
   Result<json::Document> doc = json::Document::load(path);
   if (!doc) return doc.errors();
   return graphFromDocument(doc.value());
+}
+
+Result<Plan> compileGraphFile(const std::string& path, const CompileOptions& options) {
+  Result<Graph> graph = loadGraphFile(path);
+  if (!graph) return graph.errors();
+  return compile(graph.value(), options);
 }
 
 }  // namespace fx::graph

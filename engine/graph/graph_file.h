@@ -11,6 +11,7 @@
 #include "engine/core/error.h"
 #include "engine/core/json_doc.h"
 #include "engine/graph/graph.h"
+#include "engine/graph/plan.h"
 
 namespace fx::graph {
 
@@ -19,5 +20,9 @@ namespace fx::graph {
 [[nodiscard]] Result<Graph> parseGraph(const std::string& text, const std::string& file);
 // For callers that have already parsed the file (e.g. to tell a graph from a chain).
 [[nodiscard]] Result<Graph> graphFromDocument(const json::Document& doc);
+
+// loadGraphFile + compile: the plan of a graph file, or the errors of either step.
+[[nodiscard]] Result<Plan> compileGraphFile(const std::string& path,
+                                            const CompileOptions& options = {});
 
 }  // namespace fx::graph

@@ -84,7 +84,7 @@ void diffArrays(const std::string& path, const Value& e, const Value& a,
   for (const Value* side : {&e, &a})
     for (const Value& v : *side) structured = structured || v.is_structured();
   if (!structured) {
-    out.push_back(line(path, "expected " + show(e) + ", got " + show(a)));
+    if (e != a) out.push_back(line(path, "expected " + show(e) + ", got " + show(a)));
     return;
   }
   const size_t common = std::min(e.size(), a.size());

@@ -8,6 +8,7 @@ constexpr const char* kPalette[] = {"#cfe2f3", "#d9ead3", "#fff2cc", "#f4cccc", 
                                     "#fce5cd", "#d0e0e3", "#ead1dc", "#e6f0c2", "#c9daf8"};
 constexpr int kPaletteSize = int(sizeof(kPalette) / sizeof(kPalette[0]));
 
+// For text inside a quoted DOT string; labels join escaped pieces with "\\n" line breaks.
 std::string escape(const std::string& s) {
   std::string out;
   for (char c : s) {
@@ -19,18 +20,19 @@ std::string escape(const std::string& s) {
 
 std::string passNode(const Plan& plan, size_t i) {
   const PlanPass& p = plan.passes[i];
-  std::string label = std::to_string(i) + ": " + p.name + "\\n" + std::string(passKindName(p.kind));
-  if (!p.effect.empty()) label += " (" + p.effect + ")";
+  std::string label =
+      std::to_string(i) + ": " + escape(p.name) + "\\n" + std::string(passKindName(p.kind));
+  if (!p.effect.empty()) label += " (" + escape(p.effect) + ")";
   if (p.sideEffect) label += "\\nside effect";
   if (p.culled) label += "\\nculled";
   std::string attrs = "shape=box, style=\"rounded,filled\", fillcolor=\"#ffffff\"";
   if (p.culled) attrs = "shape=box, style=\"rounded,dotted\", color=grey60, fontcolor=grey50";
-  return "  p" + std::to_string(i) + " [label=\"" + escape(label) + "\", " + attrs + "];\n";
+  return "  p" + std::to_string(i) + " [label=\"" + label + "\", " + attrs + "];\n";
 }
 
 std::string resourceNode(const Plan& plan, size_t i) {
   const PlanResource& r = plan.resources[i];
-  std::string label = r.name + "\\n" + std::string(formatName(r.format)) + " " +
+  std::string label = escape(r.name) + "\\n" + std::string(formatName(r.format)) + " " +
                       std::to_string(r.width) + "x" + std::to_string(r.height);
   if (r.physical >= 0) label += "\\nphysical #" + std::to_string(r.physical);
   if (r.imported) label += "\\nimported";
@@ -44,8 +46,7 @@ std::string resourceNode(const Plan& plan, size_t i) {
     attrs = "style=filled, fillcolor=\"#eeeeee\"";
   }
   if (r.imported) attrs += ", peripheries=2";
-  return "  r" + std::to_string(i) + " [label=\"" + escape(label) + "\", shape=ellipse, " + attrs +
-         "];\n";
+  return "  r" + std::to_string(i) + " [label=\"" + label + "\", shape=ellipse, " + attrs + "];\n";
 }
 
 bool validResource(const Plan& plan, int r) { return r >= 0 && r < int(plan.resources.size()); }

@@ -1,0 +1,39 @@
+// The pieces every `fxgraph` subcommand shares. A subcommand lives in its own file and exposes
+// one register function; main.cpp lists them in kCommands.
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <functional>
+#include <string>
+
+#include "engine/core/error.h"
+
+namespace fx::cli {
+
+inline constexpr const char* kVersion = "0.1.0";  // keep in step with project() in CMakeLists.txt
+
+// Exit codes (DESIGN.md): success, bad input (errors on stderr as file:line:col), wrong usage.
+enum ExitCode : int { kOk = 0, kBadInput = 1, kUsage = 2 };
+
+// A registered subcommand: its CLI11 app, and what to run once parsing succeeded.
+struct Command {
+  CLI::App* app = nullptr;
+  std::function<int()> run;
+};
+
+using RegisterFn = Command (*)(CLI::App& root);
+
+// One per subcommand file.
+Command registerPlan(CLI::App& root);
+
+// Prints each error as `file:line:col: error: message` on stderr; returns kBadInput.
+int reportErrors(const Errors& errors);
+
+// --size WxH, checked while parsing (so "0x0" or "abc" is a usage error, exit 2). `width` and
+// `height` stay 0 when the option is absent.
+struct SizeArg {
+  int width = 0, height = 0;
+};
+CLI::Option* addSizeOption(CLI::App& app, SizeArg& size, const std::string& help);
+
+}  // namespace fx::cli

@@ -1,0 +1,43 @@
+#include <cstdio>
+
+#include "engine/graph/plan.h"
+#include "tools/fxgraph/command.h"
+
+namespace fx::cli {
+namespace {
+
+// "1920x1080" -> {1920, 1080}; false unless both sides are plain integers in range.
+bool parseSize(const std::string& text, SizeArg& out) {
+  const size_t x = text.find_first_of("xX");
+  if (x == std::string::npos || x == 0 || x + 1 >= text.size()) return false;
+  auto side = [](const std::string& s, int& v) {
+    if (s.empty() || s.size() > 6 || s.find_first_not_of("0123456789") != std::string::npos)
+      return false;
+    v = std::stoi(s);
+    return v >= 1 && v <= graph::kMaxTextureSide;
+  };
+  return side(text.substr(0, x), out.width) && side(text.substr(x + 1), out.height);
+}
+
+}  // namespace
+
+int reportErrors(const Errors& errors) {
+  std::fputs(formatErrors(errors).c_str(), stderr);
+  return kBadInput;
+}
+
+CLI::Option* addSizeOption(CLI::App& app, SizeArg& size, const std::string& help) {
+  auto* option = app.add_option_function<std::string>(
+      "--size",
+      [&size](const std::string& s) {
+        if (!parseSize(s, size))
+          throw CLI::ValidationError("--size", "expected WxH with each side from 1 to " +
+                                                   std::to_string(graph::kMaxTextureSide) +
+                                                   ", got '" + s + "'");
+      },
+      help);
+  option->type_name("WxH");
+  return option;
+}
+
+}  // namespace fx::cli

@@ -1,0 +1,36 @@
+#include "tools/fxgraph/plan_input.h"
+
+#include "engine/graph/graph_file.h"
+
+namespace fx::cli {
+namespace {
+
+bool endsWith(const std::string& s, const std::string& suffix) {
+  return s.size() >= suffix.size() &&
+         s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
+
+}  // namespace
+
+InputKind detectInputKind(const json::Document& doc) {
+  if (endsWith(doc.file(), ".chain.json")) return InputKind::chain;
+  const json::Node root = doc.root();
+  if (root.find("effects") && !root.find("passes")) return InputKind::chain;
+  return InputKind::graph;
+}
+
+Result<graph::Graph> loadGraphInput(const std::string& path) {
+  Result<json::Document> doc = json::Document::load(path);
+  if (!doc) return doc.errors();
+  switch (detectInputKind(doc.value())) {
+    case InputKind::graph: return graph::graphFromDocument(doc.value());
+    case InputKind::chain:
+      // Seam for engine/effect: load the chain from `doc` and expand it into a Graph here.
+      return doc->root().error(
+          "chain files cannot be planned yet (no chain loader); "
+          "pass a raw graph file (docs/graph-format.md)");
+  }
+  return doc->root().error("unrecognised input file");
+}
+
+}  // namespace fx::cli

@@ -1,0 +1,28 @@
+// Whole-file binary reads and writes shared by the image readers and writers (internal).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "engine/core/error.h"
+#include "engine/core/image.h"
+
+namespace fx::detail {
+
+[[nodiscard]] Result<std::vector<unsigned char>> readBinaryFile(const std::string& path,
+                                                                const char* what);
+[[nodiscard]] Status writeBinaryFile(const std::string& path,
+                                     const std::vector<unsigned char>& bytes);
+
+// An fx::Error that names `path` (no line or column: image files are binary).
+[[nodiscard]] Error fileError(const std::string& path, std::string message);
+
+// Checks that an Image's size is in range and matches its pixel buffer, before writing it.
+[[nodiscard]] Status checkImage(const std::string& path, const Image& image);
+
+// Proves a Radiance HDR stream is complete and well formed before stb reads it (stb reads
+// zeros past the end, and can loop forever on a truncated RLE scanline).
+[[nodiscard]] Status checkHdrStream(const std::string& path,
+                                    const std::vector<unsigned char>& bytes);
+
+}  // namespace fx::detail

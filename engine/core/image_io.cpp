@@ -1,0 +1,123 @@
+// loadImage: picks the reader by extension, decodes PNG and Radiance HDR through stb_image
+// (from memory, so every failure names the file), PFM through pfm.cpp.
+#include <stb/stb_image.h>
+
+#include <algorithm>
+#include <cctype>
+#include <climits>
+#include <cstring>
+#include <memory>
+
+#include "engine/core/image.h"
+#include "engine/core/image_file.h"
+#include "engine/core/srgb.h"
+
+namespace fx {
+
+namespace {
+
+using detail::fileError;
+
+struct StbFree {
+  void operator()(void* p) const { stbi_image_free(p); }
+};
+
+std::string lowerExtension(const std::string& path) {
+  const size_t slash = path.find_last_of("/\\");
+  const size_t dot = path.find_last_of('.');
+  if (dot == std::string::npos || (slash != std::string::npos && dot < slash)) return "";
+  std::string ext = path.substr(dot);
+  for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
+  return ext;
+}
+
+bool startsWith(const std::vector<unsigned char>& bytes, const char* prefix, size_t n) {
+  return bytes.size() >= n && std::memcmp(bytes.data(), prefix, n) == 0;
+}
+
+std::string stbReason() {
+  const char* r = stbi_failure_reason();
+  return r ? r : "unknown reason";
+}
+
+// Size, channels and range checks before decoding, so a hostile header allocates nothing.
+Status checkHeader(const std::string& path, const std::vector<unsigned char>& bytes,
+                   const char* format) {
+  if (bytes.size() > size_t(INT_MAX)) return fileError(path, "file is too large");
+  int w = 0, h = 0, comp = 0;
+  if (!stbi_info_from_memory(bytes.data(), int(bytes.size()), &w, &h, &comp))
+    return fileError(path, std::string("corrupt ") + format + " file: " + stbReason());
+  if (w < 1 || h < 1 || w > kMaxImageSide || h > kMaxImageSide)
+    return fileError(path, std::string(format) + " image is " + std::to_string(w) + "x" +
+                               std::to_string(h) + ", larger than the limit of " +
+                               std::to_string(kMaxImageSide) + " a side");
+  return Ok{};
+}
+
+// Stored integers -> floats: value / maxValue, through the sRGB EOTF when asked (RGB only).
+template <class T>
+Image integersToImage(const T* px, int w, int h, double maxValue, ColorSpace cs) {
+  // One table entry per stored value: exact double maths, rounded once to float.
+  std::vector<float> toFloat(size_t(maxValue) + 1), alpha(size_t(maxValue) + 1);
+  for (size_t i = 0; i < toFloat.size(); ++i) {
+    const double v = double(i) / maxValue;
+    alpha[i] = float(v);
+    toFloat[i] = float(cs == ColorSpace::srgb_to_linear ? srgbToLinear(v) : v);
+  }
+  Image img;
+  img.width = w;
+  img.height = h;
+  img.rgba.resize(size_t(w) * size_t(h) * 4);
+  for (size_t i = 0; i < img.rgba.size(); ++i) img.rgba[i] = (i % 4 == 3 ? alpha : toFloat)[px[i]];
+  return img;
+}
+
+Result<Image> decodePng(const std::string& path, const std::vector<unsigned char>& bytes,
+                        ColorSpace cs) {
+  if (!startsWith(bytes, "\x89PNG\r\n\x1a\n", 8))
+    return fileError(path, "not a PNG file (bad signature)");
+  if (Status s = checkHeader(path, bytes, "PNG"); !s) return s.errors();
+  int w = 0, h = 0, comp = 0;
+  const int len = int(bytes.size());
+  // Four channels requested: stb expands grey to RGB and fills a missing alpha with the maximum.
+  if (stbi_is_16_bit_from_memory(bytes.data(), len)) {
+    std::unique_ptr<stbi_us, StbFree> px(
+        stbi_load_16_from_memory(bytes.data(), len, &w, &h, &comp, 4));
+    if (!px) return fileError(path, "corrupt PNG file: " + stbReason());
+    return integersToImage(px.get(), w, h, 65535.0, cs);
+  }
+  std::unique_ptr<stbi_uc, StbFree> px(stbi_load_from_memory(bytes.data(), len, &w, &h, &comp, 4));
+  if (!px) return fileError(path, "corrupt PNG file: " + stbReason());
+  return integersToImage(px.get(), w, h, 255.0, cs);
+}
+
+Result<Image> decodeHdr(const std::string& path, const std::vector<unsigned char>& bytes) {
+  if (Status s = detail::checkHdrStream(path, bytes); !s) return s.errors();
+  if (bytes.size() > size_t(INT_MAX)) return fileError(path, "file is too large");
+  int w = 0, h = 0, comp = 0;
+  std::unique_ptr<float, StbFree> px(
+      stbi_loadf_from_memory(bytes.data(), int(bytes.size()), &w, &h, &comp, 4));
+  if (!px) return fileError(path, "corrupt HDR file: " + stbReason());
+  Image img;
+  img.width = w;
+  img.height = h;
+  img.rgba.assign(px.get(), px.get() + size_t(w) * size_t(h) * 4);
+  return img;
+}
+
+}  // namespace
+
+Result<Image> loadImage(const std::string& path, ColorSpace cs) {
+  const std::string ext = lowerExtension(path);
+  if (ext.empty())
+    return fileError(path, "image file has no extension (expected .png, .hdr or .pfm)");
+  if (ext != ".png" && ext != ".hdr" && ext != ".pfm")
+    return fileError(path, "unsupported image format '" + ext + "' (expected .png, .hdr or .pfm)");
+  auto bytes = detail::readBinaryFile(path, "image file");
+  if (!bytes) return bytes.errors();
+  if (ext == ".png") return decodePng(path, bytes.value(), cs);
+  if (ext == ".hdr") return decodeHdr(path, bytes.value());
+  return parsePfm(bytes.value(), path);
+}
+
+}  // namespace fx

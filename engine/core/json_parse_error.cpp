@@ -45,7 +45,7 @@ std::string detailOf(const std::string& what) {
     const size_t expected = s.find("'; expected ", lastRead);
     s = s.substr(0, lastRead) + (expected == std::string::npos ? "" : s.substr(expected + 1));
   }
-  replaceAll(s, "expected string literal", "expected a key in double quotes");
+  replaceAll(s, "; expected string literal", "; expected a key in double quotes");
   replaceAll(s, "'[', '{', or a literal", "a value");
   replaceAll(s, "number literal", "number");
   replaceAll(s, "string literal", "string");

@@ -17,7 +17,7 @@ target_compile_definitions(fx_effect PRIVATE FXGRAPH_SOURCE_DIR="${PROJECT_SOURC
 
 # engine/gl: the only module that calls OpenGL.
 fx_module(fx_gl engine/gl)
-target_link_libraries(fx_gl PUBLIC fx_core fx_glad)
+target_link_libraries(fx_gl PUBLIC fx_core fx_graph fx_effect fx_glad)
 
 # engine/gl/window: the GLFW context, for the viewer only.
 if(FXGRAPH_VIEWER)

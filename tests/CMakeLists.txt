@@ -32,3 +32,13 @@ if(FXGRAPH_VIEWER)
   add_test(NAME "window: GLFW context under a display"
            COMMAND ${PROJECT_SOURCE_DIR}/tools/with-display.sh $<TARGET_FILE:fx_test_window>)
 endif()
+
+# GPU effect tests: every effect against its CPU reference, on the headless context.
+file(GLOB FX_EFFECT_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/effects/*.cpp)
+if(FX_EFFECT_TESTS)
+  add_executable(fx_test_effects ${FX_EFFECT_TESTS} ${CMAKE_CURRENT_SOURCE_DIR}/doctest_main.cpp)
+  target_link_libraries(fx_test_effects PRIVATE doctest::doctest fx_warnings fx_gl fx_effect)
+  target_include_directories(fx_test_effects PRIVATE ${PROJECT_SOURCE_DIR})
+  target_compile_definitions(fx_test_effects PRIVATE FXGRAPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  doctest_discover_tests(fx_test_effects TEST_PREFIX "effects: " WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+endif()

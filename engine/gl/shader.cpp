@@ -35,7 +35,7 @@ const char* stageName(unsigned type) {
 
 }  // namespace
 
-Result<ProgramId> buildProgram(const ShaderStage* stages, int count) {
+Result<ProgramId> buildProgram(const ShaderStage* stages, int count, std::string* rawLog) {
   std::vector<GLuint> shaders;
   auto cleanup = [&] {
     for (GLuint s : shaders) glDeleteShader(s);
@@ -49,8 +49,10 @@ Result<ProgramId> buildProgram(const ShaderStage* stages, int count) {
     GLint ok = 0;
     glGetShaderiv(s, GL_COMPILE_STATUS, &ok);
     if (!ok) {
+      const std::string log = infoLog(s, false);
+      if (rawLog) *rawLog = log;
       std::string message = std::string(stageName(stages[i].type)) + " shader '" + stages[i].name +
-                            "' failed to compile:\n" + infoLog(s, false);
+                            "' failed to compile:\n" + log;
       cleanup();
       return makeError({}, message);
     }
@@ -63,6 +65,7 @@ Result<ProgramId> buildProgram(const ShaderStage* stages, int count) {
   GLint linked = 0;
   glGetProgramiv(program, GL_LINK_STATUS, &linked);
   if (!linked) {
+    if (rawLog) *rawLog = infoLog(program, true);
     std::string message = "program '" + (count ? stages[0].name : std::string()) +
                           "' failed to link:\n" + infoLog(program, true);
     glDeleteProgram(program);

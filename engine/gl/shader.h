@@ -17,7 +17,10 @@ struct ShaderStage {
   std::string name;  // for messages, e.g. the effect pass
 };
 
-[[nodiscard]] Result<ProgramId> buildProgram(const ShaderStage* stages, int count);
+// On failure `rawLog`, when given, receives the driver's info log alone (for mapping it back to
+// user files); the error message has a header naming the stage and shader.
+[[nodiscard]] Result<ProgramId> buildProgram(const ShaderStage* stages, int count,
+                                             std::string* rawLog = nullptr);
 
 inline Result<ProgramId> buildProgram(const ShaderStage& vertex, const ShaderStage& fragment) {
   const ShaderStage stages[] = {vertex, fragment};

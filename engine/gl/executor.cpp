@@ -1,0 +1,236 @@
+// Executor::prepare and the object caches it fills. Everything that may allocate, compile or
+// look up a uniform happens here, never in runFrame().
+#include "engine/gl/executor.h"
+
+#include <glad/gl.h>
+
+#include "engine/effect/glsl_source.h"
+#include "engine/gl/gl_format.h"
+#include "engine/gl/texture_upload.h"
+
+namespace fx::gl {
+namespace {
+
+GLint glFilter(effect::Filter f, bool min) {
+  switch (f) {
+    case effect::Filter::nearest: return GL_NEAREST;
+    case effect::Filter::linear: return GL_LINEAR;
+    case effect::Filter::mipmap: return min ? GL_LINEAR_MIPMAP_LINEAR : GL_LINEAR;
+  }
+  return GL_LINEAR;
+}
+
+GLint glWrap(effect::Wrap w) {
+  switch (w) {
+    case effect::Wrap::clamp: return GL_CLAMP_TO_EDGE;
+    case effect::Wrap::repeat: return GL_REPEAT;
+    case effect::Wrap::mirror: return GL_MIRRORED_REPEAT;
+  }
+  return GL_CLAMP_TO_EDGE;
+}
+
+}  // namespace
+
+Executor::Executor() { glCreateVertexArrays(1, &vao_); }
+
+Executor::~Executor() {
+  for (auto& [tex, fbo] : framebuffers_) glDeleteFramebuffers(1, &fbo);
+  for (auto& [key, s] : samplers_) glDeleteSamplers(1, &s);
+  for (auto& [name, own] : ownedImports_) glDeleteTextures(1, &own.texture);
+  glDeleteVertexArrays(1, &vao_);
+}
+
+uint32_t Executor::samplerFor(effect::Filter filter, effect::Wrap wrap) {
+  const int key = int(filter) * 8 + int(wrap);
+  if (auto it = samplers_.find(key); it != samplers_.end()) return it->second;
+  GLuint s = 0;
+  glCreateSamplers(1, &s);
+  glSamplerParameteri(s, GL_TEXTURE_MIN_FILTER, glFilter(filter, true));
+  glSamplerParameteri(s, GL_TEXTURE_MAG_FILTER, glFilter(filter, false));
+  for (GLenum axis : {GL_TEXTURE_WRAP_S, GL_TEXTURE_WRAP_T, GL_TEXTURE_WRAP_R})
+    glSamplerParameteri(s, axis, glWrap(wrap));
+  samplers_[key] = s;
+  return s;
+}
+
+uint32_t Executor::framebufferFor(uint32_t texture, graph::Format format) {
+  if (auto it = framebuffers_.find(texture); it != framebuffers_.end()) return it->second;
+  GLuint fbo = 0;
+  glCreateFramebuffers(1, &fbo);
+  glNamedFramebufferTexture(fbo, glFormat(format).attachment, texture, 0);
+  framebuffers_[texture] = fbo;
+  return fbo;
+}
+
+void Executor::setImport(const std::string& name, uint32_t texture) { imports_[name] = texture; }
+
+void Executor::setImportImage(const std::string& name, const Image& image, graph::Format format) {
+  OwnedImport& own = ownedImports_[name];
+  if (!own.texture || own.width != image.width || own.height != image.height ||
+      own.format != format) {
+    if (own.texture) glDeleteTextures(1, &own.texture);
+    own = {createTexture(image, format), image.width, image.height, format};
+  } else {
+    uploadImage(own.texture, image);
+  }
+  imports_[name] = own.texture;
+  // A running plan picks the new texture up at once.
+  const int r = plan_.findResource(name);
+  if (r >= 0 && size_t(r) < slots_.size()) slots_[size_t(r)].textures[0] = own.texture;
+}
+
+Status Executor::prepare(const graph::Plan& plan, const effect::ExpandedChain& chain,
+                         const ExecutorOptions& options) {
+  // Build into locals first so a failure leaves the running plan untouched.
+  std::vector<PreparedPass> prepared;
+  std::vector<PassInfo> info;
+  Errors errors;
+  for (size_t k = 0; k < plan.passes.size(); ++k) {
+    const graph::PlanPass& pp = plan.passes[k];
+    if (pp.culled || pp.kind == graph::PassKind::scene || pp.kind == graph::PassKind::mask)
+      continue;
+    const effect::PassProgram* prog = chain.findProgram(pp.name);
+    if (!prog) {
+      errors.push_back(makeError(pp.loc, "pass '" + pp.name + "' has no program"));
+      continue;
+    }
+    PreparedPass p;
+    p.planPass = int(k);
+    PassInfo pi;
+    pi.name = pp.name;
+    p.mode = pi.mode = effect::chooseMode(*prog, options.force, &pi.modeReason);
+    const std::string source = effect::wrapShader(*prog, p.mode);
+    std::string rawLog;
+    auto program = programs_.get(source, p.mode == effect::ExecMode::compute, prog->pass, &rawLog);
+    if (!program) {
+      const SourceLoc at = pp.loc;
+      if (rawLog.empty())
+        errors.insert(errors.end(), program.errors().begin(), program.errors().end());
+      for (const Error& e : effect::mapCompileLog(rawLog, prog->source, at)) errors.push_back(e);
+      continue;
+    }
+    p.program = program.value();
+    const CachedProgram& cp = *p.program;
+    p.output = plan.findResource(prog->output);
+    const graph::PlanResource& out = plan.resources[size_t(p.output)];
+    p.width = pi.width = out.width;
+    p.height = pi.height = out.height;
+    p.imageFormat = glFormat(out.format).internalFormat;
+    p.iteration = prog->iteration;
+    p.iterations = prog->iterations;
+    pi.bytesWritten = uint64_t(out.width) * uint64_t(out.height) * graph::bytesPerPixel(out.format);
+    int unit = 0;
+    for (const effect::SamplerBinding& b : prog->samplers) {
+      Binding bind;
+      bind.unit = unit++;
+      bind.history = b.history;
+      bind.sampler = samplerFor(b.filter, b.wrap);
+      bind.sizeLocation = cp.location(b.sampler + "_size");
+      if (b.texture >= 0) {
+        auto tex = assets_.get(chain.textures[size_t(b.texture)]);
+        if (!tex) {
+          errors.insert(errors.end(), tex.errors().begin(), tex.errors().end());
+          continue;
+        }
+        bind.texture = tex.value();
+      } else {
+        bind.resource = plan.findResource(b.resource);
+        const graph::PlanResource& in = plan.resources[size_t(bind.resource)];
+        pi.bytesRead += uint64_t(in.width) * uint64_t(in.height) * graph::bytesPerPixel(in.format);
+      }
+      if (int loc = cp.location(b.sampler); loc >= 0) glProgramUniform1i(cp.id, loc, bind.unit);
+      p.bindings.push_back(bind);
+    }
+    for (const effect::UniformValue& u : prog->uniforms)
+      p.uniforms.push_back({cp.location(u.name), u});
+    p.locResolution = cp.location("fx_resolution");
+    p.locTexel = cp.location("fx_texel");
+    p.locTime = cp.location("fx_time");
+    p.locDelta = cp.location("fx_delta_time");
+    p.locFrame = cp.location("fx_frame");
+    p.locIteration = cp.location("fx_iteration");
+    p.locIterations = cp.location("fx_iterations");
+    p.locHistoryValid = cp.location("fx_history_valid");
+    p.locNear = cp.location("fx_near");
+    p.locFar = cp.location("fx_far");
+    p.locViewProj = cp.location("fx_view_proj");
+    p.locPrevViewProj = cp.location("fx_prev_view_proj");
+    p.locInvViewProj = cp.location("fx_inv_view_proj");
+    p.locOrigin = cp.location("fx_origin");
+    p.locExtent = cp.location("fx_extent");
+    prepared.push_back(std::move(p));
+    info.push_back(std::move(pi));
+  }
+  if (!errors.empty()) return errors;
+
+  // Physical textures: one per plan physical texture (two for history), shared by residents.
+  pool_.beginPlan();
+  std::vector<ResourceSlot> slots(plan.resources.size());
+  std::vector<ResourceSlot> physical(plan.physical.size());
+  for (size_t k = 0; k < plan.physical.size(); ++k) {
+    const graph::PhysicalTexture& ph = plan.physical[k];
+    const TextureKey key{ph.format, ph.width, ph.height};
+    physical[k].history = ph.history;
+    physical[k].textures[0] = pool_.acquire(key);
+    if (ph.history) physical[k].textures[1] = pool_.acquire(key);
+  }
+  for (size_t r = 0; r < plan.resources.size(); ++r) {
+    const graph::PlanResource& res = plan.resources[r];
+    if (res.physical >= 0) {
+      slots[r] = physical[size_t(res.physical)];
+    } else if (res.imported && !res.culled) {
+      auto it = imports_.find(res.name);
+      slots[r].textures[0] =
+          it != imports_.end() ? it->second : pool_.acquire({res.format, res.width, res.height});
+    }
+  }
+  pool_.trim();
+  programs_.trimUnused();
+
+  // History starts cleared, so the first frame's reads are defined (and fx_history_valid false).
+  for (size_t k = 0; k < physical.size(); ++k)
+    if (physical[k].history)
+      for (uint32_t tex : physical[k].textures) glClearTexImage(tex, 0, GL_RGBA, GL_FLOAT, nullptr);
+
+  plan_ = plan;
+  prepared_ = std::move(prepared);
+  passInfo_ = std::move(info);
+  slots_ = std::move(slots);
+  historyFrames_ = 0;
+  // FBOs are keyed by texture name, and GL reuses the names of deleted textures: keep only the
+  // FBOs of this plan's fragment outputs.
+  std::map<uint32_t, uint32_t> keep;
+  for (const PreparedPass& p : prepared_) {
+    if (p.mode != effect::ExecMode::fragment) continue;
+    const graph::PlanResource& out = plan_.resources[size_t(p.output)];
+    for (uint32_t tex : slots_[size_t(p.output)].textures)
+      if (tex) keep[tex] = framebufferFor(tex, out.format);
+  }
+  for (auto& [tex, fbo] : framebuffers_)
+    if (!keep.count(tex)) glDeleteFramebuffers(1, &fbo);
+  framebuffers_ = std::move(keep);
+  timersOn_ = options.timers;
+  if (timersOn_) timers_.reset(int(prepared_.size()));
+  return Ok{};
+}
+
+void Executor::updateUniforms(const effect::ExpandedChain& chain) {
+  for (PreparedPass& p : prepared_) {
+    const effect::PassProgram* prog = chain.findProgram(plan_.passes[size_t(p.planPass)].name);
+    if (!prog || prog->uniforms.size() != p.uniforms.size()) continue;
+    for (size_t k = 0; k < p.uniforms.size(); ++k) p.uniforms[k].value = prog->uniforms[k];
+  }
+}
+
+ExecutorStats Executor::stats() const {
+  ExecutorStats s;
+  s.textures = pool_.liveTextures() + assets_.size() + ownedImports_.size();
+  s.programs = programs_.size();
+  s.framebuffers = framebuffers_.size();
+  s.samplers = samplers_.size();
+  s.textureAllocations = pool_.allocations();
+  s.programCompiles = programs_.compiles();
+  return s;
+}
+
+}  // namespace fx::gl

@@ -1,0 +1,149 @@
+// Runs a compiled plan. prepare() turns a Plan plus the expanded chain into GL objects (textures
+// from the pool, programs from the cache, uniform locations, FBOs, samplers); runFrame() then
+// only binds and dispatches. A frame with nothing changed allocates, compiles and looks up
+// nothing.
+#pragma once
+
+#include <cstdint>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "engine/core/error.h"
+#include "engine/core/image.h"
+#include "engine/effect/glsl_wrap.h"
+#include "engine/effect/program.h"
+#include "engine/gl/gpu_timers.h"
+#include "engine/gl/program_cache.h"
+#include "engine/gl/texture_assets.h"
+#include "engine/gl/texture_pool.h"
+#include "engine/graph/plan.h"
+
+namespace fx::gl {
+
+struct ExecutorOptions {
+  effect::PassMode force = effect::PassMode::auto_;  // --mode compute|fragment
+  bool timers = true;
+};
+
+struct FrameInputs {
+  double time = 0.0;
+  double deltaTime = 1.0 / 60.0;
+  float nearPlane = 0.1f, farPlane = 100.0f;
+  float viewProj[16] = {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1};
+  float prevViewProj[16] = {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1};
+  float invViewProj[16] = {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1};
+};
+
+// What ran for one pass, for plans, benchmarks and the viewer.
+struct PassInfo {
+  std::string name;
+  effect::ExecMode mode = effect::ExecMode::compute;
+  std::string modeReason;  // why a pass runs as fragment
+  int width = 0, height = 0;
+  uint64_t bytesRead = 0, bytesWritten = 0;  // one read of every input texel, one write per output
+};
+
+struct ExecutorStats {
+  size_t textures = 0, programs = 0, framebuffers = 0, samplers = 0;
+  uint64_t textureAllocations = 0, programCompiles = 0;
+};
+
+class Executor {
+ public:
+  Executor();
+  ~Executor();
+  Executor(const Executor&) = delete;
+  Executor& operator=(const Executor&) = delete;
+
+  // Builds everything the plan needs. On failure (GLSL errors at user locations, unreadable
+  // textures) the previous plan stays ready to run.
+  [[nodiscard]] Status prepare(const graph::Plan& plan, const effect::ExpandedChain& chain,
+                               const ExecutorOptions& options = {});
+
+  // Provides an imported resource (scene.color, ...). Imports not provided are allocated at the
+  // plan's size (`output` normally is).
+  void setImport(const std::string& name, uint32_t texture);
+  // Uploads `image` into a texture of `format` that this executor owns and provides it as the
+  // import `name`. The image must have the plan's size (the caller resamples).
+  void setImportImage(const std::string& name, const Image& image, graph::Format format);
+
+  // Parameter values changed (same structure): refresh uniform values without re-preparing.
+  void updateUniforms(const effect::ExpandedChain& chain);
+
+  void runFrame(const FrameInputs& inputs);
+
+  // The texture holding a resource's latest value (for history: this frame's).
+  [[nodiscard]] uint32_t texture(const std::string& resource) const;
+  [[nodiscard]] Result<Image> readImage(const std::string& resource) const;
+  [[nodiscard]] Result<std::vector<uint8_t>> readRgba8(const std::string& resource) const;
+
+  [[nodiscard]] const std::vector<PassInfo>& passes() const { return passInfo_; }
+  [[nodiscard]] const graph::Plan& plan() const { return plan_; }
+  [[nodiscard]] GpuTimers& timers() { return timers_; }
+  [[nodiscard]] ExecutorStats stats() const;
+  [[nodiscard]] int frame() const { return frame_; }
+
+ private:
+  struct Binding {
+    int unit = 0;
+    int resource = -1;     // plan resource index, or -1 for an asset texture
+    uint32_t texture = 0;  // asset texture
+    bool history = false;
+    uint32_t sampler = 0;
+    int sizeLocation = -1;
+  };
+  struct UniformSlot {
+    int location = -1;
+    effect::UniformValue value;
+  };
+  struct PreparedPass {
+    int planPass = -1;
+    const CachedProgram* program = nullptr;
+    effect::ExecMode mode = effect::ExecMode::compute;
+    std::vector<Binding> bindings;
+    std::vector<UniformSlot> uniforms;
+    int output = -1;  // plan resource index
+    uint32_t imageFormat = 0;
+    int width = 0, height = 0;
+    int iteration = 0, iterations = 1;
+    // Built-in uniform locations, looked up once.
+    int locResolution = -1, locTexel = -1, locTime = -1, locDelta = -1, locFrame = -1;
+    int locIteration = -1, locIterations = -1, locHistoryValid = -1, locNear = -1, locFar = -1;
+    int locViewProj = -1, locPrevViewProj = -1, locInvViewProj = -1, locOrigin = -1, locExtent = -1;
+  };
+  struct ResourceSlot {
+    uint32_t textures[2] = {0, 0};  // [1] only for history resources
+    bool history = false;
+  };
+
+  [[nodiscard]] uint32_t resourceTexture(int resource, bool previousFrame) const;
+  [[nodiscard]] uint32_t framebufferFor(uint32_t texture, graph::Format format);
+  [[nodiscard]] uint32_t samplerFor(effect::Filter filter, effect::Wrap wrap);
+  void setUniform(const UniformSlot& u, uint32_t program) const;
+
+  graph::Plan plan_;
+  std::vector<PreparedPass> prepared_;
+  std::vector<PassInfo> passInfo_;
+  std::vector<ResourceSlot> slots_;          // by plan resource
+  std::map<std::string, uint32_t> imports_;  // provided by the caller
+  struct OwnedImport {
+    uint32_t texture = 0;
+    int width = 0, height = 0;
+    graph::Format format = graph::Format::rgba16f;
+  };
+  std::map<std::string, OwnedImport> ownedImports_;  // uploaded by setImportImage
+  std::map<uint32_t, uint32_t> framebuffers_;        // texture -> FBO
+  std::map<int, uint32_t> samplers_;                 // filter * 8 + wrap -> sampler object
+  TexturePool pool_;
+  ProgramCache programs_;
+  TextureAssets assets_;
+  GpuTimers timers_;
+  uint32_t vao_ = 0;
+  int frame_ = 0;
+  int historyFrames_ = 0;  // frames since history textures were (re)allocated
+  bool timersOn_ = true;
+};
+
+}  // namespace fx::gl

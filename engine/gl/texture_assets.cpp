@@ -1,0 +1,65 @@
+#include "engine/gl/texture_assets.h"
+
+#include <glad/gl.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "engine/core/image.h"
+#include "engine/effect/cube_lut.h"
+#include "engine/gl/texture_upload.h"
+
+namespace fx::gl {
+namespace {
+
+Result<uint32_t> createLut(const std::string& path) {
+  auto lut = effect::loadCube(path);
+  if (!lut) return lut.errors();
+  const int n = lut->size;
+  GLuint tex = 0;
+  glCreateTextures(GL_TEXTURE_3D, 1, &tex);
+  // 32-bit floats: a grade LUT's steps are small, and fp16 would add error to every lookup.
+  glTextureStorage3D(tex, 1, GL_RGB32F, n, n, n);
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+  glTextureSubImage3D(tex, 0, 0, 0, 0, n, n, n, GL_RGB, GL_FLOAT, lut->rgb.data());
+  return uint32_t(tex);
+}
+
+}  // namespace
+
+TextureAssets::~TextureAssets() {
+  for (auto& [key, tex] : textures_) glDeleteTextures(1, &tex);
+}
+
+Result<uint32_t> TextureAssets::get(const effect::TextureAsset& asset) {
+  const bool mips = asset.filter == effect::Filter::mipmap;
+  const std::string key = asset.path + (asset.srgb ? "|srgb" : "|raw") + (mips ? "|mips" : "");
+  if (auto it = textures_.find(key); it != textures_.end()) return it->second;
+  uint32_t tex = 0;
+  if (asset.lut3d) {
+    auto lut = createLut(asset.path);
+    if (!lut) return lut.errors();
+    tex = lut.value();
+  } else {
+    auto image = loadImage(asset.path, asset.srgb ? ColorSpace::srgb_to_linear : ColorSpace::raw);
+    if (!image) return image.errors();
+    const int levels =
+        mips ? 1 + int(std::floor(std::log2(double(std::max(image->width, image->height))))) : 1;
+    tex = createTexture(image.value(), graph::Format::rgba16f, levels);
+  }
+  textures_[key] = tex;
+  return tex;
+}
+
+void TextureAssets::invalidate(const std::string& path) {
+  for (auto it = textures_.begin(); it != textures_.end();) {
+    if (it->first.compare(0, path.size() + 1, path + "|") == 0) {
+      glDeleteTextures(1, &it->second);
+      it = textures_.erase(it);
+    } else {
+      ++it;
+    }
+  }
+}
+
+}  // namespace fx::gl

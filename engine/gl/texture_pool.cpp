@@ -1,0 +1,59 @@
+#include "engine/gl/texture_pool.h"
+
+#include <glad/gl.h>
+
+#include "engine/gl/gl_format.h"
+
+namespace fx::gl {
+
+TexturePool::~TexturePool() {
+  for (auto& [key, list] : slots_)
+    for (Slot& s : list) glDeleteTextures(1, &s.texture);
+}
+
+uint32_t TexturePool::acquire(const TextureKey& key) {
+  std::vector<Slot>& list = slots_[key];
+  for (Slot& s : list)
+    if (!s.used) {
+      s.used = true;
+      return s.texture;
+    }
+  GLuint tex = 0;
+  glCreateTextures(GL_TEXTURE_2D, 1, &tex);
+  glTextureStorage2D(tex, 1, glFormat(key.format).internalFormat, key.width, key.height);
+  glTextureParameteri(tex, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+  glTextureParameteri(tex, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+  glTextureParameteri(tex, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+  glTextureParameteri(tex, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+  ++allocations_;
+  list.push_back({tex, true});
+  return tex;
+}
+
+void TexturePool::beginPlan() {
+  for (auto& [key, list] : slots_)
+    for (Slot& s : list) s.used = false;
+}
+
+void TexturePool::trim() {
+  for (auto it = slots_.begin(); it != slots_.end();) {
+    std::vector<Slot>& list = it->second;
+    for (size_t k = 0; k < list.size();) {
+      if (list[k].used) {
+        ++k;
+        continue;
+      }
+      glDeleteTextures(1, &list[k].texture);
+      list.erase(list.begin() + long(k));
+    }
+    it = list.empty() ? slots_.erase(it) : std::next(it);
+  }
+}
+
+size_t TexturePool::liveTextures() const {
+  size_t n = 0;
+  for (const auto& [key, list] : slots_) n += list.size();
+  return n;
+}
+
+}  // namespace fx::gl

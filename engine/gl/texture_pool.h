@@ -1,0 +1,48 @@
+// GL textures keyed by descriptor, reused across frames and across plans: a recompiled plan
+// with the same descriptors allocates nothing. Also counts live objects, for leak tests.
+#pragma once
+
+#include <cstdint>
+#include <map>
+#include <tuple>
+#include <vector>
+
+#include "engine/graph/format.h"
+
+namespace fx::gl {
+
+struct TextureKey {
+  graph::Format format;
+  int width, height;
+  bool operator<(const TextureKey& o) const {
+    return std::tie(format, width, height) < std::tie(o.format, o.width, o.height);
+  }
+};
+
+class TexturePool {
+ public:
+  TexturePool() = default;
+  TexturePool(const TexturePool&) = delete;
+  TexturePool& operator=(const TexturePool&) = delete;
+  ~TexturePool();
+
+  // A texture of `key` not handed out since the last beginPlan(); created when none is free.
+  [[nodiscard]] uint32_t acquire(const TextureKey& key);
+  // Everything handed out becomes free again (call before assigning a new plan's textures).
+  void beginPlan();
+  // Deletes the textures that the last plan did not take.
+  void trim();
+
+  [[nodiscard]] size_t liveTextures() const;
+  [[nodiscard]] uint64_t allocations() const { return allocations_; }
+
+ private:
+  struct Slot {
+    uint32_t texture;
+    bool used;
+  };
+  std::map<TextureKey, std::vector<Slot>> slots_;
+  uint64_t allocations_ = 0;
+};
+
+}  // namespace fx::gl

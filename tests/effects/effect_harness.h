@@ -1,0 +1,107 @@
+// Runs chains for real on the headless context and compares against CPU references.
+#pragma once
+
+#include <doctest/doctest.h>
+
+#include <cmath>
+#include <cstdint>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "engine/core/image.h"
+#include "engine/effect/chain_expand.h"
+#include "engine/effect/chain_file.h"
+#include "engine/gl/executor.h"
+#include "engine/graph/plan.h"
+#include "tests/gl/gl_test_context.h"
+
+namespace fx::test {
+
+inline std::string repoPath(const std::string& rel) {
+  return std::string(FXGRAPH_SOURCE_DIR) + "/" + rel;
+}
+
+// A chain from JSON text, resolved against the repo's effects/.
+inline Result<effect::ExpandedChain> chainFromText(const std::string& text,
+                                                   effect::ExpandOptions options = {}) {
+  auto doc = json::Document::parse(text, "test-chain.json");
+  if (!doc) return doc.errors();
+  auto chain = effect::parseChain(doc.value());
+  if (!chain) return chain.errors();
+  effect::EffectLibrary library({repoPath("effects")});
+  std::vector<effect::Warning> warnings;
+  if (Status st = effect::resolveChain(chain.value(), library, &warnings); !st) return st.errors();
+  return effect::expandChain(chain.value(), library, options);
+}
+
+// Uniform noise in [lo, hi), RGBA, from a fixed seed.
+inline Image noiseImage(int w, int h, uint32_t seed, float lo = 0.0f, float hi = 1.0f) {
+  Image img;
+  img.width = w;
+  img.height = h;
+  img.rgba.resize(size_t(w) * size_t(h) * 4);
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<float> dist(lo, hi);
+  for (float& v : img.rgba) v = dist(rng);
+  return img;
+}
+
+struct RenderResult {
+  Image output;
+  Image input;  // scene.color as the GPU holds it (after its format's rounding)
+  std::vector<gl::PassInfo> passes;
+};
+
+// Renders `frames` frames of the chain over `input` and reads `output` back as floats.
+inline Result<RenderResult> renderChain(const effect::ExpandedChain& chain, const Image& input,
+                                        effect::PassMode mode, int frames = 1,
+                                        graph::Format inputFormat = graph::Format::rgba32f) {
+  glContext();
+  auto plan = graph::compile(chain.graph, {input.width, input.height});
+  if (!plan) return plan.errors();
+  gl::Executor ex;
+  ex.setImportImage(graph::kSceneColor, input, inputFormat);
+  gl::ExecutorOptions options;
+  options.force = mode;
+  if (Status st = ex.prepare(plan.value(), chain, options); !st) return st.errors();
+  gl::FrameInputs in;
+  for (int f = 0; f < frames; ++f) {
+    in.time = f / 60.0;
+    ex.runFrame(in);
+  }
+  RenderResult r;
+  auto out = ex.readImage(graph::kOutput);
+  if (!out) return out.errors();
+  r.output = std::move(out.value());
+  auto sc = ex.readImage(graph::kSceneColor);
+  if (!sc) return sc.errors();
+  r.input = std::move(sc.value());
+  r.passes = ex.passes();
+  return r;
+}
+
+// Largest |a - b| over RGBA, and where.
+struct Diff {
+  double maxAbs = 0, maxRel = 0;
+  int x = -1, y = -1, c = -1;
+  bool nonFinite = false;
+};
+
+template <class Ref>
+Diff compare(const Image& gpu, const Ref& ref, int channels = 4) {
+  Diff d;
+  for (int y = 0; y < gpu.height; ++y)
+    for (int x = 0; x < gpu.width; ++x)
+      for (int c = 0; c < channels; ++c) {
+        const double g = gpu.pixel(x, y)[c], r = ref(x, y, c);
+        if (!std::isfinite(g) && std::isfinite(r)) d.nonFinite = true;
+        const double a = std::abs(g - r);
+        const double rel = a / std::max(1e-6, std::abs(r));
+        if (a > d.maxAbs) d = {a, std::max(d.maxRel, rel), x, y, c, d.nonFinite};
+        d.maxRel = std::max(d.maxRel, rel);
+      }
+  return d;
+}
+
+}  // namespace fx::test

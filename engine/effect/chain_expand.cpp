@@ -29,6 +29,7 @@ class Expander {
   Expander(const Chain& chain, EffectLibrary& library) : chain_(chain), library_(library) {}
 
   Result<ExpandedChain> run(const ExpandOptions& options) {
+    fp32_ = options.fp32;
     out_.graph.file = chain_.file;
     out_.files.push_back(chain_.file);
     importResource(graph::kSceneColor);
@@ -228,7 +229,7 @@ class Expander {
         prog.iterations = int(n);
         prog.mode = p.mode;
         prog.defines = p.defines;
-        prog.format = p.format;
+        prog.format = promote(p.format);
         prog.output = indexed(instance + "/" + p.output, repeated, i);
         if (src) prog.source = *src;
         graph::PassDesc gp;
@@ -249,7 +250,7 @@ class Expander {
         gp.writes.push_back(prog.output);
         graph::ResourceDesc res;
         res.name = prog.output;
-        res.format = p.format;
+        res.format = promote(p.format);
         res.loc = p.loc;
         res.size.mode = p.size.mode;
         res.size.scaleX = p.size.scaleX;
@@ -315,6 +316,17 @@ class Expander {
     out_.programs.push_back(std::move(prog));
   }
 
+  graph::Format promote(graph::Format f) const {
+    if (!fp32_) return f;
+    switch (f) {
+      case graph::Format::rgba16f: return graph::Format::rgba32f;
+      case graph::Format::rg16f: return graph::Format::rg32f;
+      case graph::Format::r16f: return graph::Format::r32f;
+      default: return f;
+    }
+  }
+
+  bool fp32_ = false;
   const Chain& chain_;
   EffectLibrary& library_;
   ExpandedChain out_;

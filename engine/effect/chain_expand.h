@@ -15,6 +15,9 @@ namespace fx::effect {
 
 struct ExpandOptions {
   bool scenePass = false;  // add a `scene` pass writing the scene buffers (the scene issue)
+  // Promote every 16-bit float intermediate to 32-bit (rgba16f -> rgba32f, ...): accuracy tests
+  // and `--precision fp32`. 8-bit formats are kept: they are part of an effect's meaning.
+  bool fp32 = false;
 };
 
 // `chain` must have been through resolveChain().

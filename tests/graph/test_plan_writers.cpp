@@ -1,0 +1,391 @@
+// Plan writers (JSON, DOT, text) and the plan diff, on plans built by hand.
+#include <doctest/doctest.h>
+
+#include <string>
+
+#include "engine/core/json_doc.h"
+#include "engine/graph/plan.h"
+#include "engine/graph/plan_diff.h"
+#include "engine/graph/plan_dot.h"
+#include "engine/graph/plan_json.h"
+#include "engine/graph/plan_text.h"
+#include "tests/graph/graph_builder.h"  // prints string lists in failed checks
+
+using namespace fx::graph;
+using fx::json::Value;
+
+namespace {
+
+PlanResource resource(const char* name, Format f, int w, int h, int physical, int first, int last) {
+  PlanResource r;
+  r.name = name;
+  r.format = f;
+  r.width = w;
+  r.height = h;
+  r.physical = physical;
+  r.first = first;
+  r.last = last;
+  return r;
+}
+
+PlanPass pass(const char* name, const char* effect, std::vector<int> reads,
+              std::vector<int> writes) {
+  PlanPass p;
+  p.name = name;
+  p.effect = effect;
+  p.reads = std::move(reads);
+  p.writes = std::move(writes);
+  return p;
+}
+
+// bright -> taa (reads its own history) -> output; a culled debug branch; a side-effect readback.
+Plan samplePlan() {
+  Plan plan;
+  plan.width = 64;
+  plan.height = 32;
+  plan.resources.push_back(resource("scene.color", Format::rgba16f, 64, 32, -1, 0, 2));
+  plan.resources.back().imported = true;
+  plan.resources.push_back(resource("half", Format::rgba16f, 32, 16, 0, 0, 1));
+  plan.resources.push_back(resource("taa", Format::rgba16f, 64, 32, 1, 1, 1));
+  plan.resources.back().history = true;
+  plan.resources.push_back(resource("output", Format::rgba8, 64, 32, -1, 1, 3));
+  plan.resources.back().imported = true;
+  plan.resources.push_back(resource("dead \"x\"", Format::r8, 64, 32, -1, -1, -1));
+  plan.resources.back().culled = true;
+
+  plan.passes.push_back(pass("bright", "bloom", {0}, {1}));
+  plan.passes.push_back(pass("taa", "taa", {1, 2}, {2, 3}));
+  plan.passes.push_back(pass("debug", "", {0}, {4}));
+  plan.passes.back().culled = true;
+  plan.passes.push_back(pass("readback", "", {3}, {}));
+  plan.passes.back().sideEffect = true;
+
+  PhysicalTexture t0;
+  t0.id = 0;
+  t0.width = 32;
+  t0.height = 16;
+  t0.bytes = 4096;
+  t0.resources = {1};
+  PhysicalTexture t1;
+  t1.id = 1;
+  t1.width = 64;
+  t1.height = 32;
+  t1.bytes = 32768;
+  t1.history = true;
+  t1.resources = {2};
+  plan.physical = {t0, t1};
+  plan.physicalBytes = 36864;
+  plan.unaliasedBytes = 45056;
+  plan.sceneBuffers = {"scene.color"};
+  return plan;
+}
+
+std::vector<std::string> diff(const Value& expected, const Value& actual) {
+  return diffPlanJson(expected, actual);
+}
+
+}  // namespace
+
+TEST_CASE("plan json: keys, order and names") {
+  CHECK(planToJsonText(samplePlan()) == R"({
+  "size": [64, 32],
+  "passes": [
+    {
+      "name": "bright",
+      "effect": "bloom",
+      "kind": "fullscreen",
+      "reads": ["scene.color"],
+      "writes": ["half"],
+      "culled": false,
+      "side_effect": false
+    },
+    {
+      "name": "taa",
+      "effect": "taa",
+      "kind": "fullscreen",
+      "reads": ["half", "taa"],
+      "writes": ["taa", "output"],
+      "culled": false,
+      "side_effect": false
+    },
+    {
+      "name": "debug",
+      "effect": "",
+      "kind": "fullscreen",
+      "reads": ["scene.color"],
+      "writes": ["dead \"x\""],
+      "culled": true,
+      "side_effect": false
+    },
+    {
+      "name": "readback",
+      "effect": "",
+      "kind": "fullscreen",
+      "reads": ["output"],
+      "writes": [],
+      "culled": false,
+      "side_effect": true
+    }
+  ],
+  "resources": [
+    {
+      "name": "scene.color",
+      "format": "rgba16f",
+      "width": 64,
+      "height": 32,
+      "first": 0,
+      "last": 2,
+      "history": false,
+      "imported": true,
+      "culled": false
+    },
+    {
+      "name": "half",
+      "format": "rgba16f",
+      "width": 32,
+      "height": 16,
+      "physical": 0,
+      "first": 0,
+      "last": 1,
+      "history": false,
+      "imported": false,
+      "culled": false
+    },
+    {
+      "name": "taa",
+      "format": "rgba16f",
+      "width": 64,
+      "height": 32,
+      "physical": 1,
+      "first": 1,
+      "last": 1,
+      "history": true,
+      "imported": false,
+      "culled": false
+    },
+    {
+      "name": "output",
+      "format": "rgba8",
+      "width": 64,
+      "height": 32,
+      "first": 1,
+      "last": 3,
+      "history": false,
+      "imported": true,
+      "culled": false
+    },
+    {
+      "name": "dead \"x\"",
+      "format": "r8",
+      "width": 64,
+      "height": 32,
+      "first": -1,
+      "last": -1,
+      "history": false,
+      "imported": false,
+      "culled": true
+    }
+  ],
+  "physical": [
+    {
+      "id": 0,
+      "format": "rgba16f",
+      "width": 32,
+      "height": 16,
+      "bytes": 4096,
+      "history": false,
+      "resources": ["half"]
+    },
+    {
+      "id": 1,
+      "format": "rgba16f",
+      "width": 64,
+      "height": 32,
+      "bytes": 32768,
+      "history": true,
+      "resources": ["taa"]
+    }
+  ],
+  "memory": {
+    "physical_bytes": 36864,
+    "unaliased_bytes": 45056
+  },
+  "scene_buffers": ["scene.color"]
+}
+)");
+}
+
+TEST_CASE("plan json: an empty plan and bad indices") {
+  CHECK(planToJsonText(Plan{}) == R"({
+  "size": [0, 0],
+  "passes": [],
+  "resources": [],
+  "physical": [],
+  "memory": {
+    "physical_bytes": 0,
+    "unaliased_bytes": 0
+  },
+  "scene_buffers": []
+}
+)");
+  Plan broken;
+  broken.passes.push_back(pass("p", "", {7}, {}));
+  CHECK(planToJson(broken)["passes"][0]["reads"][0] == "<bad resource 7>");
+}
+
+TEST_CASE("plan json: text parses back to the same value") {
+  const Value original = planToJson(samplePlan());
+  auto doc = fx::json::Document::parse(planToJsonText(samplePlan()), "golden.json");
+  REQUIRE(doc.ok());
+  CHECK(diff(doc->root().value(), original).empty());
+  CHECK(doc->root().value() == original);
+}
+
+TEST_CASE("plan dot: passes, resources, physical ids, culled and history") {
+  const std::string dot = planToDot(samplePlan());
+  CHECK(dot.rfind("digraph plan {\n", 0) == 0);
+  CHECK(dot.substr(dot.size() - 2) == "}\n");
+  CHECK(dot.find("label=\"plan 64x32\"") != std::string::npos);
+  CHECK(
+      dot.find(
+          "  p0 [label=\"0: bright\\nfullscreen (bloom)\", shape=box, style=\"rounded,filled\"") !=
+      std::string::npos);
+  CHECK(dot.find(
+            "  p2 [label=\"2: debug\\nfullscreen\\nculled\", shape=box, style=\"rounded,dotted\", "
+            "color=grey60, fontcolor=grey50];") != std::string::npos);
+  CHECK(dot.find("  p3 [label=\"3: readback\\nfullscreen\\nside effect\"") != std::string::npos);
+  CHECK(dot.find(
+            "  r0 [label=\"scene.color\\nrgba16f 64x32\\nimported\", shape=ellipse, style=filled, "
+            "fillcolor=\"#eeeeee\", peripheries=2];") != std::string::npos);
+  CHECK(
+      dot.find("  r1 [label=\"half\\nrgba16f 32x16\\nphysical #0\", shape=ellipse, style=filled") !=
+      std::string::npos);
+  CHECK(dot.find("  r2 [label=\"taa\\nrgba16f 64x32\\nphysical #1\\nhistory\"") !=
+        std::string::npos);
+  // Names are escaped inside DOT strings; culled resources are grey and dotted.
+  CHECK(
+      dot.find(
+          "  r4 [label=\"dead \\\"x\\\"\\nr8 64x32\", shape=ellipse, style=dotted, color=grey60") !=
+      std::string::npos);
+  CHECK(dot.find("  r0 -> p0;\n") != std::string::npos);
+  CHECK(dot.find("  p0 -> r1;\n") != std::string::npos);
+  CHECK(dot.find("  r2 -> p1 [style=dashed, label=\"previous frame\"];\n") != std::string::npos);
+  CHECK(dot.find("  p1 -> r2;\n") != std::string::npos);
+  CHECK(dot.find("  r0 -> p2 [color=grey60];\n") != std::string::npos);
+  CHECK(dot.find("  p2 -> r4 [color=grey60];\n") != std::string::npos);
+}
+
+TEST_CASE("plan text: the default table") {
+  CHECK(planToText(samplePlan()) ==
+        R"(plan 64x32: 4 passes (1 culled), 5 resources, 2 physical textures
+
+passes (execution order)
+  #  pass      kind        effect  reads        writes       status
+  0  bright    fullscreen  bloom   scene.color  half
+  1  taa       fullscreen  taa     half, taa    taa, output
+  2  debug     fullscreen  -       scene.color  dead "x"     culled
+  3  readback  fullscreen  -       output       -            side effect
+
+resources
+  resource     format   size   physical  lifetime  notes
+  scene.color  rgba16f  64x32  -         0..2      imported
+  half         rgba16f  32x16  #0        0..1
+  taa          rgba16f  64x32  #1        1..1      history
+  output       rgba8    64x32  -         1..3      imported
+  dead "x"     r8       64x32  -         -         culled
+
+physical textures
+  id  format   size   bytes     resources
+  #0  rgba16f  32x16  4.0 KiB   half
+  #1  rgba16f  64x32  32.0 KiB  taa (history, double-buffered)
+
+memory: 36.0 KiB physical, 44.0 KiB unaliased (ratio 0.82, aliasing saves 8.0 KiB)
+scene buffers: scene.color
+)");
+  CHECK(planToText(Plan{}) == R"(plan 0x0: 0 passes (0 culled), 0 resources, 0 physical textures
+
+passes (execution order)
+  (none)
+
+resources
+  (none)
+
+physical textures
+  (none)
+
+memory: 0 B physical, 0 B unaliased
+scene buffers: none
+)");
+}
+
+TEST_CASE("plan text: byte sizes") {
+  CHECK(humanBytes(0) == "0 B");
+  CHECK(humanBytes(1023) == "1023 B");
+  CHECK(humanBytes(1024) == "1.0 KiB");
+  CHECK(humanBytes(8294400) == "7.9 MiB");
+  CHECK(humanBytes(uint64_t(3) << 30) == "3.0 GiB");
+}
+
+TEST_CASE("plan diff: equal plans, and key order does not matter") {
+  const Value plan = planToJson(samplePlan());
+  CHECK(diff(plan, plan).empty());
+  Value reordered = Value::parse(R"({"memory": {"unaliased_bytes": 1, "physical_bytes": 2}})");
+  CHECK(diff(Value::parse(R"({"memory": {"physical_bytes": 2, "unaliased_bytes": 1}})"), reordered)
+            .empty());
+}
+
+TEST_CASE("plan diff: field changes name the pass or resource") {
+  Plan changed = samplePlan();
+  changed.passes[2].culled = false;
+  changed.passes[1].reads = {1};
+  changed.resources[1].physical = -1;
+  changed.resources[4].physical = 0;
+  changed.physicalBytes = 40960;
+  changed.width = 128;
+  CHECK(diff(planToJson(samplePlan()), planToJson(changed)) ==
+        std::vector<std::string>{
+            "size: expected [64,32], got [128,32]",
+            "passes[1] \"taa\": reads: expected [\"half\",\"taa\"], got [\"half\"]",
+            "passes[2] \"debug\": culled: expected true, got false",
+            "resources[1] \"half\": missing key \"physical\" (expected 0)",
+            "resources[4] \"dead \"x\"\": unexpected key \"physical\" (got 0)",
+            "memory.physical_bytes: expected 36864, got 40960",
+        });
+}
+
+TEST_CASE("plan diff: passes matched by name report insertions, removals and order") {
+  Plan changed = samplePlan();
+  std::swap(changed.passes[0], changed.passes[1]);
+  changed.passes.erase(changed.passes.begin() + 2);  // debug
+  changed.passes.push_back(pass("extra", "", {}, {}));
+  CHECK(diff(planToJson(samplePlan()), planToJson(changed)) ==
+        std::vector<std::string>{
+            "passes: missing \"debug\" (expected at [2])",
+            "passes: unexpected \"extra\" at [3]",
+            "passes: order differs: expected bright, taa, readback; got taa, bright, readback",
+        });
+}
+
+TEST_CASE("plan diff: arrays without names compare by position") {
+  Plan changed = samplePlan();
+  changed.physical[1].bytes = 65536;
+  changed.physical.pop_back();
+  CHECK(diff(planToJson(samplePlan()), planToJson(changed)) ==
+        std::vector<std::string>{"physical: expected 2 elements, got 1"});
+  changed = samplePlan();
+  changed.physical[1].bytes = 65536;
+  changed.physical[0].resources = {1, 2};
+  CHECK(
+      diff(planToJson(samplePlan()), planToJson(changed)) ==
+      std::vector<std::string>{"physical[0].resources: expected [\"half\"], got [\"half\",\"taa\"]",
+                               "physical[1].bytes: expected 32768, got 65536"});
+}
+
+TEST_CASE("plan diff: type changes and top-level keys") {
+  CHECK(
+      diff(Value::parse(R"({"a": 1, "b": [1]})"), Value::parse(R"({"a": "1", "c": 2, "b": {}})")) ==
+      std::vector<std::string>{"a: expected 1, got \"1\"", "b: expected [1], got {}",
+                               "plan: unexpected key \"c\" (got 2)"});
+  CHECK(diff(Value::parse("[]"), Value::parse("{}")) ==
+        std::vector<std::string>{"plan: expected [], got {}"});
+}

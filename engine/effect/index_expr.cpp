@@ -24,6 +24,13 @@ struct Parser {
     }
     return false;
   }
+  // Operands and results stay within +-kLimit, so no product of two can overflow a long.
+  static constexpr long kLimit = 1000000;
+
+  std::optional<long> checked(long v, size_t at) {
+    if (v > kLimit || v < -kLimit) return pos = at, fail("value out of range");
+    return v;
+  }
   std::optional<long> fail(const std::string& what) {
     if (error.empty()) error = what + " at position " + std::to_string(pos + 1) + " of '" + s + "'";
     return std::nullopt;
@@ -35,10 +42,11 @@ struct Parser {
     if (c == 'i') return ++pos, i;
     if (c == 'N') return ++pos, n;
     if (std::isdigit(static_cast<unsigned char>(c))) {
+      const size_t start = pos;
       long v = 0;
       while (pos < s.size() && std::isdigit(static_cast<unsigned char>(s[pos]))) {
         v = v * 10 + (s[pos++] - '0');
-        if (v > 1000000) return fail("number too large");
+        if (v > kLimit) return pos = start, fail("number too large");
       }
       return v;
     }
@@ -60,9 +68,10 @@ struct Parser {
   std::optional<long> term() {
     auto v = unary();
     while (v && eat('*')) {
+      const size_t at = pos - 1;
       auto r = unary();
       if (!r) return r;
-      *v *= *r;
+      v = checked(*v * *r, at);
     }
     return v;
   }
@@ -70,13 +79,15 @@ struct Parser {
     auto v = term();
     while (v) {
       if (eat('+')) {
+        const size_t at = pos - 1;
         auto r = term();
         if (!r) return r;
-        *v += *r;
+        v = checked(*v + *r, at);
       } else if (eat('-')) {
+        const size_t at = pos - 1;
         auto r = term();
         if (!r) return r;
-        *v -= *r;
+        v = checked(*v - *r, at);
       } else {
         break;
       }

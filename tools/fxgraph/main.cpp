@@ -9,6 +9,7 @@ namespace {
 
 constexpr fx::cli::RegisterFn kCommands[] = {
     fx::cli::registerPlan,
+    fx::cli::registerRender,
 };
 
 }  // namespace

@@ -1,0 +1,108 @@
+// fxgraph render CHAIN [--input IMAGE] [--size WxH] [--frames N] [--out FILE.png]
+//                      [--out-float FILE.pfm] [--hdr FILE.hdr] [--mode compute|fragment]
+//                      [--precision fp16|fp32] [--resource NAME]
+//
+// Renders headless through EGL: no display, no window. Until scenes arrive, the input image is
+// the scene colour.
+#include <unistd.h>
+
+#include <cstdio>
+#include <memory>
+
+#include "engine/core/image.h"
+#include "engine/gl/chain_renderer.h"
+#include "engine/gl/context.h"
+#include "tools/fxgraph/command.h"
+#include "tools/fxgraph/gpu_args.h"
+
+namespace fx::cli {
+namespace {
+
+struct RenderArgs {
+  std::string chain;
+  GpuArgs gpu;
+  int frames = 1;
+  std::string out, outFloat, hdr, resource = "output";
+};
+
+void progress(int done, int total) {
+  static const bool tty = isatty(fileno(stderr));
+  if (!tty || total < 10) return;
+  constexpr int kWidth = 40;
+  const int filled = done * kWidth / total;
+  std::fprintf(stderr, "\r[%.*s%*s] %d/%d", filled, "########################################",
+               kWidth - filled, "", done, total);
+  if (done == total) std::fputc('\n', stderr);
+}
+
+int run(const RenderArgs& args) {
+  auto context = gl::HeadlessContext::create();
+  if (!context) return reportErrors(context.errors());
+  gl::ChainRenderer renderer;
+  if (Status st = renderer.load(args.chain, args.gpu.settings()); !st)
+    return reportErrors(st.errors());
+  for (const auto& w : renderer.warnings()) std::fprintf(stderr, "%s\n", w.str().c_str());
+
+  const double dt = 1.0 / 60.0;
+  for (int f = 0; f < args.frames; ++f) {
+    renderer.renderFrame(f * dt, dt);
+    progress(f + 1, args.frames);
+  }
+  gl::Executor& ex = renderer.executor();
+  const std::string& what = args.resource;
+  const bool wantFloat = !args.outFloat.empty() || !args.hdr.empty();
+  Image floats;
+  if (wantFloat || (!args.out.empty() && what != graph::kOutput)) {
+    auto img = ex.readImage(what);
+    if (!img) return reportErrors(img.errors());
+    floats = std::move(img.value());
+  }
+  std::string out = args.out;
+  if (out.empty() && !wantFloat) out = "out.png";
+  if (!out.empty()) {
+    const int r = ex.plan().findResource(what);
+    const bool bytes = r >= 0 && ex.plan().resources[size_t(r)].format == graph::Format::rgba8;
+    Status st = Ok{};
+    if (bytes) {
+      auto px = ex.readRgba8(what);
+      if (!px) return reportErrors(px.errors());
+      st = savePng(out, renderer.width(), renderer.height(), px->data(), true);
+    } else {
+      if (floats.rgba.empty()) floats = ex.readImage(what).value();
+      st = savePng(out, floats, false);
+    }
+    if (!st) return reportErrors(st.errors());
+    std::printf("wrote %s (%dx%d, %s after %d frame%s)\n", out.c_str(), renderer.width(),
+                renderer.height(), what.c_str(), args.frames, args.frames == 1 ? "" : "s");
+  }
+  if (!args.outFloat.empty()) {
+    if (Status st = savePfm(args.outFloat, floats); !st) return reportErrors(st.errors());
+    std::printf("wrote %s\n", args.outFloat.c_str());
+  }
+  if (!args.hdr.empty()) {
+    if (Status st = saveHdr(args.hdr, floats); !st) return reportErrors(st.errors());
+    std::printf("wrote %s\n", args.hdr.c_str());
+  }
+  return kOk;
+}
+
+}  // namespace
+
+Command registerRender(CLI::App& root) {
+  auto args = std::make_shared<RenderArgs>();
+  CLI::App* app =
+      root.add_subcommand("render", "Render a chain headless through EGL to image files");
+  app->add_option("CHAIN", args->chain, "Chain file (docs/effect-format.md)")->required();
+  addGpuOptions(*app, args->gpu);
+  app->add_option("--frames", args->frames, "Frames to run, so feedback effects converge")
+      ->check(CLI::Range(1, 1000000));
+  app->add_option("--out", args->out, "PNG of the result (default out.png)")->type_name("FILE.png");
+  app->add_option("--out-float", args->outFloat, "Exact fp32 PFM of the result")
+      ->type_name("FILE.pfm");
+  app->add_option("--hdr", args->hdr, "Radiance HDR of the result")->type_name("FILE.hdr");
+  app->add_option("--resource", args->resource,
+                  "Write this plan resource instead of 'output' (see `fxgraph plan CHAIN`)");
+  return Command{app, [args] { return run(*args); }};
+}
+
+}  // namespace fx::cli

@@ -162,8 +162,11 @@ Result<ParamDesc> parseParamDesc(const json::Node& node, const std::string& base
   if (!value) return c.release();
   d.defaultValue = *value;
   ParamValue clamped = d.defaultValue;
-  if (std::string change = clampParam(clamped, d); !change.empty())
+  if (std::string change = clampParam(clamped, d); !change.empty()) {
+    // An error, so nothing is clamped: drop the "; clamped to X" that warnings carry.
+    change = change.substr(0, change.find("; clamped"));
     c.add(def->error("default of '" + d.name + "' is out of range: " + change));
+  }
   if (!c.ok()) return c.release();
   return d;
 }
@@ -173,8 +176,9 @@ std::string clampParam(ParamValue& value, const ParamDesc& desc) {
   std::string change;
   for (int k = 0; k < paramComponents(desc.type); ++k) {
     double& x = value.v[k];
-    const double before = x;
+    // Rounding an int is expected (a slider's 2.6 is 3), not a change worth a warning.
     if (desc.type == ParamType::int_) x = std::round(x);
+    const double before = x;
     if (desc.hasMin && !(x >= desc.min.v[k])) x = desc.min.v[k];  // NaN goes to min as well
     if (desc.hasMax && x > desc.max.v[k]) x = desc.max.v[k];
     if (x != before && change.empty()) {

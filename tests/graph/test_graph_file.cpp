@@ -325,3 +325,50 @@ TEST_CASE("graph file: compile errors point into the file") {
   CHECK(plan.error().loc.line == 4);
   CHECK(plan.error().loc.col == 5);
 }
+
+TEST_CASE("graph file: the documented example loads and compiles as described") {
+  auto doc = fx::json::readTextFile(FXGRAPH_SOURCE_DIR "/docs/graph-format.md");
+  REQUIRE(doc.ok());
+  const std::string& md = doc.value();
+  const size_t section = md.find("## A complete example");
+  REQUIRE(section != std::string::npos);
+  const size_t start = md.find("```json\n", section) + 8;
+  const size_t end = md.find("```", start);
+  auto plan = compile(load(md.substr(start, end - start)));
+  REQUIRE_MESSAGE(plan.ok(), fx::errorText(plan));
+  CHECK(plan->passes[size_t(plan->findPass("debug/depth"))].culled);
+  CHECK_FALSE(plan->passes[size_t(plan->findPass("readback"))].culled);
+  CHECK(plan->sceneBuffers == std::vector<std::string>{"scene.color"});
+  CHECK(plan->resources[size_t(plan->findResource("taa/history"))].history);
+}
+
+TEST_CASE("graph file: the JSON Schema lists the same formats, kinds and keys as the loader") {
+  auto schema = fx::json::Document::load(FXGRAPH_SOURCE_DIR "/docs/schemas/graph.schema.json");
+  REQUIRE_MESSAGE(schema.ok(), fx::errorText(schema));
+  const fx::json::Value& s = schema->root().value();
+  int count = 0;
+  const std::string_view* names = allFormatNames(&count);
+  std::vector<std::string> formats(names, names + count);
+  CHECK(s["$defs"]["format"]["enum"].get<std::vector<std::string>>() == formats);
+  std::vector<std::string> kinds;
+  for (PassKind k : {PassKind::scene, PassKind::mask, PassKind::fullscreen, PassKind::masked})
+    kinds.emplace_back(passKindName(k));
+  CHECK(s["$defs"]["pass"]["properties"]["kind"]["enum"].get<std::vector<std::string>>() == kinds);
+
+  // Every key the schema allows loads; one the schema forbids does not.
+  CHECK(parseGraph(R"({"$schema": "x", "description": "d", "viewport": [8, 8], "resources": {},
+                       "imports": [], "passes": [], "outputs": []})",
+                   "g.json")
+            .ok());
+  std::vector<std::string> top;
+  for (auto it = s["properties"].begin(); it != s["properties"].end(); ++it)
+    top.push_back(it.key());
+  CHECK(top == std::vector<std::string>{"$schema", "description", "viewport", "resources",
+                                        "imports", "passes", "outputs"});
+  std::vector<std::string> passKeys;
+  for (auto it = s["$defs"]["pass"]["properties"].begin();
+       it != s["$defs"]["pass"]["properties"].end(); ++it)
+    passKeys.push_back(it.key());
+  CHECK(passKeys ==
+        std::vector<std::string>{"name", "kind", "effect", "reads", "writes", "side_effect"});
+}

@@ -116,8 +116,10 @@ class Expander {
     return std::stol(p.repeat);
   }
 
-  // The graph resource (or texture) an input reference names for iteration i.
-  bool resolveRef(Instance& inst, const InputRef& ref, long i, long n, SamplerBinding* out) {
+  // The graph resource (or texture) an input reference names for iteration i. In the index,
+  // N is the instance count of the pass referenced, so "up[N-1]" is up's last instance from any
+  // pass, repeated or not (effect_check suggests exactly that spelling).
+  bool resolveRef(Instance& inst, const InputRef& ref, long i, SamplerBinding* out) {
     switch (ref.kind) {
       case SourceKind::input: out->resource = inst.input; return true;
       case SourceKind::scene:
@@ -130,9 +132,9 @@ class Expander {
     }
     const long count = inst.counts.count(ref.name) ? inst.counts[ref.name] : 0;
     long index = 0;
-    if (!ref.indexExpr.empty()) index = *evalIndexExpr(ref.indexExpr, i, n, nullptr);
+    if (!ref.indexExpr.empty()) index = *evalIndexExpr(ref.indexExpr, i, count, nullptr);
     if (index < 0 || index >= std::max(count, 1L) || count == 0) {
-      if (!ref.fallback.empty()) return resolveRef(inst, ref.fallback[0], i, n, out);
+      if (!ref.fallback.empty()) return resolveRef(inst, ref.fallback[0], i, out);
       errors_.push_back(makeError(
           ref.loc, "'" + ref.name + "[" + ref.indexExpr + "]' is " + std::to_string(index) +
                        " at i=" + std::to_string(i) + ", outside 0.." + std::to_string(count - 1) +
@@ -241,7 +243,7 @@ class Expander {
           b.sampler = in.sampler;
           b.filter = in.filter;
           b.wrap = in.wrap;
-          if (!resolveRef(inst, in.ref, i, n, &b)) continue;
+          if (!resolveRef(inst, in.ref, i, &b)) continue;
           if (!b.resource.empty() &&
               std::find(gp.reads.begin(), gp.reads.end(), b.resource) == gp.reads.end())
             gp.reads.push_back(b.resource);
@@ -300,7 +302,7 @@ class Expander {
     prog.pass = "present";
     prog.instance = prog.effect = "present";
     prog.source.files = {kPreludeName, "<fxgraph present>"};
-    prog.source.text = std::string("#line 1 1\n") + kPresentSource;
+    prog.source.text = lineDirective(1, 1) + kPresentSource;
     prog.output = graph::kOutput;
     prog.format = chain_.outputFormat;
     SamplerBinding b;

@@ -23,9 +23,16 @@ struct Loader {
   }
 
   Status load(const std::string& path, const SourceLoc& includedAt) {
-    for (const std::string& open : stack)
-      if (open == path)
-        return makeError(includedAt, "#include cycle: '" + path + "' includes itself");
+    for (size_t k = 0; k < stack.size(); ++k)
+      if (stack[k] == path) {
+        // Name the whole loop, relative to its first file: "x.glsl -> y.glsl -> x.glsl".
+        const fs::path base = fs::path(path).parent_path();
+        std::string loop;
+        for (size_t j = k; j < stack.size(); ++j)
+          loop += fs::path(stack[j]).lexically_relative(base).generic_string() + " -> ";
+        loop += fs::path(path).filename().generic_string();
+        return makeError(includedAt, "#include cycle: " + loop);
+      }
     auto text = json::readTextFile(path);
     if (!text) {
       if (includedAt.file.empty()) return text.errors();
@@ -33,7 +40,7 @@ struct Loader {
     }
     const int index = fileIndex(path);
     stack.push_back(path);
-    out.text += "#line 1 " + std::to_string(index) + "\n";
+    out.text += lineDirective(1, index);
     size_t lineStart = 0;
     int line = 1;
     const std::string& s = text.value();
@@ -52,7 +59,7 @@ struct Loader {
         const std::string target =
             (fs::path(path).parent_path() / rel).lexically_normal().generic_string();
         if (Status st = load(target, at); !st) return st;
-        out.text += "#line " + std::to_string(line + 1) + " " + std::to_string(index) + "\n";
+        out.text += lineDirective(line + 1, index);
       } else if (first != std::string::npos && l.compare(first, 8, "#version") == 0) {
         return makeError({path, line, int(first) + 1},
                          "remove the #version line: the engine injects '#version 450 core'");
@@ -69,6 +76,10 @@ struct Loader {
 };
 
 }  // namespace
+
+std::string lineDirective(int line, int file) {
+  return "#line " + std::to_string(file * kLineStride + line) + " " + std::to_string(file) + "\n";
+}
 
 Result<ShaderSource> loadGlsl(const std::string& path) {
   Loader loader;
@@ -112,6 +123,10 @@ Errors mapCompileLog(const std::string& log, const ShaderSource& source,
       continue;
     }
     if (severity == "warning") continue;
+    if (ln >= kLineStride) {  // the file is in the line (see glsl_source.h)
+      file = ln / kLineStride;
+      ln %= kLineStride;
+    }
     SourceLoc loc = fallback;
     if (file >= 0 && size_t(file) < source.files.size())
       loc = {source.files[size_t(file)], ln, col};

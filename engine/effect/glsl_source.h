@@ -3,7 +3,9 @@
 //
 // GLSL numbers its source strings instead of naming files: `#line L S` makes the next line line
 // L of source string S. ShaderSource::files maps S back to a path; source string 0 is the
-// engine's prelude.
+// engine's prelude. Mesa reports source string 0 for some errors (undeclared identifiers, for
+// one), so the line itself also carries the file: line L of file S is emitted as
+// S * kLineStride + L, and mapCompileLog decodes it.
 #pragma once
 
 #include <string>
@@ -14,9 +16,13 @@
 namespace fx::effect {
 
 inline constexpr const char* kPreludeName = "<fxgraph prelude>";
+inline constexpr int kLineStride = 100000;
+
+// "#line N S" for line `line` of source string `file`, in the encoding above.
+[[nodiscard]] std::string lineDirective(int line, int file);
 
 // Reads `path` and its includes (recursively, each file once per chain of includes; a cycle is
-// an error at the #include). The text starts with `#line 1 S` for the top file. `files` gets
+// an error at the #include). The text starts with lineDirective(1, S) for the top file. `files` gets
 // kPreludeName at index 0 if it is empty.
 [[nodiscard]] Result<ShaderSource> loadGlsl(const std::string& path);
 

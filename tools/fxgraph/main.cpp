@@ -10,6 +10,7 @@ namespace {
 constexpr fx::cli::RegisterFn kCommands[] = {
     fx::cli::registerPlan,
     fx::cli::registerRender,
+    fx::cli::registerValidate,
 };
 
 }  // namespace

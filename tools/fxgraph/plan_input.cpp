@@ -1,5 +1,7 @@
 #include "tools/fxgraph/plan_input.h"
 
+#include "engine/effect/chain_expand.h"
+#include "engine/effect/library.h"
 #include "engine/graph/graph_file.h"
 
 namespace fx::cli {
@@ -24,11 +26,11 @@ Result<graph::Graph> loadGraphInput(const std::string& path) {
   if (!doc) return doc.errors();
   switch (detectInputKind(doc.value())) {
     case InputKind::graph: return graph::graphFromDocument(doc.value());
-    case InputKind::chain:
-      // Seam for engine/effect: load the chain from `doc` and expand it into a Graph here.
-      return doc->root().error(
-          "chain files cannot be planned yet (no chain loader); "
-          "pass a raw graph file (docs/graph-format.md)");
+    case InputKind::chain: {
+      auto chain = effect::loadAndExpandChain(path, effect::defaultEffectPath());
+      if (!chain) return chain.errors();
+      return std::move(chain->graph);
+    }
   }
   return doc->root().error("unrecognised input file");
 }

@@ -15,7 +15,7 @@ enum class InputKind { graph, chain };
 // a broken graph still gets the graph loader's errors. A `.chain.json` name also means a chain.
 [[nodiscard]] InputKind detectInputKind(const json::Document& doc);
 
-// Loads a raw graph file, or (once engine/effect provides the chain loader) expands a chain.
+// Loads a raw graph file, or expands a chain file into its graph.
 [[nodiscard]] Result<graph::Graph> loadGraphInput(const std::string& path);
 
 }  // namespace fx::cli

@@ -1,0 +1,121 @@
+// fxgraph validate FILE... [--no-gl]
+//
+// Checks effect, chain and raw graph files against their formats, expands chains, compiles
+// graphs, and compiles every shader in both execution modes on a headless context, so GLSL
+// errors come back at the user's file and line. Every problem is printed; exit 1 if any.
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+
+#include "engine/core/json_doc.h"
+#include "engine/effect/chain_expand.h"
+#include "engine/effect/chain_file.h"
+#include "engine/effect/effect_file.h"
+#include "engine/effect/library.h"
+#include "engine/gl/context.h"
+#include "engine/gl/executor.h"
+#include "engine/graph/graph_file.h"
+#include "tools/fxgraph/command.h"
+#include "tools/fxgraph/plan_input.h"
+
+namespace fx::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct ValidateArgs {
+  std::vector<std::string> files;
+  bool noGl = false;
+};
+
+// Compiles every pass of an expanded chain, as compute and as fragment.
+Errors compileShaders(const effect::ExpandedChain& chain) {
+  auto plan = graph::compile(chain.graph, {64, 64});
+  if (!plan) return plan.errors();
+  Errors errors;
+  for (effect::PassMode mode : {effect::PassMode::compute, effect::PassMode::fragment}) {
+    gl::Executor executor;
+    gl::ExecutorOptions options;
+    options.force = mode;
+    options.timers = false;
+    if (Status st = executor.prepare(plan.value(), chain, options); !st) {
+      for (const Error& e : st.errors()) {
+        bool seen = false;
+        for (const Error& old : errors) seen |= old.str() == e.str();
+        if (!seen) errors.push_back(e);
+      }
+    }
+  }
+  return errors;
+}
+
+Errors validateEffect(const std::string& path, bool gl) {
+  const fs::path file(path);
+  const std::string name = file.parent_path().filename().string();
+  auto effect = effect::loadEffectFile(path, name);
+  if (!effect) return effect.errors();
+  if (!gl) return {};
+  // One instance with default parameters, found through the effect's own parent folder.
+  effect::Chain chain;
+  chain.file = path;
+  effect::ChainEntry entry;
+  entry.effect = name;
+  entry.loc = {path, 1, 1};
+  chain.entries.push_back(entry);
+  effect::EffectLibrary library({file.parent_path().parent_path().generic_string()});
+  auto expanded = effect::expandChain(chain, library);
+  if (!expanded) return expanded.errors();
+  return compileShaders(expanded.value());
+}
+
+Errors validateChain(const std::string& path, bool gl) {
+  auto chain = effect::loadAndExpandChain(path, effect::defaultEffectPath());
+  if (!chain) return chain.errors();
+  for (const effect::Warning& w : chain->warnings) std::fprintf(stderr, "%s\n", w.str().c_str());
+  auto plan = graph::compile(chain->graph);
+  if (!plan) return plan.errors();
+  return gl ? compileShaders(chain.value()) : Errors{};
+}
+
+Errors validateFile(const std::string& path, bool gl) {
+  auto doc = json::Document::load(path);
+  if (!doc) return doc.errors();
+  if (fs::path(path).filename() == "effect.json") return validateEffect(path, gl);
+  if (detectInputKind(doc.value()) == InputKind::chain) return validateChain(path, gl);
+  auto graph = graph::graphFromDocument(doc.value());
+  if (!graph) return graph.errors();
+  auto plan = graph::compile(graph.value());
+  if (!plan) return plan.errors();
+  return {};
+}
+
+int run(const ValidateArgs& args) {
+  std::unique_ptr<gl::HeadlessContext> context;
+  if (!args.noGl) {
+    auto ctx = gl::HeadlessContext::create();
+    if (!ctx) return reportErrors(ctx.errors());
+    context = std::move(ctx.value());
+  }
+  size_t problems = 0;
+  for (const std::string& file : args.files) {
+    const Errors errors = validateFile(file, context != nullptr);
+    problems += errors.size();
+    if (!errors.empty()) reportErrors(errors);
+  }
+  std::printf("%zu file%s checked, %zu error%s\n", args.files.size(),
+              args.files.size() == 1 ? "" : "s", problems, problems == 1 ? "" : "s");
+  return problems ? kBadInput : kOk;
+}
+
+}  // namespace
+
+Command registerValidate(CLI::App& root) {
+  auto args = std::make_shared<ValidateArgs>();
+  CLI::App* app = root.add_subcommand(
+      "validate", "Check effect, chain and graph files and compile their shaders");
+  app->add_option("FILE", args->files, "effect.json, chain or raw graph files")->required();
+  app->add_flag("--no-gl", args->noGl, "Skip compiling shaders (no GL context needed)");
+  return Command{app, [args] { return run(*args); }};
+}
+
+}  // namespace fx::cli

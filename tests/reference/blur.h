@@ -1,0 +1,144 @@
+// Double-precision CPU references of gaussian_blur and box_blur, and the small image toolkit
+// the bloom, frost and pixelate references share: a double RGBA image, clamp-to-edge reads,
+// row flips between image order (top row first) and GL order (bottom row first), and fp16
+// round-toward-zero stores (GL-NOTES.md: both imageStore and fragment output truncate).
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <vector>
+
+#include "engine/core/image.h"
+
+namespace fx::ref {
+
+struct ImageD {
+  int width = 0, height = 0;
+  std::vector<double> rgba;  // width * height * 4, row-major
+
+  ImageD() = default;
+  ImageD(int w, int h) : width(w), height(h), rgba(size_t(w) * size_t(h) * 4, 0.0) {}
+
+  [[nodiscard]] double& at(int x, int y, int c) {
+    return rgba[(size_t(y) * size_t(width) + size_t(x)) * 4 + size_t(c)];
+  }
+  [[nodiscard]] double at(int x, int y, int c) const {
+    return rgba[(size_t(y) * size_t(width) + size_t(x)) * 4 + size_t(c)];
+  }
+  // GL_CLAMP_TO_EDGE / fx_fetch: reads outside repeat the border.
+  [[nodiscard]] double clamped(int x, int y, int c) const {
+    return at(std::clamp(x, 0, width - 1), std::clamp(y, 0, height - 1), c);
+  }
+};
+
+inline ImageD toDouble(const Image& img) {
+  ImageD out(img.width, img.height);
+  for (size_t k = 0; k < img.rgba.size(); ++k) out.rgba[k] = double(img.rgba[k]);
+  return out;
+}
+
+// Image order <-> GL order. Effects that anchor work at texel (0, 0) (pyramids, noise lookups)
+// are referenced in GL order: the GPU's row 0 is the image's last row.
+inline ImageD flipY(const ImageD& in) {
+  ImageD out(in.width, in.height);
+  for (int y = 0; y < in.height; ++y)
+    for (int x = 0; x < in.width; ++x)
+      for (int c = 0; c < 4; ++c) out.at(x, in.height - 1 - y, c) = in.at(x, y, c);
+  return out;
+}
+
+// fp16 with round toward zero: keep 11 significant bits (fewer below 2^-14, where the spacing
+// is 2^-24), truncating. Finite values above the largest half, 65504, truncate to it, as IEEE
+// round-toward-zero overflow does; NaN and Inf stay.
+inline double fp16rtz(double x) {
+  if (!std::isfinite(x) || x == 0.0) return x;
+  const double a = std::abs(x);
+  if (a >= 65504.0) return std::copysign(65504.0, x);
+  int e = 0;
+  std::frexp(a, &e);  // a = m * 2^e, m in [0.5, 1)
+  const double quantum = std::ldexp(1.0, std::max(e - 11, -24));
+  return std::copysign(std::floor(a / quantum) * quantum, x);
+}
+
+// A pass's store: fp32 targets are treated as exact (their rounding is inside the tolerances),
+// fp16 ones truncate.
+inline ImageD store(ImageD img, bool fp16) {
+  if (fp16)
+    for (double& v : img.rgba) v = fp16rtz(v);
+  return img;
+}
+
+// The largest |value| of an image, NaN ignored: the scale fp16 tolerances are relative to.
+inline double maxAbs(const ImageD& img) {
+  double m = 0.0;
+  for (double v : img.rgba)
+    if (std::abs(v) > m) m = std::abs(v);
+  return m;
+}
+
+// ---- gaussian_blur ----------------------------------------------------------------------------
+
+// w[k] = exp(-k^2 / (2 sigma^2)) for k = 0..r, r = min(63, ceil(3 sigma)), normalised so that
+// w[0] + 2 sum w[1..r] = 1. At sigma <= 1e-3 the side weights underflow: identity.
+inline std::vector<double> gaussianWeights(double sigma) {
+  if (!(sigma > 1e-3)) return {1.0};
+  const int r = int(std::min(63.0, std::ceil(3.0 * sigma)));
+  std::vector<double> w(size_t(r) + 1);
+  double sum = 0.0;
+  for (int k = 0; k <= r; ++k) {
+    w[size_t(k)] = std::exp(-0.5 * k * k / (sigma * sigma));
+    sum += (k == 0 ? 1.0 : 2.0) * w[size_t(k)];
+  }
+  for (double& v : w) v /= sum;
+  return w;
+}
+
+// One direction of the separable blur, clamp-to-edge.
+inline ImageD gaussian1d(const ImageD& in, const std::vector<double>& w, int dx, int dy) {
+  ImageD out(in.width, in.height);
+  const int r = int(w.size()) - 1;
+  for (int y = 0; y < in.height; ++y)
+    for (int x = 0; x < in.width; ++x)
+      for (int c = 0; c < 4; ++c) {
+        double s = w[0] * in.at(x, y, c);
+        for (int k = 1; k <= r; ++k)
+          s += w[size_t(k)] *
+               (in.clamped(x - k * dx, y - k * dy, c) + in.clamped(x + k * dx, y + k * dy, c));
+        out.at(x, y, c) = s;
+      }
+  return out;
+}
+
+// gaussian_blur: h then v. fp16: the h pass's rgba16f store truncates (the v pass writes the
+// chain output, whose format the caller applies).
+inline ImageD gaussianBlur(const ImageD& in, double sigma, bool fp16 = false) {
+  const std::vector<double> w = gaussianWeights(sigma);
+  return gaussian1d(store(gaussian1d(in, w, 1, 0), fp16), w, 0, 1);
+}
+
+// ---- box_blur ---------------------------------------------------------------------------------
+
+// Mean of the (2r+1)^2 square around each pixel, clamp-to-edge.
+inline ImageD boxMean(const ImageD& in, int r) {
+  ImageD out(in.width, in.height);
+  const double n = double((2 * r + 1) * (2 * r + 1));
+  for (int y = 0; y < in.height; ++y)
+    for (int x = 0; x < in.width; ++x)
+      for (int c = 0; c < 4; ++c) {
+        double s = 0.0;
+        for (int dy = -r; dy <= r; ++dy)
+          for (int dx = -r; dx <= r; ++dx) s += in.clamped(x + dx, y + dy, c);
+        out.at(x, y, c) = s / n;
+      }
+  return out;
+}
+
+// box_blur: the box applied `iterations` times; every iteration but the last stores rgba16f.
+inline ImageD boxBlur(const ImageD& in, int radius, int iterations, bool fp16 = false) {
+  ImageD cur = in;
+  for (int k = 0; k < iterations; ++k) cur = boxMean(k == 0 ? cur : store(cur, fp16), radius);
+  return cur;
+}
+
+}  // namespace fx::ref

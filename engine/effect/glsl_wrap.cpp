@@ -95,6 +95,9 @@ std::string wrapShader(const PassProgram& program, ExecMode mode) {
     if (!declared.insert(b.sampler).second) continue;
     s += std::string("uniform ") + (b.is3d ? "sampler3D " : "sampler2D ") + b.sampler + ";\n";
     s += "uniform vec4 " + b.sampler + "_size;  // (width, height, 1/width, 1/height)\n";
+    if (b.is3d)  // the .cube file's DOMAIN_MIN and DOMAIN_MAX
+      s += "uniform vec3 " + b.sampler + "_domain_min;\nuniform vec3 " + b.sampler +
+           "_domain_max;\n";
   }
   s += "vec4 effect(vec2 uv, ivec2 pixel);\n";
   s += program.source.text;

@@ -4,6 +4,8 @@
 
 #include <glad/gl.h>
 
+#include <algorithm>
+
 #include "engine/effect/glsl_source.h"
 #include "engine/gl/gl_format.h"
 #include "engine/gl/texture_upload.h"
@@ -133,6 +135,12 @@ Status Executor::prepare(const graph::Plan& plan, const effect::ExpandedChain& c
           continue;
         }
         bind.texture = tex.value();
+        if (const TextureAssets::LutDomain* d = assets_.lutDomain(bind.texture)) {
+          bind.domainMinLocation = cp.location(b.sampler + "_domain_min");
+          bind.domainMaxLocation = cp.location(b.sampler + "_domain_max");
+          std::copy(d->min, d->min + 3, bind.domainMin);
+          std::copy(d->max, d->max + 3, bind.domainMax);
+        }
       } else {
         bind.resource = plan.findResource(b.resource);
         const graph::PlanResource& in = plan.resources[size_t(bind.resource)];

@@ -93,6 +93,8 @@ class Executor {
     bool history = false;
     uint32_t sampler = 0;
     int sizeLocation = -1;
+    int domainMinLocation = -1, domainMaxLocation = -1;  // 3D LUTs: NAME_domain_min/max
+    float domainMin[3] = {0, 0, 0}, domainMax[3] = {1, 1, 1};
   };
   struct UniformSlot {
     int location = -1;

@@ -87,6 +87,9 @@ void Executor::runFrame(const FrameInputs& in) {
         glProgramUniform4f(prog, b.sizeLocation, float(w), float(h), 1.0f / float(w),
                            1.0f / float(h));
       }
+      // Set every frame: passes with the same source share one program but not one LUT.
+      if (b.domainMinLocation >= 0) glProgramUniform3fv(prog, b.domainMinLocation, 1, b.domainMin);
+      if (b.domainMaxLocation >= 0) glProgramUniform3fv(prog, b.domainMaxLocation, 1, b.domainMax);
       glBindTextureUnit(GLuint(b.unit), tex);
       glBindSampler(GLuint(b.unit), b.sampler);
     }

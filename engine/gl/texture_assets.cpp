@@ -12,9 +12,13 @@
 namespace fx::gl {
 namespace {
 
-Result<uint32_t> createLut(const std::string& path) {
+Result<uint32_t> createLut(const std::string& path, TextureAssets::LutDomain* domain) {
   auto lut = effect::loadCube(path);
   if (!lut) return lut.errors();
+  for (int c = 0; c < 3; ++c) {
+    domain->min[c] = lut->domainMin[c];
+    domain->max[c] = lut->domainMax[c];
+  }
   const int n = lut->size;
   GLuint tex = 0;
   glCreateTextures(GL_TEXTURE_3D, 1, &tex);
@@ -37,9 +41,11 @@ Result<uint32_t> TextureAssets::get(const effect::TextureAsset& asset) {
   if (auto it = textures_.find(key); it != textures_.end()) return it->second;
   uint32_t tex = 0;
   if (asset.lut3d) {
-    auto lut = createLut(asset.path);
+    LutDomain domain;
+    auto lut = createLut(asset.path, &domain);
     if (!lut) return lut.errors();
     tex = lut.value();
+    domains_[tex] = domain;
   } else {
     auto image = loadImage(asset.path, asset.srgb ? ColorSpace::srgb_to_linear : ColorSpace::raw);
     if (!image) return image.errors();
@@ -51,9 +57,15 @@ Result<uint32_t> TextureAssets::get(const effect::TextureAsset& asset) {
   return tex;
 }
 
+const TextureAssets::LutDomain* TextureAssets::lutDomain(uint32_t texture) const {
+  auto it = domains_.find(texture);
+  return it == domains_.end() ? nullptr : &it->second;
+}
+
 void TextureAssets::invalidate(const std::string& path) {
   for (auto it = textures_.begin(); it != textures_.end();) {
     if (it->first.compare(0, path.size() + 1, path + "|") == 0) {
+      domains_.erase(it->second);
       glDeleteTextures(1, &it->second);
       it = textures_.erase(it);
     } else {

@@ -19,11 +19,17 @@ class TextureAssets {
   ~TextureAssets();
 
   [[nodiscard]] Result<uint32_t> get(const effect::TextureAsset& asset);
+  // The DOMAIN_MIN/DOMAIN_MAX of a .cube texture that get() returned; null for other textures.
+  struct LutDomain {
+    float min[3] = {0, 0, 0}, max[3] = {1, 1, 1};
+  };
+  [[nodiscard]] const LutDomain* lutDomain(uint32_t texture) const;
   void invalidate(const std::string& path);
   [[nodiscard]] size_t size() const { return textures_.size(); }
 
  private:
   std::map<std::string, uint32_t> textures_;  // key: path + colour space + mipmaps
+  std::map<uint32_t, LutDomain> domains_;     // by texture, for LUTs
 };
 
 }  // namespace fx::gl

@@ -1,0 +1,146 @@
+// Double-precision CPU reference of effects/bloom, pass by pass. The pyramid is anchored at GL
+// texel (0, 0), so the work happens in GL row order (flipY) and the result is flipped back.
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include "tests/reference/blur.h"
+
+namespace fx::ref {
+
+struct BloomParams {
+  double threshold = 1.0, knee = 0.5, intensity = 0.5;
+  int levels = 5;
+};
+
+struct BloomResult {
+  ImageD output;               // image order, like the GPU readback
+  ImageD bright;               // GL order, as stored
+  std::vector<ImageD> down;    // GL order, down[0] is half size
+  std::vector<ImageD> up;      // GL order, up[levels-1] is full size
+  double largestStored = 0.0;  // max |value| written to any intermediate: fp16 error scale
+};
+
+// Non-finite -> 0, else clamped to [0, 65504] (the largest fp16).
+inline double bloomSanitize(double v) {
+  return std::isfinite(v) ? std::clamp(v, 0.0, 65504.0) : 0.0;
+}
+
+inline double bloomLuma(const double* c) { return 0.2126 * c[0] + 0.7152 * c[1] + 0.0722 * c[2]; }
+
+// Soft-knee threshold with the shader's constants (eps 1e-5).
+inline void bloomExtract(const double* in, double threshold, double knee, double* out) {
+  double c[3];
+  for (int k = 0; k < 3; ++k) c[k] = bloomSanitize(in[k]);
+  const double br = std::max({c[0], c[1], c[2]});
+  const double kn = threshold * knee;
+  double soft = std::clamp(br - threshold + kn, 0.0, 2.0 * kn);
+  soft = soft * soft / (4.0 * kn + 1e-5);
+  const double contribution = std::max(soft, br - threshold) / std::max(br, 1e-5);
+  for (int k = 0; k < 3; ++k) out[k] = c[k] * contribution;
+  out[3] = 0.0;
+}
+
+// Jimenez 2014 13-tap downsample; texel q covers the 2x2 block at 2q of `in`. Sizes halve with
+// floor, at least 1 (the compiler's size rule).
+inline ImageD bloomDown(const ImageD& in, bool karis) {
+  ImageD out(std::max(1, in.width / 2), std::max(1, in.height / 2));
+  auto box = [&](int x, int y, int c) {
+    return 0.25 * (in.clamped(x, y, c) + in.clamped(x + 1, y, c) + in.clamped(x, y + 1, c) +
+                   in.clamped(x + 1, y + 1, c));
+  };
+  for (int qy = 0; qy < out.height; ++qy)
+    for (int qx = 0; qx < out.width; ++qx) {
+      const int cx = 2 * qx, cy = 2 * qy;
+      double g[5][4];
+      for (int c = 0; c < 4; ++c) {
+        auto b = [&](int dx, int dy) { return box(cx + dx, cy + dy, c); };
+        g[0][c] = 0.25 * (b(-1, -1) + b(1, -1) + b(-1, 1) + b(1, 1));
+        g[1][c] = 0.25 * (b(-2, -2) + b(0, -2) + b(-2, 0) + b(0, 0));
+        g[2][c] = 0.25 * (b(0, -2) + b(2, -2) + b(0, 0) + b(2, 0));
+        g[3][c] = 0.25 * (b(-2, 0) + b(0, 0) + b(-2, 2) + b(0, 2));
+        g[4][c] = 0.25 * (b(0, 0) + b(2, 0) + b(0, 2) + b(2, 2));
+      }
+      double w[5] = {0.5, 0.125, 0.125, 0.125, 0.125};
+      if (karis)
+        for (int t = 0; t < 5; ++t) w[t] /= 1.0 + bloomLuma(g[t]);
+      const double wsum = w[0] + w[1] + w[2] + w[3] + w[4];
+      for (int c = 0; c < 4; ++c) {
+        double s = 0.0;
+        for (int t = 0; t < 5; ++t) s += w[t] * g[t][c];
+        out.at(qx, qy, c) = s / wsum;
+      }
+    }
+  return out;
+}
+
+// Tent upsample of `coarse` to `fine`'s size, plus `fine` unless addFine is false; clamped to
+// 65504 like the shader.
+inline ImageD bloomUp(const ImageD& coarse, const ImageD& fine, bool addFine) {
+  ImageD out(fine.width, fine.height);
+  // Fine pixel p is at coarse coordinate (p - 0.5) / 2: i0 = floor((p - 1) / 2), fraction 0.75
+  // for even p and 0.25 for odd p; the tent (L(x-1) + 2 L(x) + L(x+1)) / 4 of the bilinear L.
+  auto weights = [](int p, double* w) {
+    const double f = (p % 2 == 0) ? 0.75 : 0.25;
+    w[0] = (1 - f) / 4, w[1] = (2 - f) / 4, w[2] = (1 + f) / 4, w[3] = f / 4;
+  };
+  for (int py = 0; py < fine.height; ++py)
+    for (int px = 0; px < fine.width; ++px) {
+      const int x0 = int(std::floor((px - 1) / 2.0)), y0 = int(std::floor((py - 1) / 2.0));
+      double wx[4], wy[4];
+      weights(px, wx);
+      weights(py, wy);
+      for (int c = 0; c < 4; ++c) {
+        double s = 0.0;
+        for (int j = 0; j < 4; ++j)
+          for (int i = 0; i < 4; ++i)
+            s += wx[i] * wy[j] * coarse.clamped(x0 + i - 1, y0 + j - 1, c);
+        if (addFine) s += fine.at(px, py, c);
+        out.at(px, py, c) = std::min(s, 65504.0);
+      }
+    }
+  return out;
+}
+
+// The whole effect. fp16: every intermediate (bright, down[], up[]) truncates to rgba16f; the
+// combine writes the chain output, whose format the caller applies. Parameters go through float
+// like the GPU's uniforms.
+inline BloomResult bloom(const ImageD& input, BloomParams p, bool fp16 = false) {
+  const double threshold = float(p.threshold), knee = float(p.knee);
+  const double intensity = float(p.intensity);
+  BloomResult r;
+  const ImageD in = flipY(input);
+  r.bright = ImageD(in.width, in.height);
+  for (int y = 0; y < in.height; ++y)
+    for (int x = 0; x < in.width; ++x)
+      bloomExtract(&in.rgba[(size_t(y) * size_t(in.width) + size_t(x)) * 4], threshold, knee,
+                   &r.bright.at(x, y, 0));
+  auto keep = [&](ImageD img) {
+    img = store(std::move(img), fp16);
+    r.largestStored = std::max(r.largestStored, maxAbs(img));
+    return img;
+  };
+  r.bright = keep(r.bright);
+  const int n = p.levels;
+  for (int i = 0; i < n; ++i)
+    r.down.push_back(keep(bloomDown(i == 0 ? r.bright : r.down.back(), i == 0)));
+  for (int i = 0; i < n; ++i) {
+    const ImageD& coarse = i == 0 ? r.down[size_t(n - 1)] : r.up.back();
+    const int f = n - 2 - i;
+    const ImageD& fine = f >= 0 ? r.down[size_t(f)] : r.bright;
+    r.up.push_back(keep(bloomUp(coarse, fine, i < n - 1)));
+  }
+  const ImageD& b = r.up.back();
+  ImageD out(in.width, in.height);
+  for (int y = 0; y < in.height; ++y)
+    for (int x = 0; x < in.width; ++x) {
+      for (int c = 0; c < 3; ++c) out.at(x, y, c) = in.at(x, y, c) + intensity / n * b.at(x, y, c);
+      out.at(x, y, 3) = in.at(x, y, 3);
+    }
+  r.output = flipY(out);
+  return r;
+}
+
+}  // namespace fx::ref

@@ -1,0 +1,208 @@
+// fxgraph bench CHAIN [--size WxH] [--frames N] [--json] [--mode ...] [--baselines]
+//
+// Median GPU time per pass over N frames (GL_TIME_ELAPSED; wall time around glFinish per pass
+// where the driver's timers read 0, as llvmpipe's do for compute), bytes read and written per
+// pass, effective GB/s, and the same figures for a plain compute copy of the input measured in
+// the same run: the card's practical bandwidth. The input is noise unless --input is given,
+// since smooth images compress in hardware and inflate bandwidth (GL-NOTES.md).
+#include <glad/gl.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <random>
+
+#include "engine/effect/chain_expand.h"
+#include "engine/gl/chain_renderer.h"
+#include "engine/gl/context.h"
+#include "tools/fxgraph/command.h"
+#include "tools/fxgraph/gpu_args.h"
+
+namespace fx::cli {
+namespace {
+
+struct BenchArgs {
+  std::string chain;
+  GpuArgs gpu;
+  int frames = 50;
+  bool json = false;
+  bool baselines = false;
+};
+
+struct PassTiming {
+  std::string name, mode;
+  int width = 0, height = 0;
+  double ms = 0;
+  uint64_t bytes = 0;
+};
+
+struct RunTiming {
+  std::string label;
+  std::vector<PassTiming> passes;
+  double totalMs = 0;  // sum of the pass medians
+  double frameMs = 0;  // median wall time of a whole frame, glFinish to glFinish
+};
+
+double median(std::vector<double> v) {
+  if (v.empty()) return 0;
+  std::sort(v.begin(), v.end());
+  return v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
+}
+
+Image noise(int w, int h) {
+  Image img;
+  img.width = w;
+  img.height = h;
+  img.rgba.resize(size_t(w) * size_t(h) * 4);
+  std::mt19937 rng(12345);
+  std::uniform_real_distribution<float> dist(0.0f, 4.0f);  // HDR-ish, so bloom has work
+  for (float& v : img.rgba) v = dist(rng);
+  return img;
+}
+
+// Runs warm-up frames, then `frames` timed ones, and reads every pass's median.
+Result<RunTiming> measure(const std::string& chainPath, gl::RenderSettings settings, int frames,
+                          const std::string& label) {
+  gl::ChainRenderer renderer;
+  if (Status st = renderer.load(chainPath, settings); !st) return st.errors();
+  gl::Executor& ex = renderer.executor();
+  for (int f = 0; f < 5; ++f) renderer.renderFrame(f / 60.0, 1 / 60.0);
+  glFinish();
+  ex.timers().reset(int(ex.passes().size()));
+  ex.setWallTiming(false);
+  std::vector<double> frameMs;
+  for (int f = 0; f < frames; ++f) {
+    const auto t0 = std::chrono::steady_clock::now();
+    renderer.renderFrame(f / 60.0, 1 / 60.0);
+    glFinish();
+    frameMs.push_back(
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+  }
+  ex.timers().collectAll();
+  RunTiming run;
+  run.label = label;
+  run.frameMs = median(frameMs);
+  // llvmpipe's timer queries read (almost) 0 for compute work; when the passes' GPU times add
+  // up to far less than the frame took, they are not seeing the work: time passes on the CPU.
+  double gpuSum = 0;
+  for (size_t k = 0; k < ex.passes().size(); ++k) gpuSum += median(ex.timers().samplesMs(int(k)));
+  const bool zeros = gpuSum < 0.1 * run.frameMs;
+  if (zeros) {
+    ex.setWallTiming(true);
+    for (int f = 0; f < frames; ++f) renderer.renderFrame(f / 60.0, 1 / 60.0);
+  }
+  for (size_t k = 0; k < ex.passes().size(); ++k) {
+    const gl::PassInfo& p = ex.passes()[k];
+    PassTiming t;
+    t.name = p.name;
+    t.mode = p.mode == effect::ExecMode::compute ? "compute" : "fragment";
+    t.width = p.width;
+    t.height = p.height;
+    t.bytes = p.bytesRead + p.bytesWritten;
+    t.ms = median(zeros ? ex.wallSamplesMs(int(k)) : ex.timers().samplesMs(int(k)));
+    run.totalMs += t.ms;
+    run.passes.push_back(t);
+  }
+  if (zeros) run.label += " (wall time per pass: GPU timers read 0)";
+  return run;
+}
+
+double gbps(uint64_t bytes, double ms) { return ms > 0 ? double(bytes) / (ms * 1e6) : 0.0; }
+
+void printRun(const RunTiming& run, double copyGbps) {
+  std::printf("\n%s\n", run.label.c_str());
+  std::printf("  %-28s %-8s %-11s %10s %12s %9s %7s\n", "pass", "mode", "size", "median ms",
+              "bytes", "GB/s", "%copy");
+  for (const PassTiming& p : run.passes) {
+    const double g = gbps(p.bytes, p.ms);
+    std::printf("  %-28s %-8s %5dx%-5d %10.4f %12llu %9.1f %6.1f%%\n", p.name.c_str(),
+                p.mode.c_str(), p.width, p.height, p.ms, (unsigned long long)p.bytes, g,
+                copyGbps > 0 ? 100.0 * g / copyGbps : 0.0);
+  }
+  std::printf("  total %.4f ms (sum of pass medians); frame %.4f ms (median wall, with glFinish)\n",
+              run.totalMs, run.frameMs);
+}
+
+nlohmann::json runJson(const RunTiming& run) {
+  nlohmann::json j = {{"label", run.label}, {"total_ms", run.totalMs}, {"frame_ms", run.frameMs}};
+  for (const PassTiming& p : run.passes)
+    j["passes"].push_back({{"name", p.name},
+                           {"mode", p.mode},
+                           {"size", {p.width, p.height}},
+                           {"median_ms", p.ms},
+                           {"bytes", p.bytes},
+                           {"gbps", gbps(p.bytes, p.ms)}});
+  return j;
+}
+
+int run(const BenchArgs& args) {
+  auto context = gl::HeadlessContext::create({"auto", false});
+  if (!context) return reportErrors(context.errors());
+  gl::RenderSettings settings = args.gpu.settings();
+  settings.timers = true;
+  if (settings.input.empty()) {
+    const int w = settings.width > 0 ? settings.width : 1920;
+    const int h = settings.height > 0 ? settings.height : 1080;
+    settings.inputImage = noise(w, h);
+  }
+  std::vector<RunTiming> runs;
+  auto add = [&](const std::string& chain, gl::RenderSettings s, const std::string& label) {
+    auto r = measure(chain, std::move(s), args.frames, label);
+    if (!r) return reportErrors(r.errors());
+    runs.push_back(std::move(r.value()));
+    return int(kOk);
+  };
+  if (int rc = add(args.chain, settings, "chain " + args.chain + " (mode " + args.gpu.mode + ")"))
+    return rc;
+  if (args.baselines) {
+    for (const char* mode : {"compute", "fragment"}) {
+      gl::RenderSettings s = settings;
+      s.mode = mode[0] == 'c' ? effect::PassMode::compute : effect::PassMode::fragment;
+      if (int rc = add(args.chain, s, std::string("baseline: every pass as ") + mode)) return rc;
+    }
+  }
+  // The copy baseline: a chain with no effects is one `present` pass, scene.color -> output.
+  const std::string copyChain = "<copy>";
+  gl::RenderSettings copy = settings;
+  copy.mode = effect::PassMode::compute;
+  copy.copyOnly = true;
+  if (int rc = add(copyChain, copy, "baseline: compute copy rgba16f -> rgba16f")) return rc;
+  const RunTiming& copyRun = runs.back();
+  const double copyGbps =
+      copyRun.passes.empty() ? 0 : gbps(copyRun.passes[0].bytes, copyRun.passes[0].ms);
+
+  const gl::ContextInfo& info = context.value()->info();
+  if (args.json) {
+    nlohmann::json j = {{"renderer", info.renderer},
+                        {"version", info.version},
+                        {"frames", args.frames},
+                        {"copy_gbps", copyGbps}};
+    for (const RunTiming& r : runs) j["runs"].push_back(runJson(r));
+    std::printf("%s\n", j.dump(2).c_str());
+    return kOk;
+  }
+  std::printf("GL_RENDERER %s, GL_VERSION %s; %d timed frames after 5 warm-up\n",
+              info.renderer.c_str(), info.version.c_str(), args.frames);
+  std::printf("copy bandwidth (read + write): %.1f GB/s\n", copyGbps);
+  for (const RunTiming& r : runs) printRun(r, copyGbps);
+  return kOk;
+}
+
+}  // namespace
+
+Command registerBench(CLI::App& root) {
+  auto args = std::make_shared<BenchArgs>();
+  CLI::App* app = root.add_subcommand("bench", "GPU time, bytes and GB/s per pass of a chain");
+  app->add_option("CHAIN", args->chain, "Chain file")->required();
+  addGpuOptions(*app, args->gpu);
+  app->add_option("--frames", args->frames, "Timed frames (after 5 warm-up frames)")
+      ->check(CLI::Range(1, 100000));
+  app->add_flag("--json", args->json, "Print JSON instead of tables");
+  app->add_flag("--baselines", args->baselines,
+                "Also run every pass as compute and every pass as fragment");
+  return Command{app, [args] { return run(*args); }};
+}
+
+}  // namespace fx::cli

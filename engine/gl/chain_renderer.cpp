@@ -11,16 +11,29 @@ Status ChainRenderer::load(const std::string& chainPath, const RenderSettings& s
   options.fp32 = settings.fp32;
   const std::vector<std::string> path =
       settings.searchPath.empty() ? effect::defaultEffectPath() : settings.searchPath;
-  auto chain = effect::loadAndExpandChain(chainPath, path, options);
+  Result<effect::ExpandedChain> chain = effect::ExpandedChain{};
+  if (settings.copyOnly) {
+    // A chain without effects expands to its `present` pass alone: scene.color -> output.
+    effect::Chain copy;
+    copy.file = chainPath;
+    copy.outputFormat = settings.fp32 ? graph::Format::rgba32f : graph::Format::rgba16f;
+    effect::EffectLibrary none({});
+    chain = effect::expandChain(copy, none, options);
+  } else {
+    chain = effect::loadAndExpandChain(chainPath, path, options);
+  }
   if (!chain) return chain.errors();
 
-  const std::string inputPath = !settings.input.empty() ? settings.input : chain->inputImage;
-  if (inputPath.empty())
-    return makeError({chainPath, 0, 0},
-                     "no input image: pass --input or set \"input\" in the chain (scenes arrive "
-                     "with the scene issue)");
-  auto image = loadImage(inputPath, ColorSpace::srgb_to_linear);
-  if (!image) return image.errors();
+  Result<Image> image = settings.inputImage;
+  if (settings.inputImage.rgba.empty()) {
+    const std::string inputPath = !settings.input.empty() ? settings.input : chain->inputImage;
+    if (inputPath.empty())
+      return makeError({chainPath, 0, 0},
+                       "no input image: pass --input or set \"input\" in the chain (scenes "
+                       "arrive with the scene issue)");
+    image = loadImage(inputPath, ColorSpace::srgb_to_linear);
+    if (!image) return image.errors();
+  }
 
   graph::CompileOptions compileOptions;
   compileOptions.viewportWidth = settings.width > 0 ? settings.width : image->width;

@@ -17,10 +17,12 @@ namespace fx::gl {
 struct RenderSettings {
   int width = 0, height = 0;  // 0: the input image's size
   std::string input;          // image file; "" uses the chain's "input"
+  Image inputImage;           // used instead of any file when it has pixels (benchmarks: noise)
   effect::PassMode mode = effect::PassMode::auto_;
   bool fp32 = false;                    // promote 16-bit float intermediates to 32-bit
   std::vector<std::string> searchPath;  // empty: effect::defaultEffectPath()
   bool timers = true;
+  bool copyOnly = false;  // ignore the chain: one compute copy of the input (bench baseline)
 };
 
 class ChainRenderer {

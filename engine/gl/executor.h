@@ -82,6 +82,12 @@ class Executor {
   [[nodiscard]] const std::vector<PassInfo>& passes() const { return passInfo_; }
   [[nodiscard]] const graph::Plan& plan() const { return plan_; }
   [[nodiscard]] GpuTimers& timers() { return timers_; }
+  // Benchmarks on drivers whose timer queries read 0 (llvmpipe's compute): glFinish around
+  // every pass and record CPU wall time. Slow; never on by default.
+  void setWallTiming(bool on);
+  [[nodiscard]] const std::vector<double>& wallSamplesMs(int pass) const {
+    return wallSamples_[size_t(pass)];
+  }
   [[nodiscard]] ExecutorStats stats() const;
   [[nodiscard]] int frame() const { return frame_; }
 
@@ -146,6 +152,8 @@ class Executor {
   int frame_ = 0;
   int historyFrames_ = 0;  // frames since history textures were (re)allocated
   bool timersOn_ = true;
+  bool wallTiming_ = false;
+  std::vector<std::vector<double>> wallSamples_;  // per prepared pass
 };
 
 }  // namespace fx::gl

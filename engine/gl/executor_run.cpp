@@ -1,6 +1,8 @@
 // Executor::runFrame and readback: binds, dispatches and draws; allocates nothing.
 #include <glad/gl.h>
 
+#include <chrono>
+
 #include "engine/gl/executor.h"
 #include "engine/gl/texture_upload.h"
 
@@ -44,6 +46,11 @@ void Executor::runFrame(const FrameInputs& in) {
   for (size_t k = 0; k < prepared_.size(); ++k) {
     const PreparedPass& p = prepared_[k];
     const GLuint prog = p.program->id;
+    std::chrono::steady_clock::time_point wallStart;
+    if (wallTiming_) {
+      glFinish();
+      wallStart = std::chrono::steady_clock::now();
+    }
     if (timersOn_) timers_.begin(int(k));
     glUseProgram(prog);
     auto set1f = [&](int loc, float v) {
@@ -110,10 +117,21 @@ void Executor::runFrame(const FrameInputs& in) {
       glDrawArrays(GL_TRIANGLES, 0, 3);
     }
     if (timersOn_) timers_.end();
+    if (wallTiming_) {
+      glFinish();
+      wallSamples_[k].push_back(
+          std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - wallStart)
+              .count());
+    }
   }
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
   ++frame_;
   ++historyFrames_;
+}
+
+void Executor::setWallTiming(bool on) {
+  wallTiming_ = on;
+  wallSamples_.assign(prepared_.size(), {});
 }
 
 uint32_t Executor::texture(const std::string& resource) const {

@@ -11,6 +11,7 @@ constexpr fx::cli::RegisterFn kCommands[] = {
     fx::cli::registerPlan,
     fx::cli::registerRender,
     fx::cli::registerValidate,
+    fx::cli::registerBench,
 };
 
 }  // namespace

@@ -99,8 +99,10 @@ Errors mapCompileLog(const std::string& log, const ShaderSource& source,
   while (start < log.size()) {
     size_t end = log.find('\n', start);
     if (end == std::string::npos) end = log.size();
-    const std::string line = log.substr(start, end - start);
+    std::string line = log.substr(start, end - start);
     start = end + 1;
+    // ECMAScript's '.' and '$' stop at '\r', so a CRLF log would match neither form.
+    if (!line.empty() && line.back() == '\r') line.pop_back();
     std::smatch m;
     int file = -1, ln = 0, col = 0;
     std::string severity, message;

@@ -1,0 +1,3 @@
+// CRLF line endings
+#include "lib/b.glsl"
+float crlf() { return b(); }

@@ -1,0 +1,2 @@
+// x includes y, which includes x
+#include "y.glsl"

@@ -1,0 +1,2 @@
+float y() { return 0.0; }
+  #include "x.glsl"

@@ -1,0 +1,2 @@
+#include "lib/b.glsl"
+#include "lib/b.glsl"

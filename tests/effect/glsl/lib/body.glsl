@@ -1,0 +1,1 @@
+return vec4(a());

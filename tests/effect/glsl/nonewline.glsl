@@ -1,0 +1,1 @@
+float noNewline() { return 0.0; }

@@ -21,7 +21,7 @@ endfunction()
 fx_test_suite(core fx_core)
 fx_test_suite(graph fx_graph)
 fx_test_suite(effect fx_effect)
-fx_test_suite(gl fx_gl)
+fx_test_suite(gl fx_gl fx_effect)
 
 # Window tests open real GLFW windows, under Xvfb when there is no display.
 if(FXGRAPH_VIEWER)

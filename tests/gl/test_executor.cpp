@@ -1,0 +1,113 @@
+// The executor's promises that are not about pixels: steady frames allocate and compile
+// nothing, re-preparing an unchanged plan reuses every object, timers come back without
+// stalling, and a broken program leaves the running plan in place.
+#include <glad/gl.h>
+
+#include <string>
+
+#include "engine/effect/chain_expand.h"
+#include "engine/effect/chain_file.h"
+#include "engine/effect/glsl_source.h"
+#include "engine/gl/executor.h"
+#include "engine/graph/plan.h"
+#include "tests/gl/gl_test_context.h"
+
+namespace {
+
+fx::effect::ExpandedChain expand(const std::string& text) {
+  auto doc = fx::json::Document::parse(text, "chain.json");
+  REQUIRE(doc.ok());
+  auto chain = fx::effect::parseChain(doc.value());
+  REQUIRE_MESSAGE(chain.ok(), fx::errorText(chain));
+  fx::effect::EffectLibrary library({std::string(FXGRAPH_SOURCE_DIR) + "/effects"});
+  REQUIRE(fx::effect::resolveChain(chain.value(), library, nullptr).ok());
+  auto expanded = fx::effect::expandChain(chain.value(), library);
+  REQUIRE_MESSAGE(expanded.ok(), fx::errorText(expanded));
+  return std::move(expanded.value());
+}
+
+fx::Image flat(int w, int h, float v) {
+  fx::Image img;
+  img.width = w;
+  img.height = h;
+  img.rgba.assign(size_t(w) * size_t(h) * 4, v);
+  return img;
+}
+
+const char* kTwoNegatives =
+    R"({"effects": [{"effect": "negative"}, {"effect": "negative", "params": {"amount": 0.5}}]})";
+
+}  // namespace
+
+TEST_CASE("steady frames and an unchanged re-prepare allocate and compile nothing") {
+  fx::test::glContext();
+  const auto chain = expand(kTwoNegatives);
+  auto plan = fx::graph::compile(chain.graph, {32, 16});
+  REQUIRE(plan.ok());
+  fx::gl::Executor ex;
+  ex.setImportImage(fx::graph::kSceneColor, flat(32, 16, 0.25f), fx::graph::Format::rgba16f);
+  REQUIRE(ex.prepare(plan.value(), chain).ok());
+  ex.runFrame({});
+  const fx::gl::ExecutorStats first = ex.stats();
+  // One source, but the second instance writes the rgba8 output: its imageStore format differs.
+  CHECK(first.programCompiles == 2);
+  for (int f = 0; f < 5; ++f) ex.runFrame({});
+  const fx::gl::ExecutorStats steady = ex.stats();
+  CHECK(steady.textureAllocations == first.textureAllocations);
+  CHECK(steady.programCompiles == first.programCompiles);
+  CHECK(steady.textures == first.textures);
+
+  REQUIRE(ex.prepare(plan.value(), chain).ok());
+  ex.runFrame({});
+  const fx::gl::ExecutorStats again = ex.stats();
+  CHECK(again.textureAllocations == first.textureAllocations);
+  CHECK(again.programCompiles == first.programCompiles);
+  CHECK(again.framebuffers == first.framebuffers);
+  CHECK(ex.frame() == 7);
+
+  auto out = ex.readImage(fx::graph::kOutput);
+  REQUIRE(out.ok());
+  // 0.25 -> 0.75 -> mix(0.75, 0.25, 0.5) = 0.5, stored in rgba8: 128/255.
+  CHECK(out->pixel(3, 3)[0] == doctest::Approx(128.0 / 255.0).epsilon(1e-6));
+}
+
+TEST_CASE("timer queries come back through the ring without stalling") {
+  fx::test::glContext();
+  const auto chain = expand(kTwoNegatives);
+  auto plan = fx::graph::compile(chain.graph, {64, 64});
+  REQUIRE(plan.ok());
+  fx::gl::Executor ex;
+  ex.setImportImage(fx::graph::kSceneColor, flat(64, 64, 0.5f), fx::graph::Format::rgba16f);
+  fx::gl::ExecutorOptions options;
+  options.force = fx::effect::PassMode::fragment;  // llvmpipe's timers see fragment work
+  REQUIRE(ex.prepare(plan.value(), chain, options).ok());
+  for (int f = 0; f < 2 * fx::gl::GpuTimers::kFramesInFlight; ++f) ex.runFrame({});
+  ex.timers().collectAll();
+  for (int p = 0; p < 2; ++p) {
+    CHECK(ex.timers().samplesMs(p).size() == size_t(2 * fx::gl::GpuTimers::kFramesInFlight));
+    CHECK(ex.timers().latestMs()[size_t(p)] >= 0.0);
+  }
+}
+
+TEST_CASE("a GLSL error in a re-prepare keeps the previous plan running") {
+  fx::test::glContext();
+  const auto good = expand(kTwoNegatives);
+  auto plan = fx::graph::compile(good.graph, {8, 8});
+  REQUIRE(plan.ok());
+  fx::gl::Executor ex;
+  ex.setImportImage(fx::graph::kSceneColor, flat(8, 8, 0.25f), fx::graph::Format::rgba16f);
+  REQUIRE(ex.prepare(plan.value(), good).ok());
+
+  fx::effect::ExpandedChain broken = good;
+  broken.programs[0].source.text =
+      fx::effect::lineDirective(1, 1) + "vec4 effect(vec2 uv, ivec2 pixel) {\n  return nope;\n}\n";
+  broken.programs[0].source.files = {"<prelude>", "effects/negative/negative.glsl"};
+  const fx::Status st = ex.prepare(plan.value(), broken);
+  REQUIRE_FALSE(st.ok());
+  CHECK(st.error().str().find("effects/negative/negative.glsl:2:") == 0);
+
+  ex.runFrame({});
+  auto out = ex.readImage(fx::graph::kOutput);
+  REQUIRE(out.ok());
+  CHECK(out->pixel(0, 0)[0] == doctest::Approx(128.0 / 255.0).epsilon(1e-6));
+}

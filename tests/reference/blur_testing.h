@@ -36,7 +36,7 @@ inline void reportDiff(const std::string& what, const Diff& d) {
                  << ", max rel " << d.maxRel);
 }
 
-inline const char* modeName(effect::PassMode m) {
+inline std::string modeName(effect::PassMode m) {
   return m == effect::PassMode::compute ? "compute" : "fragment";
 }
 

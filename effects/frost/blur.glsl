@@ -1,0 +1,3 @@
+#include "../common/blur.glsl"
+
+vec4 effect(vec2 uv, ivec2 pixel) { return fx_box_mean(src, pixel, blur); }

@@ -22,7 +22,13 @@ std::string indexed(const std::string& base, bool repeated, long i) {
 
 // The built-in pass that copies the chain's result to `output` when the last effect's result
 // cannot be written there directly (it is a history resource, or there is no effect at all).
-const char* kPresentSource = "vec4 effect(vec2 uv, ivec2 pixel) { return fx_sample(src, uv); }\n";
+// Same size: an exact texel copy. A bilinear tap at a texel centre is not one, since fp32
+// rounding of uv leaves weights ~1e-6 on the neighbours (and 0 * Inf = NaN).
+const char* kPresentSource =
+    "vec4 effect(vec2 uv, ivec2 pixel) {\n"
+    "  if (ivec2(src_size.xy) == ivec2(fx_resolution)) return fx_fetch(src, pixel);\n"
+    "  return fx_sample(src, uv);\n"
+    "}\n";
 
 class Expander {
  public:

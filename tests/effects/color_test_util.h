@@ -43,6 +43,11 @@ inline Result<std::vector<Image>> renderSequence(
   return outputs;
 }
 
+// Mesa's software rasteriser (CI) rather than a hardware GPU.
+inline bool isLlvmpipe() {
+  return glContext().info().renderer.find("llvmpipe") != std::string::npos;
+}
+
 inline const char* modeName(effect::PassMode m) {
   return m == effect::PassMode::compute ? "compute" : "fragment";
 }

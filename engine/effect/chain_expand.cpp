@@ -6,6 +6,7 @@
 #include "engine/effect/chain_file.h"
 #include "engine/effect/gaussian.h"
 #include "engine/effect/glsl_source.h"
+#include "engine/effect/glsl_wrap.h"
 #include "engine/effect/index_expr.h"
 
 namespace fx::effect {
@@ -66,6 +67,7 @@ class Expander {
     }
     if (!errors_.empty()) return errors_;
     finishOutput(current);
+    annotateModes();
     return std::move(out_);
   }
 
@@ -288,6 +290,17 @@ class Expander {
       if (graph::ResourceDesc* r = findResource(name)) r->history = true;
     pendingHistory_.clear();
     return result;
+  }
+
+  // The mode each pass runs in by default, for the plan (the executor decides the same way).
+  void annotateModes() {
+    for (graph::PassDesc& gp : out_.graph.passes)
+      for (const PassProgram& prog : out_.programs)
+        if (prog.pass == gp.name) {
+          gp.mode = chooseMode(prog, PassMode::auto_, &gp.modeReason) == ExecMode::compute
+                        ? "compute"
+                        : "fragment";
+        }
   }
 
   // Point the last pass at `output`, or add a copy when its result must stay a resource.

@@ -38,6 +38,8 @@ void buildPlan(const CompileState& s, Plan& plan) {
     pass.writes = s.passWrites[p];
     pass.culled = !s.passLive[p];
     pass.sideEffect = desc.sideEffect;
+    pass.mode = desc.mode;
+    pass.modeReason = desc.modeReason;
     pass.declIndex = p;
     pass.loc = desc.loc;
     plan.passes.push_back(std::move(pass));

@@ -46,6 +46,9 @@ struct PassDesc {
   std::vector<std::string> reads;
   std::vector<std::string> writes;
   bool sideEffect = false;  // kept even when no output depends on it (readback, screenshot, ...)
+  // How the executor will run the pass ("compute" or "fragment"), and why where it is not the
+  // default. Annotations for the plan only: the compiler does not interpret them.
+  std::string mode, modeReason;
   SourceLoc loc;
 };
 

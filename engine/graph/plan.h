@@ -21,7 +21,8 @@ struct PlanPass {
   std::vector<int> writes;  // indices into Plan::resources
   bool culled = false;
   bool sideEffect = false;
-  int declIndex = 0;  // position in Graph::passes
+  std::string mode, modeReason;  // copied from PassDesc; empty for raw graphs
+  int declIndex = 0;             // position in Graph::passes
   SourceLoc loc;
 };
 

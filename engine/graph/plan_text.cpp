@@ -52,6 +52,8 @@ std::string passesTable(const Plan& plan) {
     std::vector<std::string> status;
     if (p.culled) status.push_back("culled");
     if (p.sideEffect) status.push_back("side effect");
+    if (!p.mode.empty())
+      status.push_back(p.modeReason.empty() ? p.mode : p.mode + " (" + p.modeReason + ")");
     rows.push_back({std::to_string(i), p.name, std::string(passKindName(p.kind)),
                     p.effect.empty() ? "-" : p.effect, names(plan, p.reads), names(plan, p.writes),
                     status.empty() ? "" : join(status)});

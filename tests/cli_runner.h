@@ -1,0 +1,63 @@
+// Runs the real `fxgraph` binary from tests: exit code, stdout and stderr, in a scratch folder
+// that belongs to this test process.
+#pragma once
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+namespace fx::test {
+
+struct CliRun {
+  int code = -1;
+  std::string out, err;
+};
+
+inline const std::filesystem::path& scratchDir() {
+  static const std::filesystem::path dir = [] {
+    namespace fs = std::filesystem;
+    fs::path d = fs::temp_directory_path() / ("fxgraph_test_" + std::to_string(getpid()));
+    fs::create_directories(d);
+    std::atexit([] {
+      std::filesystem::remove_all(std::filesystem::temp_directory_path() /
+                                  ("fxgraph_test_" + std::to_string(getpid())));
+    });
+    return d;
+  }();
+  return dir;
+}
+
+inline std::string readFile(const std::filesystem::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// Writes `text` to scratchDir()/name (creating folders) and returns the path.
+inline std::string writeScratch(const std::string& name, const std::string& text) {
+  const std::filesystem::path p = scratchDir() / name;
+  std::filesystem::create_directories(p.parent_path());
+  std::ofstream(p, std::ios::binary) << text;
+  return p.string();
+}
+
+// `args` is appended to the binary's path as shell words.
+inline CliRun runCli(const std::string& binary, const std::string& args) {
+  const auto out = scratchDir() / "stdout", err = scratchDir() / "stderr";
+  const std::string cmd =
+      "'" + binary + "' " + args + " >'" + out.string() + "' 2>'" + err.string() + "'";
+  const int status = std::system(cmd.c_str());
+  CliRun r;
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  r.out = readFile(out);
+  r.err = readFile(err);
+  return r;
+}
+
+}  // namespace fx::test

@@ -3,6 +3,7 @@
 #include "tests/reference/bloom.h"
 
 #include <cmath>
+#include <cstdlib>
 #include <limits>
 
 #include "tests/effects/effect_harness.h"
@@ -157,7 +158,7 @@ TEST_CASE("bloom: NaN, Inf, 1e6 and 70000 pixels do not spread") {
     float v;
   };
   const Bad bad[] = {{10, 10, 0, nan},    {40, 12, 1, inf}, {20, 30, 2, -inf}, {50, 40, 0, 1e6f},
-                     {0, 0, 1, 70000.0f}, {63, 47, 0, nan}, {30, 20, 0, 7e4f}};
+                     {0, 0, 1, 70000.0f}, {63, 47, 0, nan}, {30, 20, 0, 7e4f}, {5, 40, 1, -5.0f}};
   for (const Bad& b : bad) input.pixel(b.x, b.y)[b.c] = b.v;
   input.pixel(30, 20)[1] = 70000.0f;
   input.pixel(30, 20)[2] = 70000.0f;  // a white 70000 pixel
@@ -165,15 +166,21 @@ TEST_CASE("bloom: NaN, Inf, 1e6 and 70000 pixels do not spread") {
   p.threshold = 1.0;
   p.intensity = 0.7;
   p.levels = 6;
-  for (bool fp32 : {true, false}) {
+  // fp32: everything rgba32f. fp16: rgba16f levels with an rgba32f input, so 1e6 and 70000
+  // reach the effect as they are. fp16in: an rgba16f input too, whose upload may turn 1e6 and
+  // 70000 into Inf (or clamp them) before the effect sees them.
+  for (const char* variant : {"fp32", "fp16", "fp16in"}) {
+    const bool fp32 = variant == std::string("fp32");
+    const bool fp16in = variant == std::string("fp16in");
     auto chain = fx::test::chainFromText(
         chainFor(p), fp32 ? fx::test::fp32Options() : fx::effect::ExpandOptions{});
     REQUIRE(chain.ok());
     for (PassMode mode : kModes) {
-      const std::string what = std::string(fp32 ? "fp32 " : "fp16 ") + fx::test::modeName(mode);
+      const std::string what = std::string(variant) + " " + fx::test::modeName(mode);
       CAPTURE(what);
-      // The input import stays rgba32f, so 1e6 and 70000 reach the effect as they are.
-      auto r = fx::test::renderChain(chain.value(), input, mode);
+      auto r =
+          fx::test::renderChain(chain.value(), input, mode, 1,
+                                fp16in ? fx::graph::Format::rgba16f : fx::graph::Format::rgba32f);
       REQUIRE_MESSAGE(r.ok(), fx::errorText(r));
       const fx::ref::BloomResult ref = fx::ref::bloom(fx::ref::toDouble(r->input), p, !fp32);
       CHECK(ref.largestStored <= 65504.0);
@@ -204,7 +211,15 @@ TEST_CASE("bloom: NaN, Inf, 1e6 and 70000 pixels do not spread") {
                             x << "," << y << " c" << c << ": " << g << " vs " << e);
             }
           }
-      CHECK(badChannels == 4);
+      // Exactly the non-finite input channels stay non-finite: NaN, Inf, -Inf, NaN, plus, for an
+      // rgba16f input, whatever the upload made of the values above 65504 (Mesa: 65504).
+      int inputBad = 0;
+      for (float v : r->input.rgba) inputBad += !std::isfinite(v);
+      CHECK(inputBad >= 4);
+      CHECK(badChannels == inputBad);
+      if (fp16in && std::getenv("FX_EFFECT_ERRORS"))
+        MESSAGE("rgba16f upload of 1e6: " << r->input.pixel(50, 40)[0]
+                                          << ", of 70000: " << r->input.pixel(0, 0)[1]);
       // Everything else matches the reference. Near the clamped pixels the bloom is in the
       // thousands, so both bounds scale with the largest stored value S.
       const double tol = fp32 ? fp32Bound(p, ref.largestStored) : fp16Bound(p, ref.largestStored);

@@ -100,6 +100,12 @@ class Expander {
 
   void append(const Errors& errors) { errors_.insert(errors_.end(), errors.begin(), errors.end()); }
 
+  // Each file once: an effect used twice, or an include shared by two shaders, is one watch.
+  void addFile(const std::string& path) {
+    if (std::find(out_.files.begin(), out_.files.end(), path) == out_.files.end())
+      out_.files.push_back(path);
+  }
+
   void addScenePass() {
     graph::PassDesc scene;
     scene.name = "scene";
@@ -169,7 +175,7 @@ class Expander {
       for (size_t k = 0; k < out_.textures.size(); ++k)
         if (out_.textures[k] == asset) return out->texture = int(k), true;
       out_.textures.push_back(asset);
-      out_.files.push_back(path);
+      addFile(path);
       out->texture = int(out_.textures.size()) - 1;
       return true;
     }
@@ -187,7 +193,7 @@ class Expander {
       }
       return nullptr;
     }
-    for (size_t k = 1; k < src->files.size(); ++k) out_.files.push_back(src->files[k]);
+    for (size_t k = 1; k < src->files.size(); ++k) addFile(src->files[k]);
     return &shaders_.emplace(p.shader, std::move(src.value())).first->second;
   }
 
@@ -222,7 +228,7 @@ class Expander {
 
   std::string expandEffect(const EffectDesc& effect, const ChainEntry& entry,
                            const std::string& instance, const std::string& input) {
-    out_.files.push_back(effect.file);
+    addFile(effect.file);
     Instance inst{&effect, &entry, instance, input, {}};
     std::string result = input;
     for (const PassDesc& p : effect.passes) inst.counts[p.output] = repeatCount(inst, p);

@@ -312,8 +312,12 @@ class Expander {
   // Point the last pass at `output`, or add a copy when its result must stay a resource.
   void finishOutput(const std::string& result) {
     graph::ResourceDesc* res = findResource(result);
+    // Writing `output` directly also gives the pass the viewport's size, so only a pass that is
+    // viewport-sized anyway may; a half-size or absolute result is copied (and scaled) instead.
     const bool direct = !out_.programs.empty() && out_.programs.back().output == result && res &&
-                        !res->history && !res->imported;
+                        !res->history && !res->imported &&
+                        res->size.mode == graph::SizeSpec::Mode::viewport &&
+                        res->size.scaleX == 1.0 && res->size.scaleY == 1.0;
     if (direct) {
       PassProgram& last = out_.programs.back();
       last.output = graph::kOutput;

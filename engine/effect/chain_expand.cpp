@@ -155,6 +155,16 @@ class Expander {
                        ", and the input has no 'fallback'"));
       return false;
     }
+    if (ref.kind == SourceKind::intermediate && ref.name == currentOutput_ && index >= i) {
+      // Iteration i itself or a later one: a self-read or a cycle the compiler would report
+      // without saying which index is wrong.
+      errors_.push_back(makeError(ref.loc, "'" + ref.name + "[" + ref.indexExpr + "]' is " +
+                                               std::to_string(index) +
+                                               " at i=" + std::to_string(i) +
+                                               "; a repeated pass reads only its own earlier "
+                                               "iterations (an index below i)"));
+      return false;
+    }
     out->resource = indexed(inst.name + "/" + ref.name, !ref.indexExpr.empty(), index);
     if (ref.kind == SourceKind::history) {
       out->history = true;
@@ -234,6 +244,15 @@ class Expander {
     for (const PassDesc& p : effect.passes) inst.counts[p.output] = repeatCount(inst, p);
     for (const PassDesc& p : effect.passes) {
       const long n = inst.counts[p.output];
+      if (n > kMaxRepeat) {
+        errors_.push_back(makeError(entry.params.count(p.repeat) ? entry.loc : p.loc,
+                                    "pass '" + p.name + "' of '" + instance + "' repeats " +
+                                        std::to_string(n) + " times ('" + p.repeat +
+                                        "'); at most " + std::to_string(kMaxRepeat) +
+                                        " are allowed"));
+        continue;
+      }
+      currentOutput_ = p.output;
       const ShaderSource* src = shader(p);
       for (long i = 0; i < n; ++i) {
         const bool repeated = !p.repeat.empty();
@@ -364,6 +383,7 @@ class Expander {
   Errors errors_;
   std::map<std::string, ShaderSource> shaders_;
   std::vector<std::string> pendingHistory_;
+  std::string currentOutput_;  // the output of the pass being expanded, for self-reads
 };
 
 }  // namespace

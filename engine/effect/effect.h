@@ -86,6 +86,10 @@ struct OutputSize {
 
 enum class PassMode : uint8_t { auto_, compute, fragment };
 
+// The most instances a repeated pass may have: a backstop against a count parameter without a
+// 'max' set to millions.
+inline constexpr int kMaxRepeat = 256;
+
 struct PassDesc {
   std::string name;
   std::string shader;  // path, resolved against the effect file's folder

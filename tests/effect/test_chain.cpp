@@ -168,6 +168,14 @@ TEST_CASE("chain: overrides reach the uniforms; the rest keep their defaults") {
   CHECK(uniform(b, "kernel_weights").array[0] == float(gaussianWeights(1.0)[0]));
 }
 
+TEST_CASE("chain: every file read is listed once, for the file watcher") {
+  const ExpandedChain c = expand("chains/glow.chain.json");
+  const std::string fx = fixture("effects");
+  CHECK(c.files == Names{fixture("chains/glow.chain.json"), fx + "/glow/effect.json",
+                         fx + "/glow/bright.glsl", fx + "/common/luma.glsl",
+                         fx + "/glow/combine.glsl"});
+}
+
 TEST_CASE("chain: repeated passes, index expressions and fallbacks") {
   const ExpandedChain c = expand("chains/everything.chain.json");
   // pyramid with levels 2: down[0..1], up[0..1], combine writing `result`.
@@ -313,4 +321,15 @@ TEST_CASE("chain: the glow example compiles to the plan docs/effect-format.md sh
   CHECK(plan->physicalBytes == 960u * 540 * 8 + 1920u * 1080 * 8);
   CHECK(plan->unaliasedBytes == 2u * 960 * 540 * 8 + 1920u * 1080 * 8);
   CHECK(plan->sceneBuffers == Names{"scene.color"});
+}
+
+TEST_CASE("chain: a last result that is not viewport-sized is copied to output, not resized") {
+  const ExpandedChain c = expand("chains/thumbnail.chain.json");
+  CHECK(passNames(c) == Names{"glow/bright", "glow/combine", "thumbnail/small", "present"});
+  const graph::ResourceDesc& small = resource(c, "thumbnail/small");
+  CHECK(small.size.mode == graph::SizeSpec::Mode::absolute);
+  CHECK(small.size.width == 64);
+  CHECK(pass(c, "present").reads == Names{"thumbnail/small"});
+  CHECK(pass(c, "present").writes == Names{"output"});
+  CHECK(sampler(program(c, "present"), "src").filter == Filter::linear);
 }

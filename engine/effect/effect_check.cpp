@@ -97,10 +97,12 @@ Status checkEffectReferences(const EffectDesc& e) {
           errors.push_back(makeError(ref->loc, "pass '" + p.name + "' reads its own output '" +
                                                    ref->name + "'; read 'history:" + ref->name +
                                                    "' for the previous frame's value"));
-        if (out.repeated && ref->indexExpr.empty() && ref->kind == SourceKind::intermediate)
-          errors.push_back(makeError(
-              ref->loc,
-              "'" + ref->name + "' is repeated; pick an instance: '" + ref->name + "[N-1]'"));
+        // History too: a repeated output has one resource per instance and none without [].
+        if (out.repeated && ref->indexExpr.empty())
+          errors.push_back(
+              makeError(ref->loc, "'" + ref->name + "' is repeated; pick an instance: '" +
+                                      (ref->kind == SourceKind::history ? "history:" : "") +
+                                      ref->name + "[N-1]'"));
         if (!out.repeated && !ref->indexExpr.empty())
           errors.push_back(
               makeError(ref->loc, "'" + ref->name + "' is not repeated; drop the index"));

@@ -61,6 +61,10 @@ Status checkEffectReferences(const EffectDesc& e) {
     if (!p.repeat.empty() && !isIntLiteral(p.repeat) && !numericParam(p.repeat, ParamType::int_))
       errors.push_back(makeError(p.loc, "pass '" + p.name + "' repeats '" + p.repeat +
                                             "', which is neither a count nor an int parameter"));
+    if (isIntLiteral(p.repeat) && (p.repeat.size() > 6 || std::stol(p.repeat) > kMaxRepeat))
+      errors.push_back(makeError(p.loc, "pass '" + p.name + "' repeats " + p.repeat +
+                                            " times; at most " + std::to_string(kMaxRepeat) +
+                                            " are allowed"));
     std::set<std::string> samplers;
     for (const PassInput& in : p.inputs) {
       samplers.insert(in.sampler);

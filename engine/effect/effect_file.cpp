@@ -160,8 +160,10 @@ Result<PassDesc> parsePass(const json::Node& node, const std::string& dir) {
   if (auto r = node.find("repeat")) {
     if (r->value().is_number_integer())
       p.repeat = std::to_string(r->value().get<long>());
+    else if (r->isString())
+      p.repeat = r->value().get<std::string>();
     else
-      p.repeat = c.take(json::get<std::string>(*r)).value_or("");
+      c.add(json::typeError(*r, "an integer or the name of an int parameter"));
   }
   if (auto m = node.find("mode"))
     if (auto v = c.take(json::getChoice(*m, kModes, "mode"))) p.mode = PassMode(*v);

@@ -219,12 +219,21 @@ Result<EffectDesc> parseEffect(const json::Document& doc, const std::string& exp
       td.loc = t.keyLoc();
       if (!c.check(json::expectObject(t))) continue;
       c.check(json::checkKeys(t, kTextureKeys, "texture '" + td.name + "'"));
-      if (auto f = t.find("file"))
-        td.file = resolve(e.dir, c.take(json::get<std::string>(*f)).value_or(""));
-      if (auto p = t.find("param")) td.param = c.take(json::get<std::string>(*p)).value_or("");
-      td.srgb = c.take(json::getOr<bool>(t, "srgb", false)).value_or(false);
-      if (td.file.empty() == td.param.empty())
+      const auto f = t.find("file"), p = t.find("param");
+      if (f && p) {
+        c.add(p->keyError("texture '" + td.name + "' needs exactly one of 'file' or 'param'"));
+      } else if (!f && !p) {
         c.add(t.error("texture '" + td.name + "' needs exactly one of 'file' or 'param'"));
+      }
+      if (f)
+        if (auto file = c.take(json::get<std::string>(*f))) {
+          td.file = resolve(e.dir, *file);
+          // Found now, at its line, rather than by the executor with no location.
+          if (!fs::is_regular_file(td.file))
+            c.add(f->error("texture file '" + td.file + "' not found"));
+        }
+      if (p) td.param = c.take(json::get<std::string>(*p)).value_or("");
+      td.srgb = c.take(json::getOr<bool>(t, "srgb", false)).value_or(false);
       td.lut3d = fs::path(td.file).extension() == ".cube";
       e.textures.push_back(td);
     }

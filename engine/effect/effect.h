@@ -82,6 +82,7 @@ struct OutputSize {
   double scaleX = 1.0, scaleY = 1.0;
   int width = 0, height = 0;
   std::string ofSampler;  // relative: the pass input whose texture gives the base size
+  SourceLoc ofLoc;        // where 'of' is written, for errors about it
 };
 
 enum class PassMode : uint8_t { auto_, compute, fragment };
@@ -134,6 +135,7 @@ struct EffectDesc {
   int footprint = 0;             // how far (in pixels) outside a region the effect reads; for masks
   std::string footprintParam;    // optional: a parameter scaling the footprint (e.g. sigma * 3)
   double footprintScale = 0.0;
+  SourceLoc footprintLoc;  // the 'footprint' parameter's value, for errors about it
 
   [[nodiscard]] const ParamDesc* findParam(const std::string& n) const;
 };

@@ -141,7 +141,7 @@ Status checkEffectReferences(const EffectDesc& e) {
                                              "' is not a float parameter"));
   if (!e.footprintParam.empty() && !numericParam(e.footprintParam, ParamType::float_) &&
       !numericParam(e.footprintParam, ParamType::int_))
-    errors.push_back(makeError({e.file, 0, 0}, "footprint parameter '" + e.footprintParam +
+    errors.push_back(makeError(e.footprintLoc, "footprint parameter '" + e.footprintParam +
                                                    "' is not a float or int parameter"));
 
   for (size_t k = 0; k < e.passes.size(); ++k) {
@@ -202,10 +202,21 @@ Status checkEffectReferences(const EffectDesc& e) {
               makeError(ref->loc, "'" + ref->name + "' is not repeated; drop the index"));
       }
     }
-    if (p.size.mode == graph::SizeSpec::Mode::relative && !samplers.count(p.size.ofSampler))
-      errors.push_back(makeError(p.loc, "pass '" + p.name + "' sizes its output from '" +
-                                            p.size.ofSampler +
-                                            "', which is not one of its inputs"));
+    if (p.size.mode == graph::SizeSpec::Mode::relative) {
+      const PassInput* of = nullptr;
+      for (const PassInput& in : p.inputs)
+        if (in.sampler == p.size.ofSampler) of = &in;
+      if (!of)
+        errors.push_back(makeError(
+            p.size.ofLoc, "pass '" + p.name + "' sizes its output from '" + p.size.ofSampler +
+                              "', which is not one of its inputs" +
+                              didYouMean(p.size.ofSampler, std::vector<std::string>(
+                                                               samplers.begin(), samplers.end()))));
+      else if (of->ref.kind == SourceKind::texture)
+        errors.push_back(makeError(p.size.ofLoc, "pass '" + p.name + "' sizes its output from '" +
+                                                     p.size.ofSampler +
+                                                     "', which is a texture, not a resource"));
+    }
   }
   if (!errors.empty()) return errors;
   return Ok{};

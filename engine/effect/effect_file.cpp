@@ -130,6 +130,7 @@ Result<OutputSize> parseSize(const json::Node& node) {
     if (auto s = c.take(json::get<std::string>(*of))) {
       size.mode = graph::SizeSpec::Mode::relative;
       size.ofSampler = *s;
+      size.ofLoc = of->loc();
     }
   }
   if (!c.ok()) return c.release();
@@ -251,9 +252,15 @@ Result<EffectDesc> parseEffect(const json::Document& doc, const std::string& exp
     }
   if (auto fp = root.find("footprint"); fp && c.check(json::expectObject(*fp))) {
     c.check(json::checkKeys(*fp, kFootprintKeys, "footprint"));
-    e.footprint = c.take(json::getOr<int>(*fp, "pixels", 0)).value_or(0);
-    e.footprintParam = c.take(json::getOr<std::string>(*fp, "param", "")).value_or("");
+    if (auto px = fp->find("pixels"))
+      e.footprint = c.take(json::getInt(*px, 0, graph::kMaxTextureSide)).value_or(0);
+    if (auto p = fp->find("param")) {
+      e.footprintParam = c.take(json::get<std::string>(*p)).value_or("");
+      e.footprintLoc = p->loc();
+    }
     e.footprintScale = c.take(json::getOr<double>(*fp, "scale", 1.0)).value_or(1.0);
+    if (e.footprintScale < 0)
+      c.add(fp->find("scale")->error("footprint 'scale' must be at least 0"));
   }
   if (auto passes = c.take(json::require(root, "passes", "effect"))) {
     if (c.check(json::expectArray(*passes))) {

@@ -33,7 +33,8 @@ Result<ChainEntry> parseEntry(const json::Node& node) {
   if (auto params = node.find("params"); params && c.check(json::expectObject(*params)))
     e.paramNodes = params->children();
   if (e.name.find_first_of("/[]#") != std::string::npos)
-    c.add(node.find("name")->error("instance names may not contain '/', '[', ']' or '#'"));
+    c.add(node.find("name")->error("instance name '" + e.name +
+                                   "' may not contain '/', '[', ']' or '#'"));
   if (!c.ok()) return c.release();
   return e;
 }

@@ -87,7 +87,7 @@ Result<PassInput> parseInput(const json::Node& node) {
     return in;
   }
   json::Collector c;
-  if (!c.check(json::expectObject(node))) return c.release();
+  if (!node.isObject()) return json::typeError(node, "a string or an object");
   c.check(json::checkKeys(node, kInputKeys, "input '" + in.sampler + "'"));
   if (auto from = c.take(json::require(node, "from", "input '" + in.sampler + "'")))
     if (auto ref = c.take(parseRefText(*from))) in.ref = *ref;
@@ -176,8 +176,13 @@ Result<PassDesc> parsePass(const json::Node& node, const std::string& dir) {
   if (auto defs = node.find("defines")) {
     if (c.check(json::expectObject(*defs)))
       for (const json::Node& d : defs->children()) {
-        std::string value = d.value().is_number() ? d.value().dump() : "";
-        if (value.empty()) value = c.take(json::get<std::string>(d)).value_or("");
+        std::string value;
+        if (d.value().is_number())
+          value = d.value().dump();
+        else if (d.isString())
+          value = d.value().get<std::string>();
+        else
+          c.add(json::typeError(d, "a string or a number"));
         p.defines.emplace_back(d.key(), value);
       }
   }
@@ -247,7 +252,9 @@ Result<EffectDesc> parseEffect(const json::Document& doc, const std::string& exp
       c.check(json::checkKeys(u, kComputedKeys, "computed uniform '" + cu.name + "'"));
       if (auto f = c.take(json::require(u, "function", "computed uniform '" + cu.name + "'")))
         c.take(json::getChoice(*f, {"gaussian"}, "function"));
-      cu.sigmaParam = c.take(json::getRequired<std::string>(u, "sigma", cu.name)).value_or("");
+      cu.sigmaParam =
+          c.take(json::getRequired<std::string>(u, "sigma", "computed uniform '" + cu.name + "'"))
+              .value_or("");
       e.computed.push_back(cu);
     }
   if (auto fp = root.find("footprint"); fp && c.check(json::expectObject(*fp))) {

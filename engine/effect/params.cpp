@@ -86,11 +86,15 @@ Result<ParamValue> parseParamValue(const json::Node& node, const ParamDesc& desc
       return out;
     }
     case ParamType::enum_: {
-      std::vector<std::string_view> choices(desc.choices.begin(), desc.choices.end());
-      auto v = json::getChoice(node, choices, "choice for '" + desc.name + "'");
+      auto v = json::get<std::string>(node);
       if (!v) return v.errors();
-      out.v[0] = v.value();
-      return out;
+      for (size_t k = 0; k < desc.choices.size(); ++k)
+        if (desc.choices[k] == v.value()) return out.v[0] = double(k), out;
+      // Not getChoice(): its "unknown WHAT 'x'" cannot say which parameter the choice is for.
+      std::vector<std::string_view> choices(desc.choices.begin(), desc.choices.end());
+      const std::string hint = didYouMean(v.value(), choices);
+      return node.error("unknown choice '" + v.value() + "' for '" + desc.name + "'" +
+                        (hint.empty() ? "; expected one of " + quotedList(choices) : hint));
     }
     case ParamType::file: {
       auto v = json::get<std::string>(node);

@@ -192,10 +192,10 @@ TEST_CASE("params: enum values by name, with a suggestion for near misses") {
   REQUIRE(v.ok());
   CHECK(v->v[0] == 1);
   CHECK(errorStrings(val(e, R"("aces_hil")")) ==
-        std::vector<std::string>{"chains/c.json:1:7: error: unknown choice for 'p' 'aces_hil'; "
+        std::vector<std::string>{"chains/c.json:1:7: error: unknown choice 'aces_hil' for 'p'; "
                                  "did you mean 'aces_hill'?"});
   CHECK(errorStrings(val(e, R"("filmic")")) ==
-        std::vector<std::string>{"chains/c.json:1:7: error: unknown choice for 'p' 'filmic'; "
+        std::vector<std::string>{"chains/c.json:1:7: error: unknown choice 'filmic' for 'p'; "
                                  "expected one of 'reinhard', 'aces_hill', 'agx'"});
   CHECK(errorStrings(val(e, "1")) ==
         std::vector<std::string>{

@@ -132,3 +132,33 @@ TEST_CASE("tint_gradient: 1x1 and odd sizes") {
     checkFrames(p, fx::test::noiseImage(w, h, 33, 0.0f, 1.0f), 3, 1e-5);
   }
 }
+
+TEST_CASE("tint_gradient: the HSL reference round-trips and is continuous (CPU only)") {
+  // The GPU is compared against this formula, so check the formula itself: RGB -> HSL -> RGB
+  // is the identity on [0, 1]^3 (greys included), and known colours land on known hues.
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  double worst = 0;
+  for (int k = 0; k < 20000; ++k) {
+    fx::ref::Rgb c = {u(rng), u(rng), u(rng)};
+    if (k % 4 == 0) c[1] = c[2] = c[0];  // greys
+    const fx::ref::Rgb back = fx::ref::hslToRgb(fx::ref::rgbToHsl(c));
+    for (size_t i = 0; i < 3; ++i) worst = std::max(worst, std::abs(back[i] - c[i]));
+  }
+  CHECK(worst < 1e-12);
+  CHECK(fx::ref::rgbToHsl({1, 0, 0})[0] == 0.0);
+  CHECK(fx::ref::rgbToHsl({0, 1, 0})[0] == 120.0);
+  CHECK(fx::ref::rgbToHsl({0, 0, 1})[0] == 240.0);
+  CHECK(fx::ref::rgbToHsl({1, 0, 1})[0] == 300.0);
+  const fx::ref::Rgb grey = fx::ref::rgbToHsl({0.3, 0.3, 0.3});
+  CHECK(grey[0] == 0.0);
+  CHECK(grey[1] == 0.0);
+  CHECK(grey[2] == doctest::Approx(0.3));
+  // Advancing red's hue by 120 degrees gives green; by 360 gives red again.
+  const fx::ref::Rgb g = fx::ref::advanceHue({1, 0, 0}, 120.0);
+  CHECK(g[0] == doctest::Approx(0.0));
+  CHECK(g[1] == doctest::Approx(1.0));
+  CHECK(fx::ref::advanceHue({1, 0, 0}, 360.0)[0] == doctest::Approx(1.0));
+  CHECK(fx::ref::wrapHue(-30.0) == 330.0);
+  CHECK(fx::ref::wrapHue(720.0) == 0.0);
+}

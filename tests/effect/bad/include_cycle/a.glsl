@@ -1,0 +1,2 @@
+#include "one.glsl"
+vec4 effect(vec2 uv, ivec2 pixel) { return fx_sample(src, uv); }

@@ -1,0 +1,2 @@
+// one includes two
+#include "two.glsl"

@@ -1,0 +1,3 @@
+// two includes one
+
+    #include "one.glsl"

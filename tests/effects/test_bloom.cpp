@@ -147,8 +147,9 @@ TEST_CASE("bloom: a flat image above the threshold adds exactly intensity * its 
 }
 
 TEST_CASE("bloom: NaN, Inf, 1e6 and 70000 pixels do not spread") {
-  // The threshold pass maps non-finite values to 0 and clamps to 65504, so no intermediate holds
-  // Inf or NaN (rgba16f would turn 70000 into Inf). The bad pixels themselves pass through the
+  // The threshold pass maps non-finite values to 0 and clamps to [0, 65504], so no intermediate
+  // holds Inf or NaN (an rgba16f store of 70000 overflows: Inf, or 65504 where it truncates), and
+  // one NaN cannot poison a whole pyramid level. The bad pixels themselves pass through the
   // combine unchanged (plus bloom): NaN stays NaN, Inf stays Inf, 1e6 becomes 1e6 + bloom.
   const float nan = std::numeric_limits<float>::quiet_NaN();
   const float inf = std::numeric_limits<float>::infinity();

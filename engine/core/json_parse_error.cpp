@@ -42,8 +42,12 @@ std::string detailOf(const std::string& what) {
   // "; last read: '<token>'" repeats the text badly (escaped, often truncated); drop it.
   const size_t lastRead = s.find("; last read: '");
   if (lastRead != std::string::npos) {
+    // What the parser expected next only helps when the token itself was fine; a broken string
+    // or number is the whole problem.
     const size_t expected = s.find("'; expected ", lastRead);
-    s = s.substr(0, lastRead) + (expected == std::string::npos ? "" : s.substr(expected + 1));
+    const bool badToken = startsWith(s, "invalid string") || startsWith(s, "invalid number");
+    s = s.substr(0, lastRead) +
+        (expected == std::string::npos || badToken ? "" : s.substr(expected + 1));
   }
   replaceAll(s, "; expected string literal", "; expected a key in double quotes");
   replaceAll(s, "'[', '{', or a literal", "a value");

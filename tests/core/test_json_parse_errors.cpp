@@ -103,3 +103,11 @@ TEST_CASE("json errors: parseErrorAt strips nlohmann's prefix") {
         "p.json:1:4: error: unexpected ']'; expected a value (JSON does not allow a "
         "trailing comma)");
 }
+
+TEST_CASE("json errors: a broken string or number in a key position says only what is broken") {
+  CHECK(parseError("{\"a\": 1, \"b\\x\": 2}") ==
+        "f.json:1:13: error: invalid string: forbidden character after backslash");
+  CHECK(parseError("{\"a\": 1.}") == "f.json:1:9: error: invalid number; expected digit after '.'");
+  CHECK(parseError("{a: 1}") ==
+        "f.json:1:2: error: invalid literal 'a'; expected a key in double quotes");
+}

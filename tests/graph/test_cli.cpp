@@ -163,11 +163,14 @@ TEST_CASE("cli: bad input exits 1 with file:line:col errors") {
   CHECK(r.out.empty());
 }
 
-TEST_CASE("cli: chain files are recognised but not planned yet") {
-  const std::string chain = write("c.chain.json", R"({"effects": [{"effect": "bloom"}]})");
-  const CliRun r = fxgraph("plan " + chain);
+TEST_CASE("cli: chain files are recognised by content and planned through the chain loader") {
+  const std::string chain = write("c.json", "{\"effects\": [\n  {\"effect\": \"blomm\"}]}");
+  CliRun r = fxgraph("plan " + chain);
   CHECK(r.code == 1);
-  CHECK(contains(r.err, chain + ":1:1: error: chain files cannot be planned yet"));
+  CHECK(r.err.rfind(chain + ":2:3: error: unknown effect 'blomm'", 0) == 0);
+  r = fxgraph("plan " + write("ok.chain.json", R"({"effects": [{"effect": "bloom"}]})"));
+  CHECK(r.code == 0);
+  CHECK(r.out.rfind("plan 1920x1080: ", 0) == 0);
 }
 
 TEST_CASE("cli: --check against a golden plan") {

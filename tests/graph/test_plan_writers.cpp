@@ -1,4 +1,4 @@
-// Plan writers (JSON, DOT, text) and the plan diff, on plans built by hand.
+// Plan writers (JSON, DOT, text) on plans built by hand.
 #include <doctest/doctest.h>
 
 #include <string>
@@ -9,76 +9,15 @@
 #include "engine/graph/plan_dot.h"
 #include "engine/graph/plan_json.h"
 #include "engine/graph/plan_text.h"
-#include "tests/graph/graph_builder.h"  // prints string lists in failed checks
+#include "tests/graph/plan_samples.h"
 
 using namespace fx::graph;
 using fx::json::Value;
 
+using fx::graph::test::planPass;
+using fx::graph::test::samplePlan;
+
 namespace {
-
-PlanResource resource(const char* name, Format f, int w, int h, int physical, int first, int last) {
-  PlanResource r;
-  r.name = name;
-  r.format = f;
-  r.width = w;
-  r.height = h;
-  r.physical = physical;
-  r.first = first;
-  r.last = last;
-  return r;
-}
-
-PlanPass pass(const char* name, const char* effect, std::vector<int> reads,
-              std::vector<int> writes) {
-  PlanPass p;
-  p.name = name;
-  p.effect = effect;
-  p.reads = std::move(reads);
-  p.writes = std::move(writes);
-  return p;
-}
-
-// bright -> taa (reads its own history) -> output; a culled debug branch; a side-effect readback.
-Plan samplePlan() {
-  Plan plan;
-  plan.width = 64;
-  plan.height = 32;
-  plan.resources.push_back(resource("scene.color", Format::rgba16f, 64, 32, -1, 0, 2));
-  plan.resources.back().imported = true;
-  plan.resources.push_back(resource("half", Format::rgba16f, 32, 16, 0, 0, 1));
-  plan.resources.push_back(resource("taa", Format::rgba16f, 64, 32, 1, 1, 1));
-  plan.resources.back().history = true;
-  plan.resources.push_back(resource("output", Format::rgba8, 64, 32, -1, 1, 3));
-  plan.resources.back().imported = true;
-  plan.resources.push_back(resource("dead \"x\"", Format::r8, 64, 32, -1, -1, -1));
-  plan.resources.back().culled = true;
-
-  plan.passes.push_back(pass("bright", "bloom", {0}, {1}));
-  plan.passes.push_back(pass("taa", "taa", {1, 2}, {2, 3}));
-  plan.passes.push_back(pass("debug", "", {0}, {4}));
-  plan.passes.back().culled = true;
-  plan.passes.push_back(pass("readback", "", {3}, {}));
-  plan.passes.back().sideEffect = true;
-
-  PhysicalTexture t0;
-  t0.id = 0;
-  t0.width = 32;
-  t0.height = 16;
-  t0.bytes = 4096;
-  t0.resources = {1};
-  PhysicalTexture t1;
-  t1.id = 1;
-  t1.width = 64;
-  t1.height = 32;
-  t1.bytes = 32768;
-  t1.history = true;
-  t1.resources = {2};
-  plan.physical = {t0, t1};
-  plan.physicalBytes = 36864;
-  plan.unaliasedBytes = 45056;
-  plan.sceneBuffers = {"scene.color"};
-  return plan;
-}
 
 std::vector<std::string> diff(const Value& expected, const Value& actual) {
   return diffPlanJson(expected, actual);
@@ -229,7 +168,7 @@ TEST_CASE("plan json: an empty plan and bad indices") {
 }
 )");
   Plan broken;
-  broken.passes.push_back(pass("p", "", {7}, {}));
+  broken.passes.push_back(planPass("p", "", {7}, {}));
   CHECK(planToJson(broken)["passes"][0]["reads"][0] == "<bad resource 7>");
 }
 
@@ -324,68 +263,4 @@ TEST_CASE("plan text: byte sizes") {
   CHECK(humanBytes(1024) == "1.0 KiB");
   CHECK(humanBytes(8294400) == "7.9 MiB");
   CHECK(humanBytes(uint64_t(3) << 30) == "3.0 GiB");
-}
-
-TEST_CASE("plan diff: equal plans, and key order does not matter") {
-  const Value plan = planToJson(samplePlan());
-  CHECK(diff(plan, plan).empty());
-  Value reordered = Value::parse(R"({"memory": {"unaliased_bytes": 1, "physical_bytes": 2}})");
-  CHECK(diff(Value::parse(R"({"memory": {"physical_bytes": 2, "unaliased_bytes": 1}})"), reordered)
-            .empty());
-}
-
-TEST_CASE("plan diff: field changes name the pass or resource") {
-  Plan changed = samplePlan();
-  changed.passes[2].culled = false;
-  changed.passes[1].reads = {1};
-  changed.resources[1].physical = -1;
-  changed.resources[4].physical = 0;
-  changed.physicalBytes = 40960;
-  changed.width = 128;
-  CHECK(diff(planToJson(samplePlan()), planToJson(changed)) ==
-        std::vector<std::string>{
-            "size: expected [64,32], got [128,32]",
-            "passes[1] \"taa\": reads: expected [\"half\",\"taa\"], got [\"half\"]",
-            "passes[2] \"debug\": culled: expected true, got false",
-            "resources[1] \"half\": missing key \"physical\" (expected 0)",
-            "resources[4] \"dead \"x\"\": unexpected key \"physical\" (got 0)",
-            "memory.physical_bytes: expected 36864, got 40960",
-        });
-}
-
-TEST_CASE("plan diff: passes matched by name report insertions, removals and order") {
-  Plan changed = samplePlan();
-  std::swap(changed.passes[0], changed.passes[1]);
-  changed.passes.erase(changed.passes.begin() + 2);  // debug
-  changed.passes.push_back(pass("extra", "", {}, {}));
-  CHECK(diff(planToJson(samplePlan()), planToJson(changed)) ==
-        std::vector<std::string>{
-            "passes: missing \"debug\" (expected at [2])",
-            "passes: unexpected \"extra\" at [3]",
-            "passes: order differs: expected bright, taa, readback; got taa, bright, readback",
-        });
-}
-
-TEST_CASE("plan diff: arrays without names compare by position") {
-  Plan changed = samplePlan();
-  changed.physical[1].bytes = 65536;
-  changed.physical.pop_back();
-  CHECK(diff(planToJson(samplePlan()), planToJson(changed)) ==
-        std::vector<std::string>{"physical: expected 2 elements, got 1"});
-  changed = samplePlan();
-  changed.physical[1].bytes = 65536;
-  changed.physical[0].resources = {1, 2};
-  CHECK(
-      diff(planToJson(samplePlan()), planToJson(changed)) ==
-      std::vector<std::string>{"physical[0].resources: expected [\"half\"], got [\"half\",\"taa\"]",
-                               "physical[1].bytes: expected 32768, got 65536"});
-}
-
-TEST_CASE("plan diff: type changes and top-level keys") {
-  CHECK(
-      diff(Value::parse(R"({"a": 1, "b": [1]})"), Value::parse(R"({"a": "1", "c": 2, "b": {}})")) ==
-      std::vector<std::string>{"a: expected 1, got \"1\"", "b: expected [1], got {}",
-                               "plan: unexpected key \"c\" (got 2)"});
-  CHECK(diff(Value::parse("[]"), Value::parse("{}")) ==
-        std::vector<std::string>{"plan: expected [], got {}"});
 }

@@ -1,0 +1,26 @@
+#!/usr/bin/env bash
+# GPU benchmarks on the device machine (docs/benchmarks.md). Run from the repo root there, with
+# the headless GL user-space libraries in .gl/ (see the device notes) and the light binary in
+# build-gpu/ (Release, -static-libstdc++ -static-libgcc, so it needs only libc and libEGL).
+set -uo pipefail
+for f in .gl/*.deb; do dpkg -x "$f" /; done
+ldconfig
+if [ -f /usr/local/nvidia/share/glvnd/egl_vendor.d/10_nvidia.json ]; then
+  export __EGL_VENDOR_LIBRARY_FILENAMES=/usr/local/nvidia/share/glvnd/egl_vendor.d/10_nvidia.json
+fi
+out=${OUT:-out}
+mkdir -p "$out"
+fx=build-gpu/tools/fxgraph
+nvidia-smi --query-gpu=name,driver_version,clocks.sm,clocks.mem --format=csv || true
+date -u
+frames=${FRAMES:-100}
+for size in 1920x1080 3840x2160; do
+  $fx bench assets/chains/default.json --size $size --frames "$frames" --baselines \
+    --json > "$out/default_$size.json" && echo "default $size ok"
+done
+for c in gaussian_sigma4 bloom pointwise5; do
+  $fx bench assets/chains/bench/$c.json --size 3840x2160 --frames "$frames" --baselines \
+    --json > "$out/${c}_3840x2160.json" && echo "$c ok"
+done
+# The human-readable tables last, so they end up in the reply's tail.
+$fx bench assets/chains/default.json --size 3840x2160 --frames "$frames" --baselines

@@ -11,6 +11,8 @@ packages=(
   doctest-dev libcli11-dev libbenchmark-dev python3-glad
   # GL at run time: glvnd's EGL/GL and Mesa (llvmpipe) for headless rendering
   libegl1 libgl1 libegl-mesa0 libgl1-mesa-dri glslang-tools
+  # the effect tests validate effect and chain files against docs/schemas/ with Debian's python3
+  python3-jsonschema
   # the viewer tests open real windows under Xvfb
   xvfb xauth x11-utils
 )

@@ -6,6 +6,7 @@
 
 #include "engine/effect/gaussian.h"
 #include "engine/graph/plan.h"
+#include "engine/graph/plan_text.h"
 #include "tests/effect/effect_test_util.h"
 
 using namespace fx;
@@ -332,4 +333,32 @@ TEST_CASE("chain: a last result that is not viewport-sized is copied to output, 
   CHECK(pass(c, "present").reads == Names{"thumbnail/small"});
   CHECK(pass(c, "present").writes == Names{"output"});
   CHECK(sampler(program(c, "present"), "src").filter == Filter::linear);
+}
+
+TEST_CASE("chain: docs/effect-format.md shows the glow example's files verbatim") {
+  auto md = json::readTextFile(std::string(FXGRAPH_SOURCE_DIR) + "/docs/effect-format.md");
+  REQUIRE_MESSAGE(md.ok(), errorText(md));
+  for (const char* rel :
+       {"effects/glow/effect.json", "effects/glow/bright.glsl", "effects/common/luma.glsl",
+        "effects/glow/combine.glsl", "chains/glow.chain.json"}) {
+    CAPTURE(rel);
+    auto text = json::readTextFile(fixture(rel));
+    REQUIRE(text.ok());
+    const std::string fence = rel[std::string(rel).size() - 1] == 'l' ? "```glsl\n" : "```json\n";
+    CHECK(md->find(fence + text.value() + "```\n") != std::string::npos);
+  }
+}
+
+TEST_CASE("chain: docs/effect-format.md shows the glow example's plan as fxgraph plan prints it") {
+  auto md = json::readTextFile(std::string(FXGRAPH_SOURCE_DIR) + "/docs/effect-format.md");
+  REQUIRE(md.ok());
+  const std::string intro =
+      "`fxgraph plan tests/effect/fixtures/chains/glow.chain.json` prints:\n\n```\n";
+  const size_t start = md->find(intro);
+  REQUIRE(start != std::string::npos);
+  const size_t body = start + intro.size();
+  const std::string shown = md->substr(body, md->find("```\n", body) - body);
+  auto plan = graph::compile(expand("chains/glow.chain.json").graph);
+  REQUIRE_MESSAGE(plan.ok(), errorText(plan));
+  CHECK(shown == graph::planToText(plan.value()));
 }

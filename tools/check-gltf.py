@@ -403,6 +403,8 @@ class Checker:
                         if idx.size and idx.max() >= nverts:
                             self.err(where + ": index %d >= vertex count %d" % (idx.max(), nverts))
                             idx = None
+                if "indices" in p and idx is None:
+                    continue        # already reported, or the index data is unreadable
                 if mode == 4:
                     n = idx.size if idx is not None else nverts
                     if n % 3:
@@ -610,6 +612,9 @@ class Checker:
         if not masks:
             return
         plane = None
+        if len(wall) == 0 or any(len(t) == 0 for t, _ in masks.values()):
+            self.err("%s or one of its masks has no readable triangles" % wname)
+            return
         for name, (tris, _) in masks.items():
             gn = np.cross(tris[:, 1] - tris[:, 0], tris[:, 2] - tris[:, 0])
             nrm = gn.sum(axis=0)

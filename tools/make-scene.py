@@ -50,9 +50,9 @@ PART_X1 = -1.0              # partition's free end
 WINDOW_C, WINDOW_S = (-3.0, 2.0), 1.4           # square opening centre (x, y) and side
 
 FAR_Z = -11.0               # far wall front face
-CIRCLE_C, CIRCLE_R, CIRCLE_N = (-0.55, 2.05), 0.72, 48
-TRI_C, TRI_S = (1.55, 1.95), 1.75               # equilateral, apex up; centroid and side
-L_ORIGIN, L_W, L_H, L_BAR = (2.95, 1.15), 1.45, 1.75, 0.55   # lower-left corner, size, bar width
+CIRCLE_C, CIRCLE_R, CIRCLE_N = (-0.75, 2.05), 0.8, 48
+TRI_C, TRI_S = (1.35, 1.9), 1.9                 # equilateral, apex up; centroid and side
+L_ORIGIN, L_W, L_H, L_BAR = (2.85, 1.1), 1.55, 1.9, 0.6     # lower-left corner, size, bar width
 
 CAM_POS = (1.35, 1.75, 3.3)
 CAM_TARGET = (-0.05, 1.55, -8.0)
@@ -599,6 +599,8 @@ def build():
     M["pillar"] = b.material("pillar_concrete", (0.55, 0.55, 0.53, 1), 0.0, 0.85)
     M["backdrop"] = b.material("neon_backdrop", (0.02, 0.02, 0.02, 1), 0.0, 0.9,
                                emissive=(1, 1, 1), strength=6.0, emissive_tex=tex_neon)
+    M["poster"] = b.material("neon_poster", (0.02, 0.02, 0.02, 1), 0.0, 0.9,
+                             emissive=(1, 1, 1), strength=3.0, emissive_tex=tex_neon)
     M["strip"] = b.material("ceiling_strip_warm", (1, 1, 1, 1), 0.0, 0.5,
                             emissive=(1.0, 0.86, 0.66), strength=8.0)
     M["panel_cyan"] = b.material("panel_cyan", (0.1, 0.1, 0.1, 1), 0.0, 0.5,
@@ -691,15 +693,18 @@ def build():
     # emitters (HDR): ceiling strips, a cyan panel behind the partition, a red neon on the right
     for i, x in enumerate((-2.6, 2.6)):
         roots.append(box("ceiling_strip_%d" % i, "strip", (x, ROOM_Y1 - 0.03, -3.5), (0.16, 0.05, 12.0)))
-    roots.append(box("panel_cyan", "panel_cyan", (ROOM_X0 + 0.03, 1.9, -8.3), (0.04, 1.1, 2.2)))
+    roots.append(box("panel_cyan", "panel_cyan", (ROOM_X0 + 0.03, 1.9, -9.6), (0.04, 1.1, 2.0)))
     roots.append(box("neon_red", "neon_red", (ROOM_X1 - 0.04, 2.6, -5.0), (0.06, 0.08, 5.0)))
     roots.append(sphere("orb_near", "orb_orange", (-0.55, 1.15, 0.6), 0.07))
+    roots.append(box("poster_behind_window", "poster", (-3.2, 2.0, FAR_Z + 0.015), (1.2, 0.6, 0.02)))
     roots.append(sphere("orb_far", "orb_magenta", (4.1, 3.05, -9.6), 0.12))
 
     # objects spread in depth (distances from the default camera roughly 2.5 m to 14 m)
-    roots.append(sphere("sphere_red_near", "red", (2.05, 0.32, 1.0), 0.32))
-    roots.append(box("box_tiled", "tiles_box", (-1.35, 0.3, -0.2), (0.6, 0.6, 0.6), 30.0))
-    roots.append(sphere("sphere_chrome", "chrome", (0.35, 0.5, -1.8), 0.5))
+    roots.append(box("pedestal_near", "white", (2.45, 0.45, 0.3), (0.4, 0.9, 0.4), 10.0))
+    roots.append(sphere("sphere_red_near", "red", (2.45, 1.08, 0.3), 0.18))
+    roots.append(box("box_tiled", "tiles_box", (-1.6, 0.3, -0.6), (0.6, 0.6, 0.6), 30.0))
+    roots.append(sphere("sphere_tiled", "tiles_box", (0.3, 0.5, -1.8), 0.5))
+    roots.append(sphere("sphere_chrome", "chrome", (1.9, 0.35, -6.0), 0.35))
     roots.append(sphere("sphere_gold", "gold", (3.1, 0.45, -3.6), 0.45))
     roots.append(sphere("sphere_blue", "blue", (-2.9, 0.55, -3.9), 0.55))
     roots.append(box("box_copper", "copper", (3.3, 0.45, -7.6), (0.9, 0.9, 0.9), -20.0))
@@ -707,12 +712,13 @@ def build():
     roots.append(box("box_black", "black", (-0.2, 0.35, -9.9), (0.7, 0.7, 0.7), 15.0))
     roots.append(sphere("sphere_white_far", "white", (3.0, 0.5, -10.2), 0.5))
     # behind the partition (seen through the window) and in the annex (seen through openings)
-    roots.append(sphere("sphere_behind_window", "white", (-3.3, 0.7, -8.0), 0.7))
-    roots.append(box("annex_box", "gold", (0.9, 0.6, -13.2), (1.2, 1.2, 1.2), 35.0))
+    roots.append(box("pedestal_behind_window", "black", (-4.1, 0.55, -8.0), (0.5, 1.1, 0.5)))
+    roots.append(sphere("sphere_behind_window", "white", (-4.1, 1.5, -8.0), 0.4))
+    roots.append(box("annex_column", "white", (1.1, 1.1, -13.0), (0.45, 2.2, 0.45), 45.0))
 
     # animated objects
     mover = box("mover", "mover", (-0.6, 1.0, -3.0), (0.5, 0.5, 0.5))
-    bouncer = sphere("bouncer", "bouncer", (2.2, 0.3, -6.0), 0.3)
+    bouncer = sphere("bouncer", "bouncer", (3.9, 0.3, -2.5), 0.3)
     hopper = sphere("hopper", "orb_green", (-0.2, 3.2, -4.0), 0.09)
     roots += [mover, bouncer, hopper]
 
@@ -738,8 +744,8 @@ def build():
     c1 = b.camera("openings_front", 0.7)
     eye1 = (1.5, 2.0, -3.0)
     roots.append(b.node("camera_openings", t=eye1, r=look_at_quat(eye1, (1.5, 2.0, -20.0)), camera=c1))
-    c2 = b.camera("window_front", 0.7)
-    eye2 = (WINDOW_C[0], WINDOW_C[1], 0.0)
+    c2 = b.camera("window_front", 0.6)
+    eye2 = (WINDOW_C[0], WINDOW_C[1], 0.5)
     roots.append(b.node("camera_window", t=eye2, r=look_at_quat(eye2, (WINDOW_C[0], WINDOW_C[1], -20.0)),
                         camera=c2))
     # the default camera comes first in "cameras" and is the first camera node in the scene
@@ -770,9 +776,9 @@ def build():
         if np.dot(quats[k], quats[k - 1]) < 0:
             quats[k] = [-v for v in quats[k]]
     channel(mover, "rotation", times, quats, "LINEAR", "VEC4")
-    # bouncer: CUBICSPLINE translation, two parabolic bounces per period (0.3 m .. 1.5 m)
-    h, y0 = 1.2, 0.3
-    bx, bz = 2.2, -6.0
+    # bouncer: CUBICSPLINE translation, two parabolic bounces per period (0.3 m .. 1.3 m)
+    h, y0 = 1.0, 0.3
+    bx, bz = 3.9, -2.5
     vel = 2.0 * h / (T / 4)     # dy/dt at the floor for a parabola peaking after T/4
     ct = [0.0, T / 4, T / 2, 3 * T / 4, T]
     cv = []

@@ -59,9 +59,9 @@ struct Stages {
               double scale = 0;
               const Rgb o = fx::ref::colorGrade(p, px, &scale);
               // Incoming error, amplified by at most ~3 (contrast, saturation, the LUT's slopes);
-              // fp32 of the pixel's scale; the LUT filter bound of warm_33 (1.55e-4, see
+              // fp32 of the pixel's scale; the LUT filter bound of warm_33 (3.1e-4, see
               // test_color_grade.cpp) through the EOTF's slope (<= 2.4/1.055) and the strength.
-              *err = 3.0 * *err + 1e-5 * std::max(scale, 0.1) + 2.4 / 1.055 * 1.55e-4 * 0.75;
+              *err = 3.0 * *err + 1e-5 * std::max(scale, 0.1) + 2.4 / 1.055 * 3.1e-4 * 0.75;
               return o;
             }};
   }
@@ -213,16 +213,17 @@ TEST_CASE("chains: the same effect twice (negative and negative#2, tint twice, t
     for (PassMode mode : kModes) {
       auto r = fx::test::renderChain(chain.value(), input, mode);
       REQUIRE_MESSAGE(r.ok(), fx::errorText(r));
-      // Filter bounds (test_color_grade.cpp's derivation): warm_33 ~1.55e-4 per channel, then
-      // the second LUT's slopes (<= 0.5 * 2 * 2 = 2 per unit along r, 1 along g, 0.25 along b)
-      // carry it, plus its own bound of 2^-8 times its largest lattice steps (<= 1.5 * 0.75).
+      // Filter bounds (test_color_grade.cpp's derivation): warm_33's ~3.1e-4 per channel,
+      // carried by the second LUT's slopes (d(0.5 r^2)/dr <= 2, 1 along g, 0.25 along b), plus
+      // the second LUT's own 2^-7 times its largest lattice step (0.5 * (2^2 - 1.25^2) = 1.22,
+      // along r), rounded up to 3 * 1.125 * 2^-7.
       const auto w =
           fx::test::worstOf(r->output, 3, [&](int x, int y, int c, double g, double* ref) {
             const float* px = r->input.pixel(x, y);
             const Rgb mid = fx::ref::colorGrade(a, px);
             const float midf[3] = {float(mid[0]), float(mid[1]), float(mid[2])};
             *ref = fx::ref::colorGrade(b, midf)[size_t(c)];
-            return std::abs(g - *ref) / (2.0 * 1.55e-4 + 3.0 * std::ldexp(1.125, -8) + 1e-5);
+            return std::abs(g - *ref) / (2.0 * 3.1e-4 + 3.0 * std::ldexp(1.125, -7) + 1e-5);
           });
       CHECK_MESSAGE(w.err <= 1.0, w.str());
       if (fx::test::isLlvmpipe()) {  // fp32 filter weights there: fp32 accuracy

@@ -51,10 +51,13 @@ fx::effect::CubeLut loadLut(const std::string& path) {
   return std::move(lut.value());
 }
 
-// Bound on |GPU - sampleCube| from the filter's weight quantisation. A trilinear result is
+// Bound on |GPU - sampleCube| from the filter's fixed-point arithmetic. A trilinear result is
 // affine in each axis' weight, so an error q in that weight moves the result by at most q times
-// the largest step of the channel between lattice neighbours along that axis. With 8 fractional
-// bits q <= 2^-8 (truncation; 2^-9 when rounded), summed over the three axes.
+// the largest step of the channel between lattice neighbours along that axis; summed over the
+// three axes. 8 fractional weight bits alone give q <= 2^-8 (truncated), but the H100 (driver
+// 580) measured up to 1.45x that bound, as if the texel coordinate were quantised to 1/256 before
+// the weight is (two errors below 2^-8 each): q = 2^-7. llvmpipe filters float textures with fp32
+// weights (measured ~1e-7); the tests check it against fp32 tolerances separately.
 std::array<double, 3> lutFilterBound(const fx::effect::CubeLut& lut) {
   std::array<double, 3> bound = {0, 0, 0};
   const int n = lut.size;
@@ -71,7 +74,7 @@ std::array<double, 3> lutFilterBound(const fx::effect::CubeLut& lut) {
           const float* v1 = lut.at(p1[0], p1[1], p1[2]);
           for (int c = 0; c < 3; ++c) step[c] = std::max(step[c], double(std::abs(v1[c] - v0[c])));
         }
-    for (int c = 0; c < 3; ++c) bound[size_t(c)] += std::ldexp(step[c], -8);
+    for (int c = 0; c < 3; ++c) bound[size_t(c)] += std::ldexp(step[c], -7);
   }
   return bound;
 }
@@ -143,7 +146,7 @@ TEST_CASE("color_grade: hue_shift 120 turns red into green, saturation 0 gives l
 TEST_CASE("color_grade: LUT lookups match cube_lut.h's sampleCube within the filter bound") {
   // lut_space linear, strength 1, everything else neutral: the output is the LUT lookup with
   // the domain rule (clamped lookup plus the excess). Tolerance per channel: lutFilterBound()
-  // (8 fractional weight bits, derived above) plus 1e-6 relative for the fp32 arithmetic.
+  // (q = 2^-7 per axis, derived above) plus 1e-6 relative for the fp32 arithmetic.
   const float dmin[3] = {-0.25f, 0.0f, -0.5f}, dmax[3] = {1.5f, 2.0f, 1.25f};
   const std::string nonlinear =
       fx::test::writeCube("nonlinear9", 9, dmin, dmax, [](double r, double g, double b) {
@@ -234,7 +237,7 @@ TEST_CASE("color_grade: the sRGB LUT space with partial strength and adjustments
 
 TEST_CASE("color_grade: the defaults are an identity, for HDR values and negatives too") {
   // identity_17 in the sRGB space: the lattice is linear, so the lookup is exact up to the
-  // filter's weights (bound 2^-8 / 16 per channel in encoded units) and the OETF/EOTF round
+  // filter's weights (bound 2^-7 / 16 per channel in encoded units) and the OETF/EOTF round
   // trip; values outside [0, 1] pass through the domain rule's excess.
   auto chain = fx::test::chainFromText(
       R"({"effects": [{"effect": "color_grade"}], "output_format": "rgba32f"})", [] {
@@ -249,10 +252,10 @@ TEST_CASE("color_grade: the defaults are an identity, for HDR values and negativ
     REQUIRE_MESSAGE(r.ok(), fx::errorText(r));
     const auto w = fx::test::worstOf(r->output, 4, [&](int x, int y, int c, double g, double* ref) {
       *ref = r->input.pixel(x, y)[c];
-      // Filter bound 2^-12 in encoded units times the EOTF's largest slope inside the domain
+      // Filter bound 2^-11 in encoded units times the EOTF's largest slope inside the domain
       // (2.4 / 1.055 at 1), plus 1e-5 relative to max(|ref|, 0.1) for the pow round trip.
       return std::abs(g - *ref) /
-             (2.4 / 1.055 * std::ldexp(1.0, -12) + 1e-5 * std::max(std::abs(*ref), 0.1));
+             (2.4 / 1.055 * std::ldexp(1.0, -11) + 1e-5 * std::max(std::abs(*ref), 0.1));
     });
     MESSAGE("identity " << std::string(fx::test::modeName(mode)) << ": " << w.str());
     CHECK_MESSAGE(w.err <= 1.0, w.str());

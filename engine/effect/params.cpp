@@ -183,7 +183,15 @@ std::string clampParam(ParamValue& value, const ParamDesc& desc) {
     // Rounding an int is expected (a slider's 2.6 is 3), not a change worth a warning.
     if (desc.type == ParamType::int_) x = std::round(x);
     const double before = x;
-    if (desc.hasMin && !(x >= desc.min.v[k])) x = desc.min.v[k];  // NaN goes to min as well
+    if (std::isnan(x)) {  // a viewer's typed "nan": the nearest bound there is, if any
+      if (desc.hasMin)
+        x = desc.min.v[k];
+      else if (desc.hasMax)
+        x = desc.max.v[k];
+      if (!std::isnan(x) && change.empty()) change = "nan is not a number; set to " + number(x);
+      continue;
+    }
+    if (desc.hasMin && x < desc.min.v[k]) x = desc.min.v[k];
     if (desc.hasMax && x > desc.max.v[k]) x = desc.max.v[k];
     if (x != before && change.empty()) {
       const bool above = before > x;

@@ -2,6 +2,9 @@
 // name with suggestions, and the errors of malformed declarations.
 #include <doctest/doctest.h>
 
+#include <cmath>
+#include <limits>
+
 #include "engine/core/json_doc.h"
 #include "engine/effect/params.h"
 #include "tests/effect/effect_test_util.h"
@@ -215,7 +218,7 @@ TEST_CASE("params: clamping into range, with the message a warning shows") {
   CHECK(clampParam(v, f) == "");
   CHECK(v.v[0] == 2);
   v.v[0] = std::numeric_limits<double>::quiet_NaN();
-  CHECK(clampParam(v, f) == "nan is below the minimum 0; clamped to 0");
+  CHECK(clampParam(v, f) == "nan is not a number; set to 0");
   CHECK(v.v[0] == 0);
 
   // Open-ended ranges clamp only on their bounded side.
@@ -224,6 +227,17 @@ TEST_CASE("params: clamping into range, with the message a warning shows") {
   CHECK(clampParam(v, low) == "");
   v.v[0] = -1;
   CHECK(clampParam(v, low) == "-1 is below the minimum 0; clamped to 0");
+}
+
+TEST_CASE("params: NaN goes to the nearest bound there is, else stays") {
+  ParamValue v;
+  v.v[0] = std::numeric_limits<double>::quiet_NaN();
+  CHECK(clampParam(v, good(R"({"type": "float", "default": 1, "max": 4})")) ==
+        "nan is not a number; set to 4");
+  CHECK(v.v[0] == 4);
+  v.v[0] = std::numeric_limits<double>::quiet_NaN();
+  CHECK(clampParam(v, good(R"({"type": "float", "default": 1})")) == "");
+  CHECK(std::isnan(v.v[0]));
 }
 
 TEST_CASE("params: vectors clamp per component; the first change is reported") {

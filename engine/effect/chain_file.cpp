@@ -27,6 +27,12 @@ Result<ChainEntry> parseEntry(const json::Node& node) {
   if (!c.check(json::expectObject(node))) return c.release();
   c.check(json::checkKeys(node, kEntryKeys, "chain entry"));
   e.effect = c.take(json::getRequired<std::string>(node, "effect", "chain entry")).value_or("");
+  // A folder name, not a path: "../x" would load from outside the search path and put '/' into
+  // pass names.
+  if (e.effect == "." || e.effect == ".." || e.effect.find_first_of("/\\") != std::string::npos)
+    c.add(node.find("effect")->error("effect '" + e.effect +
+                                     "' is a path; name the effect's folder and add its parent "
+                                     "to 'effect_path'"));
   e.name = c.take(json::getOr<std::string>(node, "name", "")).value_or("");
   e.enabled = c.take(json::getOr<bool>(node, "enabled", true)).value_or(true);
   e.mask = c.take(json::getOr<std::string>(node, "mask", "")).value_or("");

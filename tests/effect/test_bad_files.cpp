@@ -249,6 +249,12 @@ const std::vector<Bad> kBadChains = {
     {"no_fallback.chain.json",
      {"@bad/no_fallback/effect.json:4:73: error: 'down[i-1]' is -1 at i=0, outside 0..1, and the "
       "input has no 'fallback'"}},
+    // an effect named by a path instead of a folder name
+    {"effect_path.chain.json",
+     {"@bad/effect_path.chain.json:3:16: error: effect '../fixtures/effects/glow' is a path; name "
+      "the effect's folder and add its parent to 'effect_path'",
+      "@bad/effect_path.chain.json:4:16: error: effect '..' is a path; name the effect's folder "
+      "and add its parent to 'effect_path'"}},
     // a chain that is not an object
     {"not_an_object.chain.json",
      {"@bad/not_an_object.chain.json:1:1: error: expected an object, got an array"}},
@@ -302,7 +308,8 @@ const std::vector<Bad> kBadChains = {
 
 TEST_CASE("bad files: every bad effect fails with exactly its errors") {
   for (const Bad& b : kBadEffects) {
-    CAPTURE(b.file);
+    const std::string file = b.file;
+    CAPTURE(file);
     auto r = loadEffectFile(bad(std::string(b.file) + "/effect.json"), b.file);
     CHECK(errorStrings(r) == at(b.errors));
   }
@@ -318,7 +325,8 @@ TEST_CASE("bad files: effects whose problems only expansion finds still load") {
 
 TEST_CASE("bad files: every bad chain fails with exactly its errors") {
   for (const Bad& b : kBadChains) {
-    CAPTURE(b.file);
+    const std::string file = b.file;
+    CAPTURE(file);
     auto r = expandFixtureChain(bad(b.file));
     CHECK(errorStrings(r) == at(b.errors));
   }

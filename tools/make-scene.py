@@ -58,7 +58,7 @@ CAM_POS = (1.35, 1.75, 3.3)
 CAM_TARGET = (-0.05, 1.55, -8.0)
 CAM_YFOV = 0.80             # radians (45.8 degrees)
 CAM_ASPECT = 16.0 / 9.0
-CAM_ZNEAR, CAM_ZFAR = 0.05, 60.0
+CAM_ZNEAR, CAM_ZFAR = 0.1, 50.0
 
 ANIM_PERIOD = 4.0           # seconds; every channel loops over it
 
@@ -621,7 +621,7 @@ def build():
     M["copper"] = b.material("copper_brushed", (0.95, 0.64, 0.54, 1), 1.0, 0.5)
     M["white"] = b.material("white_satin", (0.9, 0.9, 0.88, 1), 0.0, 0.45)
     M["black"] = b.material("black_gloss", (0.03, 0.03, 0.03, 1), 0.0, 0.08)
-    M["tiles_box"] = b.material("tiled_box", (1, 1, 1, 1), 0.0, 0.6, base_tex=tex_tiles)
+    M["tiles_box"] = b.material("tiled_checker", (1, 1, 1, 1), 0.0, 0.6, base_tex=tex_tiles)
     M["mover"] = b.material("mover_yellow", (0.95, 0.7, 0.08, 1), 0.2, 0.4)
     M["bouncer"] = b.material("bouncer_purple", (0.5, 0.15, 0.75, 1), 0.0, 0.3)
     M["mask"] = b.material("fx_mask_not_shaded", (1.0, 0.0, 1.0, 0.0), 0.0, 1.0,
@@ -705,7 +705,7 @@ def build():
     roots.append(box("box_tiled", "tiles_box", (-1.6, 0.3, -0.6), (0.6, 0.6, 0.6), 30.0))
     roots.append(sphere("sphere_tiled", "tiles_box", (0.3, 0.5, -1.8), 0.5))
     roots.append(sphere("sphere_chrome", "chrome", (1.9, 0.35, -6.0), 0.35))
-    roots.append(sphere("sphere_gold", "gold", (3.1, 0.45, -3.6), 0.45))
+    roots.append(sphere("sphere_gold", "gold", (3.1, 0.45, -4.2), 0.45))
     roots.append(sphere("sphere_blue", "blue", (-2.9, 0.55, -3.9), 0.55))
     roots.append(box("box_copper", "copper", (3.3, 0.45, -7.6), (0.9, 0.9, 0.9), -20.0))
     roots.append(sphere("sphere_green", "green", (0.8, 0.4, -8.2), 0.4))
@@ -720,7 +720,8 @@ def build():
     mover = box("mover", "mover", (-0.6, 1.0, -3.0), (0.5, 0.5, 0.5))
     bouncer = sphere("bouncer", "bouncer", (3.9, 0.3, -2.5), 0.3)
     hopper = sphere("hopper", "orb_green", (-0.2, 3.2, -4.0), 0.09)
-    roots += [mover, bouncer, hopper]
+    slider = box("slider", "tiles_box", (-0.4, 2.7, -2.0), (0.5, 0.3, 0.5))
+    roots += [mover, bouncer, hopper, slider]
 
     # lights
     Lp = b.light("ceiling_point", "point", (1.0, 0.92, 0.8), 45.0)
@@ -776,6 +777,10 @@ def build():
         if np.dot(quats[k], quats[k - 1]) < 0:
             quats[k] = [-v for v in quats[k]]
     channel(mover, "rotation", times, quats, "LINEAR", "VEC4")
+    # slider: LINEAR translation only (no rotation), floating, x -0.4 .. 2.4 at a constant
+    # 1.4 m/s: the plain case for an analytic velocity test
+    channel(slider, "translation", [0.0, T / 2, T],
+            [(-0.4, 2.7, -2.0), (2.4, 2.7, -2.0), (-0.4, 2.7, -2.0)], "LINEAR", "VEC3")
     # bouncer: CUBICSPLINE translation, two parabolic bounces per period (0.3 m .. 1.3 m)
     h, y0 = 1.0, 0.3
     bx, bz = 3.9, -2.5

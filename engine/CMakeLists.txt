@@ -24,3 +24,7 @@ if(FXGRAPH_VIEWER)
   fx_module(fx_gl_window engine/gl/window)
   target_link_libraries(fx_gl_window PUBLIC fx_gl glfw)
 endif()
+
+# engine/scene: glTF 2.0 into a plain scene model; animation and skinning on the CPU. No GL.
+fx_module(fx_scene engine/scene)
+target_link_libraries(fx_scene PUBLIC fx_core TinyGLTF::TinyGLTF glm::glm)

@@ -22,6 +22,7 @@ fx_test_suite(core fx_core)
 fx_test_suite(graph fx_graph)
 fx_test_suite(effect fx_effect)
 fx_test_suite(gl fx_gl fx_effect)
+fx_test_suite(scene fx_scene)
 
 # Window tests open real GLFW windows, under Xvfb when there is no display.
 if(FXGRAPH_VIEWER)

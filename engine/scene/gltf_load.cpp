@@ -1,0 +1,89 @@
+// loadGltf: read the file, check its JSON (with locations), let tinygltf load buffers and
+// images through confined file callbacks, then convert its model into ours step by step.
+// Nothing throws out of here: tinygltf's and our own exceptions become errors.
+#include <filesystem>
+#include <sstream>
+
+#include "engine/scene/gltf_internal.h"
+
+namespace fx::scene {
+
+namespace {
+
+std::vector<std::string> lines(const std::string& text) {
+  std::vector<std::string> out;
+  std::istringstream in(text);
+  for (std::string line; std::getline(in, line);) {
+    while (!line.empty() && (line.back() == '\r' || line.back() == ' ')) line.pop_back();
+    if (!line.empty()) out.push_back(line);
+  }
+  return out;
+}
+
+Result<Scene> load(const std::string& path, const LoadOptions& options) {
+  auto src = detail::readSource(path);
+  if (!src) return src.errors();
+  auto doc = json::Document::parse(src->jsonText, path);
+  if (!doc) return doc.errors();
+
+  Scene scene;
+  scene.file = path;
+  detail::Context ctx;
+  ctx.path = path;
+  std::error_code ec;
+  const auto folder = std::filesystem::absolute(path, ec).parent_path();
+  ctx.root = std::filesystem::weakly_canonical(folder, ec).string();
+  if (ec) return makeError(SourceLoc{path}, "cannot resolve the asset's folder: " + ec.message());
+  ctx.doc = &doc.value();
+  ctx.options = options;
+  ctx.binary = src->binary;
+  ctx.warnings = &scene.warnings;
+  if (Status s = detail::precheck(ctx); !s) return s.errors();
+
+  tinygltf::TinyGLTF loader;
+  loader.SetFsCallbacks(detail::confinedFs(&ctx.root));
+  loader.SetImageLoader(&detail::decodeImage, &ctx.options);
+  tinygltf::Model model;
+  std::string err, warn;
+  const bool ok = src->binary
+                      ? loader.LoadBinaryFromMemory(&model, &err, &warn, src->bytes.data(),
+                                                    unsigned(src->bytes.size()), ctx.root)
+                      : loader.LoadASCIIFromString(&model, &err, &warn, src->jsonText.data(),
+                                                   unsigned(src->jsonText.size()), ctx.root);
+  for (const std::string& w : lines(warn)) ctx.warn("tinygltf: " + w);
+  if (ok)  // tinygltf also reports some problems it loads past (GLB padding) as errors
+    for (const std::string& e : lines(err)) ctx.warn("tinygltf: " + e);
+  if (!ok) {
+    Errors errors;
+    for (const std::string& e : lines(err)) errors.push_back(makeError(SourceLoc{path}, e));
+    if (errors.empty()) errors.push_back(makeError(SourceLoc{path}, "tinygltf failed to load"));
+    return errors;
+  }
+  ctx.model = &model;
+
+  using Step = Status (*)(const detail::Context&, Scene&);
+  const Step steps[] = {&detail::convertImages,           &detail::convertMaterials,
+                        &detail::convertMeshes,           &detail::convertNodes,
+                        &detail::convertCamerasAndLights, &detail::convertSkins,
+                        &detail::convertAnimations,       &detail::buildInstances};
+  for (Step step : steps)
+    if (Status s = step(ctx, scene); !s) return s.errors();
+  detail::computeBoundsAndDefaults(scene);
+  return scene;
+}
+
+}  // namespace
+
+Result<Scene> loadGltf(const std::string& path, const LoadOptions& options) {
+  try {
+    return load(path, options);
+  } catch (const std::bad_alloc&) {
+    return makeError(SourceLoc{path}, "out of memory while loading the scene");
+  } catch (const std::exception& e) {
+    return makeError(SourceLoc{path}, std::string("cannot load the scene: ") + e.what());
+  } catch (...) {
+    return makeError(SourceLoc{path}, "cannot load the scene: unknown failure");
+  }
+}
+
+}  // namespace fx::scene

@@ -1,0 +1,192 @@
+// Checks on the JSON before tinygltf loads anything, so hostile or broken files fail with the
+// line:col of the offending value and nothing outside the asset's folder is ever opened.
+// tinygltf itself does not bound bufferView ranges for images, so they are checked here too.
+#include <algorithm>
+#include <filesystem>
+
+#include "engine/core/json_read.h"
+#include "engine/core/names.h"
+#include "engine/scene/gltf_internal.h"
+
+namespace fx::scene {
+
+const std::vector<std::string>& supportedExtensions() {
+  static const std::vector<std::string> kSupported = {
+      "KHR_lights_punctual", "KHR_materials_emissive_strength", "KHR_texture_transform",
+      "KHR_mesh_quantization"};
+  return kSupported;
+}
+
+}  // namespace fx::scene
+
+namespace fx::scene::detail {
+
+namespace {
+
+using json::Collector;
+using json::Node;
+
+const char* const kArrays[] = {"accessors", "animations", "buffers", "bufferViews", "cameras",
+                               "images",    "materials",  "meshes",  "nodes",       "samplers",
+                               "scenes",    "skins",      "textures"};
+
+// Integer member `key` in [lo, hi]; `fallback` when absent; nullopt (error recorded) when bad.
+std::optional<int64_t> intMember(Collector& c, const Node& obj, const char* key, int64_t lo,
+                                 int64_t hi, std::optional<int64_t> fallback,
+                                 const std::string& what) {
+  std::optional<Node> n = obj.find(key);
+  if (!n) {
+    if (!fallback) c.add(obj.error(what + " is missing required key '" + key + "'"));
+    return fallback;
+  }
+  std::optional<int64_t> v = c.take(json::get<int64_t>(*n));
+  if (v && (*v < lo || *v > hi)) {
+    c.add(n->error("'" + std::string(key) + "' of " + what + " must be between " +
+                   std::to_string(lo) + " and " + std::to_string(hi) + ", got " +
+                   std::to_string(*v)));
+    return std::nullopt;
+  }
+  return v;
+}
+
+// A buffer's or image's uri: refused if it could reach outside the folder, or if it is missing.
+void checkUri(Collector& c, const Context& ctx, const Node& obj, const std::string& what) {
+  std::optional<Node> n = obj.find("uri");
+  if (!n) return;
+  std::optional<std::string> uri = c.take(json::get<std::string>(*n));
+  if (!uri) return;
+  const UriTarget t = resolveUri(ctx.root, *uri);
+  const std::string shown = uri->size() > 80 ? uri->substr(0, 77) + "..." : *uri;
+  if (!t.problem.empty()) {
+    c.add(n->error(what + "'s uri '" + shown + "' " + t.problem));
+  } else if (!t.path.empty()) {
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(t.path, ec))
+      c.add(n->error(what + "'s file '" + shown + "' does not exist in " + ctx.root));
+  }
+}
+
+void checkExtensions(Collector& c, const Context& ctx, const Node& root) {
+  const std::vector<std::string>& supported = supportedExtensions();
+  std::vector<std::string_view> names(supported.begin(), supported.end());
+  std::vector<std::string> required;
+  if (std::optional<Node> req = root.find("extensionsRequired")) {
+    if (!req->isArray()) {
+      c.add(json::typeError(*req, "an array of strings"));
+    } else {
+      for (const Node& e : req->children()) {
+        std::optional<std::string> name = c.take(json::get<std::string>(e));
+        if (!name) continue;
+        required.push_back(*name);
+        if (std::find(supported.begin(), supported.end(), *name) == supported.end())
+          c.add(e.error("required extension '" + *name +
+                        "' is not supported (supported: " + quotedList(names) + ")"));
+      }
+    }
+  }
+  if (std::optional<Node> used = root.find("extensionsUsed"); used && used->isArray()) {
+    for (const Node& e : used->children()) {
+      if (!e.isString()) continue;
+      const std::string name = e.value().get<std::string>();
+      if (std::find(supported.begin(), supported.end(), name) == supported.end() &&
+          std::find(required.begin(), required.end(), name) == required.end())
+        ctx.warn("extension '" + name + "' is not supported and is ignored");
+    }
+  }
+}
+
+}  // namespace
+
+Status precheck(const Context& ctx) {
+  const Node root = ctx.doc->root();
+  if (!root.isObject()) return json::typeError(root, "an object (the glTF root)");
+  Collector c;
+
+  std::optional<Node> asset = root.find("asset");
+  if (!asset) {
+    c.add(root.error("glTF is missing required key 'asset'"));
+  } else if (std::optional<Node> v = asset->find("version")) {
+    std::optional<std::string> version = c.take(json::get<std::string>(*v));
+    if (version && version->rfind("2.", 0) != 0)
+      c.add(v->error("glTF version '" + *version + "' is not supported; expected 2.x"));
+  } else {
+    c.add(asset->error("asset is missing required key 'version'"));
+  }
+  checkExtensions(c, ctx, root);
+
+  for (const char* key : kArrays) {
+    std::optional<Node> a = root.find(key);
+    if (!a) continue;
+    if (!a->isArray()) {
+      c.add(json::typeError(*a, "an array"));
+    } else if (a->size() > kMaxArrayEntries) {
+      c.add(a->error("'" + std::string(key) + "' has " + std::to_string(a->size()) +
+                     " entries, above the limit of " + std::to_string(kMaxArrayEntries)));
+    } else {
+      for (const Node& e : a->children())
+        if (!e.isObject()) c.add(json::typeError(e, "an object"));
+    }
+  }
+  if (!c.ok()) return c.release();
+
+  auto array = [&](const char* key) {
+    std::optional<Node> a = root.find(key);
+    return a ? a->children() : std::vector<Node>{};
+  };
+
+  // Buffers: sizes and files.
+  std::vector<int64_t> bufferBytes;
+  const std::vector<Node> buffers = array("buffers");
+  for (size_t i = 0; i < buffers.size(); ++i) {
+    const std::string what = "buffer " + std::to_string(i);
+    bufferBytes.push_back(
+        intMember(c, buffers[i], "byteLength", 1, kMaxBufferBytes, std::nullopt, what).value_or(0));
+    checkUri(c, ctx, buffers[i], what);
+    if (!buffers[i].find("uri") && !(ctx.binary && i == 0))
+      c.add(buffers[i].error(what + " has no uri (only a GLB's first buffer may omit it)"));
+  }
+
+  // Buffer views must lie inside their buffers.
+  const std::vector<Node> views = array("bufferViews");
+  std::vector<int64_t> viewBytes;
+  for (size_t i = 0; i < views.size(); ++i) {
+    const std::string what = "bufferView " + std::to_string(i);
+    const auto buffer =
+        intMember(c, views[i], "buffer", 0, int64_t(buffers.size()) - 1, std::nullopt, what);
+    const auto offset = intMember(c, views[i], "byteOffset", 0, kMaxBufferBytes, 0, what);
+    const auto length =
+        intMember(c, views[i], "byteLength", 1, kMaxBufferBytes, std::nullopt, what);
+    (void)intMember(c, views[i], "byteStride", 4, 252, 4, what);
+    viewBytes.push_back(length.value_or(0));
+    if (buffer && offset && length && bufferBytes[size_t(*buffer)] > 0 &&
+        *offset + *length > bufferBytes[size_t(*buffer)])
+      c.add(views[i].error(what + " ends at byte " + std::to_string(*offset + *length) +
+                           ", past the end of buffer " + std::to_string(*buffer) + " (" +
+                           std::to_string(bufferBytes[size_t(*buffer)]) + " bytes)"));
+  }
+
+  // Images: a file inside the folder, a data URI, or a valid bufferView.
+  const std::vector<Node> images = array("images");
+  for (size_t i = 0; i < images.size(); ++i) {
+    const std::string what = "image " + std::to_string(i);
+    checkUri(c, ctx, images[i], what);
+    if (images[i].find("bufferView"))
+      (void)intMember(c, images[i], "bufferView", 0, int64_t(views.size()) - 1, std::nullopt, what);
+    else if (!images[i].find("uri"))
+      c.add(images[i].error(what + " has neither a uri nor a bufferView"));
+  }
+
+  // Accessors: bounded counts (ranges are checked when read).
+  const std::vector<Node> accessors = array("accessors");
+  for (size_t i = 0; i < accessors.size(); ++i) {
+    const std::string what = "accessor " + std::to_string(i);
+    (void)intMember(c, accessors[i], "count", 1, kMaxAccessorCount, std::nullopt, what);
+    if (accessors[i].find("bufferView"))
+      (void)intMember(c, accessors[i], "bufferView", 0, int64_t(views.size()) - 1, std::nullopt,
+                      what);
+  }
+  if (!c.ok()) return c.release();
+  return Ok{};
+}
+
+}  // namespace fx::scene::detail

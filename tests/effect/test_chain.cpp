@@ -117,7 +117,7 @@ TEST_CASE("chain: an empty chain presents scene.color") {
   CHECK(pass(out.value(), "present").writes == Names{"output"});
 }
 
-TEST_CASE("chain: instances are named after the effect, then #2, #3; passes INSTANCE/PASS") {
+TEST_CASE("chain: instances are named after the effect, then #2, #3, and passes INSTANCE/PASS") {
   const ExpandedChain c = expand("chains/glow.chain.json");
   CHECK(passNames(c) == Names{"glow/bright", "glow/combine", "glow#2/bright", "glow#2/combine"});
   CHECK(pass(c, "glow/bright").effect == "glow");
@@ -145,7 +145,7 @@ TEST_CASE("chain: instances are named after the effect, then #2, #3; passes INST
   CHECK(c.scenePath.empty());
 }
 
-TEST_CASE("chain: overrides reach the uniforms; the rest keep their defaults") {
+TEST_CASE("chain: overrides reach the uniforms and the rest keep their defaults") {
   const ExpandedChain c = expand("chains/glow.chain.json");
   const PassProgram& a = program(c, "glow/combine");
   const PassProgram& b = program(c, "glow#2/combine");

@@ -90,7 +90,7 @@ TEST_CASE("glsl_wrap: the prelude declares built-ins, parameters, computed unifo
   CHECK(s.find("#version", 1) == std::string::npos);
 }
 
-TEST_CASE("glsl_wrap: compute writes the output image; fragment writes fx_out") {
+TEST_CASE("glsl_wrap: compute writes the output image and fragment writes fx_out") {
   const ExpandedChain c = expand("chains/glow.chain.json");
   const PassProgram& p = program(c, "glow/bright");
   const std::string comp = wrapShader(p, ExecMode::compute);

@@ -240,7 +240,7 @@ TEST_CASE("params: NaN goes to the nearest bound there is, else stays") {
   CHECK(std::isnan(v.v[0]));
 }
 
-TEST_CASE("params: vectors clamp per component; the first change is reported") {
+TEST_CASE("params: vectors clamp per component and the first change is reported") {
   const ParamDesc c =
       good(R"({"type": "color3", "default": [0, 0, 0], "min": 0, "max": [1, 2, 3]})");
   ParamValue v;
@@ -253,7 +253,7 @@ TEST_CASE("params: vectors clamp per component; the first change is reported") {
   CHECK(v.v[2] == 3);
 }
 
-TEST_CASE("params: ints round before clamping; rounding alone is not a change") {
+TEST_CASE("params: ints round before clamping and rounding alone is no change") {
   const ParamDesc i = good(R"({"type": "int", "default": 3, "min": 3, "max": 8})");
   ParamValue v;
   v.v[0] = 2.6;  // a slider's value: rounds to 3, in range

@@ -44,7 +44,7 @@ TEST_CASE("png: RGBA8 round trip is exact, values / 255") {
   for (size_t i = 0; i < px.size(); ++i) REQUIRE(r->rgba[i] == float(px[i] / 255.0));
 }
 
-TEST_CASE("png: rows are top first; flipY writes a bottom-first buffer upright") {
+TEST_CASE("png: rows are top first, and flipY writes a bottom-first buffer upright") {
   // A 2x3 buffer whose rows have red 10, 20, 30 in memory order.
   std::vector<uint8_t> px(2 * 3 * 4, 255);
   for (int y = 0; y < 3; ++y)

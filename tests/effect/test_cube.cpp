@@ -149,7 +149,7 @@ TEST_CASE("cube: sampleCube is exact at lattice points and trilinear between the
   }
 }
 
-TEST_CASE("cube: sampleCube clamps to the domain; NaN counts as the minimum") {
+TEST_CASE("cube: sampleCube clamps to the domain, and NaN counts as the minimum") {
   const CubeLut lut = makeLut(
       3,
       [](double x, double y, double z) {

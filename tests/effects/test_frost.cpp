@@ -92,7 +92,7 @@ TEST_CASE("frost: odd sizes, offsets reaching past the borders (clamp-to-edge)")
     checkFp32(fx::test::noiseImage(w, h, uint32_t(3 * w + h)), {1.5, 3.0, 1}, 1e-4);
 }
 
-TEST_CASE("frost: the noise really moves pixels; amount 0 and blur 0 is the identity") {
+TEST_CASE("frost: the noise really moves pixels, and amount 0 with blur 0 is the identity") {
   const fx::Image input = fx::test::noiseImage(64, 64, 8);
   // Reference side: with amount 2 the distortion is far from the plain blur.
   const ImageD in = fx::ref::toDouble(input);

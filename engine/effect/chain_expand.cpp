@@ -4,18 +4,13 @@
 #include <map>
 
 #include "engine/effect/chain_file.h"
-#include "engine/effect/gaussian.h"
 #include "engine/effect/glsl_source.h"
 #include "engine/effect/glsl_wrap.h"
 #include "engine/effect/index_expr.h"
+#include "engine/effect/pass_uniforms.h"
 
 namespace fx::effect {
 namespace {
-
-std::string upper(std::string s) {
-  for (char& ch : s) ch = (ch >= 'a' && ch <= 'z') ? char(ch - 'a' + 'A') : (ch == '.' ? '_' : ch);
-  return s;
-}
 
 std::string indexed(const std::string& base, bool repeated, long i) {
   return repeated ? base + "[" + std::to_string(i) + "]" : base;
@@ -118,9 +113,8 @@ class Expander {
     out_.graph.passes.push_back(scene);
   }
 
-  ParamValue paramValue(const Instance& inst, const ParamDesc& p) {
-    auto it = inst.entry->params.find(p.name);
-    return it != inst.entry->params.end() ? it->second : p.defaultValue;
+  static ParamValue paramValue(const Instance& inst, const ParamDesc& p) {
+    return paramValueOf(*inst.entry, p);
   }
 
   long repeatCount(const Instance& inst, const PassDesc& p) {
@@ -207,35 +201,6 @@ class Expander {
     return &shaders_.emplace(p.shader, std::move(src.value())).first->second;
   }
 
-  void addUniforms(const Instance& inst, PassProgram& prog) {
-    for (const ParamDesc& p : inst.effect->params) {
-      if (p.type == ParamType::file) continue;
-      UniformValue u;
-      u.name = p.name;
-      u.type = p.type;
-      const ParamValue v = paramValue(inst, p);
-      for (int k = 0; k < 4; ++k) u.v[k] = float(v.v[k]);
-      prog.uniforms.push_back(u);
-      for (size_t c = 0; c < p.choices.size(); ++c)
-        prog.enumConstants.push_back("#define " + upper(p.name) + "_" + upper(p.choices[c]) + " " +
-                                     std::to_string(c));
-    }
-    for (const ComputedUniform& cu : inst.effect->computed) {
-      const double sigma = paramValue(inst, *inst.effect->findParam(cu.sigmaParam)).v[0];
-      const std::vector<double> w = gaussianWeights(sigma);
-      UniformValue weights;
-      weights.name = cu.name + "_weights";
-      weights.array.assign(size_t(kMaxGaussianRadius) + 1, 0.0f);
-      for (size_t k = 0; k < w.size(); ++k) weights.array[k] = float(w[k]);
-      UniformValue radius;
-      radius.name = cu.name + "_radius";
-      radius.type = ParamType::int_;
-      radius.v[0] = float(w.size() - 1);
-      prog.uniforms.push_back(weights);
-      prog.uniforms.push_back(radius);
-    }
-  }
-
   std::string expandEffect(const EffectDesc& effect, const ChainEntry& entry,
                            const std::string& instance, const std::string& input) {
     addFile(effect.file);
@@ -299,7 +264,7 @@ class Expander {
             errors_.push_back(makeError(p.loc, "pass '" + p.name + "' sizes its output from '" +
                                                    p.size.ofSampler + "', which is a texture"));
         }
-        addUniforms(inst, prog);
+        addParamUniforms(*inst.effect, *inst.entry, prog);
         out_.graph.resources.push_back(res);
         out_.graph.passes.push_back(gp);
         out_.programs.push_back(std::move(prog));

@@ -22,8 +22,8 @@ inline constexpr int kLineStride = 100000;
 [[nodiscard]] std::string lineDirective(int line, int file);
 
 // Reads `path` and its includes (recursively, each file once per chain of includes; a cycle is
-// an error at the #include). The text starts with lineDirective(1, S) for the top file. `files` gets
-// kPreludeName at index 0 if it is empty.
+// an error at the #include). The text starts with lineDirective(1, S) for the top file. `files`
+// gets kPreludeName at index 0 if it is empty.
 [[nodiscard]] Result<ShaderSource> loadGlsl(const std::string& path);
 
 // Turns a GL info log into errors at user locations. Understands Mesa ("1:12(5): error: msg")

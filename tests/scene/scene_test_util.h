@@ -117,6 +117,15 @@ inline bool near(const glm::mat4& a, const glm::mat4& b, float eps = 1e-5f) {
 
 namespace fx::scene::test {
 
+// A WxH RGBA PNG (a gradient) as a data URI, written through fx::savePng.
+inline std::string pngDataUri(int w, int h) {
+  std::vector<uint8_t> px(size_t(w) * size_t(h) * 4);
+  for (size_t i = 0; i < px.size(); ++i) px[i] = uint8_t(i * 37);
+  const std::string path = scratchDir() + "/tmp.png";
+  REQUIRE(savePng(path, w, h, px.data(), false).ok());
+  return "data:image/png;base64," + base64(readFile(path));
+}
+
 // A one-triangle glTF skeleton: asset, scene 0 with node 0 carrying mesh 0 (positions from
 // `buffer`), ready for a test to modify before writing.
 inline nlohmann::json triangleGltf(BufferBuilder& buffer) {

@@ -39,7 +39,6 @@ class Expander {
     output.format = chain_.outputFormat;
     out_.graph.resources.push_back(output);
     out_.graph.outputs.push_back(graph::kOutput);
-    if (options.scenePass) addScenePass();
 
     std::map<std::string, int> uses;
     std::string current = graph::kSceneColor;
@@ -62,6 +61,7 @@ class Expander {
     }
     if (!errors_.empty()) return errors_;
     finishOutput(current);
+    if (options.scenePass) addScenePass();
     annotateModes();
     return std::move(out_);
   }
@@ -101,16 +101,21 @@ class Expander {
       out_.files.push_back(path);
   }
 
+  // The scene pass writes scene.color and the other scene buffers only where a pass reads them,
+  // so the plan shows what is rendered (DESIGN: compute only what the scene needs). First in
+  // declaration order, as the source of the frame.
   void addScenePass() {
     graph::PassDesc scene;
     scene.name = "scene";
     scene.kind = graph::PassKind::scene;
-    for (const char* b :
-         {graph::kSceneColor, graph::kSceneDepth, graph::kSceneVelocity, graph::kSceneNormal}) {
-      importResource(b);
-      scene.writes.push_back(b);
+    scene.writes.push_back(graph::kSceneColor);
+    for (const char* b : {graph::kSceneDepth, graph::kSceneVelocity, graph::kSceneNormal}) {
+      bool read = false;
+      for (const graph::PassDesc& p : out_.graph.passes)
+        read |= std::find(p.reads.begin(), p.reads.end(), b) != p.reads.end();
+      if (read) scene.writes.push_back(b);
     }
-    out_.graph.passes.push_back(scene);
+    out_.graph.passes.insert(out_.graph.passes.begin(), scene);
   }
 
   static ParamValue paramValue(const Instance& inst, const ParamDesc& p) {

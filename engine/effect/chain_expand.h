@@ -14,7 +14,9 @@
 namespace fx::effect {
 
 struct ExpandOptions {
-  bool scenePass = false;  // add a `scene` pass writing the scene buffers (the scene issue)
+  // Add a `scene` pass writing scene.color, plus scene.depth/velocity/normal where a pass reads
+  // them (the GL scene renderer runs it).
+  bool scenePass = false;
   // Promote every 16-bit float intermediate to 32-bit (rgba16f -> rgba32f, ...): accuracy tests
   // and `--precision fp32`. 8-bit formats are kept: they are part of an effect's meaning.
   bool fp32 = false;

@@ -1,5 +1,7 @@
 #include "engine/gl/chain_renderer.h"
 
+#include <algorithm>
+
 #include "engine/core/image_resize.h"
 #include "engine/effect/chain_expand.h"
 #include "engine/effect/library.h"
@@ -9,6 +11,7 @@ namespace fx::gl {
 Status ChainRenderer::load(const std::string& chainPath, const RenderSettings& settings) {
   effect::ExpandOptions options;
   options.fp32 = settings.fp32;
+  options.scenePass = settings.scene != nullptr;
   const std::vector<std::string> path =
       settings.searchPath.empty() ? effect::defaultEffectPath() : settings.searchPath;
   Result<effect::ExpandedChain> chain = effect::ExpandedChain{};
@@ -24,13 +27,15 @@ Status ChainRenderer::load(const std::string& chainPath, const RenderSettings& s
   }
   if (!chain) return chain.errors();
 
+  if (settings.scene) return loadScene(std::move(chain.value()), settings);
+
   Result<Image> image = settings.inputImage;
   if (settings.inputImage.rgba.empty()) {
     const std::string inputPath = !settings.input.empty() ? settings.input : chain->inputImage;
     if (inputPath.empty())
       return makeError({chainPath, 0, 0},
-                       "no input image: pass --input or set \"input\" in the chain (scenes "
-                       "arrive with the scene issue)");
+                       "no scene and no input image: pass --scene or --input, or set "
+                       "\"scene\" or \"input\" in the chain");
     image = loadImage(inputPath, ColorSpace::srgb_to_linear);
     if (!image) return image.errors();
   }
@@ -46,19 +51,45 @@ Status ChainRenderer::load(const std::string& chainPath, const RenderSettings& s
   if (input.width != plan->width || input.height != plan->height)
     input = resizeBilinear(input, plan->width, plan->height);
   executor_.setImportImage(graph::kSceneColor, input, inputFormat);
+  executor_.setSceneRenderer(nullptr);
+  return finish(std::move(chain.value()), std::move(plan.value()), settings, nullptr);
+}
 
+Status ChainRenderer::loadScene(effect::ExpandedChain chain, const RenderSettings& settings) {
+  graph::CompileOptions compileOptions;
+  compileOptions.viewportWidth = settings.width > 0 ? settings.width : kSceneDefaultWidth;
+  compileOptions.viewportHeight = settings.height > 0
+                                      ? settings.height
+                                      : std::max(1, int(float(compileOptions.viewportWidth) /
+                                                            std::max(settings.sceneAspect, 1e-3f) +
+                                                        0.5f));
+  auto plan = graph::compile(chain.graph, compileOptions);
+  if (!plan) return plan.errors();
+  // The scene renders into the executor's own scene.color, not an earlier input image.
+  executor_.setImport(graph::kSceneColor, 0);
+  executor_.setSceneRenderer(settings.scene);
+  return finish(std::move(chain), std::move(plan.value()), settings, settings.scene);
+}
+
+Status ChainRenderer::finish(effect::ExpandedChain chain, graph::Plan plan,
+                             const RenderSettings& settings, ScenePassRenderer* scene) {
   ExecutorOptions execOptions;
   execOptions.force = settings.mode;
   execOptions.timers = settings.timers;
-  if (Status st = executor_.prepare(plan.value(), chain.value(), execOptions); !st) return st;
-  chain_ = std::move(chain.value());
-  plan_ = std::move(plan.value());
+  if (Status st = executor_.prepare(plan, chain, execOptions); !st) {
+    executor_.setSceneRenderer(scene_);  // the running plan keeps its own
+    return st;
+  }
+  chain_ = std::move(chain);
+  plan_ = std::move(plan);
+  scene_ = scene;
   return Ok{};
 }
 
 void ChainRenderer::renderFrame(double time, double deltaTime) {
   frame_.time = time;
   frame_.deltaTime = deltaTime;
+  if (scene_) scene_->fillCamera(frame_, plan_.width, plan_.height);
   executor_.runFrame(frame_);
 }
 

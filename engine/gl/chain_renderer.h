@@ -15,7 +15,7 @@
 namespace fx::gl {
 
 struct RenderSettings {
-  int width = 0, height = 0;  // 0: the input image's size
+  int width = 0, height = 0;  // 0: the input image's size (with a scene: kSceneDefaultWidth)
   std::string input;          // image file; "" uses the chain's "input"
   Image inputImage;           // used instead of any file when it has pixels (benchmarks: noise)
   effect::PassMode mode = effect::PassMode::auto_;
@@ -23,7 +23,13 @@ struct RenderSettings {
   std::vector<std::string> searchPath;  // empty: effect::defaultEffectPath()
   bool timers = true;
   bool copyOnly = false;  // ignore the chain: one compute copy of the input (bench baseline)
+  // Renders the chain's scene pass (engine/gl/scene: SceneChainRenderer sets it). Not owned.
+  // When set, no input image is read: the scene renders scene.color and the buffers read.
+  ScenePassRenderer* scene = nullptr;
+  float sceneAspect = 16.0f / 9.0f;  // with a scene and no height: height = width / aspect
 };
+
+inline constexpr int kSceneDefaultWidth = 1280;
 
 class ChainRenderer {
  public:
@@ -40,10 +46,15 @@ class ChainRenderer {
   [[nodiscard]] Executor& executor() { return executor_; }
 
  private:
+  [[nodiscard]] Status loadScene(effect::ExpandedChain chain, const RenderSettings& settings);
+  [[nodiscard]] Status finish(effect::ExpandedChain chain, graph::Plan plan,
+                              const RenderSettings& settings, ScenePassRenderer* scene);
+
   Executor executor_;
   effect::ExpandedChain chain_;
   graph::Plan plan_;
   FrameInputs frame_;
+  ScenePassRenderer* scene_ = nullptr;
 };
 
 }  // namespace fx::gl

@@ -81,6 +81,42 @@ void Executor::setImportImage(const std::string& name, const Image& image, graph
   if (r >= 0 && size_t(r) < slots_.size()) slots_[size_t(r)].textures[0] = own.texture;
 }
 
+Status Executor::prepareScene(const graph::Plan& plan, int pass, PreparedPass& p, PassInfo& pi) {
+  const graph::PlanPass& pp = plan.passes[size_t(pass)];
+  p.planPass = pass;
+  p.scene = true;
+  pi.name = pp.name;
+  pi.mode = p.mode = effect::ExecMode::fragment;
+  pi.modeReason = "scene geometry";
+  const char* buffers[4] = {graph::kSceneColor, graph::kSceneDepth, graph::kSceneVelocity,
+                            graph::kSceneNormal};
+  auto isRead = [&](const std::string& name) {
+    return std::find(plan.sceneBuffers.begin(), plan.sceneBuffers.end(), name) !=
+           plan.sceneBuffers.end();
+  };
+  // scene.color always; the other buffers only when a live pass reads them.
+  for (int r : pp.writes)
+    for (int b = 0; b < 4; ++b)
+      if (plan.resources[size_t(r)].name == buffers[b] && (b == 0 || isRead(buffers[b]))) {
+        p.sceneBuffers[b] = r;
+        const graph::PlanResource& res = plan.resources[size_t(r)];
+        pi.bytesWritten +=
+            uint64_t(res.width) * uint64_t(res.height) * graph::bytesPerPixel(res.format);
+      }
+  if (p.sceneBuffers[0] < 0)
+    return makeError(pp.loc, "scene pass '" + pp.name + "' does not write scene.color");
+  const graph::PlanResource& color = plan.resources[size_t(p.sceneBuffers[0])];
+  p.width = pi.width = color.width;
+  p.height = pi.height = color.height;
+  ScenePassSetup setup;
+  setup.width = p.width;
+  setup.height = p.height;
+  setup.depth = p.sceneBuffers[1] >= 0;
+  setup.velocity = p.sceneBuffers[2] >= 0;
+  setup.normal = p.sceneBuffers[3] >= 0;
+  return scene_->prepare(setup);
+}
+
 Status Executor::prepare(const graph::Plan& plan, const effect::ExpandedChain& chain,
                          const ExecutorOptions& options) {
   // Build into locals first so a failure leaves the running plan untouched.
@@ -89,8 +125,20 @@ Status Executor::prepare(const graph::Plan& plan, const effect::ExpandedChain& c
   Errors errors;
   for (size_t k = 0; k < plan.passes.size(); ++k) {
     const graph::PlanPass& pp = plan.passes[k];
-    if (pp.culled || pp.kind == graph::PassKind::scene || pp.kind == graph::PassKind::mask)
+    if (pp.culled || pp.kind == graph::PassKind::mask) continue;
+    if (pp.kind == graph::PassKind::scene) {
+      // Without a scene renderer the caller provides the scene buffers (an input image).
+      if (!scene_) continue;
+      PreparedPass p;
+      PassInfo pi;
+      if (Status st = prepareScene(plan, int(k), p, pi); !st) {
+        errors.insert(errors.end(), st.errors().begin(), st.errors().end());
+        continue;
+      }
+      prepared.push_back(std::move(p));
+      info.push_back(std::move(pi));
       continue;
+    }
     const effect::PassProgram* prog = chain.findProgram(pp.name);
     if (!prog) {
       errors.push_back(makeError(pp.loc, "pass '" + pp.name + "' has no program"));
@@ -188,8 +236,9 @@ Status Executor::prepare(const graph::Plan& plan, const effect::ExpandedChain& c
       slots[r] = physical[size_t(res.physical)];
     } else if (res.imported && !res.culled) {
       auto it = imports_.find(res.name);
-      slots[r].textures[0] =
-          it != imports_.end() ? it->second : pool_.acquire({res.format, res.width, res.height});
+      slots[r].textures[0] = it != imports_.end() && it->second
+                                 ? it->second
+                                 : pool_.acquire({res.format, res.width, res.height});
     }
   }
   pool_.trim();
@@ -209,7 +258,7 @@ Status Executor::prepare(const graph::Plan& plan, const effect::ExpandedChain& c
   // FBOs of this plan's fragment outputs.
   std::map<uint32_t, uint32_t> keep;
   for (const PreparedPass& p : prepared_) {
-    if (p.mode != effect::ExecMode::fragment) continue;
+    if (p.scene || p.mode != effect::ExecMode::fragment) continue;
     const graph::PlanResource& out = plan_.resources[size_t(p.output)];
     for (uint32_t tex : slots_[size_t(p.output)].textures)
       if (tex) keep[tex] = framebufferFor(tex, out.format);

@@ -16,6 +16,7 @@
 #include "engine/effect/program.h"
 #include "engine/gl/gpu_timers.h"
 #include "engine/gl/program_cache.h"
+#include "engine/gl/scene_pass.h"
 #include "engine/gl/texture_assets.h"
 #include "engine/gl/texture_pool.h"
 #include "engine/graph/plan.h"
@@ -68,6 +69,9 @@ class Executor {
   // Uploads `image` into a texture of `format` that this executor owns and provides it as the
   // import `name`. The image must have the plan's size (the caller resamples).
   void setImportImage(const std::string& name, const Image& image, graph::Format format);
+  // Runs the plan's `scene` pass (not owned; must outlive the executor's use). Without one, a
+  // scene pass is skipped and the scene buffers are whatever setImport* provided.
+  void setSceneRenderer(ScenePassRenderer* renderer) { scene_ = renderer; }
 
   // Parameter values changed (same structure): refresh uniform values without re-preparing.
   void updateUniforms(const effect::ExpandedChain& chain);
@@ -108,6 +112,8 @@ class Executor {
   };
   struct PreparedPass {
     int planPass = -1;
+    bool scene = false;                      // the scene pass: scene_ renders it
+    int sceneBuffers[4] = {-1, -1, -1, -1};  // color, depth, velocity, normal resources; -1 none
     const CachedProgram* program = nullptr;
     effect::ExecMode mode = effect::ExecMode::compute;
     std::vector<Binding> bindings;
@@ -127,6 +133,9 @@ class Executor {
   };
 
   [[nodiscard]] uint32_t resourceTexture(int resource, bool previousFrame) const;
+  [[nodiscard]] Status prepareScene(const graph::Plan& plan, int pass, PreparedPass& p,
+                                    PassInfo& info);
+  void runScene(const PreparedPass& p, const FrameInputs& inputs);
   [[nodiscard]] uint32_t framebufferFor(uint32_t texture, graph::Format format);
   [[nodiscard]] uint32_t samplerFor(effect::Filter filter, effect::Wrap wrap);
   void setUniform(const UniformSlot& u, uint32_t program) const;
@@ -148,6 +157,7 @@ class Executor {
   ProgramCache programs_;
   TextureAssets assets_;
   GpuTimers timers_;
+  ScenePassRenderer* scene_ = nullptr;
   uint32_t vao_ = 0;
   int frame_ = 0;
   int historyFrames_ = 0;  // frames since history textures were (re)allocated

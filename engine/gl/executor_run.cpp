@@ -36,6 +36,27 @@ void Executor::setUniform(const UniformSlot& u, uint32_t program) const {
   }
 }
 
+void Executor::runScene(const PreparedPass& p, const FrameInputs& in) {
+  auto target = [&](int b) {
+    return p.sceneBuffers[b] >= 0 ? resourceTexture(p.sceneBuffers[b], false) : 0u;
+  };
+  SceneTargets t;
+  t.width = p.width;
+  t.height = p.height;
+  t.color = target(0);
+  t.depth = target(1);
+  t.velocity = target(2);
+  t.normal = target(3);
+  scene_->render(in, t);
+  // Effect passes assume this state; the scene renderer may have left its own.
+  glBindVertexArray(vao_);
+  glDisable(GL_DEPTH_TEST);
+  glDisable(GL_BLEND);
+  glDisable(GL_CULL_FACE);
+  glDisable(GL_STENCIL_TEST);
+  glDisable(GL_SCISSOR_TEST);
+}
+
 void Executor::runFrame(const FrameInputs& in) {
   if (timersOn_) timers_.beginFrame();
   glBindVertexArray(vao_);
@@ -45,13 +66,27 @@ void Executor::runFrame(const FrameInputs& in) {
   glDisable(GL_SCISSOR_TEST);
   for (size_t k = 0; k < prepared_.size(); ++k) {
     const PreparedPass& p = prepared_[k];
-    const GLuint prog = p.program->id;
+    const GLuint prog = p.scene ? 0 : p.program->id;
     std::chrono::steady_clock::time_point wallStart;
     if (wallTiming_) {
       glFinish();
       wallStart = std::chrono::steady_clock::now();
     }
     if (timersOn_) timers_.begin(int(k));
+    auto endPass = [&] {
+      if (timersOn_) timers_.end();
+      if (wallTiming_) {
+        glFinish();
+        wallSamples_[k].push_back(
+            std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - wallStart)
+                .count());
+      }
+    };
+    if (p.scene) {
+      runScene(p, in);
+      endPass();
+      continue;
+    }
     glUseProgram(prog);
     auto set1f = [&](int loc, float v) {
       if (loc >= 0) glProgramUniform1f(prog, loc, v);
@@ -116,13 +151,7 @@ void Executor::runFrame(const FrameInputs& in) {
       glViewport(0, 0, p.width, p.height);
       glDrawArrays(GL_TRIANGLES, 0, 3);
     }
-    if (timersOn_) timers_.end();
-    if (wallTiming_) {
-      glFinish();
-      wallSamples_[k].push_back(
-          std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - wallStart)
-              .count());
-    }
+    endPass();
   }
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
   ++frame_;

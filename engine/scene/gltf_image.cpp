@@ -16,8 +16,10 @@ struct StbFree {
   void operator()(void* p) const { stbi_image_free(p); }
 };
 
-void fail(std::string* err, int index, const std::string& why) {
+bool fail(void* userData, std::string* err, int index, const std::string& why) {
+  if (userData) static_cast<ImageDecoding*>(userData)->failures.push_back({index, why});
   if (err) *err += "image " + std::to_string(index) + ": " + why + "\n";
+  return false;
 }
 
 std::string imageName(const tinygltf::Image& im, size_t i) {
@@ -30,21 +32,18 @@ std::string imageName(const tinygltf::Image& im, size_t i) {
 
 bool decodeImage(tinygltf::Image* image, int index, std::string* err, std::string*, int, int,
                  const unsigned char* bytes, int size, void* userData) {
-  const bool decode =
-      userData == nullptr || static_cast<const LoadOptions*>(userData)->decodeImages;
+  const bool decode = userData == nullptr || static_cast<const ImageDecoding*>(userData)->decode;
   int w = 0, h = 0, comp = 0;
   if (size <= 0 || !stbi_info_from_memory(bytes, size, &w, &h, &comp)) {
     const char* why = stbi_failure_reason();
-    fail(err, index, std::string("cannot decode (") + (why ? why : "no data") + ")");
-    return false;
+    return fail(userData, err, index, std::string("cannot be decoded: ") + (why ? why : "no data"));
   }
   if (w <= 0 || h <= 0 || w > kMaxImageSide || h > kMaxImageSide ||
       size_t(w) * size_t(h) > kMaxImagePixels) {
-    fail(err, index,
-         std::to_string(w) + "x" + std::to_string(h) + " is above the limit of " +
-             std::to_string(kMaxImageSide) + " per side or " + std::to_string(kMaxImagePixels) +
-             " pixels");
-    return false;
+    return fail(userData, err, index,
+                "is " + std::to_string(w) + "x" + std::to_string(h) + ", above the limit of " +
+                    std::to_string(kMaxImageSide) + " per side or " +
+                    std::to_string(kMaxImagePixels) + " pixels");
   }
   const bool is16 = stbi_is_16_bit_from_memory(bytes, size) != 0;
   image->width = w;
@@ -61,8 +60,7 @@ bool decodeImage(tinygltf::Image* image, int index, std::string* err, std::strin
            : static_cast<void*>(stbi_load_from_memory(bytes, size, &dw, &dh, &dc, 4)));
   if (!px || dw != w || dh != h) {
     const char* why = stbi_failure_reason();
-    fail(err, index, std::string("cannot decode (") + (why ? why : "unknown") + ")");
-    return false;
+    return fail(userData, err, index, std::string("cannot be decoded: ") + (why ? why : "unknown"));
   }
   const size_t n = size_t(w) * size_t(h) * 4 * (is16 ? 2 : 1);
   const auto* p = static_cast<const unsigned char*>(px.get());

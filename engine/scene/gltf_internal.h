@@ -69,7 +69,16 @@ struct UriTarget {
 // tinygltf file-system callbacks that only open regular files inside `root` (user_data).
 [[nodiscard]] tinygltf::FsCallbacks confinedFs(const std::string* root);
 
-// tinygltf image callback: stb_image, size limits, 8 or 16 bits, always RGBA.
+// tinygltf image callback: stb_image, size limits, 8 or 16 bits, always RGBA. `userData` is an
+// ImageDecoding, which collects the failures so they can be reported at the image's JSON.
+struct ImageDecoding {
+  bool decode = true;
+  struct Failure {
+    int image;
+    std::string why;
+  };
+  std::vector<Failure> failures;
+};
 bool decodeImage(tinygltf::Image* image, int index, std::string* err, std::string* warn, int, int,
                  const unsigned char* bytes, int size, void* userData);
 

@@ -20,6 +20,14 @@ std::vector<std::string> lines(const std::string& text) {
   return out;
 }
 
+// " ('file.png')" for an image with a file URI, else "".
+std::string imageFile(const detail::Context& ctx, int image) {
+  std::optional<json::Node> uri = ctx.node(detail::ptr("images", size_t(image)) + "/uri");
+  if (!uri || !uri->isString()) return "";
+  const std::string s = uri->value().get<std::string>();
+  return s.rfind("data:", 0) == 0 ? "" : " ('" + s + "')";
+}
+
 Result<Scene> load(const std::string& path, const LoadOptions& options) {
   auto src = detail::readSource(path);
   if (!src) return src.errors();
@@ -42,7 +50,9 @@ Result<Scene> load(const std::string& path, const LoadOptions& options) {
 
   tinygltf::TinyGLTF loader;
   loader.SetFsCallbacks(detail::confinedFs(&ctx.root));
-  loader.SetImageLoader(&detail::decodeImage, &ctx.options);
+  detail::ImageDecoding decoding;
+  decoding.decode = options.decodeImages;
+  loader.SetImageLoader(&detail::decodeImage, &decoding);
   tinygltf::Model model;
   std::string err, warn;
   const bool ok = src->binary
@@ -53,6 +63,14 @@ Result<Scene> load(const std::string& path, const LoadOptions& options) {
   for (const std::string& w : lines(warn)) ctx.warn("tinygltf: " + w);
   if (ok)  // tinygltf also reports some problems it loads past (GLB padding) as errors
     for (const std::string& e : lines(err)) ctx.warn("tinygltf: " + e);
+  if (!ok && !decoding.failures.empty()) {  // at the image, naming its file
+    Errors errors;
+    for (const detail::ImageDecoding::Failure& f : decoding.failures)
+      errors.push_back(
+          ctx.error(detail::ptr("images", size_t(f.image)),
+                    "image " + std::to_string(f.image) + imageFile(ctx, f.image) + " " + f.why));
+    return errors;
+  }
   if (!ok) {
     Errors errors;
     for (const std::string& e : lines(err)) errors.push_back(makeError(SourceLoc{path}, e));

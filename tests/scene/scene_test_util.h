@@ -15,6 +15,19 @@
 
 #include "engine/scene/scene.h"
 
+// Lists of messages print one per line when a CHECK fails.
+namespace doctest {
+template <>
+struct StringMaker<std::vector<std::string>> {
+  static String convert(const std::vector<std::string>& v) {
+    std::string out = "{";
+    for (const std::string& s : v) out += "\n  \"" + s + "\"";
+    out += v.empty() ? "}" : "\n}";
+    return String(out.c_str());
+  }
+};
+}  // namespace doctest
+
 namespace fx::scene::test {
 
 inline std::string samplesDir() {

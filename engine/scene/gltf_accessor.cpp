@@ -113,6 +113,11 @@ Result<const tinygltf::Accessor*> lookup(const Context& ctx, int index, const st
   const tinygltf::Accessor& a = ctx.model->accessors[size_t(index)];
   if (a.count < 1 || a.count > kMaxAccessorCount)
     return ctx.error(ptr("accessors", size_t(index)), "accessor count out of range");
+  // The total over every read, so many references to one big accessor can't multiply it.
+  ctx.componentsRead += a.count * size_t(std::max(typeComponents(a.type), 1));
+  if (ctx.componentsRead > kMaxTotalComponents)
+    return ctx.error(where, what + ": the file's accessors add up to more than " +
+                                std::to_string(kMaxTotalComponents) + " numbers");
   return &a;
 }
 

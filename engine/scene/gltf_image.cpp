@@ -45,6 +45,13 @@ bool decodeImage(tinygltf::Image* image, int index, std::string* err, std::strin
                     std::to_string(kMaxImageSide) + " per side or " +
                     std::to_string(kMaxImagePixels) + " pixels");
   }
+  if (auto* state = static_cast<ImageDecoding*>(userData)) {
+    state->pixels += size_t(w) * size_t(h);
+    if (state->pixels > kMaxTotalImagePixels)
+      return fail(userData, err, index,
+                  "takes the file's images above the limit of " +
+                      std::to_string(kMaxTotalImagePixels) + " pixels in all");
+  }
   const bool is16 = stbi_is_16_bit_from_memory(bytes, size) != 0;
   image->width = w;
   image->height = h;

@@ -21,6 +21,9 @@ inline constexpr size_t kMaxArrayEntries = 1u << 20;        // entries of any to
 inline constexpr size_t kMaxAccessorCount = 1u << 26;       // elements of one accessor
 inline constexpr size_t kMaxBufferBytes = size_t(1) << 30;  // one buffer, and the whole file
 inline constexpr size_t kMaxImagePixels = size_t(1) << 26;  // width * height of one image
+// Totals over the whole file, so many references to the same data can't multiply it either.
+inline constexpr size_t kMaxTotalComponents = size_t(1) << 28;   // accessor numbers read
+inline constexpr size_t kMaxTotalImagePixels = size_t(1) << 27;  // decoded image pixels
 
 // The file as read: the raw bytes and the JSON text (the whole file, or a GLB's JSON chunk).
 struct Source {
@@ -39,7 +42,8 @@ struct Context {
   const json::Document* doc = nullptr;
   const tinygltf::Model* model = nullptr;
   LoadOptions options;
-  bool binary = false;  // a GLB: buffer 0 may be the BIN chunk
+  bool binary = false;                // a GLB: buffer 0 may be the BIN chunk
+  mutable size_t componentsRead = 0;  // against kMaxTotalComponents
   std::vector<std::string>* warnings = nullptr;
 
   [[nodiscard]] Error error(const std::string& pointer, std::string message) const;
@@ -73,6 +77,7 @@ struct UriTarget {
 // ImageDecoding, which collects the failures so they can be reported at the image's JSON.
 struct ImageDecoding {
   bool decode = true;
+  size_t pixels = 0;  // decoded so far, against kMaxTotalImagePixels
   struct Failure {
     int image;
     std::string why;

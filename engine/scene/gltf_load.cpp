@@ -15,7 +15,9 @@ std::vector<std::string> lines(const std::string& text) {
   std::istringstream in(text);
   for (std::string line; std::getline(in, line);) {
     while (!line.empty() && (line.back() == '\r' || line.back() == ' ')) line.pop_back();
-    if (!line.empty()) out.push_back(line);
+    // tinygltf quotes whole data URIs in some messages: keep them readable.
+    if (line.size() > 160) line = line.substr(0, 157) + "...";
+    if (!line.empty()) out.push_back("glTF: " + line);
   }
   return out;
 }
@@ -60,9 +62,9 @@ Result<Scene> load(const std::string& path, const LoadOptions& options) {
                                                     unsigned(src->bytes.size()), ctx.root)
                       : loader.LoadASCIIFromString(&model, &err, &warn, src->jsonText.data(),
                                                    unsigned(src->jsonText.size()), ctx.root);
-  for (const std::string& w : lines(warn)) ctx.warn("tinygltf: " + w);
+  for (const std::string& w : lines(warn)) ctx.warn(w);
   if (ok)  // tinygltf also reports some problems it loads past (GLB padding) as errors
-    for (const std::string& e : lines(err)) ctx.warn("tinygltf: " + e);
+    for (const std::string& e : lines(err)) ctx.warn(e);
   if (!ok && !decoding.failures.empty()) {  // at the image, naming its file
     Errors errors;
     for (const detail::ImageDecoding::Failure& f : decoding.failures)

@@ -66,6 +66,32 @@ void checkUri(Collector& c, const Context& ctx, const Node& obj, const std::stri
   }
 }
 
+// A buffer's data URI must be base64 and decode to exactly byteLength bytes (tinygltf only
+// says "Failed to decode 'uri'", quoting the whole URI).
+void checkDataUri(Collector& c, const Node& obj, const std::string& what, int64_t byteLength) {
+  std::optional<Node> n = obj.find("uri");
+  if (!n || !n->isString()) return;
+  const std::string& uri = n->value().get_ref<const std::string&>();
+  if (uri.rfind("data:", 0) != 0) return;
+  const size_t comma = uri.find(',');
+  if (comma == std::string::npos || comma < 7 || uri.compare(comma - 7, 7, ";base64") != 0 ||
+      (uri.rfind("data:application/octet-stream;", 0) != 0 &&
+       uri.rfind("data:application/gltf-buffer;", 0) != 0)) {
+    c.add(n->error(what + "'s data URI must be 'data:application/octet-stream;base64,' or "
+                          "'data:application/gltf-buffer;base64,'"));
+    return;
+  }
+  const size_t payload = uri.size() - comma - 1;
+  size_t pad = 0;
+  while (pad < 2 && pad < payload && uri[uri.size() - 1 - pad] == '=') ++pad;
+  const size_t bytes = payload / 4 * 3 - pad;
+  if (payload % 4 != 0)
+    c.add(n->error(what + "'s data URI is not valid base64 (its length is not a multiple of 4)"));
+  else if (byteLength > 0 && int64_t(bytes) != byteLength)
+    c.add(n->error(what + "'s data URI holds " + std::to_string(bytes) +
+                   " bytes but its byteLength is " + std::to_string(byteLength)));
+}
+
 void checkExtensions(Collector& c, const Context& ctx, const Node& root) {
   const std::vector<std::string>& supported = supportedExtensions();
   std::vector<std::string_view> names(supported.begin(), supported.end());
@@ -142,6 +168,7 @@ Status precheck(const Context& ctx) {
     bufferBytes.push_back(
         intMember(c, buffers[i], "byteLength", 1, kMaxBufferBytes, std::nullopt, what).value_or(0));
     checkUri(c, ctx, buffers[i], what);
+    checkDataUri(c, buffers[i], what, bufferBytes.back());
     if (!buffers[i].find("uri") && !(ctx.binary && i == 0))
       c.add(buffers[i].error(what + " has no uri (only a GLB's first buffer may omit it)"));
   }

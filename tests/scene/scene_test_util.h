@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "engine/core/json_doc.h"
 #include "engine/scene/scene.h"
 
 // Lists of messages print one per line when a CHECK fails.
@@ -166,6 +167,26 @@ inline std::string writeGltf(const std::string& dir, const std::string& name, nl
                              const BufferBuilder& buffer) {
   buffer.finish(gltf);
   return writeFile(dir + "/" + name, gltf.dump(1));
+}
+
+// The bad-input tests' asset folder, with a real file just outside it that no URI may reach.
+inline std::string assetDir() {
+  const std::string dir = scratchDir("bad/asset");
+  writeFile(scratchDir("bad") + "/outside.bin", std::string(36, '\0'));
+  return std::filesystem::weakly_canonical(dir).string();
+}
+
+inline std::vector<std::string> errorsOf(const std::string& path) {
+  auto r = loadGltf(path);
+  return errorStrings(r);
+}
+
+// "file:line:col" of the JSON value at `pointer` in a written file.
+inline std::string loc(const std::string& path, const std::string& pointer) {
+  auto doc = json::Document::parse(readFile(path), path);
+  REQUIRE(doc.ok());
+  const SourceLoc l = doc->loc(pointer);
+  return path + ":" + std::to_string(l.line) + ":" + std::to_string(l.col);
 }
 
 }  // namespace fx::scene::test

@@ -289,3 +289,36 @@ TEST_CASE("samples: alien.glb's three-level hierarchy and 18 primitives") {
   for (size_t i = 0; i < s.nodes.size(); ++i)
     if (s.nodes[i].parent >= 0) CHECK(pos[size_t(s.nodes[i].parent)] < pos[i]);
 }
+
+TEST_CASE("samples: the default camera frames the bounds; the default light shines down") {
+  if (!haveSamples()) return;
+  for (const char* file : {"Box/Box.gltf", "Fox/Fox.glb", "CornellBox/CornellBox.glb"}) {
+    CAPTURE(std::string(file));
+    const Scene s = load(file);
+    const Camera& c = s.defaultCamera;
+    CHECK(c.node == -1);
+    CHECK(c.yfov == doctest::Approx(glm::radians(45.0)));
+    const glm::mat4 viewProj = projection(c, 1.0f) * glm::inverse(cameraWorld(c, evaluate(s, 0)));
+    for (int corner = 0; corner < 8; ++corner) {
+      const glm::vec3 p((corner & 1 ? s.boundsMax : s.boundsMin).x,
+                        (corner & 2 ? s.boundsMax : s.boundsMin).y,
+                        (corner & 4 ? s.boundsMax : s.boundsMin).z);
+      const glm::vec4 clip = viewProj * glm::vec4(p, 1);
+      const glm::vec3 ndc = glm::vec3(clip) / clip.w;
+      CHECK(clip.w > 0.0f);
+      CHECK(glm::all(glm::lessThanEqual(glm::abs(ndc), glm::vec3(1.0f))));
+    }
+    const glm::vec3 along = -glm::vec3(lightWorld(s.defaultLight, evaluate(s, 0))[2]);
+    CHECK(near(along, glm::normalize(glm::vec3(-0.4f, -1.0f, -0.6f))));
+  }
+}
+
+TEST_CASE("samples: decodeImages = false keeps image sizes without pixels") {
+  if (!haveSamples()) return;
+  auto r = loadSample("FlightHelmet/FlightHelmet.gltf", {false, false});
+  REQUIRE_MESSAGE(r.ok(), errorText(r));
+  for (const TextureImage& im : r->images) {
+    CHECK(im.pixels.width > 0);
+    CHECK(im.pixels.rgba.empty());
+  }
+}

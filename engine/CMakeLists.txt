@@ -28,3 +28,8 @@ endif()
 # engine/scene: glTF 2.0 into a plain scene model; animation and skinning on the CPU. No GL.
 fx_module(fx_scene engine/scene)
 target_link_libraries(fx_scene PUBLIC fx_core TinyGLTF::TinyGLTF glm::glm)
+
+# engine/gl/scene: the glTF scene on the GPU (the plan's scene pass). Its own module so fx_gl
+# (the executor) stays free of the scene model and tinygltf.
+fx_module(fx_gl_scene engine/gl/scene)
+target_link_libraries(fx_gl_scene PUBLIC fx_gl fx_scene)

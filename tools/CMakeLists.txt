@@ -1,7 +1,7 @@
 file(GLOB FXGRAPH_CLI_SRCS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/fxgraph/*.cpp)
 if(FXGRAPH_CLI_SRCS)
   add_executable(fxgraph ${FXGRAPH_CLI_SRCS})
-  target_link_libraries(fxgraph PRIVATE fx_gl fx_effect fx_graph fx_core CLI11::CLI11 fx_warnings)
+  target_link_libraries(fxgraph PRIVATE fx_gl_scene fx_gl fx_effect fx_graph fx_core CLI11::CLI11 fx_warnings)
 endif()
 
 if(FXGRAPH_BENCH)

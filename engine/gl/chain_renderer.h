@@ -29,7 +29,7 @@ struct RenderSettings {
   float sceneAspect = 16.0f / 9.0f;  // with a scene and no height: height = width / aspect
 };
 
-inline constexpr int kSceneDefaultWidth = 1280;
+inline constexpr int kSceneDefaultWidth = 1920;
 
 class ChainRenderer {
  public:

@@ -15,9 +15,12 @@ gl::RenderSettings GpuArgs::settings() const {
 }
 
 void addGpuOptions(CLI::App& app, GpuArgs& args) {
-  app.add_option("--input", args.input, "Input image (PNG, HDR or PFM) used as the scene colour")
+  app.add_option("--input", args.input,
+                 "Input image (PNG, HDR or PFM) used as the scene colour instead of a scene")
       ->type_name("IMAGE");
-  addSizeOption(app, args.size, "Render size; default: the input image's size");
+  addSizeOption(app, args.size,
+                "Render size; default: the input image's size, or with a scene 1920 wide at its "
+                "camera's aspect");
   app.add_option("--mode", args.mode,
                  "Run every pass as compute or as fragment (default auto: compute, fragment "
                  "where a pass needs it)")
@@ -25,6 +28,35 @@ void addGpuOptions(CLI::App& app, GpuArgs& args) {
   app.add_option("--precision", args.precision,
                  "fp16 (the effects' own formats) or fp32 (16-bit float intermediates promoted)")
       ->check(CLI::IsMember({"fp16", "fp32"}));
+}
+
+gl::SceneRenderSettings SceneArgs::settings(const GpuArgs& gpu) const {
+  gl::SceneRenderSettings s;
+  s.render = gpu.settings();
+  s.scene = scene;
+  s.renderer.camera = camera;
+  s.renderer.ambient = ambient;
+  return s;
+}
+
+void addSceneOptions(CLI::App& app, SceneArgs& args) {
+  app.add_option("--scene", args.scene,
+                 "glTF scene (.gltf or .glb) rendered as the scene buffers; default: the "
+                 "chain's \"scene\", unless --input is given")
+      ->type_name("FILE");
+  app.add_option("--camera", args.camera,
+                 "Index of the scene's camera (default: its first camera, else a camera that "
+                 "frames the scene)")
+      ->check(CLI::NonNegativeNumber)
+      ->type_name("N");
+  app.add_option("--time", args.time,
+                 "Animation time of the first frame in seconds; each next frame is 1/60 s later")
+      ->type_name("T");
+  app.add_option("--ambient", args.ambient,
+                 "Constant ambient radiance lighting every surface (docs/shading.md); default: "
+                 "the scene's, 0.03 with the file's lights and 0.1 without")
+      ->check(CLI::Range(0.0, 1000.0))
+      ->type_name("L");
 }
 
 }  // namespace fx::cli

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "engine/gl/chain_renderer.h"
+#include "engine/gl/scene/scene_chain_renderer.h"
 #include "tools/fxgraph/command.h"
 
 namespace fx::cli {
@@ -19,5 +20,18 @@ struct GpuArgs {
 };
 
 void addGpuOptions(CLI::App& app, GpuArgs& args);
+
+// --scene, --camera, --time, --ambient: which glTF scene renders the chain's scene pass, from
+// which camera, from which animation time, with which ambient light.
+struct SceneArgs {
+  std::string scene;
+  int camera = -1;
+  double time = 0.0;
+  float ambient = -1.0f;
+
+  [[nodiscard]] gl::SceneRenderSettings settings(const GpuArgs& gpu) const;
+};
+
+void addSceneOptions(CLI::App& app, SceneArgs& args);
 
 }  // namespace fx::cli

@@ -1,6 +1,7 @@
 #include "tools/fxgraph/plan_input.h"
 
 #include "engine/effect/chain_expand.h"
+#include "engine/effect/chain_file.h"
 #include "engine/effect/library.h"
 #include "engine/graph/graph_file.h"
 
@@ -27,7 +28,10 @@ Result<graph::Graph> loadGraphInput(const std::string& path) {
   switch (detectInputKind(doc.value())) {
     case InputKind::graph: return graph::graphFromDocument(doc.value());
     case InputKind::chain: {
-      auto chain = effect::loadAndExpandChain(path, effect::defaultEffectPath());
+      // A chain with a scene plans its scene pass too, as `render` runs it.
+      effect::ExpandOptions options;
+      if (auto c = effect::loadChainFile(path)) options.scenePass = !c->scene.empty();
+      auto chain = effect::loadAndExpandChain(path, effect::defaultEffectPath(), options);
       if (!chain) return chain.errors();
       return std::move(chain->graph);
     }

@@ -1,17 +1,17 @@
-// fxgraph render CHAIN [--input IMAGE] [--size WxH] [--frames N] [--out FILE.png]
-//                      [--out-float FILE.pfm] [--hdr FILE.hdr] [--mode compute|fragment]
-//                      [--precision fp16|fp32] [--resource NAME]
+// fxgraph render CHAIN [--scene FILE] [--camera N] [--time T] [--input IMAGE] [--size WxH]
+//                      [--frames N] [--out FILE.png] [--out-float FILE.pfm] [--hdr FILE.hdr]
+//                      [--mode compute|fragment] [--precision fp16|fp32] [--resource NAME]
 //
-// Renders headless through EGL: no display, no window. Until scenes arrive, the input image is
-// the scene colour.
+// Renders headless through EGL: no display, no window. The scene pass renders --scene or the
+// chain's "scene"; with neither, or with --input, the input image is the scene colour.
 #include <unistd.h>
 
 #include <cstdio>
 #include <memory>
 
 #include "engine/core/image.h"
-#include "engine/gl/chain_renderer.h"
 #include "engine/gl/context.h"
+#include "engine/gl/scene/scene_chain_renderer.h"
 #include "tools/fxgraph/command.h"
 #include "tools/fxgraph/gpu_args.h"
 
@@ -21,6 +21,7 @@ namespace {
 struct RenderArgs {
   std::string chain;
   GpuArgs gpu;
+  SceneArgs scene;
   int frames = 1;
   std::string out, outFloat, hdr, resource = "output";
 };
@@ -38,14 +39,16 @@ void progress(int done, int total) {
 int run(const RenderArgs& args) {
   auto context = gl::HeadlessContext::create();
   if (!context) return reportErrors(context.errors());
-  gl::ChainRenderer renderer;
-  if (Status st = renderer.load(args.chain, args.gpu.settings()); !st)
+  gl::SceneChainRenderer renderer;
+  if (Status st = renderer.load(args.chain, args.scene.settings(args.gpu)); !st)
     return reportErrors(st.errors());
   for (const auto& w : renderer.warnings()) std::fprintf(stderr, "%s\n", w.str().c_str());
+  if (renderer.scene())  // already "file: warning: message"
+    for (const std::string& w : renderer.scene()->warnings) std::fprintf(stderr, "%s\n", w.c_str());
 
   const double dt = 1.0 / 60.0;
   for (int f = 0; f < args.frames; ++f) {
-    renderer.renderFrame(f * dt, dt);
+    renderer.renderFrame(args.scene.time + f * dt, dt);
     progress(f + 1, args.frames);
   }
   gl::Executor& ex = renderer.executor();
@@ -94,6 +97,7 @@ Command registerRender(CLI::App& root) {
       root.add_subcommand("render", "Render a chain headless through EGL to image files");
   app->add_option("CHAIN", args->chain, "Chain file (docs/effect-format.md)")->required();
   addGpuOptions(*app, args->gpu);
+  addSceneOptions(*app, args->scene);
   app->add_option("--frames", args->frames, "Frames to run, so feedback effects converge")
       ->check(CLI::Range(1, 1000000));
   app->add_option("--out", args->out, "PNG of the result (default out.png)")->type_name("FILE.png");

@@ -1,0 +1,213 @@
+// The scene fragment shader: glTF metallic-roughness with GGX (docs/shading.md), punctual
+// lights, a constant ambient term, emission, alpha modes; optional velocity and normal outputs.
+#include "engine/gl/scene/scene_shaders.h"
+
+namespace fx::gl {
+namespace {
+
+const char* kFragment = R"(
+struct Material {
+  vec4 base_color;
+  vec4 emissive;       // rgb: factor x strength; a: alpha cutoff
+  vec4 pbr;            // metallic, roughness, normal scale, occlusion strength
+  ivec4 uv_set;        // base, metallic-roughness, normal, occlusion: UV set, -1 none
+  ivec4 flags;         // emissive UV set, alpha mode (0 opaque, 1 mask, 2 blend), double-sided
+  vec4 uv_transform[10];
+};
+layout(std430, binding = 0) readonly buffer Materials { Material u_materials[]; };
+
+struct Light {
+  vec4 position_type;    // xyz world position; w: 0 directional, 1 point, 2 spot
+  vec4 direction_range;  // xyz: the direction it shines (unit); w: range, 0 infinite
+  vec4 color;            // rgb: colour x intensity (lux or candela)
+  vec4 cone;             // spot: x angle scale, y angle offset (KHR_lights_punctual)
+};
+layout(std430, binding = 2) readonly buffer Lights { Light u_lights[]; };
+
+layout(binding = 0) uniform sampler2D t_base_color;
+layout(binding = 1) uniform sampler2D t_metallic_roughness;
+layout(binding = 2) uniform sampler2D t_normal;
+layout(binding = 3) uniform sampler2D t_occlusion;
+layout(binding = 4) uniform sampler2D t_emissive;
+
+uniform int u_material;
+uniform int u_attribs;
+uniform int u_light_count;
+uniform vec3 u_ambient;     // constant ambient radiance
+uniform vec4 u_camera;      // perspective: (position, 1); orthographic: (towards the viewer, 0)
+uniform vec2 u_resolution;  // target size in pixels
+
+in vec3 v_world;
+in vec3 v_normal;
+in vec4 v_tangent;
+in vec2 v_uv0;
+in vec2 v_uv1;
+in vec4 v_color;
+#ifdef FX_VELOCITY
+in vec4 v_clip;
+in vec4 v_prev_clip;
+layout(location = FX_VELOCITY) out vec2 o_velocity;
+#endif
+#ifdef FX_NORMAL_OUT
+layout(location = FX_NORMAL_OUT) out vec4 o_normal;
+#endif
+layout(location = 0) out vec4 o_color;
+
+const float PI = 3.14159265358979;
+
+vec2 materialUv(int slot, int set) {
+  vec3 uv = vec3(set == 1 ? v_uv1 : v_uv0, 1.0);
+  return vec2(dot(u_materials[u_material].uv_transform[2 * slot].xyz, uv),
+              dot(u_materials[u_material].uv_transform[2 * slot + 1].xyz, uv));
+}
+
+// Trowbridge-Reitz (GGX) normal distribution, alpha = roughness^2.
+float distributionGgx(float NdotH, float a) {
+  float a2 = a * a;
+  float d = NdotH * NdotH * (a2 - 1.0) + 1.0;
+  return a2 / (PI * d * d);
+}
+
+// Smith height-correlated visibility, G / (4 NdotL NdotV) folded in (Heitz 2014).
+float visibilitySmithGgx(float NdotV, float NdotL, float a) {
+  float a2 = a * a;
+  float gv = NdotL * sqrt(NdotV * NdotV * (1.0 - a2) + a2);
+  float gl = NdotV * sqrt(NdotL * NdotL * (1.0 - a2) + a2);
+  return 0.5 / max(gv + gl, 1e-7);
+}
+
+vec3 fresnelSchlick(vec3 f0, float VdotH) {
+  return f0 + (1.0 - f0) * pow(1.0 - VdotH, 5.0);
+}
+
+// Split-sum environment BRDF for a constant environment (Karis, "Physically based shading on
+// mobile"): what the ambient term reflects specularly, so metals are not black without IBL.
+vec3 environmentBrdf(vec3 f0, float roughness, float NdotV) {
+  const vec4 c0 = vec4(-1.0, -0.0275, -0.572, 0.022);
+  const vec4 c1 = vec4(1.0, 0.0425, 1.04, -0.04);
+  vec4 r = roughness * c0 + c1;
+  float a004 = min(r.x * r.x, exp2(-9.28 * NdotV)) * r.x + r.y;
+  vec2 ab = vec2(-1.04, 1.04) * a004 + r.zw;
+  return f0 * ab.x + ab.y;
+}
+
+vec3 shadeLight(Light light, vec3 N, vec3 V, vec3 diffuse, vec3 f0, float a) {
+  vec3 L;
+  float attenuation = 1.0;
+  int type = int(light.position_type.w);
+  if (type == 0) {
+    L = -light.direction_range.xyz;
+  } else {
+    vec3 d = light.position_type.xyz - v_world;
+    float dist2 = max(dot(d, d), 1e-8);
+    L = d * inversesqrt(dist2);
+    attenuation = 1.0 / dist2;
+    float range = light.direction_range.w;
+    if (range > 0.0) {
+      float q = dist2 / (range * range);
+      attenuation *= clamp(1.0 - q * q, 0.0, 1.0);  // glTF: 1 - (d / range)^4
+    }
+    if (type == 2) {
+      float cd = dot(light.direction_range.xyz, -L);
+      float s = clamp(cd * light.cone.x + light.cone.y, 0.0, 1.0);
+      attenuation *= s * s;
+    }
+  }
+  float NdotL = dot(N, L);
+  if (NdotL <= 0.0 || attenuation <= 0.0) return vec3(0.0);
+  vec3 H = normalize(L + V);
+  float NdotV = max(dot(N, V), 1e-4);
+  float NdotH = max(dot(N, H), 0.0);
+  float VdotH = max(dot(V, H), 0.0);
+  vec3 F = fresnelSchlick(f0, VdotH);
+  vec3 specular = F * distributionGgx(NdotH, a) * visibilitySmithGgx(NdotV, NdotL, a);
+  vec3 lambert = (1.0 - F) * diffuse / PI;
+  return (lambert + specular) * light.color.rgb * (attenuation * NdotL);
+}
+
+// The shading normal: the interpolated normal perturbed by the tangent-space normal map, and
+// negated on back faces (only double-sided materials draw those), as glTF's sample viewer does.
+vec3 shadingNormal(ivec4 uvSet, float normalScale) {
+  float side = gl_FrontFacing ? 1.0 : -1.0;
+  vec3 ng = dot(v_normal, v_normal) > 0.0 ? normalize(v_normal) : vec3(0.0, 0.0, 1.0);
+  if (uvSet.z < 0) return side * ng;
+  vec2 uv = materialUv(2, uvSet.z);
+  vec3 t, b;
+  if ((u_attribs & 1) != 0 && dot(v_tangent.xyz, v_tangent.xyz) > 0.0) {
+    t = normalize(v_tangent.xyz - ng * dot(ng, v_tangent.xyz));
+    b = cross(ng, t) * (v_tangent.w < 0.0 ? -1.0 : 1.0);
+  } else {  // no tangents: a cotangent frame from screen derivatives (Schueler 2013)
+    vec3 dp1 = dFdx(v_world), dp2 = dFdy(v_world);
+    vec2 duv1 = dFdx(uv), duv2 = dFdy(uv);
+    vec3 dp2perp = cross(dp2, ng), dp1perp = cross(ng, dp1);
+    t = dp2perp * duv1.x + dp1perp * duv2.x;
+    b = dp2perp * duv1.y + dp1perp * duv2.y;
+    float m = max(dot(t, t), dot(b, b));
+    if (m <= 0.0) return side * ng;
+    t *= inversesqrt(m);
+    b *= inversesqrt(m);
+  }
+  vec3 tn = texture(t_normal, uv).xyz * 2.0 - 1.0;
+  tn.xy *= normalScale;
+  vec3 n = mat3(t, b, ng) * tn;
+  return side * (dot(n, n) > 0.0 ? normalize(n) : ng);
+}
+
+void main() {
+  ivec4 uvSet = u_materials[u_material].uv_set;
+  ivec4 flags = u_materials[u_material].flags;
+  vec4 pbr = u_materials[u_material].pbr;
+  vec4 base = u_materials[u_material].base_color * v_color;
+  if (uvSet.x >= 0) base *= texture(t_base_color, materialUv(0, uvSet.x));
+  if (flags.y == 1 && base.a < u_materials[u_material].emissive.a) discard;
+
+  float metallic = pbr.x, roughness = pbr.y;
+  if (uvSet.y >= 0) {
+    vec4 mr = texture(t_metallic_roughness, materialUv(1, uvSet.y));
+    roughness *= mr.g;
+    metallic *= mr.b;
+  }
+  metallic = clamp(metallic, 0.0, 1.0);
+  roughness = clamp(roughness, 0.03, 1.0);  // a perfect mirror has no highlight from a point
+  float a = roughness * roughness;
+
+  vec3 N = shadingNormal(uvSet, pbr.z);
+  vec3 V = u_camera.w > 0.5 ? normalize(u_camera.xyz - v_world) : u_camera.xyz;
+  vec3 diffuse = base.rgb * (1.0 - metallic);
+  vec3 f0 = mix(vec3(0.04), base.rgb, metallic);
+
+  vec3 color = vec3(0.0);
+  for (int i = 0; i < u_light_count; ++i) color += shadeLight(u_lights[i], N, V, diffuse, f0, a);
+  float ao = 1.0;
+  if (uvSet.w >= 0) ao = 1.0 + pbr.w * (texture(t_occlusion, materialUv(3, uvSet.w)).r - 1.0);
+  float NdotV = max(dot(N, V), 1e-4);
+  color += u_ambient * (diffuse + environmentBrdf(f0, roughness, NdotV)) * ao;
+  vec3 emissive = u_materials[u_material].emissive.rgb;
+  if (flags.x >= 0) emissive *= texture(t_emissive, materialUv(4, flags.x)).rgb;
+  color += emissive;
+  // Keep within fp16: an overflow to Inf would poison every later blur.
+  o_color = vec4(min(color, vec3(65504.0)), flags.y == 2 ? base.a : 1.0);
+#ifdef FX_VELOCITY
+  // Pixels per frame, +x right, +y up: where this surface moved since the previous frame.
+  vec2 now = v_clip.xy / v_clip.w;
+  vec2 before = v_prev_clip.w > 1e-6 ? v_prev_clip.xy / v_prev_clip.w : now;
+  o_velocity = (now - before) * 0.5 * u_resolution;
+#endif
+#ifdef FX_NORMAL_OUT
+  o_normal = vec4(N, 1.0);
+#endif
+}
+)";
+
+}  // namespace
+
+std::string sceneFragmentSource(const SceneShaderOptions& options) {
+  std::string s = "#version 450 core\n";
+  if (options.velocity)
+    s += "#define FX_VELOCITY " + std::to_string(options.velocityLocation()) + "\n";
+  if (options.normal)
+    s += "#define FX_NORMAL_OUT " + std::to_string(options.normalLocation()) + "\n";
+  return s + kFragment;
+}
+
+}  // namespace fx::gl

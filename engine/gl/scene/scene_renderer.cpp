@@ -1,0 +1,107 @@
+// SceneRenderer: creation, program variants and the camera it reports. The frame itself is in
+// scene_render_frame.cpp.
+#include "engine/gl/scene/scene_renderer.h"
+
+#include <glad/gl.h>
+
+#include <glm/gtc/type_ptr.hpp>
+
+#include "engine/gl/executor.h"
+#include "engine/gl/scene/scene_shaders.h"
+#include "engine/gl/shader.h"
+
+namespace fx::gl {
+
+Result<std::unique_ptr<SceneRenderer>> SceneRenderer::create(const scene::Scene& scene,
+                                                             const SceneRendererOptions& options) {
+  auto camera = pickCamera(scene, options.camera);
+  if (!camera) return camera.errors();
+  auto gpu = GpuScene::create(scene);
+  if (!gpu) return gpu.errors();
+  std::unique_ptr<SceneRenderer> r(new SceneRenderer());
+  r->scene_ = &scene;
+  r->camera_ = camera.value();
+  r->options_ = options;
+  r->gpu_ = std::move(gpu.value());
+  // At most one program per buffer combination, kept, so re-preparing compiles nothing; the
+  // reserve keeps program_ valid as variants are added.
+  r->programs_.reserve(4);
+  // Joint matrices: this frame's for every skin, then the previous frame's, in one SSBO.
+  for (const scene::Skin& skin : scene.skins) {
+    r->jointBase_.push_back(r->jointCount_);
+    r->jointCount_ += int(skin.joints.size());
+  }
+  glCreateBuffers(1, &r->jointBuffer_);
+  glNamedBufferStorage(r->jointBuffer_, GLsizeiptr(std::max(1, 2 * r->jointCount_) * 64), nullptr,
+                       GL_DYNAMIC_STORAGE_BIT);
+  return r;
+}
+
+SceneRenderer::~SceneRenderer() {
+  for (const Program& p : programs_) glDeleteProgram(p.id);
+  glDeleteBuffers(1, &jointBuffer_);
+  glDeleteBuffers(1, &lightBuffer_);
+}
+
+Result<SceneRenderer::Program> SceneRenderer::build(bool velocity, bool normal) const {
+  SceneShaderOptions o;
+  o.velocity = velocity;
+  o.normal = normal;
+  const ShaderStage vs{GL_VERTEX_SHADER, sceneVertexSource(o), "scene"};
+  const ShaderStage fs{GL_FRAGMENT_SHADER, sceneFragmentSource(o), "scene"};
+  auto id = buildProgram(vs, fs);
+  if (!id) return id.errors();
+  Program p;
+  p.velocity = velocity;
+  p.normal = normal;
+  p.id = id.value();
+  auto loc = [&](const char* name) { return glGetUniformLocation(p.id, name); };
+  p.model = loc("u_model");
+  p.prevModel = loc("u_prev_model");
+  p.normalMatrix = loc("u_normal_matrix");
+  p.viewProj = loc("u_view_proj");
+  p.prevViewProj = loc("u_prev_view_proj");
+  p.attribs = loc("u_attribs");
+  p.jointBase = loc("u_joint_base");
+  p.prevJointBase = loc("u_prev_joint_base");
+  p.material = loc("u_material");
+  p.lightCount = loc("u_light_count");
+  p.ambient = loc("u_ambient");
+  p.camera = loc("u_camera");
+  p.resolution = loc("u_resolution");
+  return p;
+}
+
+Status SceneRenderer::prepare(const ScenePassSetup& setup) {
+  for (const Program& p : programs_)
+    if (p.velocity == setup.velocity && p.normal == setup.normal) {
+      program_ = &p;
+      setup_ = setup;
+      return Ok{};
+    }
+  auto p = build(setup.velocity, setup.normal);
+  if (!p) return p.errors();
+  programs_.push_back(p.value());
+  program_ = &programs_.back();
+  setup_ = setup;
+  return Ok{};
+}
+
+SceneView SceneRenderer::view(double t, float aspect) const {
+  const scene::FrameTransforms frame = scene::evaluate(*scene_, t, options_.playback);
+  return viewAt(*camera_, frame, aspect);
+}
+
+void SceneRenderer::fillCamera(FrameInputs& in, int width, int height) const {
+  const float aspect = float(width) / float(std::max(height, 1));
+  const SceneView now = view(in.time, aspect);
+  const SceneView before = view(in.time - in.deltaTime, aspect);
+  in.nearPlane = now.znear;
+  in.farPlane = now.zfar;
+  const glm::mat4 inv = glm::inverse(now.viewProj);
+  std::copy_n(glm::value_ptr(now.viewProj), 16, in.viewProj);
+  std::copy_n(glm::value_ptr(before.viewProj), 16, in.prevViewProj);
+  std::copy_n(glm::value_ptr(inv), 16, in.invViewProj);
+}
+
+}  // namespace fx::gl

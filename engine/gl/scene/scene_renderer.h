@@ -1,0 +1,99 @@
+// The plan's `scene` pass for a glTF scene (docs/shading.md): animated and skinned meshes,
+// shaded with metallic-roughness GGX into linear HDR scene.color, plus scene.depth,
+// scene.velocity and scene.normal only when the plan renders them.
+//
+//   auto scene = fx::scene::loadGltf(path);
+//   auto gpu = fx::gl::SceneRenderer::create(*scene, {});   // needs a current GL context
+//   executor.setSceneRenderer(gpu->get());                  // the executor calls the rest
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "engine/core/error.h"
+#include "engine/gl/scene/gpu_scene.h"
+#include "engine/gl/scene/scene_camera.h"
+#include "engine/gl/scene/scene_framebuffer.h"
+#include "engine/gl/scene_pass.h"
+#include "engine/scene/scene.h"
+
+namespace fx::gl {
+
+struct SceneRendererOptions {
+  int camera = -1;  // index into the file's cameras; -1: the first one, else the default camera
+  scene::Playback playback;
+  glm::vec3 background{0.0f};  // linear radiance where nothing is drawn
+  float ambient = -1.0f;       // constant ambient radiance; < 0: Scene::ambient (docs/scene.md)
+};
+
+// What the last frame drew, for tests and the viewer.
+struct SceneFrameStats {
+  int draws = 0, blendedDraws = 0;
+  uint64_t triangles = 0;
+};
+
+class SceneRenderer final : public ScenePassRenderer {
+ public:
+  // `scene` must outlive the renderer. Uploads everything; needs a current GL 4.5 context.
+  [[nodiscard]] static Result<std::unique_ptr<SceneRenderer>> create(
+      const scene::Scene& scene, const SceneRendererOptions& options = {});
+  ~SceneRenderer() override;
+  SceneRenderer(const SceneRenderer&) = delete;
+  SceneRenderer& operator=(const SceneRenderer&) = delete;
+
+  [[nodiscard]] Status prepare(const ScenePassSetup& setup) override;
+  void fillCamera(FrameInputs& inputs, int width, int height) const override;
+  void render(const FrameInputs& inputs, const SceneTargets& targets) override;
+
+  // The view at time t for a viewport of this aspect (what fillCamera and render use).
+  [[nodiscard]] SceneView view(double t, float aspect) const;
+  [[nodiscard]] const scene::Camera& camera() const { return *camera_; }
+  [[nodiscard]] const ScenePassSetup& setup() const { return setup_; }
+  // The framebuffer the last frame rendered into and its attachments. For the mask pass: its
+  // depth is scene.depth when rendered, else framebuffer().privateDepthStencil() (with stencil).
+  [[nodiscard]] const SceneFramebuffer& framebuffer() const { return fbo_; }
+  [[nodiscard]] const SceneFrameStats& stats() const { return stats_; }
+  [[nodiscard]] const GpuScene& gpu() const { return *gpu_; }
+  // Programs compiled so far (one per buffer combination used).
+  [[nodiscard]] size_t programs() const { return programs_.size(); }
+
+ private:
+  struct Program {
+    bool velocity = false, normal = false;
+    uint32_t id = 0;
+    int model = -1, prevModel = -1, normalMatrix = -1, viewProj = -1, prevViewProj = -1;
+    int attribs = -1, jointBase = -1, prevJointBase = -1, material = -1;
+    int lightCount = -1, ambient = -1, camera = -1, resolution = -1;
+  };
+  struct Item {  // one primitive of one draw
+    int draw = 0;
+    const GpuPrimitive* primitive = nullptr;
+    float distance = 0.0f;  // from the camera, for sorting blended items
+  };
+
+  SceneRenderer() = default;
+  [[nodiscard]] Result<Program> build(bool velocity, bool normal) const;
+  void uploadFrame(const scene::FrameTransforms& now, const scene::FrameTransforms& before);
+  void drawItem(const Item& item, const scene::FrameTransforms& now,
+                const scene::FrameTransforms& before);
+
+  const scene::Scene* scene_ = nullptr;
+  const scene::Camera* camera_ = nullptr;
+  SceneRendererOptions options_;
+  std::unique_ptr<GpuScene> gpu_;
+  std::vector<Program> programs_;
+  const Program* program_ = nullptr;  // the one prepare() chose
+  ScenePassSetup setup_;
+  SceneFramebuffer fbo_;
+  std::vector<int> jointBase_;  // per skin: first joint in the joints buffer (this frame)
+  int jointCount_ = 0;          // joints per frame; the previous frame's follow
+  uint32_t jointBuffer_ = 0, lightBuffer_ = 0;
+  int lightCapacity_ = 0;
+  std::vector<Item> opaque_, blended_;  // reused every frame
+  SceneFrameStats stats_;
+};
+
+}  // namespace fx::gl

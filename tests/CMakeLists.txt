@@ -23,6 +23,7 @@ fx_test_suite(graph fx_graph)
 fx_test_suite(effect fx_effect)
 fx_test_suite(gl fx_gl fx_effect)
 fx_test_suite(scene fx_scene)
+fx_test_suite(scene_gl fx_gl_scene)
 
 # Window tests open real GLFW windows, under Xvfb when there is no display.
 if(FXGRAPH_VIEWER)

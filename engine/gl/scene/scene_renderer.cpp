@@ -14,14 +14,15 @@ namespace fx::gl {
 
 Result<std::unique_ptr<SceneRenderer>> SceneRenderer::create(const scene::Scene& scene,
                                                              const SceneRendererOptions& options) {
-  auto camera = pickCamera(scene, options.camera);
+  auto camera = options.customCamera ? Result<const scene::Camera*>(nullptr)
+                                      : pickCamera(scene, options.camera);
   if (!camera) return camera.errors();
   auto gpu = GpuScene::create(scene);
   if (!gpu) return gpu.errors();
   std::unique_ptr<SceneRenderer> r(new SceneRenderer());
   r->scene_ = &scene;
-  r->camera_ = camera.value();
   r->options_ = options;
+  r->camera_ = options.customCamera ? &*r->options_.customCamera : camera.value();
   r->gpu_ = std::move(gpu.value());
   // At most one program per buffer combination, kept, so re-preparing compiles nothing; the
   // reserve keeps program_ valid as variants are added.

@@ -9,6 +9,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include <glm/glm.hpp>
@@ -24,6 +25,8 @@ namespace fx::gl {
 
 struct SceneRendererOptions {
   int camera = -1;  // index into the file's cameras; -1: the first one, else the default camera
+  // A camera of the caller's instead (a free camera, tests): node -1 and `world` placed.
+  std::optional<scene::Camera> customCamera;
   scene::Playback playback;
   glm::vec3 background{0.0f};  // linear radiance where nothing is drawn
   float ambient = -1.0f;       // constant ambient radiance; < 0: Scene::ambient (docs/scene.md)

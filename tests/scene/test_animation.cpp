@@ -163,7 +163,7 @@ TEST_CASE("animation: CUBICSPLINE is the spec's Hermite form with interval-scale
   CHECK(glm::length(sampleAt(r, true, 0.3f)) == doctest::Approx(1.0));
 }
 
-TEST_CASE("animation: a file's STEP and CUBICSPLINE channels; earlier animations win") {
+TEST_CASE("animation: a file's STEP and CUBICSPLINE channels, and the earlier animation wins") {
   BufferBuilder b;
   nlohmann::json g = triangleGltf(b);
   g["nodes"] = {{{"mesh", 0}}, {{"mesh", 0}, {"translation", {5, 0, 0}}}};

@@ -111,7 +111,7 @@ TEST_CASE("geometry: sparse accessors substitute their values") {
   CHECK(p.positions[2] == glm::vec3(5, 5, 5));
 }
 
-TEST_CASE("geometry: strips and fans become triangle lists; points are skipped") {
+TEST_CASE("geometry: strips and fans become triangle lists, points are skipped") {
   BufferBuilder b;
   nlohmann::json g = triangleGltf(b);
   const int quad = b.add(std::vector<float>{0, 0, 0, 1, 0, 0, 0, 1, 0, 1, 1, 0});

@@ -290,7 +290,7 @@ TEST_CASE("samples: alien.glb's three-level hierarchy and 18 primitives") {
     if (s.nodes[i].parent >= 0) CHECK(pos[size_t(s.nodes[i].parent)] < pos[i]);
 }
 
-TEST_CASE("samples: the default camera frames the bounds; the default light shines down") {
+TEST_CASE("samples: the default camera frames the bounds and the default light shines down") {
   if (!haveSamples()) return;
   for (const char* file : {"Box/Box.gltf", "Fox/Fox.glb", "CornellBox/CornellBox.glb"}) {
     CAPTURE(std::string(file));

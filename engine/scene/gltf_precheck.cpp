@@ -175,7 +175,6 @@ Status precheck(const Context& ctx) {
 
   // Buffer views must lie inside their buffers.
   const std::vector<Node> views = array("bufferViews");
-  std::vector<int64_t> viewBytes;
   for (size_t i = 0; i < views.size(); ++i) {
     const std::string what = "bufferView " + std::to_string(i);
     const auto buffer =
@@ -184,7 +183,6 @@ Status precheck(const Context& ctx) {
     const auto length =
         intMember(c, views[i], "byteLength", 1, kMaxBufferBytes, std::nullopt, what);
     (void)intMember(c, views[i], "byteStride", 4, 252, 4, what);
-    viewBytes.push_back(length.value_or(0));
     if (buffer && offset && length && bufferBytes[size_t(*buffer)] > 0 &&
         *offset + *length > bufferBytes[size_t(*buffer)])
       c.add(views[i].error(what + " ends at byte " + std::to_string(*offset + *length) +

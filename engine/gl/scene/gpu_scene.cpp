@@ -73,6 +73,8 @@ GpuPrimitive upload(const scene::Primitive& p, uint64_t* bytesOut) {
 }  // namespace
 
 Result<std::unique_ptr<GpuScene>> GpuScene::create(const scene::Scene& scene) {
+  while (glGetError() != GL_NO_ERROR) {
+  }  // an error left by earlier code is not ours to report
   std::unique_ptr<GpuScene> g(new GpuScene());
   g->scene_ = &scene;
   g->uploadMeshes();

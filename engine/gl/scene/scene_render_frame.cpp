@@ -4,6 +4,7 @@
 #include <glad/gl.h>
 
 #include <algorithm>
+#include <cmath>
 
 #include <glm/gtc/type_ptr.hpp>
 
@@ -48,10 +49,13 @@ void SceneRenderer::drawItem(const Item& item, const scene::FrameTransforms& now
   const GLuint prog = program_->id;
   const glm::mat4& model = now.world[size_t(d.node)];
   const bool skinned = (p.attribs & kHasSkin) && d.skin >= 0;
+  const float det = glm::determinant(glm::mat3(model));
   if (skinned) {
     glProgramUniform1i(prog, program_->jointBase, jointBase_[size_t(d.skin)]);
     glProgramUniform1i(prog, program_->prevJointBase, jointCount_ + jointBase_[size_t(d.skin)]);
   } else {
+    // A node scaled to 0 (a common way to hide one) draws nothing; its inverse would be NaN.
+    if (!(std::abs(det) > 1e-30f)) return;
     const glm::mat3 normalMatrix = glm::transpose(glm::inverse(glm::mat3(model)));
     glProgramUniformMatrix4fv(prog, program_->model, 1, GL_FALSE, glm::value_ptr(model));
     glProgramUniformMatrix4fv(prog, program_->prevModel, 1, GL_FALSE,
@@ -68,7 +72,7 @@ void SceneRenderer::drawItem(const Item& item, const scene::FrameTransforms& now
   else
     glEnable(GL_CULL_FACE);
   // A mirroring transform flips the winding (glTF: front faces are then clockwise).
-  glFrontFace(!skinned && glm::determinant(glm::mat3(model)) < 0.0f ? GL_CW : GL_CCW);
+  glFrontFace(!skinned && det < 0.0f ? GL_CW : GL_CCW);
   glBindVertexArray(p.vao);
   glDrawElements(GL_TRIANGLES, p.indexCount, GL_UNSIGNED_INT,
                  reinterpret_cast<const void*>(p.indexOffset));

@@ -15,7 +15,7 @@ namespace fx::gl {
 Result<std::unique_ptr<SceneRenderer>> SceneRenderer::create(const scene::Scene& scene,
                                                              const SceneRendererOptions& options) {
   auto camera = options.customCamera ? Result<const scene::Camera*>(nullptr)
-                                      : pickCamera(scene, options.camera);
+                                     : pickCamera(scene, options.camera);
   if (!camera) return camera.errors();
   auto gpu = GpuScene::create(scene);
   if (!gpu) return gpu.errors();

@@ -52,7 +52,8 @@ void main() {
   if ((u_attribs & 16) != 0) {
     model = skin(u_joint_base);
     prev = skin(u_prev_joint_base);
-    nmat = transpose(inverse(mat3(model)));
+    mat3 m = mat3(model);
+    nmat = abs(determinant(m)) > 1e-20 ? transpose(inverse(m)) : m;  // no NaN from a 0 scale
   }
   vec4 world = model * vec4(a_position, 1.0);
   v_world = world.xyz;

@@ -73,6 +73,10 @@ class Executor {
   // scene pass is skipped and the scene buffers are whatever setImport* provided.
   void setSceneRenderer(ScenePassRenderer* renderer) { scene_ = renderer; }
 
+  // Hot reload: forgets a file's texture so the next prepare() uploads it again. Until then the
+  // prepared plan must not run (its bindings name the deleted texture).
+  void invalidateTexture(const std::string& path) { assets_.invalidate(path); }
+
   // Parameter values changed (same structure): refresh uniform values without re-preparing.
   void updateUniforms(const effect::ExpandedChain& chain);
 

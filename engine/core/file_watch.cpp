@@ -1,0 +1,156 @@
+#include "engine/core/file_watch.h"
+
+#include <poll.h>
+#include <sys/inotify.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <thread>
+
+namespace fx {
+namespace {
+
+// What a save can look like: in-place write, rename over, delete + create, chmod/touch.
+constexpr uint32_t kMask =
+    IN_CLOSE_WRITE | IN_MODIFY | IN_MOVED_TO | IN_MOVED_FROM | IN_CREATE | IN_DELETE | IN_ATTRIB;
+
+std::string parentDir(const std::string& file) {
+  return std::filesystem::path(file).parent_path().string();
+}
+
+}  // namespace
+
+FileWatcher::FileWatcher(FileWatchOptions options) : options_(options) {
+  if (options_.backend != WatchBackend::polling) fd_ = inotify_init1(IN_NONBLOCK | IN_CLOEXEC);
+}
+
+FileWatcher::~FileWatcher() {
+  if (fd_ >= 0) close(fd_);
+}
+
+std::string FileWatcher::normalize(const std::string& path) {
+  std::error_code ec;
+  std::filesystem::path p = std::filesystem::absolute(path, ec);
+  if (ec) p = path;
+  return p.lexically_normal().string();
+}
+
+FileWatcher::Stamp FileWatcher::stamp(const std::string& path) {
+  struct stat st {};
+  if (::stat(path.c_str(), &st) != 0) return {};
+  return {true, int64_t(st.st_mtim.tv_sec) * 1000000000 + st.st_mtim.tv_nsec, int64_t(st.st_size)};
+}
+
+Status FileWatcher::watch(const std::vector<std::string>& files) {
+  if (options_.backend == WatchBackend::inotify && fd_ < 0)
+    return makeError({}, "inotify is unavailable");
+  std::set<std::string> next;
+  for (const std::string& f : files) next.insert(normalize(f));
+  std::map<std::string, Stamp> polled;
+  std::set<std::string> dirs;
+  for (const std::string& f : next) dirs.insert(parentDir(f));
+  if (fd_ >= 0) {
+    // Drop the directories no longer needed, then add the new ones.
+    for (auto it = dirs_.begin(); it != dirs_.end();) {
+      if (!dirs.count(it->second)) {
+        inotify_rm_watch(fd_, it->first);
+        it = dirs_.erase(it);
+      } else {
+        ++it;
+      }
+    }
+    for (const std::string& d : dirs) {
+      const int wd = inotify_add_watch(fd_, d.c_str(), kMask);
+      if (wd >= 0) dirs_[wd] = d;
+    }
+  }
+  for (const std::string& f : next) {
+    bool watched = false;
+    for (const auto& [wd, d] : dirs_) watched = watched || d == parentDir(f);
+    if (watched) continue;
+    // Polled: a directory inotify could not watch (missing), or no inotify at all. A file
+    // already polled keeps its stamp, so a change made during a reload is not lost.
+    auto old = polled_.find(f);
+    polled[f] = old != polled_.end() ? old->second : stamp(f);
+  }
+  files_ = std::move(next);
+  polled_ = std::move(polled);
+  for (auto it = pending_.begin(); it != pending_.end();)
+    it = files_.count(*it) ? std::next(it) : pending_.erase(it);
+  return Ok{};
+}
+
+void FileWatcher::touch(const std::string& path) {
+  pending_.insert(path);
+  lastEvent_ = Clock::now();
+}
+
+void FileWatcher::readEvents() {
+  alignas(inotify_event) char buffer[8192];
+  for (;;) {
+    const ssize_t n = read(fd_, buffer, sizeof buffer);
+    if (n <= 0) return;  // EAGAIN: drained
+    for (ssize_t at = 0; at < n;) {
+      const auto* ev = reinterpret_cast<const inotify_event*>(buffer + at);
+      at += ssize_t(sizeof(inotify_event) + ev->len);
+      if (ev->mask & IN_Q_OVERFLOW) {
+        for (const std::string& f : files_) touch(f);  // lost events: assume everything changed
+        continue;
+      }
+      auto dir = dirs_.find(ev->wd);
+      if (dir == dirs_.end()) continue;
+      if (ev->mask & IN_IGNORED) {
+        // The directory itself went away: poll its files until the next watch().
+        for (const std::string& f : files_)
+          if (parentDir(f) == dir->second) {
+            polled_[f] = stamp(f);
+            touch(f);
+          }
+        dirs_.erase(dir);
+        continue;
+      }
+      if (ev->len == 0) continue;
+      const std::string path = dir->second + "/" + ev->name;
+      if (files_.count(path)) touch(path);
+    }
+  }
+}
+
+void FileWatcher::pollStamps() {
+  for (auto& [path, old] : polled_) {
+    const Stamp now = stamp(path);
+    if (now != old) {
+      old = now;
+      touch(path);
+    }
+  }
+}
+
+std::vector<std::string> FileWatcher::poll() {
+  if (fd_ >= 0) readEvents();
+  pollStamps();
+  if (pending_.empty() ||
+      Clock::now() - lastEvent_ < std::chrono::milliseconds(options_.debounceMs))
+    return {};
+  std::vector<std::string> changed(pending_.begin(), pending_.end());
+  pending_.clear();
+  return changed;
+}
+
+std::vector<std::string> FileWatcher::waitForChanges(int timeoutMs) {
+  const auto end = Clock::now() + std::chrono::milliseconds(timeoutMs);
+  for (;;) {
+    std::vector<std::string> changed = poll();
+    if (!changed.empty() || Clock::now() >= end) return changed;
+    // Sleep on the inotify fd when nothing is pending; otherwise just past the debounce.
+    if (fd_ >= 0 && pending_.empty() && polled_.empty()) {
+      pollfd p{fd_, POLLIN, 0};
+      ::poll(&p, 1, 5);
+    } else {
+      std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    }
+  }
+}
+
+}  // namespace fx

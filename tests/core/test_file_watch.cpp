@@ -1,0 +1,106 @@
+// FileWatcher on both backends: in-place writes, temp-file + rename saves, delete + re-create,
+// files created after the watch started, debouncing and unwatched neighbours.
+#include <doctest/doctest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <random>
+#include <string>
+
+#include "engine/core/file_watch.h"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct TempDir {
+  fs::path path;
+  TempDir() {
+    std::random_device rd;
+    path = fs::temp_directory_path() / ("fx_watch_" + std::to_string(rd()));
+    fs::create_directories(path);
+  }
+  ~TempDir() {
+    std::error_code ec;
+    fs::remove_all(path, ec);
+  }
+  [[nodiscard]] std::string file(const std::string& name) const { return (path / name).string(); }
+};
+
+void write(const std::string& path, const std::string& text) {
+  std::ofstream(path, std::ios::binary) << text;
+}
+
+void saveByRename(const std::string& path, const std::string& text) {
+  write(path + ".tmp~", text);
+  fs::rename(path + ".tmp~", path);
+}
+
+std::vector<std::string> one(const std::string& path) { return {fx::FileWatcher::normalize(path)}; }
+
+constexpr int kTimeoutMs = 2000;
+
+}  // namespace
+
+TEST_CASE("file watch on both backends") {
+  for (fx::WatchBackend backend : {fx::WatchBackend::inotify, fx::WatchBackend::polling}) {
+    CAPTURE(int(backend));
+    TempDir dir;
+    const std::string a = dir.file("a.glsl"), b = dir.file("b.json"), other = dir.file("x.txt");
+    write(a, "one");
+    write(b, "{}");
+    fx::FileWatcher watcher({backend, 20});
+    REQUIRE(watcher.watch({a, b}).ok());
+    CHECK(watcher.usingInotify() == (backend == fx::WatchBackend::inotify));
+    CHECK(watcher.poll().empty());
+
+    SUBCASE("an in-place write is seen once, after the debounce") {
+      write(a, "two!");
+      CHECK(watcher.poll().empty());  // still inside the debounce window
+      CHECK(watcher.waitForChanges(kTimeoutMs) == one(a));
+      CHECK(watcher.poll().empty());
+    }
+    SUBCASE("a save by temp file and rename is seen") {
+      saveByRename(b, "{\"x\": 1}");
+      CHECK(watcher.waitForChanges(kTimeoutMs) == one(b));
+    }
+    SUBCASE("delete then re-create is seen, both times") {
+      fs::remove(a);
+      CHECK(watcher.waitForChanges(kTimeoutMs) == one(a));
+      write(a, "back again");
+      CHECK(watcher.waitForChanges(kTimeoutMs) == one(a));
+    }
+    SUBCASE("several writes in a burst report once") {
+      for (int k = 0; k < 5; ++k) write(a, std::string(size_t(k + 5), 'x'));
+      write(b, "{ }");
+      auto changed = watcher.waitForChanges(kTimeoutMs);
+      CHECK(changed.size() == 2);
+      CHECK(watcher.waitForChanges(60).empty());
+    }
+    SUBCASE("an unwatched neighbour is ignored") {
+      write(other, "noise");
+      CHECK(watcher.waitForChanges(100).empty());
+    }
+    SUBCASE("a file that does not exist yet is seen when created") {
+      const std::string later = dir.file("later.glsl");
+      REQUIRE(watcher.watch({a, b, later}).ok());
+      write(later, "hello");
+      CHECK(watcher.waitForChanges(kTimeoutMs) == one(later));
+    }
+    SUBCASE("a file dropped from the set is no longer reported") {
+      REQUIRE(watcher.watch({b}).ok());
+      write(a, "changed, unwatched");
+      CHECK(watcher.waitForChanges(100).empty());
+    }
+  }
+}
+
+TEST_CASE("file watch: a missing directory is polled until it appears") {
+  TempDir dir;
+  const std::string f = dir.file("sub/late.glsl");
+  fx::FileWatcher watcher({fx::WatchBackend::automatic, 20});
+  REQUIRE(watcher.watch({f}).ok());
+  fs::create_directories(dir.path / "sub");
+  write(f, "made");
+  CHECK(watcher.waitForChanges(kTimeoutMs) == one(f));
+}

@@ -1,0 +1,247 @@
+// HotReloader on the headless context, on copies in a temp folder: GLSL, include, effect JSON,
+// chain JSON and texture edits change the next frame; broken edits keep the old pixels and
+// report file:line; fixes recover; object counts stay flat over many reloads.
+#include <doctest/doctest.h>
+
+#include <array>
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <random>
+#include <string>
+#include <thread>
+
+#include "engine/gl/hot_reload.h"
+#include "tests/gl/gl_test_context.h"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+void write(const fs::path& path, const std::string& text) {
+  fs::create_directories(path.parent_path());
+  std::ofstream(path, std::ios::binary) << text;
+}
+
+// A grey PFM (3 channels, little-endian floats), 2x2.
+std::string pfm(float v) {
+  std::string s = "PF\n2 2\n-1.0\n";
+  for (int k = 0; k < 12; ++k) s.append(reinterpret_cast<const char*>(&v), sizeof v);
+  return s;
+}
+
+std::string aGlsl(const std::string& extra) {
+  return "#include \"../common/lib.glsl\"\nvec4 effect(vec2 uv, ivec2 pixel) {\n  vec4 c = "
+         "fx_fetch(src, pixel);\n  return vec4(c.r + libValue()" +
+         extra + ", c.gba);\n}\n";
+}
+
+std::string chainJson(float gain) {
+  return R"({"effects": [{"effect": "a"}, {"effect": "b", "params": {"gain": )" +
+         std::to_string(gain) + R"(}}, {"effect": "c"}]})";
+}
+
+// Three effects: a (r += libValue() from an include), b (g *= gain), c (b = a texture's value).
+struct Fixture {
+  fs::path dir;
+  fx::Image input;
+  Fixture() {
+    std::random_device rd;
+    dir = fs::temp_directory_path() / ("fx_reload_" + std::to_string(rd()));
+    const fs::path fx = dir / "effects";
+    write(fx / "common/lib.glsl", "float libValue() { return 0.5; }\n");
+    write(
+        fx / "a/effect.json",
+        R"({"name": "a", "passes": [{"name": "p", "shader": "a.glsl", "inputs": {"src": "input"}}]})");
+    write(fx / "a/a.glsl", aGlsl(""));
+    write(fx / "b/effect.json", R"({"name": "b", "params": {"gain": {"type": "float",
+  "default": 1.0, "min": 0.0, "max": 4.0}}, "passes": [{"name": "p", "shader": "b.glsl",
+  "inputs": {"src": "input"}}]})");
+    write(fx / "b/b.glsl",
+          "vec4 effect(vec2 uv, ivec2 pixel) {\n  vec4 c = fx_fetch(src, pixel);\n  return "
+          "vec4(c.r, c.g * gain, c.ba);\n}\n");
+    write(fx / "c/effect.json", R"({"name": "c", "params": {"tex": {"type": "file",
+  "default": "pattern.pfm"}}, "textures": {"tex": {"param": "tex"}}, "passes": [{"name": "p",
+  "shader": "c.glsl", "inputs": {"src": "input", "tex": {"from": "texture:tex"}}}]})");
+    write(fx / "c/c.glsl",
+          "vec4 effect(vec2 uv, ivec2 pixel) {\n  vec4 c = fx_fetch(src, pixel);\n  return "
+          "vec4(c.rg, fx_sample(tex, uv).r, c.a);\n}\n");
+    write(fx / "c/pattern.pfm", pfm(0.125f));
+    write(dir / "chain.json", chainJson(1.0f));
+    input.width = input.height = 4;
+    input.rgba.assign(4 * 4 * 4, 0.25f);
+  }
+  ~Fixture() {
+    std::error_code ec;
+    fs::remove_all(dir, ec);
+  }
+  [[nodiscard]] fx::gl::RenderSettings settings() const {
+    fx::gl::RenderSettings s;
+    s.inputImage = input;
+    s.searchPath = {(dir / "effects").string()};
+    s.timers = false;
+    return s;
+  }
+  [[nodiscard]] std::string path(const std::string& rel) const { return (dir / rel).string(); }
+};
+
+// The first pixel of a fresh frame.
+std::array<float, 4> frame(fx::gl::ChainRenderer& r) {
+  r.renderFrame(0.0, 1.0 / 60.0);
+  auto out = r.executor().readImage(fx::graph::kOutput);
+  REQUIRE_MESSAGE(out.ok(), fx::errorText(out));
+  const float* p = out->pixel(0, 0);
+  return {p[0], p[1], p[2], p[3]};
+}
+
+// update() until a reload ran (or 2 s passed).
+fx::gl::HotReloadResult waitReload(fx::gl::HotReloader& hr) {
+  const auto end = std::chrono::steady_clock::now() + std::chrono::seconds(2);
+  while (std::chrono::steady_clock::now() < end) {
+    fx::gl::HotReloadResult r = hr.update();
+    if (r.reloaded) return r;
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
+  FAIL("no reload within 2 s");
+  return {};
+}
+
+// The output is 8-bit: one step of tolerance.
+doctest::Approx near(double v) { return doctest::Approx(v).epsilon(0.6 / 255).scale(1); }
+
+const fx::FileWatchOptions kWatch{fx::WatchBackend::automatic, 15};
+
+}  // namespace
+
+TEST_CASE("hot reload: edits, broken edits and recovery") {
+  fx::test::glContext();
+  Fixture f;
+  fx::gl::ChainRenderer renderer;
+  fx::gl::HotReloader hr(renderer, f.path("chain.json"), f.settings(), kWatch);
+  REQUIRE_MESSAGE(hr.load().ok(), fx::formatErrors(hr.errors()));
+  auto px = frame(renderer);
+  CHECK(px[0] == near(0.75));
+  CHECK(px[1] == near(0.25));
+  CHECK(px[2] == near(0.125));
+
+  SUBCASE("a GLSL edit changes the next frame, compiling only its program") {
+    write(f.path("effects/a/a.glsl"), aGlsl(" - 0.25"));
+    auto r = waitReload(hr);
+    CHECK(r.ok);
+    CHECK(r.programCompiles == 1);
+    CHECK(frame(renderer)[0] == near(0.5));
+  }
+  SUBCASE("a broken edit keeps the old pixels and reports file and line; a fix recovers") {
+    write(f.path("effects/a/a.glsl"), "vec4 effect(vec2 uv, ivec2 pixel) {\n\n  return nope;\n}\n");
+    auto r = waitReload(hr);
+    CHECK_FALSE(r.ok);
+    REQUIRE_FALSE(hr.errors().empty());
+    const fx::Error& e = hr.errors().front();
+    CHECK(fs::path(e.loc.file).filename() == "a.glsl");
+    CHECK(e.loc.line == 3);
+    CHECK(frame(renderer)[0] == near(0.75));
+    write(f.path("effects/a/a.glsl"), aGlsl(" + 0.125"));
+    CHECK(waitReload(hr).ok);
+    CHECK(hr.errors().empty());
+    CHECK(frame(renderer)[0] == near(0.875));
+  }
+  SUBCASE("an include edit recompiles its dependants only") {
+    write(f.path("effects/common/lib.glsl"), "float libValue() { return 0.0; }\n");
+    auto r = waitReload(hr);
+    CHECK(r.ok);
+    CHECK(r.programCompiles == 1);
+    CHECK(frame(renderer)[0] == near(0.25));
+  }
+  SUBCASE("a chain JSON edit re-expands and compiles nothing new") {
+    write(f.path("chain.json"), chainJson(2.0f));
+    auto r = waitReload(hr);
+    CHECK(r.ok);
+    CHECK(r.programCompiles == 0);
+    CHECK(frame(renderer)[1] == near(0.5));
+  }
+  SUBCASE("invalid effect JSON reports file:line:col and keeps running; a fix recovers") {
+    const std::string effect = f.path("effects/b/effect.json");
+    write(effect, "{\"name\": \"b\",\n  \"passes\": [,]}");
+    CHECK_FALSE(waitReload(hr).ok);
+    REQUIRE_FALSE(hr.errors().empty());
+    CHECK(fs::path(hr.errors().front().loc.file).filename() == "effect.json");
+    CHECK(hr.errors().front().loc.line == 2);
+    CHECK(hr.errors().front().loc.col > 0);
+    CHECK(frame(renderer)[1] == near(0.25));
+    write(effect, R"({"name": "b", "params": {"gain": {"type": "float", "default": 1.0}},
+      "passes": [{"name": "p", "shader": "b.glsl", "inputs": {"src": "input"}}]})");
+    CHECK(waitReload(hr).ok);
+    CHECK(frame(renderer)[1] == near(0.25));
+  }
+  SUBCASE("a save by temp file and rename is seen") {
+    write(f.path("effects/a/a.glsl.swp"), aGlsl(" + 0.25"));
+    fs::rename(f.path("effects/a/a.glsl.swp"), f.path("effects/a/a.glsl"));
+    CHECK(waitReload(hr).ok);
+    CHECK(frame(renderer)[0] == near(1.0));
+  }
+  SUBCASE("a deleted and re-created file recovers") {
+    fs::remove(f.path("effects/a/a.glsl"));
+    CHECK_FALSE(waitReload(hr).ok);
+    CHECK(frame(renderer)[0] == near(0.75));
+    write(f.path("effects/a/a.glsl"), aGlsl(" - 0.5"));
+    CHECK(waitReload(hr).ok);
+    CHECK(frame(renderer)[0] == near(0.25));
+  }
+  SUBCASE("a texture edit re-uploads; a half-written one keeps the old texture") {
+    write(f.path("effects/c/pattern.pfm"), pfm(0.375f));
+    auto r = waitReload(hr);
+    CHECK(r.ok);
+    CHECK(r.programCompiles == 0);
+    CHECK(frame(renderer)[2] == near(0.375));
+    write(f.path("effects/c/pattern.pfm"), pfm(0.5f).substr(0, 20));
+    CHECK_FALSE(waitReload(hr).ok);
+    CHECK(hr.errors().front().message.find("truncated") != std::string::npos);
+    CHECK(frame(renderer)[2] == near(0.375));
+    write(f.path("effects/c/pattern.pfm"), pfm(0.5f));
+    CHECK(waitReload(hr).ok);
+    CHECK(frame(renderer)[2] == near(0.5));
+  }
+}
+
+TEST_CASE("hot reload: a chain broken at start loads once fixed") {
+  fx::test::glContext();
+  Fixture f;
+  write(f.path("chain.json"), "{\"effects\": [\n  {\"effect\": }]}");
+  fx::gl::ChainRenderer renderer;
+  fx::gl::HotReloader hr(renderer, f.path("chain.json"), f.settings(), kWatch);
+  CHECK_FALSE(hr.load().ok());
+  CHECK_FALSE(hr.running());
+  CHECK(hr.errors().front().loc.line == 2);
+  write(f.path("chain.json"), chainJson(1.0f));
+  CHECK(waitReload(hr).ok);
+  CHECK(hr.running());
+  CHECK(frame(renderer)[0] == near(0.75));
+}
+
+TEST_CASE("hot reload: object counts stay flat over 200 reload cycles") {
+  fx::test::glContext();
+  Fixture f;
+  fx::gl::ChainRenderer renderer;
+  fx::gl::HotReloader hr(renderer, f.path("chain.json"), f.settings(), kWatch);
+  REQUIRE(hr.load().ok());
+  const std::string a = f.path("effects/a/a.glsl"), tex = f.path("effects/c/pattern.pfm");
+  fx::gl::ExecutorStats first;
+  for (int k = 0; k < 200; ++k) {
+    // Alternate two shader versions and two textures; every 10th cycle is a broken edit.
+    const bool broken = k % 10 == 9;
+    write(a, broken ? std::string("vec4 effect(vec2 uv, ivec2 pixel) { return x; }\n")
+                    : aGlsl(k % 2 ? " + 0.125" : ""));
+    write(tex, pfm(k % 2 ? 0.25f : 0.125f));
+    write(f.path("chain.json"), chainJson(k % 2 ? 2.0f : 1.0f));
+    auto r = hr.reload({a, tex, f.path("chain.json")});
+    CHECK(r.ok == !broken);
+    (void)frame(renderer);
+    if (k == 0) first = renderer.executor().stats();
+  }
+  const fx::gl::ExecutorStats last = renderer.executor().stats();
+  CHECK(last.textures == first.textures);
+  CHECK(last.programs == first.programs);
+  CHECK(last.framebuffers == first.framebuffers);
+  CHECK(last.samplers == first.samplers);
+  CHECK(frame(renderer)[0] == near(0.75));  // cycle 199 is broken: 198's shader runs
+}

@@ -5,6 +5,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <thread>
 
@@ -77,12 +78,12 @@ Status FileWatcher::watch(const std::vector<std::string>& files) {
   files_ = std::move(next);
   polled_ = std::move(polled);
   for (auto it = pending_.begin(); it != pending_.end();)
-    it = files_.count(*it) ? std::next(it) : pending_.erase(it);
+    it = files_.count(it->first) ? std::next(it) : pending_.erase(it);
   return Ok{};
 }
 
-void FileWatcher::touch(const std::string& path) {
-  pending_.insert(path);
+void FileWatcher::touch(const std::string& path, bool complete) {
+  pending_[path] = complete;
   lastEvent_ = Clock::now();
 }
 
@@ -112,7 +113,7 @@ void FileWatcher::readEvents() {
       }
       if (ev->len == 0) continue;
       const std::string path = dir->second + "/" + ev->name;
-      if (files_.count(path)) touch(path);
+      if (files_.count(path)) touch(path, (ev->mask & (IN_CLOSE_WRITE | IN_MOVED_TO)) != 0);
     }
   }
 }
@@ -130,10 +131,14 @@ void FileWatcher::pollStamps() {
 std::vector<std::string> FileWatcher::poll() {
   if (fd_ >= 0) readEvents();
   pollStamps();
-  if (pending_.empty() ||
-      Clock::now() - lastEvent_ < std::chrono::milliseconds(options_.debounceMs))
-    return {};
-  std::vector<std::string> changed(pending_.begin(), pending_.end());
+  if (pending_.empty()) return {};
+  bool complete = true;
+  for (const auto& [path, done] : pending_) complete = complete && done;
+  const int quietMs =
+      complete ? std::min(options_.settleMs, options_.debounceMs) : options_.debounceMs;
+  if (Clock::now() - lastEvent_ < std::chrono::milliseconds(quietMs)) return {};
+  std::vector<std::string> changed;
+  for (const auto& [path, done] : pending_) changed.push_back(path);
   pending_.clear();
   return changed;
 }

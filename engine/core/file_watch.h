@@ -2,7 +2,9 @@
 // because editors save by writing a temporary file and renaming it over the original (a watch
 // on the file's inode would go stale). Without inotify (or on request, for tests) it polls
 // mtime + size. The several events one save produces are debounced: poll() hands changes back
-// only once no event arrived for `debounceMs`. Non-blocking, no threads.
+// only once no event arrived for `debounceMs`, or for the shorter `settleMs` when every
+// pending file's last event finished a write (IN_CLOSE_WRITE, or a rename onto it): a save
+// is then complete, and waiting longer only adds latency. Non-blocking, no threads.
 #pragma once
 
 #include <chrono>
@@ -21,6 +23,7 @@ enum class WatchBackend { automatic, inotify, polling };
 struct FileWatchOptions {
   WatchBackend backend = WatchBackend::automatic;
   int debounceMs = 40;  // quiet time after the last event before a change is reported
+  int settleMs = 5;     // the same once every pending write has completed (inotify only)
 };
 
 class FileWatcher {
@@ -56,14 +59,14 @@ class FileWatcher {
   [[nodiscard]] static Stamp stamp(const std::string& path);
   void readEvents();
   void pollStamps();
-  void touch(const std::string& path);
+  void touch(const std::string& path, bool complete = false);
 
   FileWatchOptions options_;
   int fd_ = -1;                          // inotify, non-blocking; -1 when polling
   std::map<int, std::string> dirs_;      // watch descriptor -> directory
   std::set<std::string> files_;          // normalised
   std::map<std::string, Stamp> polled_;  // files checked by stat (all, when polling)
-  std::set<std::string> pending_;        // changed, not yet reported
+  std::map<std::string, bool> pending_;  // changed, not yet reported -> its write completed
   Clock::time_point lastEvent_;
 };
 

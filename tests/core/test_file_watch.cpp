@@ -2,6 +2,7 @@
 // files created after the watch started, debouncing and unwatched neighbours.
 #include <doctest/doctest.h>
 
+#include <chrono>
 #include <filesystem>
 #include <fstream>
 #include <random>
@@ -49,7 +50,7 @@ TEST_CASE("file watch on both backends") {
     const std::string a = dir.file("a.glsl"), b = dir.file("b.json"), other = dir.file("x.txt");
     write(a, "one");
     write(b, "{}");
-    fx::FileWatcher watcher({backend, 20});
+    fx::FileWatcher watcher({backend, 20, 20});
     REQUIRE(watcher.watch({a, b}).ok());
     CHECK(watcher.usingInotify() == (backend == fx::WatchBackend::inotify));
     CHECK(watcher.poll().empty());
@@ -102,5 +103,24 @@ TEST_CASE("file watch: a missing directory is polled until it appears") {
   REQUIRE(watcher.watch({f}).ok());
   fs::create_directories(dir.path / "sub");
   write(f, "made");
+  CHECK(watcher.waitForChanges(kTimeoutMs) == one(f));
+}
+
+TEST_CASE("file watch: a completed write settles early, one still open waits for the debounce") {
+  TempDir dir;
+  const std::string f = dir.file("a.glsl");
+  write(f, "one");
+  fx::FileWatcher watcher({fx::WatchBackend::inotify, 1000, 5});
+  REQUIRE(watcher.watch({f}).ok());
+  const auto start = std::chrono::steady_clock::now();
+  write(f, "two");  // closed: IN_CLOSE_WRITE
+  CHECK(watcher.waitForChanges(kTimeoutMs) == one(f));
+  CHECK(std::chrono::steady_clock::now() - start < std::chrono::milliseconds(500));
+
+  std::ofstream open(f, std::ios::binary);
+  open << "half" << std::flush;  // modified, not closed: a save in progress
+  CHECK(watcher.waitForChanges(200).empty());
+  open << " and the rest";
+  open.close();
   CHECK(watcher.waitForChanges(kTimeoutMs) == one(f));
 }

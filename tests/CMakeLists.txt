@@ -33,6 +33,8 @@ if(FXGRAPH_VIEWER)
   target_include_directories(fx_test_window PRIVATE ${PROJECT_SOURCE_DIR})
   add_test(NAME "window: GLFW context under a display"
            COMMAND ${PROJECT_SOURCE_DIR}/tools/with-display.sh $<TARGET_FILE:fx_test_window>)
+  # The viewer's window-free logic (chain edits, parameter widgets), then the viewer itself.
+  fx_test_suite(viewer fx_viewer_logic)
 endif()
 
 # GPU effect tests: every effect against its CPU reference, on the headless context.

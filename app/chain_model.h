@@ -1,0 +1,64 @@
+// The chain being edited: plain data plus the edits the chain panel makes. No window, no GL, so
+// tests/viewer checks every edit. The renderer sees edits through save() to a file.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "engine/core/error.h"
+#include "engine/effect/chain.h"
+#include "engine/effect/library.h"
+
+namespace fx::viewer {
+
+class ChainModel {
+ public:
+  explicit ChainModel(std::vector<std::string> searchPath) : library_(std::move(searchPath)) {}
+
+  // Loads and resolves `path` (typed parameter values). On failure the model is unchanged.
+  [[nodiscard]] Status load(const std::string& path);
+  // Writes the chain to `path` (stable formatting); the model's own file stays the same.
+  [[nodiscard]] Status save(const std::string& path);
+
+  // Edits. Indices out of range do nothing and return false.
+  [[nodiscard]] Status add(const std::string& effect, int at = -1);  // -1: the end
+  bool remove(int index);
+  bool move(int from, int to);
+  bool duplicate(int index);  // the copy goes right after the original, with its own name
+  bool setEnabled(int index, bool enabled);
+  bool setMask(int index, const std::string& mask);
+  bool setParam(int index, const std::string& param, const effect::ParamValue& value);
+  bool resetParam(int index, const std::string& param);
+
+  // The value in effect: the override, else the declared default. Null when unknown.
+  [[nodiscard]] const effect::ParamValue* param(int index, const std::string& name);
+  [[nodiscard]] const effect::EffectDesc* effectOf(int index);
+
+  [[nodiscard]] const effect::Chain& chain() const { return chain_; }
+  [[nodiscard]] int size() const { return int(chain_.entries.size()); }
+  [[nodiscard]] const std::string& file() const { return chain_.file; }
+  [[nodiscard]] effect::EffectLibrary& library() { return library_; }
+  [[nodiscard]] std::vector<std::string> available() const { return library_.available(); }
+  [[nodiscard]] const std::string& description() const { return description_; }
+
+  // Bumped by every edit; the viewer re-applies the chain when it changes.
+  [[nodiscard]] int revision() const { return revision_; }
+  // True when the last edit changed only parameter values (no re-expand needed in principle).
+  [[nodiscard]] bool onlyParamsChanged() const { return onlyParams_; }
+
+ private:
+  void edited(bool onlyParams) {
+    ++revision_;
+    onlyParams_ = onlyParams;
+  }
+  [[nodiscard]] bool valid(int index) const { return index >= 0 && index < size(); }
+  [[nodiscard]] std::string uniqueName(const std::string& base) const;
+
+  effect::EffectLibrary library_;
+  effect::Chain chain_;
+  std::string description_;
+  int revision_ = 0;
+  bool onlyParams_ = false;
+};
+
+}  // namespace fx::viewer

@@ -1,0 +1,23 @@
+// The viewer's command line, parsed without a window (tests/viewer checks it).
+#pragma once
+
+#include <string>
+
+#include "engine/core/error.h"
+
+namespace fx::viewer {
+
+struct ViewerArgs {
+  std::string chain = "assets/chains/default.json";
+  std::string scene;       // "" uses the chain's
+  int frames = 0;          // 0: run until the window closes
+  std::string screenshot;  // written after the last frame (with --frames) or on exit
+  int width = 1600, height = 900;
+  bool help = false;
+};
+
+// Errors are usage errors (exit 2).
+[[nodiscard]] Result<ViewerArgs> parseViewerArgs(int argc, const char* const* argv);
+[[nodiscard]] const char* viewerUsage();
+
+}  // namespace fx::viewer

@@ -1,0 +1,134 @@
+// Chain edits and the save round trip, without a window.
+#include <doctest/doctest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "app/chain_model.h"
+#include "engine/effect/chain_file.h"
+
+namespace fs = std::filesystem;
+using fx::viewer::ChainModel;
+
+namespace {
+
+std::vector<std::string> effectPath() { return {std::string(FXGRAPH_SOURCE_DIR) + "/effects"}; }
+std::string defaultChain() {
+  return std::string(FXGRAPH_SOURCE_DIR) + "/assets/chains/default.json";
+}
+std::vector<std::string> names(const ChainModel& m) {
+  std::vector<std::string> out;
+  for (const auto& e : m.chain().entries) out.push_back(e.name.empty() ? e.effect : e.name);
+  return out;
+}
+std::string readText(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+// Equal as chains: effects, names, flags, masks, typed values, resolved paths.
+void checkEqual(const fx::effect::Chain& a, const fx::effect::Chain& b) {
+  CHECK(fs::weakly_canonical(a.scene) == fs::weakly_canonical(b.scene));
+  CHECK(fs::weakly_canonical(a.input) == fs::weakly_canonical(b.input));
+  REQUIRE(a.entries.size() == b.entries.size());
+  for (size_t i = 0; i < a.entries.size(); ++i) {
+    const auto &x = a.entries[i], &y = b.entries[i];
+    CHECK(x.effect == y.effect);
+    CHECK(x.name == y.name);
+    CHECK(x.enabled == y.enabled);
+    CHECK(x.mask == y.mask);
+    REQUIRE(x.params.size() == y.params.size());
+    for (const auto& [k, v] : x.params) {
+      REQUIRE(y.params.count(k));
+      const auto& w = y.params.at(k);
+      for (int c = 0; c < 4; ++c) CHECK(v.v[c] == doctest::Approx(w.v[c]).epsilon(1e-6));
+      if (!v.path.empty()) CHECK(fs::weakly_canonical(v.path) == fs::weakly_canonical(w.path));
+    }
+  }
+}
+
+}  // namespace
+
+TEST_CASE("chain model: load the default chain with typed parameters") {
+  ChainModel m(effectPath());
+  REQUIRE(m.load(defaultChain()));
+  CHECK(names(m) == std::vector<std::string>{"bloom", "color_grade", "tint_gradient", "tonemap"});
+  CHECK(m.param(0, "levels")->v[0] == 5);
+  CHECK(!m.description().empty());
+  CHECK(m.param(0, "nope") == nullptr);
+}
+
+TEST_CASE("chain model: add, remove, reorder, duplicate, enable, mask") {
+  ChainModel m(effectPath());
+  REQUIRE(m.load(defaultChain()));
+  const int r0 = m.revision();
+  REQUIRE(m.add("negative", 1));
+  CHECK(names(m)[1] == "negative");
+  CHECK(m.revision() > r0);
+  CHECK(!m.add("no_such_effect"));
+  CHECK(m.size() == 5);
+  CHECK(m.move(1, 4));
+  CHECK(names(m) ==
+        std::vector<std::string>{"bloom", "color_grade", "tint_gradient", "tonemap", "negative"});
+  CHECK(!m.move(0, 9));
+  CHECK(m.duplicate(0));
+  CHECK(names(m)[1] == "bloom_2");
+  CHECK(m.chain().entries[1].params.at("levels").v[0] == 5);
+  REQUIRE(m.add("bloom"));  // a repeat gets a unique instance name
+  CHECK(names(m).back() == "bloom_3");
+  CHECK(m.remove(1));
+  CHECK(!m.remove(42));
+  CHECK(m.setEnabled(0, false));
+  CHECK(!m.chain().entries[0].enabled);
+  CHECK(m.setMask(2, "window"));
+  CHECK(m.chain().entries[2].mask == "window");
+  fx::effect::ParamValue v;
+  v.v[0] = 0.7;
+  CHECK(m.setParam(0, "intensity", v));
+  CHECK(m.onlyParamsChanged());
+  CHECK(m.param(0, "intensity")->v[0] == 0.7);
+  CHECK(!m.setParam(0, "nope", v));
+  CHECK(m.resetParam(0, "intensity"));
+  CHECK(m.param(0, "intensity")->v[0] != 0.7);
+}
+
+TEST_CASE("chain model: save round trip reloads an equal chain, and saving twice is stable") {
+  ChainModel m(effectPath());
+  REQUIRE(m.load(defaultChain()));
+  REQUIRE(m.duplicate(1));
+  REQUIRE(m.setEnabled(2, false));
+  REQUIRE(m.setMask(3, "window"));
+  fx::effect::ParamValue v;
+  v.v[0] = 0.35f;  // a float from a slider is written as 0.35, not 0.3499999940395355
+  REQUIRE(m.setParam(0, "intensity", v));
+  const fs::path dir = fs::temp_directory_path() / "fxgraph_viewer_test" / "chains";
+  fs::create_directories(dir);
+  const std::string path = (dir / "saved.json").string();
+  REQUIRE(m.save(path));
+  const std::string text = readText(path);
+  CHECK(text.find("0.35,") != std::string::npos);
+  CHECK(text.find("\"enabled\": false") != std::string::npos);
+  CHECK(text.find("\"operator\": \"aces_hill\"") != std::string::npos);
+
+  ChainModel back(effectPath());
+  REQUIRE(back.load(path));
+  checkEqual(m.chain(), back.chain());
+  CHECK(back.description() == m.description());
+  const std::string again = (dir / "again.json").string();
+  REQUIRE(back.save(again));
+  CHECK(readText(again) == text);
+  fs::remove_all(dir.parent_path());
+}
+
+TEST_CASE("chain model: a failed load keeps the chain") {
+  ChainModel m(effectPath());
+  REQUIRE(m.load(defaultChain()));
+  const fs::path bad = fs::temp_directory_path() / "fxgraph_viewer_bad.json";
+  std::ofstream(bad) << "{\"effects\": [{\"effect\": \"bloom\", \"params\": {\"nope\": 1}}]}";
+  auto st = m.load(bad.string());
+  CHECK(!st);
+  CHECK(m.size() == 4);
+  fs::remove(bad);
+}

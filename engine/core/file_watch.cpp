@@ -136,7 +136,15 @@ std::vector<std::string> FileWatcher::poll() {
   for (const auto& [path, done] : pending_) complete = complete && done;
   const int quietMs =
       complete ? std::min(options_.settleMs, options_.debounceMs) : options_.debounceMs;
-  if (Clock::now() - lastEvent_ < std::chrono::milliseconds(quietMs)) return {};
+  const auto left = std::chrono::milliseconds(quietMs) - (Clock::now() - lastEvent_);
+  if (left > Clock::duration::zero()) {
+    // Events are stamped when read, maybe a frame after the save. A completed save settles
+    // here (a few ms at most) rather than a whole frame later, unless more events arrive.
+    if (!complete || fd_ < 0) return {};
+    pollfd p{fd_, POLLIN, 0};
+    const auto wait = std::chrono::duration_cast<std::chrono::milliseconds>(left).count() + 1;
+    if (::poll(&p, 1, int(wait)) != 0) return {};  // more events (or an error): next poll()
+  }
   std::vector<std::string> changed;
   for (const auto& [path, done] : pending_) changed.push_back(path);
   pending_.clear();

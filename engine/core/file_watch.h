@@ -4,7 +4,8 @@
 // mtime + size. The several events one save produces are debounced: poll() hands changes back
 // only once no event arrived for `debounceMs`, or for the shorter `settleMs` when every
 // pending file's last event finished a write (IN_CLOSE_WRITE, or a rename onto it): a save
-// is then complete, and waiting longer only adds latency. Non-blocking, no threads.
+// is then complete, and waiting longer only adds latency. No threads; poll() blocks only for
+// that settle time, once per save.
 #pragma once
 
 #include <chrono>
@@ -37,7 +38,7 @@ class FileWatcher {
   // Fails only when inotify was required and is unavailable.
   [[nodiscard]] Status watch(const std::vector<std::string>& files);
   // The watched files that changed (normalised, sorted, each once), once the debounce has
-  // elapsed; empty otherwise. Never blocks.
+  // elapsed; empty otherwise. Blocks only to settle a completed save: at most settleMs.
   [[nodiscard]] std::vector<std::string> poll();
   // poll() until something changed or `timeoutMs` passed (tests, benchmarks, CLI --watch).
   [[nodiscard]] std::vector<std::string> waitForChanges(int timeoutMs);

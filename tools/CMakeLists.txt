@@ -11,4 +11,8 @@ if(FXGRAPH_BENCH)
     add_executable(${name} ${src})
     target_link_libraries(${name} PRIVATE fx_graph benchmark::benchmark fx_warnings)
   endforeach()
+  # Needs a GL context, so not in the glob above: save -> frame latency of hot reload.
+  add_executable(reload_latency ${CMAKE_CURRENT_SOURCE_DIR}/bench/reload_latency/reload_latency.cpp)
+  target_link_libraries(reload_latency PRIVATE fx_gl fx_effect fx_core fx_warnings)
+  target_compile_definitions(reload_latency PRIVATE FXGRAPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()

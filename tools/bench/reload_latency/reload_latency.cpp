@@ -1,0 +1,179 @@
+// Hot-reload latency: from a file save to the end of the first frame rendered with the change,
+// in a render loop that calls HotReloader::update() once per frame, as the viewer does.
+// Cases: a single-pass GLSL edit (negative.glsl) and an effect JSON edit (negative's default
+// amount), on copies of effects/ in a temp folder, the default chain's effects + negative on a
+// noise input (--light: negative alone, so the frame itself costs little). Prints each case's
+// median, min and max over --runs saves, and the reload part (update()'s time).
+//   reload_latency [--size WxH] [--runs N] [--debounce MS] [--polling] [--light]
+#include <glad/gl.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <random>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "engine/gl/context.h"
+#include "engine/gl/hot_reload.h"
+
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+
+namespace {
+
+void write(const fs::path& path, const std::string& text) {
+  std::ofstream(path, std::ios::binary) << text;
+}
+
+std::string readText(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
+double ms(Clock::duration d) { return std::chrono::duration<double, std::milli>(d).count(); }
+
+struct Stats {
+  double median = 0, min = 0, max = 0;
+};
+Stats stats(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return {v[v.size() / 2], v.front(), v.back()};
+}
+
+// One save at a random point of a frame (as an editor's save lands in a running viewer), then
+// frames until one rendered with it. Returns {total ms, reload ms}.
+std::pair<double, double> measure(fx::gl::HotReloader& hr, const fs::path& file,
+                                  const std::string& text, double frameMs, std::mt19937& rng) {
+  const auto delay = std::chrono::microseconds(
+      int64_t(std::uniform_real_distribution<double>(0.0, frameMs * 1000.0)(rng)));
+  Clock::time_point saved;
+  std::thread writer([&] {
+    std::this_thread::sleep_for(delay);
+    saved = Clock::now();
+    write(file, text);
+  });
+  for (;;) {
+    const Clock::time_point before = Clock::now();
+    fx::gl::HotReloadResult r = hr.update();
+    const double reloadMs = ms(Clock::now() - before);
+    hr.renderer().renderFrame(0.0, 1.0 / 60.0);
+    glFinish();
+    if (r.reloaded) {  // only the writer changes files, so it has saved by now
+      writer.join();
+      if (!r.ok) std::fprintf(stderr, "%s\n", fx::formatErrors(hr.errors()).c_str());
+      return {ms(Clock::now() - saved), reloadMs};
+    }
+  }
+}
+
+double frameTime(fx::gl::ChainRenderer& renderer) {
+  const Clock::time_point t0 = Clock::now();
+  for (int k = 0; k < 10; ++k) renderer.renderFrame(0.0, 1.0 / 60.0);
+  glFinish();
+  return ms(Clock::now() - t0) / 10;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  int width = 640, height = 360, runs = 15, debounce = 40;
+  bool polling = false, light = false;
+  for (int k = 1; k < argc; ++k) {
+    if (!std::strcmp(argv[k], "--size") && k + 1 < argc) {
+      std::sscanf(argv[++k], "%dx%d", &width, &height);
+    } else if (!std::strcmp(argv[k], "--runs") && k + 1 < argc) {
+      runs = std::atoi(argv[++k]);
+    } else if (!std::strcmp(argv[k], "--debounce") && k + 1 < argc) {
+      debounce = std::atoi(argv[++k]);
+    } else if (!std::strcmp(argv[k], "--polling")) {
+      polling = true;
+    } else if (!std::strcmp(argv[k], "--light")) {
+      light = true;
+    } else {
+      std::fprintf(stderr,
+                   "usage: reload_latency [--size WxH] [--runs N] [--debounce MS] "
+                   "[--polling] [--light]\n");
+      return 2;
+    }
+  }
+  auto ctx = fx::gl::HeadlessContext::create({"auto", false});
+  if (!ctx) {
+    std::fprintf(stderr, "%s\n", fx::errorText(ctx).c_str());
+    return 1;
+  }
+  const fs::path repo = FXGRAPH_SOURCE_DIR;
+  std::random_device rd;
+  const fs::path dir = fs::temp_directory_path() / ("fx_reload_bench_" + std::to_string(rd()));
+  fs::create_directories(dir);
+  fs::copy(repo / "effects", dir / "effects", fs::copy_options::recursive);
+  if (light)
+    write(dir / "chain.json", R"({"effects": [{"effect": "negative"}]})");
+  else
+    write(dir / "chain.json", R"({"effects": [
+    {"effect": "bloom", "params": {"threshold": 1.0, "intensity": 0.35, "levels": 5}},
+    {"effect": "color_grade", "params": {"lut": ")" +
+                                  (repo / "assets/luts/warm_33.cube").string() + R"("}},
+    {"effect": "tint_gradient"}, {"effect": "tonemap"}, {"effect": "negative"}]})");
+
+  fx::gl::RenderSettings settings;
+  settings.width = width;
+  settings.height = height;
+  settings.inputImage.width = width;
+  settings.inputImage.height = height;
+  settings.inputImage.rgba.resize(size_t(width) * size_t(height) * 4);
+  std::mt19937 rng(1);
+  std::uniform_real_distribution<float> noise(0.0f, 2.0f);
+  for (float& v : settings.inputImage.rgba) v = noise(rng);
+  settings.searchPath = {(dir / "effects").string()};
+  settings.timers = false;
+  fx::gl::ChainRenderer renderer;
+  fx::gl::HotReloader hr(
+      renderer, (dir / "chain.json").string(), settings,
+      {polling ? fx::WatchBackend::polling : fx::WatchBackend::automatic, debounce});
+  if (fx::Status st = hr.load(); !st) {
+    std::fprintf(stderr, "%s\n", fx::formatErrors(st.errors()).c_str());
+    return 1;
+  }
+  (void)frameTime(renderer);  // warm up
+  const double frameMs = frameTime(renderer);
+
+  const fs::path glsl = dir / "effects/negative/negative.glsl";
+  const fs::path json = dir / "effects/negative/effect.json";
+  const std::string glslText = readText(glsl), jsonText = readText(json);
+  std::vector<double> glslTotal, glslReload, jsonTotal, jsonReload;
+  for (int k = 0; k < runs; ++k) {
+    // Each save differs from every earlier one, so the program cache cannot answer it.
+    std::string g = glslText;
+    g.replace(g.find("amount"), 6, "amount * " + std::to_string(0.5 + 0.01 * k));
+    auto [gt, gr] = measure(hr, glsl, g, frameMs, rng);
+    glslTotal.push_back(gt);
+    glslReload.push_back(gr);
+    std::string j = jsonText;
+    j.replace(j.find("\"default\": 1.0"), 14, "\"default\": " + std::to_string(0.5 + 0.01 * k));
+    auto [jt, jr] = measure(hr, json, j, frameMs, rng);
+    jsonTotal.push_back(jt);
+    jsonReload.push_back(jr);
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+  std::error_code ec;
+  fs::remove_all(dir, ec);
+
+  std::printf("renderer: %s; %s chain; %dx%d; %d runs; debounce %d ms; %s\n",
+              ctx.value()->info().renderer.c_str(), light ? "negative-only" : "default+negative",
+              width, height, runs, debounce, hr.watcher().usingInotify() ? "inotify" : "polling");
+  std::printf("frame without reload: %.1f ms\n", frameMs);
+  auto row = [](const char* name, const std::vector<double>& total,
+                const std::vector<double>& reload) {
+    const Stats t = stats(total), r = stats(reload);
+    std::printf("%-22s save->frame median %.1f ms (min %.1f, max %.1f); reload median %.1f ms\n",
+                name, t.median, t.min, t.max, r.median);
+  };
+  row("single-pass GLSL edit", glslTotal, glslReload);
+  row("effect JSON edit", jsonTotal, jsonReload);
+  return 0;
+}

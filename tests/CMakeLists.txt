@@ -35,6 +35,10 @@ if(FXGRAPH_VIEWER)
            COMMAND ${PROJECT_SOURCE_DIR}/tools/with-display.sh $<TARGET_FILE:fx_test_window>)
   # The viewer's window-free logic (chain edits, parameter widgets), then the viewer itself.
   fx_test_suite(viewer fx_viewer_logic)
+  add_test(NAME "viewer: 30 frames with the UI under a display, screenshot shows scene and panels"
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/viewer/viewer_screenshot.sh
+                   $<TARGET_FILE:fxgraph-viewer> ${CMAKE_CURRENT_BINARY_DIR}/viewer_out
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 endif()
 
 # GPU effect tests: every effect against its CPU reference, on the headless context.

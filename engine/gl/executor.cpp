@@ -243,6 +243,7 @@ Status Executor::prepare(const graph::Plan& plan, const effect::ExpandedChain& c
   }
   pool_.trim();
   programs_.trimUnused();
+  assets_.trimUnused();
 
   // History starts cleared, so the first frame's reads are defined (and fx_history_valid false).
   for (size_t k = 0; k < physical.size(); ++k)

@@ -38,7 +38,10 @@ TextureAssets::~TextureAssets() {
 Result<uint32_t> TextureAssets::get(const effect::TextureAsset& asset) {
   const bool mips = asset.filter == effect::Filter::mipmap;
   const std::string key = asset.path + (asset.srgb ? "|srgb" : "|raw") + (mips ? "|mips" : "");
-  if (auto it = textures_.find(key); it != textures_.end()) return it->second;
+  if (auto it = textures_.find(key); it != textures_.end()) {
+    used_[it->second] = true;
+    return it->second;
+  }
   uint32_t tex = 0;
   if (asset.lut3d) {
     LutDomain domain;
@@ -54,6 +57,7 @@ Result<uint32_t> TextureAssets::get(const effect::TextureAsset& asset) {
     tex = createTexture(image.value(), graph::Format::rgba16f, levels);
   }
   textures_[key] = tex;
+  used_[tex] = true;
   return tex;
 }
 
@@ -66,9 +70,24 @@ void TextureAssets::invalidate(const std::string& path) {
   for (auto it = textures_.begin(); it != textures_.end();) {
     if (it->first.compare(0, path.size() + 1, path + "|") == 0) {
       domains_.erase(it->second);
+      used_.erase(it->second);
       glDeleteTextures(1, &it->second);
       it = textures_.erase(it);
     } else {
+      ++it;
+    }
+  }
+}
+
+void TextureAssets::trimUnused() {
+  for (auto it = textures_.begin(); it != textures_.end();) {
+    if (!used_[it->second]) {
+      domains_.erase(it->second);
+      used_.erase(it->second);
+      glDeleteTextures(1, &it->second);
+      it = textures_.erase(it);
+    } else {
+      used_[it->second] = false;
       ++it;
     }
   }

@@ -25,10 +25,14 @@ class TextureAssets {
   };
   [[nodiscard]] const LutDomain* lutDomain(uint32_t texture) const;
   void invalidate(const std::string& path);
+  // Deletes textures not returned by get() since the last call: after a reload, those of
+  // paths the chain no longer names (else every path ever tried would stay resident).
+  void trimUnused();
   [[nodiscard]] size_t size() const { return textures_.size(); }
 
  private:
   std::map<std::string, uint32_t> textures_;  // key: path + colour space + mipmaps
+  std::map<uint32_t, bool> used_;             // by texture: returned since the last trim
   std::map<uint32_t, LutDomain> domains_;     // by texture, for LUTs
 };
 

@@ -10,6 +10,7 @@
 #include <random>
 #include <string>
 #include <thread>
+#include <vector>
 
 #include "engine/gl/hot_reload.h"
 #include "tests/gl/gl_test_context.h"
@@ -36,9 +37,12 @@ std::string aGlsl(const std::string& extra) {
          extra + ", c.gba);\n}\n";
 }
 
-std::string chainJson(float gain) {
+// `tex`: c's texture, relative to the chain; "" keeps the effect's default.
+std::string chainJson(float gain, const std::string& tex = "") {
+  const std::string c =
+      tex.empty() ? R"({"effect": "c"})" : R"({"effect": "c", "params": {"tex": ")" + tex + "\"}}";
   return R"({"effects": [{"effect": "a"}, {"effect": "b", "params": {"gain": )" +
-         std::to_string(gain) + R"(}}, {"effect": "c"}]})";
+         std::to_string(gain) + "}}, " + c + "]}";
 }
 
 // Three effects: a (r += libValue() from an include), b (g *= gain), c (b = a texture's value).
@@ -67,6 +71,7 @@ struct Fixture {
           "vec4 effect(vec2 uv, ivec2 pixel) {\n  vec4 c = fx_fetch(src, pixel);\n  return "
           "vec4(c.rg, fx_sample(tex, uv).r, c.a);\n}\n");
     write(fx / "c/pattern.pfm", pfm(0.125f));
+    write(fx / "c/pattern2.pfm", pfm(0.25f));
     write(dir / "chain.json", chainJson(1.0f));
     input.width = input.height = 4;
     input.rgba.assign(4 * 4 * 4, 0.25f);
@@ -227,13 +232,17 @@ TEST_CASE("hot reload: object counts stay flat over 200 reload cycles") {
   const std::string a = f.path("effects/a/a.glsl"), tex = f.path("effects/c/pattern.pfm");
   fx::gl::ExecutorStats first;
   for (int k = 0; k < 200; ++k) {
-    // Alternate two shader versions and two textures; every 10th cycle is a broken edit.
+    // Alternate two shader versions and two texture contents; every 10th cycle is broken.
     const bool broken = k % 10 == 9;
     write(a, broken ? std::string("vec4 effect(vec2 uv, ivec2 pixel) { return x; }\n")
                     : aGlsl(k % 2 ? " + 0.125" : ""));
-    write(tex, pfm(k % 2 ? 0.25f : 0.125f));
-    write(f.path("chain.json"), chainJson(k % 2 ? 2.0f : 1.0f));
-    auto r = hr.reload({a, tex, f.path("chain.json")});
+    if (k % 4 == 0) write(tex, pfm(k % 8 ? 0.25f : 0.125f));
+    // Switching c's texture between two files: the one left behind must be freed.
+    write(f.path("chain.json"),
+          chainJson(k % 2 ? 2.0f : 1.0f, k % 4 < 2 ? "" : "effects/c/pattern2.pfm"));
+    std::vector<std::string> changed = {a, f.path("chain.json")};
+    if (k % 4 == 0) changed.push_back(tex);
+    auto r = hr.reload(changed);
     CHECK(r.ok == !broken);
     (void)frame(renderer);
     if (k == 0) first = renderer.executor().stats();

@@ -34,17 +34,21 @@ void drawTimePanel(ViewerState& s) {
     ImGui::SetNextItemWidth(160);
     if (ImGui::BeginCombo("camera", current.c_str())) {
       if (ImGui::Selectable("first / default", s.camera < 0))
-        s.camera = -1, s.reloadRequested = true;
+        s.camera = -1, s.orbit.reset(), s.reloadRequested = true;
       for (int c = 0; c < count; ++c) {
         const std::string label = "camera " + std::to_string(c);
-        if (ImGui::Selectable(label.c_str(), c == s.camera)) s.camera = c, s.reloadRequested = true;
+        if (ImGui::Selectable(label.c_str(), c == s.camera))
+          s.camera = c, s.orbit.reset(), s.reloadRequested = true;
       }
       ImGui::EndCombo();
     }
     ImGui::SameLine();
-    if (ImGui::Button("Reset camera")) s.camera = -1, s.reloadRequested = true;
+    if (ImGui::Button("Reset camera")) {
+      s.orbit.reset();
+      s.reloadRequested = true;  // back to the file's camera
+    }
     ImGui::SameLine();
-    ImGui::TextDisabled("orbit/pan/zoom: not wired yet (SceneRendererOptions::customCamera)");
+    ImGui::TextDisabled("drag: orbit  right drag: pan  wheel: zoom");
   }
   ImGui::End();
 }

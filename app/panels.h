@@ -17,6 +17,8 @@ void drawPlanPanel(ViewerState& s);
 void drawTimingPanel(ViewerState& s);
 void drawErrorPanel(ViewerState& s);
 void drawTimePanel(ViewerState& s);
+// Orbit (left drag), pan (right or middle drag), zoom (wheel) where no panel has the mouse.
+void handleCameraMouse(ViewerState& s);
 // `texture` is a displayable copy of s.inspect (0 when it cannot be shown).
 void drawTextureView(ViewerState& s, uint32_t texture, int width, int height);
 

@@ -174,6 +174,7 @@ int runViewer(const ViewerArgs& args) {
       ImGui_ImplGlfw_NewFrame();
       ImGui::NewFrame();
       handleKeys(s, glfw);
+      handleCameraMouse(s);
       if (s.showUi) drawUi(s, blit);
       ImGui::Render();
       glBindFramebuffer(GL_FRAMEBUFFER, 0);

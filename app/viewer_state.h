@@ -1,10 +1,12 @@
 // Everything the panels read and change, in one plain struct: the panels are functions of it.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "app/chain_model.h"
+#include "app/orbit_camera.h"
 #include "app/timing_history.h"
 #include "engine/gl/scene/scene_chain_renderer.h"
 
@@ -27,9 +29,10 @@ struct ViewerState {
   bool playing = true;
   TimingHistory timing;
 
-  int selected = 0;     // chain entry whose parameters are shown
-  std::string inspect;  // plan resource shown in the texture view; "" none
-  int camera = -1;      // glTF camera index; -1 the file's first / the default
+  int selected = 0;                  // chain entry whose parameters are shown
+  std::string inspect;               // plan resource shown in the texture view; "" none
+  int camera = -1;                   // glTF camera index; -1 the file's first / the default
+  std::optional<OrbitCamera> orbit;  // set once the mouse moves the camera; reset drops it
   bool showUi = true;
   bool reloadRequested = false;  // F5 / the chain file changed: re-read it from disk
   bool saveRequested = false;

@@ -54,6 +54,11 @@ class SceneRenderer final : public ScenePassRenderer {
   // The view at time t for a viewport of this aspect (what fillCamera and render use).
   [[nodiscard]] SceneView view(double t, float aspect) const;
   [[nodiscard]] const scene::Camera& camera() const { return *camera_; }
+  // Replaces the camera from the next frame on (the viewer's orbit camera): node -1, `world` set.
+  void setCustomCamera(const scene::Camera& camera) {
+    options_.customCamera = camera;
+    camera_ = &*options_.customCamera;
+  }
   [[nodiscard]] const ScenePassSetup& setup() const { return setup_; }
   // The framebuffer the last frame rendered into and its attachments. For the mask pass: its
   // depth is scene.depth when rendered, else framebuffer().privateDepthStencil() (with stencil).

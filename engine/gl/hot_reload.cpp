@@ -37,6 +37,12 @@ void HotReloader::rewatch() {
   // that failed to parse may not be in the last good set yet, e.g. a new include).
   std::vector<std::string> files = renderer_.chain().files;
   files.push_back(chainPath_);
+  // The input image is read by every load (not in ExpandedChain::files).
+  if (settings_.inputImage.rgba.empty()) {
+    const std::string input =
+        !settings_.input.empty() ? settings_.input : renderer_.chain().inputImage;
+    if (!input.empty() && !settings_.scene) files.push_back(input);
+  }
   for (const Error& e : errors_)
     if (!e.loc.file.empty() && e.loc.file.front() != '<') files.push_back(e.loc.file);
   (void)watcher_.watch(files);  // fails only when inotify is required; polling needs nothing

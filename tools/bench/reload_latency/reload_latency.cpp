@@ -4,7 +4,9 @@
 // amount), on copies of effects/ in a temp folder, the default chain's effects + negative on a
 // noise input (--light: negative alone, so the frame itself costs little). Prints each case's
 // median, min and max over --runs saves, and the reload part (update()'s time).
-//   reload_latency [--size WxH] [--runs N] [--debounce MS] [--polling] [--light]
+// --cycles N then runs N more reloads (GLSL + JSON edits, a broken one every 10th) with a
+// frame each and checks the GL object counts equal those after the first.
+//   reload_latency [--size WxH] [--runs N] [--debounce MS] [--polling] [--light] [--cycles N]
 #include <glad/gl.h>
 
 #include <algorithm>
@@ -81,7 +83,7 @@ double frameTime(fx::gl::ChainRenderer& renderer) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  int width = 640, height = 360, runs = 15, debounce = 40;
+  int width = 640, height = 360, runs = 15, debounce = 40, cycles = 0;
   bool polling = false, light = false;
   for (int k = 1; k < argc; ++k) {
     if (!std::strcmp(argv[k], "--size") && k + 1 < argc) {
@@ -92,12 +94,14 @@ int main(int argc, char** argv) {
       debounce = std::atoi(argv[++k]);
     } else if (!std::strcmp(argv[k], "--polling")) {
       polling = true;
+    } else if (!std::strcmp(argv[k], "--cycles") && k + 1 < argc) {
+      cycles = std::atoi(argv[++k]);
     } else if (!std::strcmp(argv[k], "--light")) {
       light = true;
     } else {
       std::fprintf(stderr,
                    "usage: reload_latency [--size WxH] [--runs N] [--debounce MS] "
-                   "[--polling] [--light]\n");
+                   "[--polling] [--light] [--cycles N]\n");
       return 2;
     }
   }
@@ -160,6 +164,18 @@ int main(int argc, char** argv) {
     jsonReload.push_back(jr);
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
   }
+  fx::gl::ExecutorStats first, last;
+  int failed = 0;
+  for (int k = 0; k < cycles; ++k) {
+    const bool broken = k % 10 == 9;
+    write(glsl, broken ? std::string("vec4 effect(vec2 uv, ivec2 pixel) { return x; }\n")
+                       : (k % 2 ? glslText : glslText + "// edit\n"));
+    write(json, k % 2 ? jsonText : jsonText + "\n");
+    failed += hr.reload({glsl.string(), json.string()}).ok ? 0 : 1;
+    renderer.renderFrame(0.0, 1.0 / 60.0);
+    (k == 0 ? first : last) = renderer.executor().stats();
+  }
+  glFinish();
   std::error_code ec;
   fs::remove_all(dir, ec);
 
@@ -175,5 +191,16 @@ int main(int argc, char** argv) {
   };
   row("single-pass GLSL edit", glslTotal, glslReload);
   row("effect JSON edit", jsonTotal, jsonReload);
+  if (cycles > 1) {
+    const bool flat = first.textures == last.textures && first.programs == last.programs &&
+                      first.framebuffers == last.framebuffers && first.samplers == last.samplers;
+    std::printf(
+        "%d reload cycles (%d broken): textures %zu -> %zu, programs %zu -> %zu, "
+        "framebuffers %zu -> %zu, samplers %zu -> %zu: %s\n",
+        cycles, failed, first.textures, last.textures, first.programs, last.programs,
+        first.framebuffers, last.framebuffers, first.samplers, last.samplers,
+        flat ? "flat" : "LEAK");
+    if (!flat) return 1;
+  }
   return 0;
 }

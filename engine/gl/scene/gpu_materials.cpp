@@ -1,6 +1,10 @@
-// GpuScene's materials as one std430 SSBO, laid out as `Material` in scene_shaders.cpp. Entry 0
-// is glTF's default material, entry m + 1 the file's material m.
+// GpuScene's materials in one buffer, each at a multiple of GL's uniform-buffer offset alignment
+// so a draw binds its own range as the `Material` uniform block (std140, scene_fragment_glsl.cpp).
+// Entry 0 is glTF's default material, entry m + 1 the file's material m.
 #include <glad/gl.h>
+
+#include <algorithm>
+#include <cstring>
 
 #include "engine/gl/scene/gpu_scene.h"
 
@@ -15,7 +19,7 @@ struct GpuMaterial {
   glm::ivec4 flags;    // emissive UV set (-1 none), alpha mode (0, 1, 2), double-sided, unused
   glm::vec4 uvTransform[2 * kSlotCount];  // per slot: rows 0 and 1 of KHR_texture_transform
 };
-static_assert(sizeof(GpuMaterial) == 80 + 32 * kSlotCount, "std430 layout");
+static_assert(sizeof(GpuMaterial) == 80 + 32 * kSlotCount, "std140 layout");
 
 void setTransform(GpuMaterial& g, int slot, const glm::mat3& m) {
   for (int row = 0; row < 2; ++row)
@@ -23,6 +27,8 @@ void setTransform(GpuMaterial& g, int slot, const glm::mat3& m) {
 }
 
 }  // namespace
+
+size_t GpuScene::materialBlockSize() { return sizeof(GpuMaterial); }
 
 void GpuScene::uploadMaterials() {
   const scene::Scene& s = *scene_;
@@ -46,9 +52,15 @@ void GpuScene::uploadMaterials() {
     g.uvSet = glm::ivec4(uv[0], uv[1], uv[2], uv[3]);
     g.flags = glm::ivec4(uv[4], int(mat.alphaMode), mat.doubleSided ? 1 : 0, 0);
   }
+  GLint align = 256;
+  glGetIntegerv(GL_UNIFORM_BUFFER_OFFSET_ALIGNMENT, &align);
+  const size_t a = size_t(std::max(align, 1));
+  materialStride_ = (sizeof(GpuMaterial) + a - 1) / a * a;
+  std::vector<uint8_t> bytes(all.size() * materialStride_, 0);
+  for (size_t m = 0; m < all.size(); ++m)
+    std::memcpy(bytes.data() + m * materialStride_, &all[m], sizeof(GpuMaterial));
   glCreateBuffers(1, &materialBuffer_);
-  glNamedBufferStorage(materialBuffer_, GLsizeiptr(all.size() * sizeof(GpuMaterial)), all.data(),
-                       0);
+  glNamedBufferStorage(materialBuffer_, GLsizeiptr(bytes.size()), bytes.data(), 0);
 }
 
 }  // namespace fx::gl

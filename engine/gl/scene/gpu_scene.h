@@ -1,6 +1,6 @@
 // A loaded fx::scene::Scene on the GPU: one VAO (VBO + IBO) per primitive, one texture per
 // image and use (colour images SRGB8_ALPHA8, data images RGBA8, both with mipmaps), one sampler
-// object per texture from the file's filters and wraps, and the materials packed into an SSBO.
+// object per texture from the file's filters and wraps, and the materials as uniform blocks.
 // Immutable after create(); the renderer only binds what is here.
 #pragma once
 
@@ -77,8 +77,10 @@ class GpuScene {
   [[nodiscard]] const GpuMaterialBinding& binding(int material) const {
     return bindings_[size_t(material + 1)];
   }
-  // std430 array of GpuMaterial (gpu_materials.cpp), indexed by material + 1.
+  // The materials' uniform blocks (gpu_materials.cpp): material m at (m + 1) * materialStride().
   [[nodiscard]] uint32_t materialBuffer() const { return materialBuffer_; }
+  [[nodiscard]] size_t materialStride() const { return materialStride_; }
+  [[nodiscard]] static size_t materialBlockSize();
   [[nodiscard]] uint64_t vertexBytes() const { return vertexBytes_; }
   [[nodiscard]] uint64_t textureBytes() const { return textureBytes_; }
   [[nodiscard]] size_t textureCount() const { return textures_.size(); }
@@ -94,6 +96,7 @@ class GpuScene {
   std::vector<uint32_t> textures_, samplers_;  // all owned GL names
   std::vector<GpuMaterialBinding> bindings_;
   uint32_t materialBuffer_ = 0;
+  size_t materialStride_ = 0;
   uint64_t vertexBytes_ = 0, textureBytes_ = 0;
 };
 

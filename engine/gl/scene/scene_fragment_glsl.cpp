@@ -6,15 +6,17 @@ namespace fx::gl {
 namespace {
 
 const char* kFragment = R"(
-struct Material {
+// The draw's material, a range of one uniform buffer (std140). Uniform data, not an SSBO: helper
+// invocations must read it too, for the UVs whose derivatives pick mip levels, and llvmpipe
+// skips buffer loads in helper invocations.
+layout(std140, binding = 0) uniform Material {
   vec4 base_color;
   vec4 emissive;       // rgb: factor x strength; a: alpha cutoff
   vec4 pbr;            // metallic, roughness, normal scale, occlusion strength
   ivec4 uv_set;        // base, metallic-roughness, normal, occlusion: UV set, -1 none
   ivec4 flags;         // emissive UV set, alpha mode (0 opaque, 1 mask, 2 blend), double-sided
   vec4 uv_transform[10];
-};
-layout(std430, binding = 0) readonly buffer Materials { Material u_materials[]; };
+} u_mat;
 
 struct Light {
   vec4 position_type;    // xyz world position; w: 0 directional, 1 point, 2 spot
@@ -30,7 +32,6 @@ layout(binding = 2) uniform sampler2D t_normal;
 layout(binding = 3) uniform sampler2D t_occlusion;
 layout(binding = 4) uniform sampler2D t_emissive;
 
-uniform int u_material;
 uniform int u_attribs;
 uniform int u_light_count;
 uniform vec3 u_ambient;     // constant ambient radiance
@@ -57,8 +58,8 @@ const float PI = 3.14159265358979;
 
 vec2 materialUv(int slot, int set) {
   vec3 uv = vec3(set == 1 ? v_uv1 : v_uv0, 1.0);
-  return vec2(dot(u_materials[u_material].uv_transform[2 * slot].xyz, uv),
-              dot(u_materials[u_material].uv_transform[2 * slot + 1].xyz, uv));
+  return vec2(dot(u_mat.uv_transform[2 * slot].xyz, uv),
+              dot(u_mat.uv_transform[2 * slot + 1].xyz, uv));
 }
 
 // Trowbridge-Reitz (GGX) normal distribution, alpha = roughness^2.
@@ -125,53 +126,63 @@ vec3 shadeLight(Light light, vec3 N, vec3 V, vec3 diffuse, vec3 f0, float a) {
   return (lambert + specular) * light.color.rgb * (attenuation * NdotL);
 }
 
-// The shading normal: the interpolated normal perturbed by the tangent-space normal map, and
-// negated on back faces (only double-sided materials draw those), as glTF's sample viewer does.
-vec3 shadingNormal(ivec4 uvSet, float normalScale) {
+// The shading normal: the interpolated normal perturbed by the tangent-space normal map
+// (`texel`, sampled at `uv`), and negated on back faces (only double-sided materials draw those),
+// as glTF's sample viewer does. `duv` and `dp` are the screen derivatives of uv and v_world.
+vec3 shadingNormal(bool mapped, vec3 texel, float normalScale, vec4 duv, mat2x3 dp) {
   float side = gl_FrontFacing ? 1.0 : -1.0;
   vec3 ng = dot(v_normal, v_normal) > 0.0 ? normalize(v_normal) : vec3(0.0, 0.0, 1.0);
-  if (uvSet.z < 0) return side * ng;
-  vec2 uv = materialUv(2, uvSet.z);
+  if (!mapped) return side * ng;
   vec3 t, b;
   if ((u_attribs & 1) != 0 && dot(v_tangent.xyz, v_tangent.xyz) > 0.0) {
     t = normalize(v_tangent.xyz - ng * dot(ng, v_tangent.xyz));
     b = cross(ng, t) * (v_tangent.w < 0.0 ? -1.0 : 1.0);
   } else {  // no tangents: a cotangent frame from screen derivatives (Schueler 2013)
-    vec3 dp1 = dFdx(v_world), dp2 = dFdy(v_world);
-    vec2 duv1 = dFdx(uv), duv2 = dFdy(uv);
-    vec3 dp2perp = cross(dp2, ng), dp1perp = cross(ng, dp1);
-    t = dp2perp * duv1.x + dp1perp * duv2.x;
-    b = dp2perp * duv1.y + dp1perp * duv2.y;
+    vec3 dp2perp = cross(dp[1], ng), dp1perp = cross(ng, dp[0]);
+    t = dp2perp * duv.x + dp1perp * duv.z;
+    b = dp2perp * duv.y + dp1perp * duv.w;
     float m = max(dot(t, t), dot(b, b));
     if (m <= 0.0) return side * ng;
     t *= inversesqrt(m);
     b *= inversesqrt(m);
   }
-  vec3 tn = texture(t_normal, uv).xyz * 2.0 - 1.0;
+  vec3 tn = texel * 2.0 - 1.0;
   tn.xy *= normalScale;
   vec3 n = mat3(t, b, ng) * tn;
   return side * (dot(n, n) > 0.0 ? normalize(n) : ng);
 }
 
 void main() {
-  ivec4 uvSet = u_materials[u_material].uv_set;
-  ivec4 flags = u_materials[u_material].flags;
-  vec4 pbr = u_materials[u_material].pbr;
-  vec4 base = u_materials[u_material].base_color * v_color;
-  if (uvSet.x >= 0) base *= texture(t_base_color, materialUv(0, uvSet.x));
-  if (flags.y == 1 && base.a < u_materials[u_material].emissive.a) discard;
+  ivec4 uvSet = u_mat.uv_set;
+  ivec4 flags = u_mat.flags;
+  vec4 pbr = u_mat.pbr;
+  // Every texture is sampled here, in uniform control flow and before any discard: implicit
+  // derivatives (the mip level) are undefined in non-uniform branches, and llvmpipe then picks
+  // wrong levels along triangle edges. A slot without a texture samples unit texture 0, which
+  // GL defines as (0, 0, 0, 1), and its value is not used.
+  vec2 normalUv = materialUv(2, max(uvSet.z, 0));
+  vec4 baseTex = texture(t_base_color, materialUv(0, max(uvSet.x, 0)));
+  vec4 mrTex = texture(t_metallic_roughness, materialUv(1, max(uvSet.y, 0)));
+  vec3 normalTex = texture(t_normal, normalUv).xyz;
+  float occlusionTex = texture(t_occlusion, materialUv(3, max(uvSet.w, 0))).r;
+  vec3 emissiveTex = texture(t_emissive, materialUv(4, max(flags.x, 0))).rgb;
+  vec4 duv = vec4(dFdx(normalUv), dFdy(normalUv));
+  mat2x3 dp = mat2x3(dFdx(v_world), dFdy(v_world));
+
+  vec4 base = u_mat.base_color * v_color;
+  if (uvSet.x >= 0) base *= baseTex;
+  if (flags.y == 1 && base.a < u_mat.emissive.a) discard;
 
   float metallic = pbr.x, roughness = pbr.y;
   if (uvSet.y >= 0) {
-    vec4 mr = texture(t_metallic_roughness, materialUv(1, uvSet.y));
-    roughness *= mr.g;
-    metallic *= mr.b;
+    roughness *= mrTex.g;
+    metallic *= mrTex.b;
   }
   metallic = clamp(metallic, 0.0, 1.0);
   roughness = clamp(roughness, 0.03, 1.0);  // a perfect mirror has no highlight from a point
   float a = roughness * roughness;
 
-  vec3 N = shadingNormal(uvSet, pbr.z);
+  vec3 N = shadingNormal(uvSet.z >= 0, normalTex, pbr.z, duv, dp);
   vec3 V = u_camera.w > 0.5 ? normalize(u_camera.xyz - v_world) : u_camera.xyz;
   vec3 diffuse = base.rgb * (1.0 - metallic);
   vec3 f0 = mix(vec3(0.04), base.rgb, metallic);
@@ -179,11 +190,11 @@ void main() {
   vec3 color = vec3(0.0);
   for (int i = 0; i < u_light_count; ++i) color += shadeLight(u_lights[i], N, V, diffuse, f0, a);
   float ao = 1.0;
-  if (uvSet.w >= 0) ao = 1.0 + pbr.w * (texture(t_occlusion, materialUv(3, uvSet.w)).r - 1.0);
+  if (uvSet.w >= 0) ao = 1.0 + pbr.w * (occlusionTex - 1.0);
   float NdotV = max(dot(N, V), 1e-4);
   color += u_ambient * (diffuse + environmentBrdf(f0, roughness, NdotV)) * ao;
-  vec3 emissive = u_materials[u_material].emissive.rgb;
-  if (flags.x >= 0) emissive *= texture(t_emissive, materialUv(4, flags.x)).rgb;
+  vec3 emissive = u_mat.emissive.rgb;
+  if (flags.x >= 0) emissive *= emissiveTex;
   color += emissive;
   // Keep within fp16: an overflow to Inf would poison every later blur.
   o_color = vec4(min(color, vec3(65504.0)), flags.y == 2 ? base.a : 1.0);

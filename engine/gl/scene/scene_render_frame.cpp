@@ -64,7 +64,9 @@ void SceneRenderer::drawItem(const Item& item, const scene::FrameTransforms& now
                               glm::value_ptr(normalMatrix));
   }
   glProgramUniform1i(prog, program_->attribs, skinned ? p.attribs : (p.attribs & ~kHasSkin));
-  glProgramUniform1i(prog, program_->material, p.material + 1);
+  glBindBufferRange(GL_UNIFORM_BUFFER, kMaterialBinding, gpu_->materialBuffer(),
+                    GLintptr(size_t(p.material + 1) * gpu_->materialStride()),
+                    GLsizeiptr(GpuScene::materialBlockSize()));
   glBindTextures(0, kSlotCount, b.textures);
   glBindSamplers(0, kSlotCount, b.samplers);
   if (b.doubleSided)
@@ -137,7 +139,6 @@ void SceneRenderer::render(const FrameInputs& in, const SceneTargets& targets) {
   glDepthFunc(GL_LESS);
   glDisable(GL_BLEND);
   glUseProgram(prog);
-  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kMaterialsBinding, gpu_->materialBuffer());
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kJointsBinding, jointBuffer_);
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kLightsBinding, lightBuffer_);
   for (const Item& item : opaque_) drawItem(item, now, before);

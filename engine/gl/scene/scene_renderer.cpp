@@ -65,7 +65,6 @@ Result<SceneRenderer::Program> SceneRenderer::build(bool velocity, bool normal) 
   p.attribs = loc("u_attribs");
   p.jointBase = loc("u_joint_base");
   p.prevJointBase = loc("u_prev_joint_base");
-  p.material = loc("u_material");
   p.lightCount = loc("u_light_count");
   p.ambient = loc("u_ambient");
   p.camera = loc("u_camera");

@@ -73,7 +73,7 @@ class SceneRenderer final : public ScenePassRenderer {
     bool velocity = false, normal = false;
     uint32_t id = 0;
     int model = -1, prevModel = -1, normalMatrix = -1, viewProj = -1, prevViewProj = -1;
-    int attribs = -1, jointBase = -1, prevJointBase = -1, material = -1;
+    int attribs = -1, jointBase = -1, prevJointBase = -1;
     int lightCount = -1, ambient = -1, camera = -1, resolution = -1;
   };
   struct Item {  // one primitive of one draw

@@ -16,8 +16,8 @@ struct SceneShaderOptions {
   [[nodiscard]] int colorOutputs() const { return 1 + (velocity ? 1 : 0) + (normal ? 1 : 0); }
 };
 
-// SSBO binding points shared with the renderer.
-inline constexpr int kMaterialsBinding = 0;
+// Buffer binding points shared with the renderer: the material UBO, the joint and light SSBOs.
+inline constexpr int kMaterialBinding = 0;
 inline constexpr int kJointsBinding = 1;
 inline constexpr int kLightsBinding = 2;
 

@@ -63,7 +63,7 @@ void drawLibrary(ViewerState& s) {
 
 void drawChainPanel(ViewerState& s) {
   ImGui::SetNextWindowPos(ImVec2(8, 8), ImGuiCond_FirstUseEver);
-  ImGui::SetNextWindowSize(ImVec2(330, 220), ImGuiCond_FirstUseEver);
+  ImGui::SetNextWindowSize(ImVec2(330, 246), ImGuiCond_FirstUseEver);
   if (!ImGui::Begin("Chain")) {
     ImGui::End();
     return;
@@ -76,10 +76,9 @@ void drawChainPanel(ViewerState& s) {
   if (ImGui::Button("Save")) s.saveRequested = true;
   ImGui::SameLine();
   if (ImGui::Button("Reload")) s.reloadRequested = true;
-  if (!s.status.empty()) {
-    ImGui::SameLine();
-    ImGui::TextDisabled("%s", s.status.c_str());
-  }
+  ImGui::SameLine();
+  ImGui::TextDisabled("Ctrl+S / F5");
+  if (!s.status.empty()) ImGui::TextDisabled("%s", s.status.c_str());
   ImGui::End();
 }
 

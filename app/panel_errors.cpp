@@ -8,7 +8,7 @@ namespace fx::viewer {
 void drawErrorPanel(ViewerState& s) {
   if (s.errors.empty() && s.warnings.empty()) return;
   const ImVec2 size = ImGui::GetIO().DisplaySize;
-  ImGui::SetNextWindowPos(ImVec2(346, size.y - 230), ImGuiCond_Always);
+  ImGui::SetNextWindowPos(ImVec2(346, size.y - 190), ImGuiCond_Always);
   ImGui::SetNextWindowSize(ImVec2(size.x - 346 - 376, 110), ImGuiCond_Always);
   ImGui::Begin(s.errors.empty() ? "Warnings###errors" : "Errors###errors");
   for (const std::string& e : s.errors) {

@@ -69,8 +69,8 @@ bool drawWidget(const WidgetSpec& w, const effect::ParamDesc& desc, effect::Para
 
 void drawParamsPanel(ViewerState& s) {
   const ImVec2 size = ImGui::GetIO().DisplaySize;
-  ImGui::SetNextWindowPos(ImVec2(8, 236), ImGuiCond_FirstUseEver);
-  ImGui::SetNextWindowSize(ImVec2(330, size.y - 236 - 120), ImGuiCond_FirstUseEver);
+  ImGui::SetNextWindowPos(ImVec2(8, 262), ImGuiCond_FirstUseEver);
+  ImGui::SetNextWindowSize(ImVec2(330, size.y - 262 - 80), ImGuiCond_FirstUseEver);
   if (!ImGui::Begin("Parameters")) {
     ImGui::End();
     return;
@@ -81,7 +81,18 @@ void drawParamsPanel(ViewerState& s) {
     ImGui::End();
     return;
   }
-  ImGui::TextWrapped("%s", desc->description.c_str());
+  // The effect's description on hover: the widgets are what this panel is for.
+  ImGui::TextColored(ImVec4(0.95f, 0.75f, 0.40f, 1.0f), "%s", desc->name.c_str());
+  if (ImGui::IsItemHovered() && !desc->description.empty()) {
+    ImGui::BeginTooltip();
+    ImGui::PushTextWrapPos(380);
+    ImGui::TextUnformatted(desc->description.c_str());
+    ImGui::PopTextWrapPos();
+    ImGui::EndTooltip();
+  }
+  ImGui::SameLine();
+  ImGui::TextDisabled("(?)");
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("right-click a value: back to its default");
   ImGui::PushItemWidth(170);
   for (const effect::ParamDesc& p : desc->params) {
     const effect::ParamValue* current = s.model.param(s.selected, p.name);
@@ -89,6 +100,7 @@ void drawParamsPanel(ViewerState& s) {
     effect::ParamValue v = *current;
     ImGui::PushID(p.name.c_str());
     if (drawWidget(widgetFor(p), p, v)) s.model.setParam(s.selected, p.name, v);
+    if (ImGui::IsItemClicked(ImGuiMouseButton_Right)) s.model.resetParam(s.selected, p.name);
     if (!p.description.empty() && ImGui::IsItemHovered())
       ImGui::SetTooltip("%s", p.description.c_str());
     ImGui::PopID();

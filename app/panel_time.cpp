@@ -9,9 +9,9 @@ namespace fx::viewer {
 
 void drawTimePanel(ViewerState& s) {
   const ImVec2 size = ImGui::GetIO().DisplaySize;
-  ImGui::SetNextWindowPos(ImVec2(8, size.y - 112), ImGuiCond_FirstUseEver);
-  ImGui::SetNextWindowSize(ImVec2(size.x - 16, 104), ImGuiCond_FirstUseEver);
-  if (!ImGui::Begin("Time")) {
+  ImGui::SetNextWindowPos(ImVec2(8, size.y - 72), ImGuiCond_FirstUseEver);
+  ImGui::SetNextWindowSize(ImVec2(size.x - 16, 64), ImGuiCond_FirstUseEver);
+  if (!ImGui::Begin("Time", nullptr, ImGuiWindowFlags_NoTitleBar)) {
     ImGui::End();
     return;
   }

@@ -10,7 +10,7 @@ namespace fx::viewer {
 void drawTimingPanel(ViewerState& s) {
   const ImVec2 size = ImGui::GetIO().DisplaySize;
   ImGui::SetNextWindowPos(ImVec2(size.x - 368, size.y * 0.5f + 16), ImGuiCond_FirstUseEver);
-  ImGui::SetNextWindowSize(ImVec2(360, size.y * 0.5f - 136), ImGuiCond_FirstUseEver);
+  ImGui::SetNextWindowSize(ImVec2(360, size.y * 0.5f - 96), ImGuiCond_FirstUseEver);
   if (!ImGui::Begin("Timing")) {
     ImGui::End();
     return;
@@ -19,7 +19,7 @@ void drawTimingPanel(ViewerState& s) {
   const float top = plot.empty() ? 1.0f : *std::max_element(plot.begin(), plot.end()) * 1.2f;
   ImGui::Text("GPU %.3f ms   CPU frame %.2f ms", s.timing.frameAverage(), s.timing.cpuAverage());
   ImGui::PlotLines("##gpu", plot.data(), int(plot.size()), 0, "GPU ms, last seconds", 0.0f,
-                   std::max(top, 0.01f), ImVec2(-1, 48));
+                   std::max(top, 0.01f), ImVec2(ImGui::GetContentRegionAvail().x, 48));
   if (ImGui::BeginTable("passes", 2, ImGuiTableFlags_RowBg | ImGuiTableFlags_SizingStretchProp)) {
     for (const gl::PassInfo& p : s.renderer.executor().passes()) {
       ImGui::TableNextRow();

@@ -1,7 +1,6 @@
 // The chain: entries in order with enable, up/down, duplicate, remove and mask; the effect
 // library to add from; save and reload.
 #include <imgui.h>
-#include <imgui_stdlib.h>
 
 #include "app/panels.h"
 
@@ -29,12 +28,16 @@ void drawEntry(ViewerState& s, int i) {
 
 void drawMask(ViewerState& s) {
   if (s.selected < 0 || s.selected >= s.model.size()) return;
-  std::string mask = s.model.chain().entries[size_t(s.selected)].mask;
+  const std::string& mask = s.model.chain().entries[size_t(s.selected)].mask;
   ImGui::SetNextItemWidth(160);
-  // Masks are names of the scene's mask nodes; "" is full screen.
-  if (ImGui::InputTextWithHint("mask", "none (full screen)", &mask,
-                               ImGuiInputTextFlags_EnterReturnsTrue))
-    s.model.setMask(s.selected, mask);
+  // "" is full screen; the others are the scene's masks (glTF extras.fx_mask).
+  if (ImGui::BeginCombo("mask", mask.empty() ? "none (full screen)" : mask.c_str())) {
+    if (ImGui::Selectable("none (full screen)", mask.empty())) s.model.setMask(s.selected, "");
+    if (const scene::Scene* scene = s.renderer.scene())
+      for (const scene::Mask& m : scene->masks)
+        if (ImGui::Selectable(m.name.c_str(), m.name == mask)) s.model.setMask(s.selected, m.name);
+    ImGui::EndCombo();
+  }
 }
 
 void drawLibrary(ViewerState& s) {

@@ -52,6 +52,11 @@ uint32_t GpuBlit::toDisplay(uint32_t texture, int width, int height, bool depth)
   glBlitNamedFramebuffer(readFbo_, drawFbo_, 0, 0, width, height, 0, 0, width, height,
                          GL_COLOR_BUFFER_BIT, GL_NEAREST);
   glNamedFramebufferTexture(readFbo_, GL_COLOR_ATTACHMENT0, 0, 0);
+  // ImGui blends by the texture's alpha; intermediates carry any alpha (often 0): show opaque.
+  const float opaque[4] = {0, 0, 0, 1};
+  glColorMaski(0, GL_FALSE, GL_FALSE, GL_FALSE, GL_TRUE);
+  glClearNamedFramebufferfv(drawFbo_, GL_COLOR, 0, opaque);
+  glColorMaski(0, GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
   return display_;
 }
 

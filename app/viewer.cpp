@@ -140,6 +140,7 @@ int runViewer(const ViewerArgs& args) {
   {
     ViewerState s(effect::defaultEffectPath());
     s.chainPath = args.chain;
+    s.inspect = args.inspect;
     s.settings.scene = args.scene;
     s.settings.render.width = args.width;
     s.settings.render.height = args.height;

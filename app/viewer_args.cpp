@@ -7,7 +7,7 @@ namespace fx::viewer {
 
 const char* viewerUsage() {
   return "usage: fxgraph-viewer [CHAIN] [--scene FILE] [--frames N] [--screenshot OUT.png] "
-         "[--size WxH]\n"
+         "[--size WxH] [--inspect RESOURCE]\n"
          "  CHAIN defaults to assets/chains/default.json\n"
          "  keys: F12 screenshot, Space play/pause, F5 reload, Ctrl+S save, Tab hide the UI, Esc "
          "quit\n";
@@ -21,11 +21,13 @@ Result<ViewerArgs> parseViewerArgs(int argc, const char* const* argv) {
     auto value = [&](const char* what) -> const char* { return i + 1 < argc ? argv[++i] : what; };
     if (arg == "--help" || arg == "-h") {
       a.help = true;
-    } else if (arg == "--scene" || arg == "--frames" || arg == "--screenshot" || arg == "--size") {
+    } else if (arg == "--scene" || arg == "--frames" || arg == "--screenshot" || arg == "--size" ||
+               arg == "--inspect") {
       const char* v = value(nullptr);
       if (!v) return makeError({}, std::string(arg) + " needs a value");
       if (arg == "--scene") a.scene = v;
       if (arg == "--screenshot") a.screenshot = v;
+      if (arg == "--inspect") a.inspect = v;
       if (arg == "--frames" && (std::sscanf(v, "%d", &a.frames) != 1 || a.frames < 1))
         return makeError({}, "--frames needs a positive count, not '" + std::string(v) + "'");
       if (arg == "--size" && (std::sscanf(v, "%dx%d", &a.width, &a.height) != 2 || a.width < 64 ||

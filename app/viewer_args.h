@@ -12,6 +12,7 @@ struct ViewerArgs {
   std::string scene;       // "" uses the chain's
   int frames = 0;          // 0: run until the window closes
   std::string screenshot;  // written after the last frame (with --frames) or on exit
+  std::string inspect;     // a plan resource to show in the texture view from the start
   int width = 1600, height = 900;
   bool help = false;
 };

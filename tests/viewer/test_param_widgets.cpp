@@ -90,6 +90,8 @@ TEST_CASE("viewer: arguments and timing averages") {
   CHECK(a->screenshot == "o.png");
   CHECK(a->width == 960);
   CHECK(a->height == 540);
+  const char* inspect[] = {"v", "--inspect", "bloom/down[1]"};
+  CHECK(parseViewerArgs(3, inspect)->inspect == "bloom/down[1]");
   const char* bad[] = {"v", "--size", "12"};
   CHECK(!parseViewerArgs(3, bad));
   const char* unknown[] = {"v", "--nope"};

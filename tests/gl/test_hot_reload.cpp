@@ -157,6 +157,17 @@ TEST_CASE("hot reload: edits, broken edits and recovery") {
     CHECK(r.programCompiles == 1);
     CHECK(frame(renderer)[0] == near(0.25));
   }
+  SUBCASE("a new include is watched after the reload that added it") {
+    write(f.path("effects/common/extra.glsl"), "float extra() { return 0.125; }\n");
+    write(f.path("effects/a/a.glsl"), "#include \"../common/extra.glsl\"\n" + aGlsl(" + extra()"));
+    CHECK(waitReload(hr).ok);
+    CHECK(frame(renderer)[0] == near(0.875));
+    write(f.path("effects/common/extra.glsl"), "float extra() { return 0.0; }\n");
+    auto r = waitReload(hr);
+    CHECK(r.ok);
+    CHECK(r.programCompiles == 1);
+    CHECK(frame(renderer)[0] == near(0.75));
+  }
   SUBCASE("a chain JSON edit re-expands and compiles nothing new") {
     write(f.path("chain.json"), chainJson(2.0f));
     auto r = waitReload(hr);

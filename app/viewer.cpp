@@ -71,7 +71,7 @@ void update(ViewerState& s, FilePoll& poll, int& applied, Clock::time_point& nex
       for (const std::string& f : changed) chainFile = chainFile || f == s.chainPath;
       if (chainFile && !s.model.load(s.chainPath))
         s.errors.push_back("cannot re-read " + s.chainPath);
-      if (applyModel(s)) s.status = "live reload: " + changed.front();
+      if (applyModel(s)) s.status += ", live reload of " + changed.front();
       applied = s.model.revision();
       rewatch = true;
     }

@@ -2,6 +2,8 @@
 
 #include <unistd.h>
 
+#include <chrono>
+#include <cstdio>
 #include <filesystem>
 
 namespace fx::viewer {
@@ -51,6 +53,7 @@ bool loadFromDisk(ViewerState& s) {
 }
 
 bool applyModel(ViewerState& s) {
+  const auto start = std::chrono::steady_clock::now();
   const std::string temp = tempChainPath();
   if (Status st = s.model.save(temp); !st) {
     report(s, st, temp);
@@ -70,6 +73,11 @@ bool applyModel(ViewerState& s) {
     return false;
   }
   succeeded(s);
+  char text[48];
+  std::snprintf(
+      text, sizeof text, "applied in %.1f ms",
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+  s.status = text;
   return true;
 }
 

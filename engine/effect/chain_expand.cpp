@@ -4,6 +4,7 @@
 #include <map>
 
 #include "engine/effect/chain_file.h"
+#include "engine/effect/chain_mask.h"
 #include "engine/effect/glsl_source.h"
 #include "engine/effect/glsl_wrap.h"
 #include "engine/effect/index_expr.h"
@@ -45,9 +46,10 @@ class Expander {
     for (const ChainEntry& entry : chain_.entries) {
       if (!entry.enabled) continue;
       if (!entry.mask.empty()) {
-        errors_.push_back(makeError(
-            entry.loc, "unknown mask '" + entry.mask + "': this input has no scene masks"));
-        continue;
+        if (Status st = checkMaskName(entry, options.masks); !st) {
+          append(st.errors());
+          continue;
+        }
       }
       auto effect = library_.find(entry.effect, entry.loc);
       if (!effect) {
@@ -57,7 +59,11 @@ class Expander {
       const std::string base = entry.name.empty() ? entry.effect : entry.name;
       const int n = ++uses[base];
       const std::string instance = n == 1 ? base : base + "#" + std::to_string(n);
+      const std::string previous = current;
       current = expandEffect(*effect.value(), entry, instance, current);
+      if (!entry.mask.empty())
+        current = addMaskedComposite(out_, entry, instance, previous, current,
+                                     promote(graph::Format::rgba16f));
     }
     if (!errors_.empty()) return errors_;
     finishOutput(current);

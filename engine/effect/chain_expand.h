@@ -20,6 +20,8 @@ struct ExpandOptions {
   // Promote every 16-bit float intermediate to 32-bit (rgba16f -> rgba32f, ...): accuracy tests
   // and `--precision fp32`. 8-bit formats are kept: they are part of an effect's meaning.
   bool fp32 = false;
+  // The scene's mask names, for entries with "mask" (chain_mask.h); empty: the input has none.
+  std::vector<std::string> masks;
 };
 
 // `chain` must have been through resolveChain().

@@ -71,6 +71,11 @@ struct ExpandedChain {
   std::vector<Warning> warnings;
   std::string inputImage;  // the chain's default input image, "" when none
   std::string scenePath;   // the chain's scene, "" when none
+  // The `mask` passes (chain_mask.h): which scene mask each rasterises.
+  struct MaskPass {
+    std::string pass, mask;
+  };
+  std::vector<MaskPass> masks;
 
   [[nodiscard]] const PassProgram* findProgram(const std::string& pass) const;
 };

@@ -12,6 +12,7 @@ Status ChainRenderer::load(const std::string& chainPath, const RenderSettings& s
   effect::ExpandOptions options;
   options.fp32 = settings.fp32;
   options.scenePass = settings.scene != nullptr;
+  if (settings.scene) options.masks = settings.scene->maskNames();
   const std::vector<std::string> path =
       settings.searchPath.empty() ? effect::defaultEffectPath() : settings.searchPath;
   Result<effect::ExpandedChain> chain = effect::ExpandedChain{};

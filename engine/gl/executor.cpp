@@ -6,6 +6,7 @@
 
 #include <algorithm>
 
+#include "engine/effect/chain_mask.h"
 #include "engine/effect/glsl_source.h"
 #include "engine/gl/gl_format.h"
 #include "engine/gl/texture_upload.h"
@@ -81,42 +82,6 @@ void Executor::setImportImage(const std::string& name, const Image& image, graph
   if (r >= 0 && size_t(r) < slots_.size()) slots_[size_t(r)].textures[0] = own.texture;
 }
 
-Status Executor::prepareScene(const graph::Plan& plan, int pass, PreparedPass& p, PassInfo& pi) {
-  const graph::PlanPass& pp = plan.passes[size_t(pass)];
-  p.planPass = pass;
-  p.scene = true;
-  pi.name = pp.name;
-  pi.mode = p.mode = effect::ExecMode::fragment;
-  pi.modeReason = "scene geometry";
-  const char* buffers[4] = {graph::kSceneColor, graph::kSceneDepth, graph::kSceneVelocity,
-                            graph::kSceneNormal};
-  auto isRead = [&](const std::string& name) {
-    return std::find(plan.sceneBuffers.begin(), plan.sceneBuffers.end(), name) !=
-           plan.sceneBuffers.end();
-  };
-  // scene.color always; the other buffers only when a live pass reads them.
-  for (int r : pp.writes)
-    for (int b = 0; b < 4; ++b)
-      if (plan.resources[size_t(r)].name == buffers[b] && (b == 0 || isRead(buffers[b]))) {
-        p.sceneBuffers[b] = r;
-        const graph::PlanResource& res = plan.resources[size_t(r)];
-        pi.bytesWritten +=
-            uint64_t(res.width) * uint64_t(res.height) * graph::bytesPerPixel(res.format);
-      }
-  if (p.sceneBuffers[0] < 0)
-    return makeError(pp.loc, "scene pass '" + pp.name + "' does not write scene.color");
-  const graph::PlanResource& color = plan.resources[size_t(p.sceneBuffers[0])];
-  p.width = pi.width = color.width;
-  p.height = pi.height = color.height;
-  ScenePassSetup setup;
-  setup.width = p.width;
-  setup.height = p.height;
-  setup.depth = p.sceneBuffers[1] >= 0;
-  setup.velocity = p.sceneBuffers[2] >= 0;
-  setup.normal = p.sceneBuffers[3] >= 0;
-  return scene_->prepare(setup);
-}
-
 Status Executor::prepare(const graph::Plan& plan, const effect::ExpandedChain& chain,
                          const ExecutorOptions& options) {
   // Build into locals first so a failure leaves the running plan untouched.
@@ -125,13 +90,15 @@ Status Executor::prepare(const graph::Plan& plan, const effect::ExpandedChain& c
   Errors errors;
   for (size_t k = 0; k < plan.passes.size(); ++k) {
     const graph::PlanPass& pp = plan.passes[k];
-    if (pp.culled || pp.kind == graph::PassKind::mask) continue;
-    if (pp.kind == graph::PassKind::scene) {
+    if (pp.culled) continue;
+    if (pp.kind == graph::PassKind::scene || pp.kind == graph::PassKind::mask) {
       // Without a scene renderer the caller provides the scene buffers (an input image).
-      if (!scene_) continue;
+      if (!scene_ && pp.kind == graph::PassKind::scene) continue;
       PreparedPass p;
       PassInfo pi;
-      if (Status st = prepareScene(plan, int(k), p, pi); !st) {
+      if (Status st = pp.kind == graph::PassKind::scene ? prepareScene(plan, int(k), p, pi)
+                                                        : prepareMask(plan, chain, int(k), p, pi);
+          !st) {
         errors.insert(errors.end(), st.errors().begin(), st.errors().end());
         continue;
       }
@@ -148,7 +115,11 @@ Status Executor::prepare(const graph::Plan& plan, const effect::ExpandedChain& c
     p.planPass = int(k);
     PassInfo pi;
     pi.name = pp.name;
-    p.mode = pi.mode = effect::chooseMode(*prog, options.force, &pi.modeReason);
+    // A masked composite draws with the stencil test: fragment only.
+    const bool masked = pp.kind == graph::PassKind::masked;
+    p.mode = pi.mode = masked ? effect::ExecMode::fragment
+                              : effect::chooseMode(*prog, options.force, &pi.modeReason);
+    if (masked) pi.modeReason = "stencil-tested composite";
     const std::string source = effect::wrapShader(*prog, p.mode);
     std::string rawLog;
     auto program = programs_.get(source, p.mode == effect::ExecMode::compute, prog->pass, &rawLog);
@@ -214,6 +185,12 @@ Status Executor::prepare(const graph::Plan& plan, const effect::ExpandedChain& c
     p.locInvViewProj = cp.location("fx_inv_view_proj");
     p.locOrigin = cp.location("fx_origin");
     p.locExtent = cp.location("fx_extent");
+    if (masked) {
+      p.maskKind = 2;
+      p.locInside = cp.location(effect::kMaskedInside);
+      for (int r : pp.reads)
+        if (plan.resources[size_t(r)].format == graph::Format::depth24_stencil8) p.stencil = r;
+    }
     prepared.push_back(std::move(p));
     info.push_back(std::move(pi));
   }
@@ -259,7 +236,7 @@ Status Executor::prepare(const graph::Plan& plan, const effect::ExpandedChain& c
   // FBOs of this plan's fragment outputs.
   std::map<uint32_t, uint32_t> keep;
   for (const PreparedPass& p : prepared_) {
-    if (p.scene || p.mode != effect::ExecMode::fragment) continue;
+    if (p.scene || p.maskKind == 1 || p.mode != effect::ExecMode::fragment) continue;
     const graph::PlanResource& out = plan_.resources[size_t(p.output)];
     for (uint32_t tex : slots_[size_t(p.output)].textures)
       if (tex) keep[tex] = framebufferFor(tex, out.format);
@@ -267,6 +244,7 @@ Status Executor::prepare(const graph::Plan& plan, const effect::ExpandedChain& c
   for (auto& [tex, fbo] : framebuffers_)
     if (!keep.count(tex)) glDeleteFramebuffers(1, &fbo);
   framebuffers_ = std::move(keep);
+  linkMaskFramebuffers();
   timersOn_ = options.timers;
   if (timersOn_) timers_.reset(int(prepared_.size()));
   return Ok{};

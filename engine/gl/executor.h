@@ -15,6 +15,7 @@
 #include "engine/effect/glsl_wrap.h"
 #include "engine/effect/program.h"
 #include "engine/gl/gpu_timers.h"
+#include "engine/gl/mask_pass.h"
 #include "engine/gl/program_cache.h"
 #include "engine/gl/scene_pass.h"
 #include "engine/gl/texture_assets.h"
@@ -118,6 +119,12 @@ class Executor {
     int planPass = -1;
     bool scene = false;                      // the scene pass: scene_ renders it
     int sceneBuffers[4] = {-1, -1, -1, -1};  // color, depth, velocity, normal resources; -1 none
+    // Masks (mask_pass.h): 1 a mask pass, 2 a masked composite; 0 neither.
+    int maskKind = 0;
+    std::string maskName;
+    int stencil = -1, maskDepth = -1;  // plan resources: the stencil, scene.depth (mask pass)
+    uint32_t maskFbo = 0;
+    int locInside = -1;
     const CachedProgram* program = nullptr;
     effect::ExecMode mode = effect::ExecMode::compute;
     std::vector<Binding> bindings;
@@ -140,6 +147,11 @@ class Executor {
   [[nodiscard]] Status prepareScene(const graph::Plan& plan, int pass, PreparedPass& p,
                                     PassInfo& info);
   void runScene(const PreparedPass& p, const FrameInputs& inputs);
+  [[nodiscard]] Status prepareMask(const graph::Plan& plan, const effect::ExpandedChain& chain,
+                                   int pass, PreparedPass& p, PassInfo& info);
+  void linkMaskFramebuffers();
+  void runMask(const PreparedPass& p, const FrameInputs& inputs);
+  void drawMasked(const PreparedPass& p);
   [[nodiscard]] uint32_t framebufferFor(uint32_t texture, graph::Format format);
   [[nodiscard]] uint32_t samplerFor(effect::Filter filter, effect::Wrap wrap);
   void setUniform(const UniformSlot& u, uint32_t program) const;
@@ -162,6 +174,8 @@ class Executor {
   TextureAssets assets_;
   GpuTimers timers_;
   ScenePassRenderer* scene_ = nullptr;
+  MaskRasterizer masks_;
+  std::vector<float> maskXyz_;  // reused by every mask pass
   uint32_t vao_ = 0;
   int frame_ = 0;
   int historyFrames_ = 0;  // frames since history textures were (re)allocated

@@ -66,7 +66,7 @@ void Executor::runFrame(const FrameInputs& in) {
   glDisable(GL_SCISSOR_TEST);
   for (size_t k = 0; k < prepared_.size(); ++k) {
     const PreparedPass& p = prepared_[k];
-    const GLuint prog = p.scene ? 0 : p.program->id;
+    const GLuint prog = p.program ? p.program->id : 0;
     std::chrono::steady_clock::time_point wallStart;
     if (wallTiming_) {
       glFinish();
@@ -82,8 +82,11 @@ void Executor::runFrame(const FrameInputs& in) {
                 .count());
       }
     };
-    if (p.scene) {
-      runScene(p, in);
+    if (p.scene || p.maskKind == 1) {
+      if (p.scene)
+        runScene(p, in);
+      else
+        runMask(p, in);
       endPass();
       continue;
     }
@@ -146,6 +149,8 @@ void Executor::runFrame(const FrameInputs& in) {
       glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT | GL_SHADER_IMAGE_ACCESS_BARRIER_BIT |
                       GL_FRAMEBUFFER_BARRIER_BIT | GL_TEXTURE_UPDATE_BARRIER_BIT |
                       GL_PIXEL_BUFFER_BARRIER_BIT);
+    } else if (p.maskKind == 2) {
+      drawMasked(p);
     } else {
       glBindFramebuffer(GL_FRAMEBUFFER, framebuffers_.at(out));
       glViewport(0, 0, p.width, p.height);

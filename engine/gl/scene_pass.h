@@ -4,6 +4,8 @@
 #pragma once
 
 #include <cstdint>
+#include <string>
+#include <vector>
 
 #include "engine/core/error.h"
 
@@ -42,6 +44,14 @@ class ScenePassRenderer {
   virtual void fillCamera(FrameInputs& inputs, int width, int height) const = 0;
   // From Executor::runFrame, in plan order. Targets change only after a prepare.
   virtual void render(const FrameInputs& inputs, const SceneTargets& targets) = 0;
+  // The scene's mask names, for chain entries with "mask" (chain_mask.h).
+  [[nodiscard]] virtual std::vector<std::string> maskNames() const { return {}; }
+  // A mask's world-space triangles at inputs.time: x, y, z per vertex, 3 vertices a triangle.
+  virtual void maskTriangles(const std::string& mask, const FrameInputs& inputs,
+                             std::vector<float>* xyz) const {
+    (void)mask, (void)inputs;
+    xyz->clear();
+  }
 };
 
 }  // namespace fx::gl

@@ -105,3 +105,24 @@ void SceneRenderer::fillCamera(FrameInputs& in, int width, int height) const {
 }
 
 }  // namespace fx::gl
+
+namespace fx::gl {
+
+std::vector<std::string> SceneRenderer::maskNames() const {
+  std::vector<std::string> names;
+  for (const scene::Mask& m : scene_->masks) names.push_back(m.name);
+  return names;
+}
+
+void SceneRenderer::maskTriangles(const std::string& mask, const FrameInputs& in,
+                                  std::vector<float>* xyz) const {
+  xyz->clear();
+  for (const scene::Mask& m : scene_->masks) {
+    if (m.name != mask) continue;
+    const scene::FrameTransforms frame = scene::evaluate(*scene_, in.time, options_.playback);
+    for (const glm::vec3& v : scene::maskTriangles(*scene_, m, frame))
+      xyz->insert(xyz->end(), {v.x, v.y, v.z});
+  }
+}
+
+}  // namespace fx::gl

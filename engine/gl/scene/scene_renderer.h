@@ -50,6 +50,9 @@ class SceneRenderer final : public ScenePassRenderer {
   [[nodiscard]] Status prepare(const ScenePassSetup& setup) override;
   void fillCamera(FrameInputs& inputs, int width, int height) const override;
   void render(const FrameInputs& inputs, const SceneTargets& targets) override;
+  [[nodiscard]] std::vector<std::string> maskNames() const override;
+  void maskTriangles(const std::string& mask, const FrameInputs& inputs,
+                     std::vector<float>* xyz) const override;
 
   // The view at time t for a viewport of this aspect (what fillCamera and render use).
   [[nodiscard]] SceneView view(double t, float aspect) const;

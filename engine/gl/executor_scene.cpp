@@ -1,0 +1,117 @@
+// Executor: preparing the plan's scene pass, and its mask passes and masked composites
+// (mask_pass.h, chain_mask.h).
+#include <glad/gl.h>
+
+#include <algorithm>
+
+#include "engine/effect/chain_mask.h"
+#include "engine/gl/executor.h"
+#include "engine/gl/gl_format.h"
+
+namespace fx::gl {
+
+Status Executor::prepareScene(const graph::Plan& plan, int pass, PreparedPass& p, PassInfo& pi) {
+  const graph::PlanPass& pp = plan.passes[size_t(pass)];
+  p.planPass = pass;
+  p.scene = true;
+  pi.name = pp.name;
+  pi.mode = p.mode = effect::ExecMode::fragment;
+  pi.modeReason = "scene geometry";
+  const char* buffers[4] = {graph::kSceneColor, graph::kSceneDepth, graph::kSceneVelocity,
+                            graph::kSceneNormal};
+  auto isRead = [&](const std::string& name) {
+    return std::find(plan.sceneBuffers.begin(), plan.sceneBuffers.end(), name) !=
+           plan.sceneBuffers.end();
+  };
+  // scene.color always; the other buffers only when a live pass reads them.
+  for (int r : pp.writes)
+    for (int b = 0; b < 4; ++b)
+      if (plan.resources[size_t(r)].name == buffers[b] && (b == 0 || isRead(buffers[b]))) {
+        p.sceneBuffers[b] = r;
+        const graph::PlanResource& res = plan.resources[size_t(r)];
+        pi.bytesWritten +=
+            uint64_t(res.width) * uint64_t(res.height) * graph::bytesPerPixel(res.format);
+      }
+  if (p.sceneBuffers[0] < 0)
+    return makeError(pp.loc, "scene pass '" + pp.name + "' does not write scene.color");
+  const graph::PlanResource& color = plan.resources[size_t(p.sceneBuffers[0])];
+  p.width = pi.width = color.width;
+  p.height = pi.height = color.height;
+  ScenePassSetup setup;
+  setup.width = p.width;
+  setup.height = p.height;
+  setup.depth = p.sceneBuffers[1] >= 0;
+  setup.velocity = p.sceneBuffers[2] >= 0;
+  setup.normal = p.sceneBuffers[3] >= 0;
+  return scene_->prepare(setup);
+}
+
+Status Executor::prepareMask(const graph::Plan& plan, const effect::ExpandedChain& chain, int pass,
+                             PreparedPass& p, PassInfo& pi) {
+  const graph::PlanPass& pp = plan.passes[size_t(pass)];
+  p.planPass = pass;
+  p.maskKind = 1;
+  pi.name = pp.name;
+  pi.mode = p.mode = effect::ExecMode::fragment;
+  pi.modeReason = pp.modeReason;
+  for (const effect::ExpandedChain::MaskPass& m : chain.masks)
+    if (m.pass == pp.name) p.maskName = m.mask;
+  if (p.maskName.empty()) return makeError(pp.loc, "mask pass '" + pp.name + "' names no mask");
+  if (!scene_) return makeError(pp.loc, "mask pass '" + pp.name + "' needs a scene");
+  for (int r : pp.reads)
+    if (plan.resources[size_t(r)].name == graph::kSceneDepth) p.maskDepth = r;
+  if (pp.writes.size() != 1 || p.maskDepth < 0)
+    return makeError(pp.loc, "mask pass '" + pp.name +
+                                 "' must read scene.depth and write one "
+                                 "stencil");
+  p.stencil = pp.writes[0];
+  const graph::PlanResource& st = plan.resources[size_t(p.stencil)];
+  p.width = pi.width = st.width;
+  p.height = pi.height = st.height;
+  pi.bytesWritten = uint64_t(st.width) * uint64_t(st.height) * graph::bytesPerPixel(st.format);
+  return masks_.init();
+}
+
+// After the textures of a new plan are known: one FBO per mask pass (its stencil) and per
+// composite (output + stencil).
+void Executor::linkMaskFramebuffers() {
+  masks_.beginPlan();
+  for (PreparedPass& p : prepared_) {
+    if (p.maskKind == 0 || p.stencil < 0) continue;
+    const uint32_t stencil = resourceTexture(p.stencil, false);
+    if (p.maskKind == 1) {
+      p.maskFbo = masks_.framebuffer(0, 0, stencil);
+    } else {
+      const graph::PlanResource& out = plan_.resources[size_t(p.output)];
+      p.maskFbo = masks_.framebuffer(resourceTexture(p.output, false),
+                                     glFormat(out.format).attachment, stencil);
+    }
+  }
+}
+
+void Executor::runMask(const PreparedPass& p, const FrameInputs& in) {
+  scene_->maskTriangles(p.maskName, in, &maskXyz_);
+  masks_.draw(p.maskFbo, p.width, p.height, maskXyz_, in.viewProj,
+              resourceTexture(p.maskDepth, false));
+  glBindVertexArray(vao_);
+}
+
+// The composite's program and bindings are set: the previous value everywhere, then the
+// effect's result where the stencil holds the mask.
+void Executor::drawMasked(const PreparedPass& p) {
+  const GLuint prog = p.program->id;
+  glBindFramebuffer(GL_FRAMEBUFFER, p.maskFbo);
+  glViewport(0, 0, p.width, p.height);
+  if (p.locInside >= 0) glProgramUniform1i(prog, p.locInside, 0);
+  glDrawArrays(GL_TRIANGLES, 0, 3);
+  glEnable(GL_STENCIL_TEST);
+  glStencilMask(0x00);
+  glStencilFunc(GL_EQUAL, effect::kMaskStencilValue, 0xFF);
+  glStencilOp(GL_KEEP, GL_KEEP, GL_KEEP);
+  if (p.locInside >= 0) glProgramUniform1i(prog, p.locInside, 1);
+  glDrawArrays(GL_TRIANGLES, 0, 3);
+  glDisable(GL_STENCIL_TEST);
+  glStencilMask(0xFF);
+}
+
+}  // namespace fx::gl

@@ -1,0 +1,148 @@
+// Stencil-masked chain entries on the default scene (docs/default-scene.md, "Openings and their
+// masks"): a masked effect changes exactly the visible pixels of its opening and nothing else.
+#include <glm/gtc/type_ptr.hpp>
+
+#include "engine/core/image.h"
+#include "tests/scene_gl/scene_gl_util.h"
+
+namespace {
+
+constexpr int kW = 640, kH = 360;
+
+struct Run {
+  fx::gl::SceneChainRenderer r;
+  fx::Image out, color, depth;
+};
+
+// Renders `effects` (chain JSON members) on the default scene at t = 0.
+std::unique_ptr<Run> render(const std::string& name, const std::string& effects) {
+  fx::test::glContext();
+  auto run = std::make_unique<Run>();
+  const std::string chain = fx::test::writeScratch(
+      name + ".json", "{\"output_format\": \"rgba16f\", \"effects\": [" + effects + "]}");
+  fx::gl::SceneRenderSettings s;
+  s.render.width = kW;
+  s.render.height = kH;
+  s.render.timers = false;
+  s.scene = fx::test::defaultScene();
+  const fx::Status st = run->r.load(chain, s);
+  REQUIRE_MESSAGE(st.ok(), (st.ok() ? "" : st.error().str()));
+  run->r.renderFrame(0.0, 1.0 / 60.0);
+  fx::gl::Executor& ex = run->r.executor();
+  run->out = ex.readImage(fx::graph::kOutput).value();
+  run->color = ex.readImage(fx::graph::kSceneColor).value();
+  if (ex.plan().findResource(fx::graph::kSceneDepth) >= 0)
+    run->depth = ex.readImage(fx::graph::kSceneDepth).value();
+  return run;
+}
+
+bool samePixel(const fx::Image& a, const fx::Image& b, size_t px) {
+  for (size_t c = 0; c < 4; ++c)
+    if (a.rgba[px * 4 + c] != b.rgba[px * 4 + c]) return false;
+  return true;
+}
+
+// CPU reference, one flag per pixel (top row first): the pixel centre lies inside one of the
+// mask's projected triangles, and the scene surface there is not in front of the mask's plane
+// z = planeZ (the openings face +z, towards the camera).
+std::vector<bool> visibleMask(Run& run, const std::string& mask, float planeZ) {
+  const fx::scene::Scene& scene = *run.r.scene();
+  const fx::gl::SceneView view = run.r.sceneRenderer()->view(0.0, float(kW) / float(kH));
+  const glm::mat4 inv = glm::inverse(view.viewProj);
+  std::vector<glm::vec2> tri;
+  for (const fx::scene::Mask& m : scene.masks)
+    if (m.name == mask)
+      for (const glm::vec3& v : m.triangles) {
+        const glm::vec4 c = view.viewProj * glm::vec4(v, 1.0f);
+        tri.push_back({(c.x / c.w * 0.5f + 0.5f) * kW, (c.y / c.w * 0.5f + 0.5f) * kH});
+      }
+  REQUIRE(!tri.empty());
+  auto edge = [](glm::vec2 a, glm::vec2 b, glm::vec2 p) {
+    return (b.x - a.x) * (p.y - a.y) - (b.y - a.y) * (p.x - a.x);
+  };
+  std::vector<bool> in(size_t(kW) * kH, false);
+  for (int y = 0; y < kH; ++y)
+    for (int x = 0; x < kW; ++x) {
+      const glm::vec2 p(float(x) + 0.5f, float(y) + 0.5f);
+      bool inside = false;
+      for (size_t t = 0; t + 2 < tri.size() && !inside; t += 3) {
+        const float e0 = edge(tri[t], tri[t + 1], p), e1 = edge(tri[t + 1], tri[t + 2], p),
+                    e2 = edge(tri[t + 2], tri[t], p);
+        inside = (e0 >= 0 && e1 >= 0 && e2 >= 0) || (e0 <= 0 && e1 <= 0 && e2 <= 0);
+      }
+      const size_t px = size_t(kH - 1 - y) * kW + size_t(x);
+      if (!inside) continue;
+      const float d = run.depth.rgba[px * 4];
+      const glm::vec4 w = inv * glm::vec4(p.x / kW * 2 - 1, p.y / kH * 2 - 1, d * 2 - 1, 1.0f);
+      in[px] = w.z / w.w <= planeZ + 1e-3f;
+    }
+  return in;
+}
+
+struct Counts {
+  size_t changed = 0, expected = 0;
+  size_t mismatched = 0;   // inside the reference but not the full effect's, or outside but changed
+  size_t wrongInside = 0;  // changed, but not to the full effect's value
+};
+
+// `masked` against the unmasked chain value (`before`) and the full-screen effect (`full`).
+Counts compare(const Run& masked, const fx::Image& before, const fx::Image& full,
+               const std::vector<bool>& expected) {
+  Counts c;
+  for (size_t px = 0; px < expected.size(); ++px) {
+    const bool changed = !samePixel(masked.out, before, px);
+    c.changed += changed;
+    c.expected += expected[px];
+    c.mismatched +=
+        expected[px] ? !samePixel(masked.out, full, px) : !samePixel(masked.out, before, px);
+    if (changed && !samePixel(masked.out, full, px)) ++c.wrongInside;
+  }
+  return c;
+}
+
+// Pixels whose CPU classification may differ from GL's rasterisation rules (pixel centres on
+// an edge) or from the depth comparison at the pillar's silhouette.
+constexpr size_t kEdgeTolerance = 8;
+
+}  // namespace
+
+TEST_CASE("scene_gl: a masked negative changes exactly the window opening") {
+  auto masked = render("mask_negative", R"({"effect": "negative", "mask": "window"})");
+  auto full = render("full_negative", R"({"effect": "negative"})");
+  const std::vector<bool> ref = visibleMask(*masked, "window", -5.5f);
+  const Counts c = compare(*masked, masked->color, full->out, ref);
+  MESSAGE("window: " << c.changed << " changed, " << c.expected << " in the CPU reference, "
+                     << c.mismatched << " differ");
+  CHECK(c.expected > 3800);  // docs/default-scene.md: 3932 at 640x360
+  CHECK(c.mismatched <= kEdgeTolerance);
+  CHECK(c.wrongInside == 0);
+}
+
+TEST_CASE("scene_gl: the part of the triangle opening hidden by the pillar stays unchanged") {
+  auto masked = render("mask_triangle", R"({"effect": "negative", "mask": "triangle"})");
+  auto full = render("full_negative", R"({"effect": "negative"})");
+  const std::vector<bool> ref = visibleMask(*masked, "triangle", -11.0f);
+  const Counts c = compare(*masked, masked->color, full->out, ref);
+  MESSAGE("triangle: " << c.changed << " changed, " << c.expected << " visible in the CPU "
+                       << "reference, " << c.mismatched << " differ");
+  CHECK(c.expected > 1000);  // 1116 visible, 305 behind the pillar
+  CHECK(c.expected < 1300);
+  CHECK(c.mismatched <= kEdgeTolerance);
+  CHECK(c.wrongInside == 0);
+}
+
+TEST_CASE("scene_gl: a masked blur equals the full-screen blur inside the mask") {
+  auto masked = render("mask_blur",
+                       R"({"effect": "gaussian_blur", "params": {"sigma": 3}, "mask": "window"})");
+  auto full = render("full_blur", R"({"effect": "gaussian_blur", "params": {"sigma": 3}})");
+  const std::vector<bool> ref = visibleMask(*masked, "window", -5.5f);
+  const Counts c = compare(*masked, masked->color, full->out, ref);
+  MESSAGE("blur: " << c.changed << " changed, " << c.mismatched << " differ from the reference");
+  CHECK(c.mismatched <= kEdgeTolerance);
+  CHECK(c.wrongInside == 0);
+  // Inside and outside, every pixel is either the blur's or the scene's.
+  size_t other = 0;
+  for (size_t px = 0; px < ref.size(); ++px)
+    other += !samePixel(masked->out, full->out, px) && !samePixel(masked->out, masked->color, px);
+  CHECK(other == 0);
+}

@@ -45,7 +45,8 @@ bool samePixel(const fx::Image& a, const fx::Image& b, size_t px) {
 // CPU reference, one flag per pixel (top row first): the pixel centre lies inside one of the
 // mask's projected triangles, and the scene surface there is not in front of the mask's plane
 // z = planeZ (the openings face +z, towards the camera).
-std::vector<bool> visibleMask(Run& run, const std::string& mask, float planeZ) {
+std::vector<bool> visibleMask(Run& run, const std::string& mask, float planeZ,
+                              size_t* hidden = nullptr) {
   const fx::scene::Scene& scene = *run.r.scene();
   const fx::gl::SceneView view = run.r.sceneRenderer()->view(0.0, float(kW) / float(kH));
   const glm::mat4 inv = glm::inverse(view.viewProj);
@@ -75,6 +76,7 @@ std::vector<bool> visibleMask(Run& run, const std::string& mask, float planeZ) {
       const float d = run.depth.rgba[px * 4];
       const glm::vec4 w = inv * glm::vec4(p.x / kW * 2 - 1, p.y / kH * 2 - 1, d * 2 - 1, 1.0f);
       in[px] = w.z / w.w <= planeZ + 1e-3f;
+      if (hidden && !in[px]) ++*hidden;
     }
   return in;
 }
@@ -121,10 +123,13 @@ TEST_CASE("scene_gl: a masked negative changes exactly the window opening") {
 TEST_CASE("scene_gl: the part of the triangle opening hidden by the pillar stays unchanged") {
   auto masked = render("mask_triangle", R"({"effect": "negative", "mask": "triangle"})");
   auto full = render("full_negative", R"({"effect": "negative"})");
-  const std::vector<bool> ref = visibleMask(*masked, "triangle", -11.0f);
+  size_t hidden = 0;
+  const std::vector<bool> ref = visibleMask(*masked, "triangle", -11.0f, &hidden);
   const Counts c = compare(*masked, masked->color, full->out, ref);
-  MESSAGE("triangle: " << c.changed << " changed, " << c.expected << " visible in the CPU "
-                       << "reference, " << c.mismatched << " differ");
+  MESSAGE("triangle: " << c.changed << " changed, " << c.expected << " visible and " << hidden
+                       << " hidden in the CPU reference, " << c.mismatched << " differ");
+  // The hidden pixels are outside the reference, so `mismatched` counts any that changed.
+  CHECK(hidden > 250);
   CHECK(c.expected > 1000);  // 1116 visible, 305 behind the pillar
   CHECK(c.expected < 1300);
   CHECK(c.mismatched <= kEdgeTolerance);

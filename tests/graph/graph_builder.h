@@ -12,18 +12,7 @@
 #include "engine/graph/graph.h"
 #include "engine/graph/plan.h"
 
-// Lists of names and messages print one per line when a CHECK fails.
-namespace doctest {
-template <>
-struct StringMaker<std::vector<std::string>> {
-  static String convert(const std::vector<std::string>& v) {
-    std::string out = "{";
-    for (const std::string& s : v) out += "\n  \"" + s + "\"";
-    out += v.empty() ? "}" : "\n}";
-    return String(out.c_str());
-  }
-};
-}  // namespace doctest
+#include "tests/doctest_string_lists.h"
 
 namespace fx::graph::test {
 

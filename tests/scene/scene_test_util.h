@@ -16,18 +16,7 @@
 #include "engine/core/json_doc.h"
 #include "engine/scene/scene.h"
 
-// Lists of messages print one per line when a CHECK fails.
-namespace doctest {
-template <>
-struct StringMaker<std::vector<std::string>> {
-  static String convert(const std::vector<std::string>& v) {
-    std::string out = "{";
-    for (const std::string& s : v) out += "\n  \"" + s + "\"";
-    out += v.empty() ? "}" : "\n}";
-    return String(out.c_str());
-  }
-};
-}  // namespace doctest
+#include "tests/doctest_string_lists.h"
 
 namespace fx::scene::test {
 

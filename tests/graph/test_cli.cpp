@@ -13,6 +13,7 @@
 #include <string>
 
 #include "engine/core/json_doc.h"
+#include "tests/cli_runner.h"
 
 namespace fs = std::filesystem;
 
@@ -20,48 +21,13 @@ namespace {
 
 const std::string kExample = FXGRAPH_SOURCE_DIR "/assets/graphs/example.graph.json";
 
-struct CliRun {
-  int code = -1;
-  std::string out, err;
-};
+using fx::test::CliRun;
 
-// A scratch folder per test process, removed at exit.
-const fs::path& scratch() {
-  static const fs::path dir = [] {
-    fs::path d = fs::temp_directory_path() / ("fxgraph_cli_test_" + std::to_string(getpid()));
-    fs::create_directories(d);
-    std::atexit([] {
-      fs::remove_all(fs::temp_directory_path() / ("fxgraph_cli_test_" + std::to_string(getpid())));
-    });
-    return d;
-  }();
-  return dir;
-}
-
-std::string readAll(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
+const fs::path& scratch() { return fx::test::scratchDir(); }
 std::string write(const std::string& name, const std::string& text) {
-  const fs::path p = scratch() / name;
-  std::ofstream(p, std::ios::binary) << text;
-  return p.string();
+  return fx::test::writeScratch(name, text);
 }
-
-CliRun fxgraph(const std::string& args) {
-  const fs::path out = scratch() / "stdout", err = scratch() / "stderr";
-  const std::string cmd = std::string("'") + FXGRAPH_CLI + "' " + args + " >'" + out.string() +
-                          "' 2>'" + err.string() + "'";
-  const int status = std::system(cmd.c_str());
-  CliRun r;
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  r.out = readAll(out);
-  r.err = readAll(err);
-  return r;
-}
+CliRun fxgraph(const std::string& args) { return fx::test::runCli(FXGRAPH_CLI, args); }
 
 bool contains(const std::string& s, const std::string& part) {
   return s.find(part) != std::string::npos;

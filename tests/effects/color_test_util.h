@@ -44,6 +44,18 @@ inline Result<std::vector<Image>> renderSequence(
 }
 
 // Mesa's software rasteriser (CI) rather than a hardware GPU.
+// Both execution modes, for tests that run every effect each way.
+inline constexpr effect::PassMode kBothModes[] = {effect::PassMode::compute,
+                                                  effect::PassMode::fragment};
+
+// A double with all its digits, for parameter values written into chain JSON.
+inline std::string jsonNumber(double v) {
+  std::ostringstream s;
+  s.precision(17);
+  s << v;
+  return s.str();
+}
+
 inline bool isLlvmpipe() {
   return glContext().info().renderer.find("llvmpipe") != std::string::npos;
 }

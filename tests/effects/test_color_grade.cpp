@@ -11,24 +11,20 @@ namespace {
 using fx::effect::PassMode;
 using fx::ref::ColorGradeParams;
 
-const PassMode kModes[] = {PassMode::compute, PassMode::fragment};
-
-std::string number(double v) {
-  std::ostringstream s;
-  s.precision(17);
-  s << v;
-  return s.str();
-}
+const auto& kModes = fx::test::kBothModes;
 
 // The chain for `p` with `lutPath`; the reference gets the float-rounded values the GPU sees.
 fx::effect::ExpandedChain gradeChain(const ColorGradeParams& p, const std::string& lutPath,
                                      const std::string& format = "rgba32f") {
   std::string params =
       "\"lut\": \"" + lutPath + "\", \"lut_space\": \"" + (p.lutSrgb ? "srgb" : "linear") +
-      "\", \"lut_strength\": " + number(p.lutStrength) + ", \"contrast\": " + number(p.contrast) +
-      ", \"brightness\": " + number(p.brightness) + ", \"saturation\": " + number(p.saturation) +
-      ", \"hue_shift\": " + number(p.hueShift) + ", \"balance\": [" + number(p.balance[0]) + ", " +
-      number(p.balance[1]) + ", " + number(p.balance[2]) + "]";
+      "\", \"lut_strength\": " + fx::test::jsonNumber(p.lutStrength) +
+      ", \"contrast\": " + fx::test::jsonNumber(p.contrast) +
+      ", \"brightness\": " + fx::test::jsonNumber(p.brightness) +
+      ", \"saturation\": " + fx::test::jsonNumber(p.saturation) +
+      ", \"hue_shift\": " + fx::test::jsonNumber(p.hueShift) + ", \"balance\": [" +
+      fx::test::jsonNumber(p.balance[0]) + ", " + fx::test::jsonNumber(p.balance[1]) + ", " +
+      fx::test::jsonNumber(p.balance[2]) + "]";
   fx::effect::ExpandOptions options;
   options.fp32 = true;
   auto chain = fx::test::chainFromText(R"({"effects": [{"effect": "color_grade", "params": {)" +

@@ -9,17 +9,11 @@ namespace {
 using fx::effect::PassMode;
 using fx::ref::TintParams;
 
-const PassMode kModes[] = {PassMode::compute, PassMode::fragment};
-
-std::string number(double v) {
-  std::ostringstream s;
-  s.precision(17);
-  s << v;
-  return s.str();
-}
+const auto& kModes = fx::test::kBothModes;
 
 std::string rgb(const fx::ref::Rgb& c) {
-  return "[" + number(c[0]) + ", " + number(c[1]) + ", " + number(c[2]) + "]";
+  return "[" + fx::test::jsonNumber(c[0]) + ", " + fx::test::jsonNumber(c[1]) + ", " +
+         fx::test::jsonNumber(c[2]) + "]";
 }
 
 fx::effect::ExpandedChain tintChain(const TintParams& p) {
@@ -27,9 +21,9 @@ fx::effect::ExpandedChain tintChain(const TintParams& p) {
   options.fp32 = true;
   auto chain = fx::test::chainFromText(
       R"({"effects": [{"effect": "tint_gradient", "params": {"color_a": )" + rgb(p.colorA) +
-          ", \"color_b\": " + rgb(p.colorB) + ", \"hue_speed\": " + number(p.hueSpeed) +
-          ", \"angle\": " + number(p.angle) + ", \"amount\": " + number(p.amount) +
-          R"(}}], "output_format": "rgba32f"})",
+          ", \"color_b\": " + rgb(p.colorB) + ", \"hue_speed\": " +
+          fx::test::jsonNumber(p.hueSpeed) + ", \"angle\": " + fx::test::jsonNumber(p.angle) +
+          ", \"amount\": " + fx::test::jsonNumber(p.amount) + R"(}}], "output_format": "rgba32f"})",
       options);
   REQUIRE_MESSAGE(chain.ok(), fx::errorText(chain));
   return std::move(chain.value());

@@ -34,18 +34,18 @@ void drawTimePanel(ViewerState& s) {
     ImGui::SetNextItemWidth(160);
     if (ImGui::BeginCombo("camera", current.c_str())) {
       if (ImGui::Selectable("first / default", s.camera < 0))
-        s.camera = -1, s.orbit.reset(), s.reloadRequested = true;
+        s.camera = -1, s.orbit.reset(), s.sceneReloadRequested = true;
       for (int c = 0; c < count; ++c) {
         const std::string label = "camera " + std::to_string(c);
         if (ImGui::Selectable(label.c_str(), c == s.camera))
-          s.camera = c, s.orbit.reset(), s.reloadRequested = true;
+          s.camera = c, s.orbit.reset(), s.sceneReloadRequested = true;
       }
       ImGui::EndCombo();
     }
     ImGui::SameLine();
     if (ImGui::Button("Reset camera")) {
       s.orbit.reset();
-      s.reloadRequested = true;  // back to the file's camera
+      s.sceneReloadRequested = true;  // back to the file's camera
     }
     ImGui::SameLine();
     ImGui::TextDisabled("drag: orbit  right drag: pan  wheel: zoom");

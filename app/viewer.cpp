@@ -11,7 +11,6 @@
 #include <cstdio>
 #include <ctime>
 
-#include "app/file_poll.h"
 #include "app/gpu_blit.h"
 #include "app/panels.h"
 #include "app/viewer_apply.h"
@@ -53,40 +52,37 @@ void handleKeys(ViewerState& s, GLFWwindow* window) {
   if (ImGui::IsKeyPressed(GLFW_KEY_ESCAPE, false)) glfwSetWindowShouldClose(window, GLFW_TRUE);
 }
 
-// Reloads and re-applies what changed since the last frame: edits, files on disk, requests.
-void update(ViewerState& s, FilePoll& poll, int& applied, Clock::time_point& nextPoll) {
-  bool rewatch = false;
+double msSince(Clock::time_point t) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - t).count();
+}
+
+// Reloads and re-applies what changed since the last frame: requests, files on disk, edits.
+// Everything goes through the HotReloader, so a broken state never replaces a good one.
+void update(ViewerState& s, ViewerReload& target, gl::HotReloader& hr, int& applied) {
+  const auto now = [&](ViewerReload::Next next, const char* what) {
+    const Clock::time_point start = Clock::now();
+    target.next(next);
+    const gl::HotReloadResult r = hr.reloadNow();
+    reported(s, r, msSince(start), what);
+    applied = s.model.revision();
+  };
   if (s.reloadRequested) {
     s.reloadRequested = false;
-    if (loadFromDisk(s)) s.status = "reloaded";
-    applied = s.model.revision();
-    rewatch = true;
+    now(ViewerReload::Next::disk, "reloaded from disk");
   }
-  if (Clock::now() >= nextPoll) {
-    nextPoll = Clock::now() + std::chrono::milliseconds(250);
-    const std::vector<std::string> changed = poll.changed();
-    if (!changed.empty()) {
-      s.model.library().clear();  // effect files re-read: declarations may have changed
-      bool chainFile = false;
-      for (const std::string& f : changed) chainFile = chainFile || f == s.chainPath;
-      if (chainFile && !s.model.load(s.chainPath))
-        s.errors.push_back("cannot re-read " + s.chainPath);
-      if (applyModel(s)) s.status += ", live reload of " + changed.front();
-      applied = s.model.revision();
-      rewatch = true;
-    }
+  if (s.sceneReloadRequested) {
+    s.sceneReloadRequested = false;
+    now(ViewerReload::Next::scene, "camera");
   }
-  if (s.model.revision() != applied) {
-    applyModel(s);
-    applied = s.model.revision();
-    rewatch = true;
-  }
+  const Clock::time_point start = Clock::now();
+  const gl::HotReloadResult r = hr.update();  // files saved on disk (debounced)
+  reported(s, r, msSince(start), "");
+  if (r.reloaded) applied = s.model.revision();
+  if (s.model.revision() != applied) now(ViewerReload::Next::edit, "edit");
   if (s.saveRequested) {
     s.saveRequested = false;
-    saveModel(s);
-    rewatch = true;  // our own save is not an outside change
+    saveModel(s);  // the watcher sees the save: it reloads the same chain, uniforms only
   }
-  if (rewatch) poll.watch(watchedFiles(s));
 }
 
 void drawUi(ViewerState& s, GpuBlit& blit) {
@@ -144,15 +140,22 @@ int runViewer(const ViewerArgs& args) {
     s.settings.scene = args.scene;
     s.settings.render.width = args.width;
     s.settings.render.height = args.height;
-    if (!loadFromDisk(s)) {
-      for (const std::string& e : s.errors) std::fprintf(stderr, "%s\n", e.c_str());
+    ViewerReload target(s);
+    gl::HotReloader hr(target);
+    s.reloader = &hr;
+    const Clock::time_point loadStart = Clock::now();
+    const Status loaded = hr.load();
+    if (!loaded) {
+      // Nothing good to keep running yet: say why and stop (a scripted run, a wrong path).
+      std::fprintf(stderr, "%s\n", formatErrors(loaded.errors()).c_str());
       exitCode = 1;
     }
+    gl::HotReloadResult first;
+    first.reloaded = true;
+    first.ok = loaded.ok();
+    reported(s, first, msSince(loadStart), "loaded");
     GpuBlit blit;
-    FilePoll poll;
-    poll.watch(watchedFiles(s));
     int applied = s.model.revision();
-    Clock::time_point nextPoll = Clock::now();
     Clock::time_point last = Clock::now();
     for (int frame = 0; exitCode == 0 && !window.value()->shouldClose(); ++frame) {
       glfwPollEvents();
@@ -161,7 +164,7 @@ int runViewer(const ViewerArgs& args) {
           args.frames > 0 ? 1.0 / 60.0 : std::chrono::duration<double>(now - last).count();
       last = now;
       if (s.playing) s.time += dt * s.speed;
-      update(s, poll, applied, nextPoll);
+      update(s, target, hr, applied);
 
       const Clock::time_point cpu0 = Clock::now();
       s.renderer.renderFrame(s.time, dt);
@@ -196,7 +199,8 @@ int runViewer(const ViewerArgs& args) {
       window.value()->swapBuffers();
       if (last_frame) break;
     }
-    if (exitCode == 0 && !s.errors.empty() && args.frames > 0) {
+    if (exitCode == 0 && (!s.errors.empty() || !hr.errors().empty()) && args.frames > 0) {
+      for (const Error& e : hr.errors()) std::fprintf(stderr, "%s\n", e.str().c_str());
       for (const std::string& e : s.errors) std::fprintf(stderr, "%s\n", e.c_str());
       exitCode = 1;  // a scripted run with errors fails, so the test sees them
     }

@@ -8,7 +8,8 @@
 
 namespace fx::gl {
 
-Status ChainRenderer::load(const std::string& chainPath, const RenderSettings& settings) {
+Result<effect::ExpandedChain> ChainRenderer::expand(const std::string& chainPath,
+                                                    const RenderSettings& settings) {
   effect::ExpandOptions options;
   options.fp32 = settings.fp32;
   options.scenePass = settings.scene != nullptr;
@@ -26,13 +27,22 @@ Status ChainRenderer::load(const std::string& chainPath, const RenderSettings& s
   } else {
     chain = effect::loadAndExpandChain(chainPath, path, options);
   }
-  if (!chain) return chain.errors();
+  return chain;
+}
 
-  if (settings.scene) return loadScene(std::move(chain.value()), settings);
+Status ChainRenderer::load(const std::string& chainPath, const RenderSettings& settings) {
+  Result<effect::ExpandedChain> chain = expand(chainPath, settings);
+  if (!chain) return chain.errors();
+  return load(std::move(chain.value()), chainPath, settings);
+}
+
+Status ChainRenderer::load(effect::ExpandedChain chain, const std::string& chainPath,
+                           const RenderSettings& settings) {
+  if (settings.scene) return loadScene(std::move(chain), settings);
 
   Result<Image> image = settings.inputImage;
   if (settings.inputImage.rgba.empty()) {
-    const std::string inputPath = !settings.input.empty() ? settings.input : chain->inputImage;
+    const std::string inputPath = !settings.input.empty() ? settings.input : chain.inputImage;
     if (inputPath.empty())
       return makeError({chainPath, 0, 0},
                        "no scene and no input image: pass --scene or --input, or set "
@@ -44,7 +54,7 @@ Status ChainRenderer::load(const std::string& chainPath, const RenderSettings& s
   graph::CompileOptions compileOptions;
   compileOptions.viewportWidth = settings.width > 0 ? settings.width : image->width;
   compileOptions.viewportHeight = settings.height > 0 ? settings.height : image->height;
-  auto plan = graph::compile(chain->graph, compileOptions);
+  auto plan = graph::compile(chain.graph, compileOptions);
   if (!plan) return plan.errors();
 
   const graph::Format inputFormat = settings.fp32 ? graph::Format::rgba32f : graph::Format::rgba16f;
@@ -53,7 +63,7 @@ Status ChainRenderer::load(const std::string& chainPath, const RenderSettings& s
     input = resizeBilinear(input, plan->width, plan->height);
   executor_.setImportImage(graph::kSceneColor, input, inputFormat);
   executor_.setSceneRenderer(nullptr);
-  return finish(std::move(chain.value()), std::move(plan.value()), settings, nullptr);
+  return finish(std::move(chain), std::move(plan.value()), settings, nullptr);
 }
 
 Status ChainRenderer::loadScene(effect::ExpandedChain chain, const RenderSettings& settings) {
@@ -85,6 +95,11 @@ Status ChainRenderer::finish(effect::ExpandedChain chain, graph::Plan plan,
   plan_ = std::move(plan);
   scene_ = scene;
   return Ok{};
+}
+
+void ChainRenderer::updateUniforms(effect::ExpandedChain chain) {
+  executor_.updateUniforms(chain);
+  chain_ = std::move(chain);
 }
 
 void ChainRenderer::renderFrame(double time, double deltaTime) {

@@ -35,6 +35,15 @@ class ChainRenderer {
  public:
   // Errors carry file:line:col; warnings (clamped parameters) are in warnings().
   [[nodiscard]] Status load(const std::string& chainPath, const RenderSettings& settings);
+  // The same in two steps, for callers that compare the expansion with the running chain first
+  // (hot reload: effect::sameStructure, then updateUniforms instead of a prepare).
+  [[nodiscard]] static Result<effect::ExpandedChain> expand(const std::string& chainPath,
+                                                            const RenderSettings& settings);
+  [[nodiscard]] Status load(effect::ExpandedChain chain, const std::string& chainPath,
+                            const RenderSettings& settings);
+  // Only parameter values changed: `chain` has the running chain's structure
+  // (effect::sameStructure). Refreshes the uniforms; nothing is allocated or compiled.
+  void updateUniforms(effect::ExpandedChain chain);
 
   void renderFrame(double time, double deltaTime);
 

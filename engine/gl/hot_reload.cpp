@@ -5,44 +5,74 @@
 
 #include "engine/core/image.h"
 #include "engine/effect/cube_lut.h"
+#include "engine/effect/program_structure.h"
 
 namespace fx::gl {
 
+Status reloadChain(ChainRenderer& renderer, const std::string& chainPath,
+                   const RenderSettings& settings, bool allowUniformsOnly, bool* uniformsOnly) {
+  *uniformsOnly = false;
+  Result<effect::ExpandedChain> chain = ChainRenderer::expand(chainPath, settings);
+  if (!chain) return chain.errors();
+  // A prepare costs a frame or more on llvmpipe; a changed default or chain value needs none.
+  if (allowUniformsOnly && !renderer.plan().passes.empty() &&
+      effect::sameStructure(chain.value(), renderer.chain())) {
+    renderer.updateUniforms(std::move(chain.value()));
+    *uniformsOnly = true;
+    return Ok{};
+  }
+  return renderer.load(std::move(chain.value()), chainPath, settings);
+}
+
+std::string ChainFileTarget::inputFile() const {
+  if (!settings_.inputImage.rgba.empty() || settings_.scene) return "";
+  return !settings_.input.empty() ? settings_.input : renderer_.chain().inputImage;
+}
+
+Status ChainFileTarget::reload(const ReloadRequest& request, bool* uniformsOnly) {
+  // The input image is read by load() only.
+  const std::string input = inputFile().empty() ? "" : FileWatcher::normalize(inputFile());
+  const bool inputChanged =
+      !input.empty() &&
+      std::find(request.changed.begin(), request.changed.end(), input) != request.changed.end();
+  return reloadChain(renderer_, chainPath_, settings_, !request.texturesChanged && !inputChanged,
+                     uniformsOnly);
+}
+
+std::vector<std::string> ChainFileTarget::extraFiles() const {
+  std::vector<std::string> files = {chainPath_};
+  if (std::string input = inputFile(); !input.empty()) files.push_back(std::move(input));
+  return files;
+}
+
+ExecutorOptions ChainFileTarget::executorOptions() const {
+  ExecutorOptions options;
+  options.force = settings_.mode;
+  options.timers = settings_.timers;
+  return options;
+}
+
+HotReloader::HotReloader(ReloadTarget& target, FileWatchOptions watch)
+    : target_(target), watcher_(watch) {}
+
 HotReloader::HotReloader(ChainRenderer& renderer, std::string chainPath, RenderSettings settings,
                          FileWatchOptions watch)
-    : renderer_(renderer),
-      chainPath_(std::move(chainPath)),
-      settings_(std::move(settings)),
+    : owned_(
+          std::make_unique<ChainFileTarget>(renderer, std::move(chainPath), std::move(settings))),
+      target_(*owned_),
       watcher_(watch) {}
 
 Status HotReloader::load() {
-  Status st = loadChain();
-  rewatch();
-  return st;
-}
-
-Status HotReloader::loadChain() {
-  Status st = renderer_.load(chainPath_, settings_);
-  if (st) {
-    errors_.clear();
-    running_ = true;
-  } else {
-    errors_ = st.errors();
-  }
-  return st;
+  (void)run({});
+  if (!errors_.empty()) return errors_;
+  return Ok{};
 }
 
 void HotReloader::rewatch() {
-  // The last good chain's files, the chain itself, and the files the errors point at (a file
-  // that failed to parse may not be in the last good set yet, e.g. a new include).
-  std::vector<std::string> files = renderer_.chain().files;
-  files.push_back(chainPath_);
-  // The input image is read by every load (not in ExpandedChain::files).
-  if (settings_.inputImage.rgba.empty()) {
-    const std::string input =
-        !settings_.input.empty() ? settings_.input : renderer_.chain().inputImage;
-    if (!input.empty() && !settings_.scene) files.push_back(input);
-  }
+  // The last good chain's files, the target's, and the files the errors point at (a file that
+  // failed to parse may not be in the last good set yet, e.g. a new include).
+  std::vector<std::string> files = target_.chainRenderer().chain().files;
+  for (std::string& f : target_.extraFiles()) files.push_back(std::move(f));
   for (const Error& e : errors_)
     if (!e.loc.file.empty() && e.loc.file.front() != '<') files.push_back(e.loc.file);
   (void)watcher_.watch(files);  // fails only when inotify is required; polling needs nothing
@@ -51,7 +81,7 @@ void HotReloader::rewatch() {
 Status HotReloader::invalidateTextures(const std::vector<std::string>& changed, bool* any) {
   Errors errors;
   std::vector<std::string> paths;
-  for (const effect::TextureAsset& t : renderer_.chain().textures) {
+  for (const effect::TextureAsset& t : target_.chainRenderer().chain().textures) {
     const std::string norm = FileWatcher::normalize(t.path);
     if (std::find(changed.begin(), changed.end(), norm) == changed.end()) continue;
     // Decode first: a half-written or deleted texture must not replace the running one.
@@ -68,37 +98,47 @@ Status HotReloader::invalidateTextures(const std::vector<std::string>& changed, 
     paths.push_back(t.path);
   }
   if (!errors.empty()) return errors;
-  for (const std::string& p : paths) renderer_.executor().invalidateTexture(p);
+  for (const std::string& p : paths) target_.chainRenderer().executor().invalidateTexture(p);
   *any = !paths.empty();
   return Ok{};
 }
 
-HotReloadResult HotReloader::reload(const std::vector<std::string>& changedPaths) {
+HotReloadResult HotReloader::run(const std::vector<std::string>& changed) {
   HotReloadResult r;
-  for (const std::string& p : changedPaths) r.changed.push_back(FileWatcher::normalize(p));
-  if (r.changed.empty()) return r;
+  r.changed = changed;
   r.reloaded = true;
   ++reloads_;
-  const uint64_t compilesBefore = renderer_.executor().stats().programCompiles;
+  ChainRenderer& renderer = target_.chainRenderer();
+  const uint64_t compilesBefore = renderer.executor().stats().programCompiles;
   bool invalidated = false;
   Status st = running_ ? invalidateTextures(r.changed, &invalidated) : Status(Ok{});
-  if (st) st = loadChain();
-  if (!st) {
+  if (st) st = target_.reload({r.changed, invalidated}, &r.uniformsOnly);
+  if (st) {
+    errors_.clear();
+    running_ = true;
+  } else {
     errors_ = st.errors();
     r.ok = false;
+    r.uniformsOnly = false;
     // Invalidated textures left the running plan with deleted names: re-prepare it, which
     // uploads them again from files already checked to decode.
-    if (invalidated && running_) {
-      ExecutorOptions options;
-      options.force = settings_.mode;
-      options.timers = settings_.timers;
-      (void)renderer_.executor().prepare(renderer_.plan(), renderer_.chain(), options);
-    }
+    if (invalidated && running_)
+      (void)renderer.executor().prepare(renderer.plan(), renderer.chain(),
+                                        target_.executorOptions());
   }
-  r.programCompiles = renderer_.executor().stats().programCompiles - compilesBefore;
+  r.programCompiles = renderer.executor().stats().programCompiles - compilesBefore;
   rewatch();
   return r;
 }
+
+HotReloadResult HotReloader::reload(const std::vector<std::string>& changedPaths) {
+  std::vector<std::string> changed;
+  for (const std::string& p : changedPaths) changed.push_back(FileWatcher::normalize(p));
+  if (changed.empty()) return {};
+  return run(changed);
+}
+
+HotReloadResult HotReloader::reloadNow() { return run({}); }
 
 HotReloadResult HotReloader::update() { return reload(watcher_.poll()); }
 

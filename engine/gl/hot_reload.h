@@ -1,14 +1,18 @@
-// Hot reload for a ChainRenderer, headless (the viewer, `fxgraph render --watch`, tests).
-// Watches every file the chain read (ExpandedChain::files) and, on a change, reloads:
-//   - a texture or LUT: re-uploads it (checked on the CPU first, so a half-written image keeps
-//     the old one) and re-prepares;
-//   - GLSL, an include, effect or chain JSON: re-expands and re-prepares. The program cache is
-//     keyed by full source, so only programs whose source changed are compiled.
+// Hot reload, headless (the viewer, tests, benchmarks). A HotReloader watches every file the
+// running chain read (ExpandedChain::files) plus its target's own files (the chain file, a
+// scene's glTF, .bin and images, an input image) and, on a change, has the target reload:
+//   - a texture or LUT: re-uploaded (checked on the CPU first, so a half-written image keeps
+//     the old one) by a new prepare;
+//   - GLSL, an include, effect or chain JSON: re-expanded. When only parameter values changed
+//     (effect::sameStructure) the uniforms are refreshed and nothing is prepared; otherwise it
+//     re-prepares, and the program cache (keyed by full source) compiles only changed programs;
+//   - a scene file (SceneChainRenderer): the scene is loaded again, then the chain on it.
 // A broken edit keeps the last good state running and its errors (file:line:col) stay in
-// errors() until a good save recovers. The watch set follows each successful reload.
+// errors() until a good save recovers. The watch set follows each reload.
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -18,16 +22,63 @@
 
 namespace fx::gl {
 
+struct ReloadRequest {
+  std::vector<std::string> changed;  // normalised paths (FileWatcher::normalize); empty: a load
+  bool texturesChanged = false;      // changed textures were dropped: only a prepare uploads them
+};
+
+// What a HotReloader reloads: a chain file (ChainFileTarget), a chain on a glTF scene
+// (SceneChainRenderer), the viewer's edited chain.
+class ReloadTarget {
+ public:
+  virtual ~ReloadTarget() = default;
+  [[nodiscard]] virtual ChainRenderer& chainRenderer() = 0;
+  // Loads again for `request`; a failure must keep the running state. *uniformsOnly: only
+  // uniform values were refreshed (no prepare).
+  [[nodiscard]] virtual Status reload(const ReloadRequest& request, bool* uniformsOnly) = 0;
+  // Files to watch besides the running chain's own (ExpandedChain::files).
+  [[nodiscard]] virtual std::vector<std::string> extraFiles() const = 0;
+  // The options the running plan was prepared with (to prepare it again, see HotReloader).
+  [[nodiscard]] virtual ExecutorOptions executorOptions() const = 0;
+};
+
+// ChainRenderer::load, except that with `allowUniformsOnly` and a running chain that differs
+// from the new expansion only in parameter values, the uniforms are refreshed instead of
+// re-preparing (*uniformsOnly). `settings` must be those the running chain was loaded with.
+[[nodiscard]] Status reloadChain(ChainRenderer& renderer, const std::string& chainPath,
+                                 const RenderSettings& settings, bool allowUniformsOnly,
+                                 bool* uniformsOnly);
+
+// A chain file on a ChainRenderer, with the same settings every time.
+class ChainFileTarget : public ReloadTarget {
+ public:
+  ChainFileTarget(ChainRenderer& renderer, std::string chainPath, RenderSettings settings)
+      : renderer_(renderer), chainPath_(std::move(chainPath)), settings_(std::move(settings)) {}
+  [[nodiscard]] ChainRenderer& chainRenderer() override { return renderer_; }
+  [[nodiscard]] Status reload(const ReloadRequest& request, bool* uniformsOnly) override;
+  [[nodiscard]] std::vector<std::string> extraFiles() const override;
+  [[nodiscard]] ExecutorOptions executorOptions() const override;
+
+ private:
+  [[nodiscard]] std::string inputFile() const;  // "" when none is read from disk
+  ChainRenderer& renderer_;
+  std::string chainPath_;
+  RenderSettings settings_;
+};
+
 struct HotReloadResult {
   bool reloaded = false;             // something changed and a reload ran
   bool ok = true;                    // it succeeded; false: the last good state keeps running
+  bool uniformsOnly = false;         // only parameter values changed: nothing was prepared
   std::vector<std::string> changed;  // normalised paths (FileWatcher::normalize)
   uint64_t programCompiles = 0;      // programs this reload compiled
 };
 
 class HotReloader {
  public:
-  // `renderer` must outlive the reloader; `settings` are reused for every reload.
+  // `target` must outlive the reloader.
+  explicit HotReloader(ReloadTarget& target, FileWatchOptions watch = {});
+  // A chain file: a ChainFileTarget on `renderer` (which must outlive the reloader).
   HotReloader(ChainRenderer& renderer, std::string chainPath, RenderSettings settings,
               FileWatchOptions watch = {});
 
@@ -35,27 +86,30 @@ class HotReloader {
   [[nodiscard]] Status load();
   // Non-blocking: reloads when watched files changed (once debounced). Call once per frame.
   [[nodiscard]] HotReloadResult update();
-  // Reloads as if `changed` (any spelling) had changed; update() calls it.
+  // Reloads as if `changed` (any spelling) had changed; update() calls it. Nothing changed:
+  // nothing runs.
   [[nodiscard]] HotReloadResult reload(const std::vector<std::string>& changed);
+  // Reloads now although no file changed (the target's input changed in memory: the viewer's
+  // edits), with the same error keeping and watching as a file change.
+  [[nodiscard]] HotReloadResult reloadNow();
 
   // The errors of the last failed (re)load; empty once a reload succeeds. For an error panel.
   [[nodiscard]] const Errors& errors() const { return errors_; }
   // A good state has loaded and is the one rendering.
   [[nodiscard]] bool running() const { return running_; }
   [[nodiscard]] uint64_t reloads() const { return reloads_; }
-  [[nodiscard]] ChainRenderer& renderer() { return renderer_; }
+  [[nodiscard]] ChainRenderer& renderer() { return target_.chainRenderer(); }
   [[nodiscard]] FileWatcher& watcher() { return watcher_; }
 
  private:
-  [[nodiscard]] Status loadChain();
+  [[nodiscard]] HotReloadResult run(const std::vector<std::string>& changed);
   // Drops the changed textures from the executor's cache (*any: some were); fails, dropping
   // none, when one cannot be decoded yet.
   [[nodiscard]] Status invalidateTextures(const std::vector<std::string>& changed, bool* any);
   void rewatch();
 
-  ChainRenderer& renderer_;
-  std::string chainPath_;
-  RenderSettings settings_;
+  std::unique_ptr<ChainFileTarget> owned_;  // the chain-file constructor's target
+  ReloadTarget& target_;
   FileWatcher watcher_;
   Errors errors_;
   bool running_ = false;

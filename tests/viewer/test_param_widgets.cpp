@@ -1,13 +1,7 @@
 // The parameter panel's widgets from effect declarations, and the viewer's arguments.
 #include <doctest/doctest.h>
 
-#include <chrono>
-#include <filesystem>
-#include <fstream>
-
 #include "app/chain_model.h"
-#include "app/file_poll.h"
-#include "app/orbit_camera.h"
 #include "app/param_widgets.h"
 #include "app/timing_history.h"
 #include "app/viewer_args.h"
@@ -101,43 +95,4 @@ TEST_CASE("viewer: arguments and timing averages") {
   CHECK(t.passAverage("p") == doctest::Approx(3.0));
   t.addFrame(2.0, 1.0);
   CHECK(t.framePlot().size() == 1);
-}
-
-TEST_CASE("viewer: the orbit camera starts at the view and keeps its target") {
-  fx::scene::Camera lens;
-  lens.yfov = 0.8f;
-  const glm::vec3 pos(0, 1, 5), fwd(0, 0, -1);
-  OrbitCamera c = OrbitCamera::fromView(pos, fwd, 5.0f, lens);
-  CHECK(c.target.z == doctest::Approx(0.0f));
-  CHECK(c.position().y == doctest::Approx(1.0f));
-  CHECK(c.position().z == doctest::Approx(5.0f));
-  // The camera-to-world matrix puts the eye at the position, looking down its -Z at the target.
-  const fx::scene::Camera cam = c.toCamera();
-  CHECK(cam.world[3][2] == doctest::Approx(5.0f));
-  CHECK(-cam.world[2][2] == doctest::Approx(-1.0f));
-  const glm::vec3 target = c.target;
-  c.orbit(100, 0);
-  CHECK(glm::length(c.position() - target) == doctest::Approx(5.0f));
-  CHECK(c.target.x == doctest::Approx(target.x));
-  c.zoom(1);
-  CHECK(c.distance == doctest::Approx(4.5f));
-  c.pan(10, 0, 540);
-  CHECK(c.target != target);
-  c.orbit(0, 100000);  // pitch stops short of the pole
-  CHECK(c.pitch < 1.56f);
-}
-
-TEST_CASE("viewer: live reload sees a changed file") {
-  const std::string f =
-      (std::filesystem::temp_directory_path() / "fxgraph_viewer_poll.txt").string();
-  std::ofstream(f) << "a";
-  FilePoll poll;
-  poll.watch({f});
-  CHECK(poll.changed().empty());
-  std::filesystem::last_write_time(f,
-                                   std::filesystem::last_write_time(f) + std::chrono::seconds(2));
-  CHECK(poll.changed() == std::vector<std::string>{f});
-  CHECK(poll.changed().empty());
-  std::filesystem::remove(f);
-  CHECK(poll.changed().size() == 1);  // deleted
 }

@@ -1,12 +1,16 @@
 // A chain rendered on a glTF scene: `fxgraph render CHAIN [--scene FILE] [--camera N]`. The scene
 // is --scene, else the chain's "scene"; with neither (or with an explicit --input image) it is
 // ChainRenderer's input-image path unchanged. A failed (re)load keeps the last good state.
+// As a ReloadTarget (hot_reload.h) it reloads the scene when one of its files changed, else
+// only the chain on the loaded scene.
 #pragma once
 
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "engine/gl/chain_renderer.h"
+#include "engine/gl/hot_reload.h"
 #include "engine/gl/scene/scene_renderer.h"
 #include "engine/scene/scene.h"
 
@@ -18,10 +22,20 @@ struct SceneRenderSettings {
   SceneRendererOptions renderer;
 };
 
-class SceneChainRenderer {
+class SceneChainRenderer : public ReloadTarget {
  public:
+  // Remembers `chainPath` and `settings` for reload(), also when it fails.
   [[nodiscard]] Status load(const std::string& chainPath, const SceneRenderSettings& settings);
   void renderFrame(double time, double deltaTime) { chain_.renderFrame(time, deltaTime); }
+
+  // ReloadTarget, with the last load()'s chain path and settings. The scene loads again when one
+  // of sceneFiles() changed, when the chain now names another scene, or when none is loaded
+  // yet; otherwise the chain reloads on the running scene (uniforms only when that is all that
+  // changed).
+  [[nodiscard]] ChainRenderer& chainRenderer() override { return chain_; }
+  [[nodiscard]] Status reload(const ReloadRequest& request, bool* uniformsOnly) override;
+  [[nodiscard]] std::vector<std::string> extraFiles() const override;
+  [[nodiscard]] ExecutorOptions executorOptions() const override;
 
   [[nodiscard]] ChainRenderer& chain() { return chain_; }
   [[nodiscard]] Executor& executor() { return chain_.executor(); }
@@ -34,12 +48,25 @@ class SceneChainRenderer {
   [[nodiscard]] SceneRenderer* sceneRenderer() { return renderer_.get(); }
   // The scene file in use ("" on the input-image path).
   [[nodiscard]] const std::string& scenePath() const { return scenePath_; }
+  // The files the scene is made of: the glTF and the external buffers and images it names
+  // (normalised). Those of the last scene tried, so that a scene broken at start is watched.
+  [[nodiscard]] const std::vector<std::string>& sceneFiles() const { return sceneFiles_; }
 
  private:
+  [[nodiscard]] std::string wantedScene() const;  // the scene load() would use; "" none
+
   ChainRenderer chain_;
   std::unique_ptr<scene::Scene> scene_;
   std::unique_ptr<SceneRenderer> renderer_;
   std::string scenePath_;
+  std::string chainPath_;
+  SceneRenderSettings settings_;
+  RenderSettings chainSettings_;  // what the running chain was loaded with
+  std::vector<std::string> sceneFiles_;
 };
+
+// The glTF's own file plus the external (non-data:) buffer and image URIs of a .gltf, decoded
+// and resolved against its folder, normalised. A file that does not parse gives itself alone.
+[[nodiscard]] std::vector<std::string> gltfFiles(const std::string& path);
 
 }  // namespace fx::gl

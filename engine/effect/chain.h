@@ -3,6 +3,7 @@
 // into a graph::Graph plus what the executor needs to run every pass.
 #pragma once
 
+#include <array>
 #include <map>
 #include <optional>
 #include <string>
@@ -14,6 +15,20 @@
 
 namespace fx::effect {
 
+// Area post-processing (DESIGN): an entry confined to the screen bounds of a world-space box.
+struct ChainArea {
+  std::array<float, 3> center = {0, 0, 0};
+  std::array<float, 3> size = {1, 1, 1};  // edge lengths in world units
+};
+
+// A mask declared in the chain: world-space planar polygons (the scene's masks come from glTF).
+struct ChainMask {
+  std::string name;
+  std::vector<std::vector<std::array<float, 3>>> polygons;
+  std::vector<float> triangles;  // the polygons triangulated: x, y, z a vertex, 3 a triangle
+  SourceLoc loc;
+};
+
 struct ChainEntry {
   std::string effect;  // effect name, found on the search path
   std::string name;    // instance name; "" means the effect name (then "#2", "#3" for repeats)
@@ -21,8 +36,9 @@ struct ChainEntry {
   std::map<std::string, ParamValue> params;
   std::vector<json::Node> paramNodes;  // "params" members as written, until resolveChain()
   bool enabled = true;
-  std::string mask;  // a mask of the scene (the scene issue); "" is full screen
-  SourceLoc loc;
+  std::string mask;               // a mask of the scene or of the chain; "" is full screen
+  std::optional<ChainArea> area;  // confine to an area instead (exclusive with `mask`)
+  SourceLoc loc, maskLoc;         // maskLoc: the "mask" or "area" value, for errors about it
 };
 
 struct Chain {
@@ -32,6 +48,7 @@ struct Chain {
   std::string input;  // resolved path of the default input image, "" when none
   graph::Format outputFormat = graph::Format::rgba8;
   std::vector<std::string> effectPath;  // extra search folders, resolved, searched first
+  std::vector<ChainMask> masks;         // "masks": declared in the chain, by name
   std::vector<ChainEntry> entries;
 };
 

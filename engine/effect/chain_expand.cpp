@@ -41,12 +41,18 @@ class Expander {
     out_.graph.resources.push_back(output);
     out_.graph.outputs.push_back(graph::kOutput);
 
+    // Chain masks hide scene masks of the same name.
+    std::vector<std::string> masks = options.masks;
+    for (const ChainMask& m : chain_.masks) {
+      if (std::find(masks.begin(), masks.end(), m.name) == masks.end()) masks.push_back(m.name);
+      out_.chainMasks.push_back(m);
+    }
     std::map<std::string, int> uses;
     std::string current = graph::kSceneColor;
     for (const ChainEntry& entry : chain_.entries) {
       if (!entry.enabled) continue;
       if (!entry.mask.empty()) {
-        if (Status st = checkMaskName(entry, options.masks); !st) {
+        if (Status st = checkMaskName(entry, masks); !st) {
           append(st.errors());
           continue;
         }
@@ -60,10 +66,14 @@ class Expander {
       const int n = ++uses[base];
       const std::string instance = n == 1 ? base : base + "#" + std::to_string(n);
       const std::string previous = current;
+      const size_t firstPass = out_.graph.passes.size();
       current = expandEffect(*effect.value(), entry, instance, current);
-      if (!entry.mask.empty())
-        current = addMaskedComposite(out_, entry, instance, previous, current,
-                                     promote(graph::Format::rgba16f));
+      if (!entry.mask.empty() || entry.area) {
+        auto masked = addRegionComposite(out_, entry, *effect.value(), instance, firstPass,
+                                         previous, current, promote(graph::Format::rgba16f));
+        if (!masked) append(masked.errors());
+        current = masked ? masked.value() : current;
+      }
     }
     if (!errors_.empty()) return errors_;
     finishOutput(current);

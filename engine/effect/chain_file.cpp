@@ -1,9 +1,11 @@
 #include "engine/effect/chain_file.h"
 
+#include <cmath>
 #include <filesystem>
 
 #include "engine/core/json_read.h"
 #include "engine/core/names.h"
+#include "engine/core/polygon.h"
 #include "engine/effect/params.h"
 
 namespace fx::effect {
@@ -11,13 +13,86 @@ namespace {
 
 namespace fs = std::filesystem;
 
-const std::vector<std::string_view> kChainKeys = {"$schema",       "description", "scene",  "input",
-                                                  "output_format", "effect_path", "effects"};
-const std::vector<std::string_view> kEntryKeys = {"effect", "name", "params", "enabled", "mask"};
+const std::vector<std::string_view> kChainKeys = {
+    "$schema", "description", "scene", "input", "output_format", "effect_path", "masks", "effects"};
+const std::vector<std::string_view> kEntryKeys = {"effect",  "name", "params",
+                                                  "enabled", "mask", "area"};
+const std::vector<std::string_view> kAreaKeys = {"center", "size"};
+const std::vector<std::string_view> kMaskKeys = {"polygons"};
 const std::vector<std::string_view> kOutputFormats = {"rgba8", "rgba16f", "rgba32f"};
 
 std::string resolve(const std::string& dir, const std::string& rel) {
   return (fs::path(dir) / rel).lexically_normal().generic_string();
+}
+
+// [x, y, z] of finite numbers.
+Result<std::array<float, 3>> getVec3(const json::Node& node) {
+  if (!node.isArray()) return json::typeError(node, "an array of 3 numbers");
+  if (node.size() != 3)
+    return node.error("'" + node.label() + "' must be 3 numbers [x, y, z], got " +
+                      std::to_string(node.size()));
+  std::array<float, 3> v{};
+  for (size_t i = 0; i < 3; ++i) {
+    Result<double> d = json::get<double>(node.at(i));
+    if (!d) return d.errors();
+    if (!std::isfinite(float(d.value()))) return node.at(i).error("coordinates must be finite");
+    v[i] = float(d.value());
+  }
+  return v;
+}
+
+Result<ChainArea> parseArea(const json::Node& node) {
+  json::Collector c;
+  if (!c.check(json::expectObject(node))) return c.release();
+  c.check(json::checkKeys(node, kAreaKeys, "area"));
+  ChainArea a;
+  if (auto center = c.take(json::require(node, "center", "area")))
+    if (auto v = c.take(getVec3(*center))) a.center = *v;
+  if (auto size = c.take(json::require(node, "size", "area"))) {
+    // A number is a cube's edge.
+    if (auto edge = size->isArray() ? std::nullopt : c.take(json::get<double>(*size)))
+      a.size = {float(*edge), float(*edge), float(*edge)};
+    else if (size->isArray())
+      if (auto v = c.take(getVec3(*size))) a.size = *v;
+    for (float e : a.size)
+      if (!(e > 0) || !std::isfinite(e)) {
+        c.add(size->error("area 'size' must be positive and finite"));
+        break;
+      }
+  }
+  if (!c.ok()) return c.release();
+  return a;
+}
+
+// "NAME": {"polygons": [[[x, y, z], ...], ...]}, each polygon planar and simple.
+Result<ChainMask> parseMask(const json::Node& node) {
+  ChainMask m;
+  m.name = node.key();
+  m.loc = node.keyLoc();
+  json::Collector c;
+  if (!c.check(json::expectObject(node))) return c.release();
+  c.check(json::checkKeys(node, kMaskKeys, "mask '" + m.name + "'"));
+  if (m.name.empty()) c.add(node.keyError("a mask needs a name"));
+  auto polygons = c.take(json::require(node, "polygons", "mask '" + m.name + "'"));
+  if (polygons && c.check(json::expectArray(*polygons))) {
+    if (polygons->size() == 0) c.add(polygons->error("mask '" + m.name + "' has no polygons"));
+    size_t index = 0;
+    for (const json::Node& poly : polygons->children()) {
+      const std::string which = "mask '" + m.name + "': polygon " + std::to_string(index++);
+      if (!c.check(json::expectArray(poly))) continue;
+      std::vector<std::array<float, 3>> points;
+      for (const json::Node& p : poly.children())
+        if (auto v = c.take(getVec3(p))) points.push_back(*v);
+      if (points.size() != poly.size()) continue;
+      if (!triangulatePolygon(points, &m.triangles))
+        c.add(poly.error(which +
+                         " is not a simple polygon with area: it needs 3 or more points in "
+                         "order around its edge, not all on a line and not crossing itself"));
+      m.polygons.push_back(std::move(points));
+    }
+  }
+  if (!c.ok()) return c.release();
+  return m;
 }
 
 Result<ChainEntry> parseEntry(const json::Node& node) {
@@ -36,6 +111,12 @@ Result<ChainEntry> parseEntry(const json::Node& node) {
   e.name = c.take(json::getOr<std::string>(node, "name", "")).value_or("");
   e.enabled = c.take(json::getOr<bool>(node, "enabled", true)).value_or(true);
   e.mask = c.take(json::getOr<std::string>(node, "mask", "")).value_or("");
+  if (auto mask = node.find("mask")) e.maskLoc = mask->loc();
+  if (auto area = node.find("area")) {
+    e.maskLoc = area->loc();
+    e.area = c.take(parseArea(*area));
+    if (node.find("mask")) c.add(area->error("an entry has either 'mask' or 'area', not both"));
+  }
   if (auto params = node.find("params"); params && c.check(json::expectObject(*params)))
     e.paramNodes = params->children();
   if (e.name.find_first_of("/[]#") != std::string::npos)
@@ -76,6 +157,9 @@ Result<Chain> parseChain(const json::Document& doc) {
   if (auto p = root.find("effect_path"))
     if (auto dirs = c.take(json::get<std::vector<std::string>>(*p)))
       for (const std::string& d : *dirs) chain.effectPath.push_back(resolve(chain.dir, d));
+  if (auto masks = root.find("masks"); masks && c.check(json::expectObject(*masks)))
+    for (const json::Node& n : masks->children())
+      if (auto m = c.take(parseMask(n))) chain.masks.push_back(std::move(*m));
   if (auto effects = c.take(json::require(root, "effects", "chain")))
     if (c.check(json::expectArray(*effects)))
       for (const json::Node& n : effects->children())

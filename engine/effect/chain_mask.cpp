@@ -1,9 +1,12 @@
 #include "engine/effect/chain_mask.h"
 
 #include <algorithm>
+#include <cmath>
 
 #include "engine/core/names.h"
 #include "engine/effect/glsl_source.h"
+#include "engine/effect/pass_uniforms.h"
+#include "engine/graph/plan.h"
 
 namespace fx::effect {
 namespace {
@@ -30,39 +33,84 @@ void addResource(graph::Graph& g, const std::string& name, graph::Format format,
   g.resources.push_back(r);
 }
 
+// Viewport pixels the effect may read outside the region; -1 when it does not say.
+int footprintOf(const EffectDesc& effect, const ChainEntry& entry) {
+  if (!effect.footprintBounded) return -1;
+  double px = effect.footprint;
+  if (!effect.footprintParam.empty())
+    if (const ParamDesc* p = effect.findParam(effect.footprintParam))
+      px += effect.footprintScale * double(paramValueOf(entry, *p).v[0]);
+  return int(std::clamp(std::ceil(px), 0.0, double(graph::kMaxTextureSide)));
+}
+
+std::string maskReason(const std::vector<std::string>& masks) {
+  std::string s = "rasterises ";
+  for (size_t i = 0; i < masks.size(); ++i)
+    s += (i ? ", '" : "'") + masks[i] + "' = " + std::to_string(i + 1);
+  return s + " into the stencil";
+}
+
+// The one mask pass, created by the first masked entry; returns the mask's stencil value.
+Result<int> useMask(ExpandedChain& out, const ChainEntry& entry) {
+  graph::Graph& g = out.graph;
+  auto it = std::find(out.stencilMasks.begin(), out.stencilMasks.end(), entry.mask);
+  if (it != out.stencilMasks.end()) return int(it - out.stencilMasks.begin()) + 1;
+  if (out.stencilMasks.size() == size_t(kMaxStencilMasks))
+    return makeError(entry.maskLoc, "more than " + std::to_string(kMaxStencilMasks) +
+                                        " masks in one chain (the stencil has 8 bits)");
+  out.stencilMasks.push_back(entry.mask);
+  if (out.maskPass.empty()) {
+    if (std::none_of(g.resources.begin(), g.resources.end(),
+                     [](const graph::ResourceDesc& r) { return r.name == graph::kSceneDepth; }))
+      for (const graph::ResourceDesc& r : graph::importedDefaults())
+        if (r.name == graph::kSceneDepth) g.resources.push_back(r);
+    addResource(g, kMaskStencil, graph::Format::depth24_stencil8, entry.loc);
+    graph::PassDesc mask;
+    mask.name = kMaskPass;
+    mask.kind = graph::PassKind::mask;
+    mask.reads = {graph::kSceneDepth};
+    mask.writes = {kMaskStencil};
+    mask.mode = "fragment";
+    mask.loc = entry.loc;
+    // First in declaration order, so the plan runs it right after the scene (DESIGN's frame).
+    g.passes.insert(g.passes.begin(), mask);
+    out.maskPass = mask.name;
+  }
+  for (graph::PassDesc& p : g.passes)
+    if (p.name == out.maskPass) p.modeReason = maskReason(out.stencilMasks);
+  return int(out.stencilMasks.size());
+}
+
 }  // namespace
 
 Status checkMaskName(const ChainEntry& entry, const std::vector<std::string>& masks) {
   if (masks.empty())
-    return makeError(entry.loc, "unknown mask '" + entry.mask + "': this input has no scene masks");
+    return makeError(entry.maskLoc, "unknown mask '" + entry.mask +
+                                        "': neither the chain nor the scene declares masks");
   if (std::find(masks.begin(), masks.end(), entry.mask) != masks.end()) return Ok{};
   std::vector<std::string_view> names(masks.begin(), masks.end());
-  return makeError(entry.loc, "unknown mask '" + entry.mask + "'" + didYouMean(entry.mask, names) +
-                                  " (the scene's masks: " + quotedList(names) + ")");
+  return makeError(entry.maskLoc, "unknown mask '" + entry.mask + "'" +
+                                      didYouMean(entry.mask, names) +
+                                      " (the masks: " + quotedList(names) + ")");
 }
 
-std::string addMaskedComposite(ExpandedChain& out, const ChainEntry& entry,
-                               const std::string& instance, const std::string& previous,
-                               const std::string& result, graph::Format format) {
+Result<std::string> addRegionComposite(ExpandedChain& out, const ChainEntry& entry,
+                                       const EffectDesc& effect, const std::string& instance,
+                                       size_t firstPass, const std::string& previous,
+                                       const std::string& result, graph::Format format) {
   graph::Graph& g = out.graph;
-  if (std::none_of(g.resources.begin(), g.resources.end(),
-                   [](const graph::ResourceDesc& r) { return r.name == graph::kSceneDepth; }))
-    for (const graph::ResourceDesc& r : graph::importedDefaults())
-      if (r.name == graph::kSceneDepth) g.resources.push_back(r);
-
-  const std::string stencil = instance + "/stencil";
-  addResource(g, stencil, graph::Format::depth24_stencil8, entry.loc);
-  graph::PassDesc mask;
-  mask.name = instance + "/mask";
-  mask.kind = graph::PassKind::mask;
-  mask.effect = instance;
-  mask.reads = {graph::kSceneDepth};
-  mask.writes = {stencil};
-  mask.mode = "fragment";
-  mask.modeReason = "rasterises the mask '" + entry.mask + "' into the stencil";
-  mask.loc = entry.loc;
-  g.passes.push_back(mask);
-  out.masks.push_back({mask.name, entry.mask});
+  ExpandedChain::Region region;
+  region.instance = instance;
+  region.footprint = footprintOf(effect, entry);
+  for (size_t k = firstPass; k < g.passes.size(); ++k) region.passes.push_back(g.passes[k].name);
+  if (entry.area) {
+    region.area = entry.area;
+  } else {
+    Result<int> value = useMask(out, entry);
+    if (!value) return value.errors();
+    region.mask = entry.mask;
+    region.stencil = value.value();
+  }
 
   const std::string masked = instance + "/masked";
   addResource(g, masked, format, entry.loc);
@@ -70,10 +118,13 @@ std::string addMaskedComposite(ExpandedChain& out, const ChainEntry& entry,
   comp.name = instance + "/composite";
   comp.kind = graph::PassKind::masked;
   comp.effect = instance;
-  comp.reads = {previous, result, stencil};
+  comp.reads = {previous, result};
+  if (!entry.area) comp.reads.push_back(kMaskStencil);
   comp.writes = {masked};
   comp.loc = entry.loc;
   g.passes.push_back(comp);
+  region.composite = comp.name;
+  out.regions.push_back(std::move(region));
 
   PassProgram prog;
   prog.pass = comp.name;

@@ -1,10 +1,17 @@
-// Masked chain entries (DESIGN: "Polygon and area post-processing"). An entry with "mask": NAME
-// expands, around its effect's passes, to
-//   INSTANCE/mask       kind mask: rasterises the scene mask NAME into INSTANCE/stencil
-//                       (depth-stencil), depth-tested against scene.depth
-//   INSTANCE/composite  kind masked, fragment: INSTANCE/masked = the previous chain value, with
-//                       the effect's result drawn where the stencil is kMaskStencilValue
-// The effect's own passes read their input everywhere, so a blur at the mask's edge is correct.
+// Masked and area chain entries (DESIGN: "Polygon and area post-processing").
+//
+// An entry with "mask": NAME or "area": {...} is confined to a screen region. It expands to
+//   masks              kind mask, one for the whole chain, first after the scene pass: draws
+//                      every mask the chain uses into masks/stencil (depth24_stencil8), mask i
+//                      with stencil value i + 1, depth-tested against scene.depth so a hidden
+//                      part of an opening stays hidden. Area entries need no stencil.
+//   INSTANCE/...       the effect's own passes, unchanged: they read their input everywhere, so
+//                      a blur at the mask's edge uses real neighbours. The executor runs them
+//                      only inside the region's screen bounds grown by the effect's footprint.
+//   INSTANCE/composite kind masked, fragment: INSTANCE/masked is the previous chain value, with
+//                      the effect's result drawn inside the region (scissored to its bounds, and
+//                      stencil-tested against the mask's value).
+// ExpandedChain::regions records which passes each region bounds (region_bounds.h).
 #pragma once
 
 #include <string>
@@ -16,7 +23,9 @@
 
 namespace fx::effect {
 
-inline constexpr int kMaskStencilValue = 1;
+inline constexpr const char* kMaskPass = "masks";
+inline constexpr const char* kMaskStencil = "masks/stencil";
+inline constexpr int kMaxStencilMasks = 255;  // 8 stencil bits; 0 means no mask
 
 // Samplers of the composite program: the previous value and the effect's result.
 inline constexpr const char* kMaskedPrevious = "fx_masked_previous";
@@ -24,14 +33,18 @@ inline constexpr const char* kMaskedResult = "fx_masked_result";
 // The composite's int uniform: 0 draws the previous value, 1 the effect's result.
 inline constexpr const char* kMaskedInside = "fx_masked_inside";
 
-// Ok, or an error at the entry: the scene has no masks at all, or none of this name (with a
-// suggestion).
+// Ok, or an error at the entry's "mask" value: no masks at all, or none of this name (with a
+// suggestion). `masks` are the scene's and the chain's.
 [[nodiscard]] Status checkMaskName(const ChainEntry& entry, const std::vector<std::string>& masks);
 
-// Appends the mask and composite passes of `instance` to `out` and returns the composite's
-// result. `previous` is the chain value before the entry, `result` the effect's.
-std::string addMaskedComposite(ExpandedChain& out, const ChainEntry& entry,
-                               const std::string& instance, const std::string& previous,
-                               const std::string& result, graph::Format format);
+// For a masked or area entry whose effect's passes are out.graph.passes[firstPass...]: adds the
+// mask pass (once) and the composite, records the region and returns the composite's result.
+// `previous` is the chain value before the entry, `result` the effect's.
+[[nodiscard]] Result<std::string> addRegionComposite(ExpandedChain& out, const ChainEntry& entry,
+                                                     const EffectDesc& effect,
+                                                     const std::string& instance, size_t firstPass,
+                                                     const std::string& previous,
+                                                     const std::string& result,
+                                                     graph::Format format);
 
 }  // namespace fx::effect

@@ -132,8 +132,12 @@ struct EffectDesc {
   std::vector<TextureDesc> textures;
   std::vector<ComputedUniform> computed;
   std::vector<PassDesc> passes;  // the last pass's output is the effect's result
-  int footprint = 0;             // how far (in pixels) outside a region the effect reads; for masks
-  std::string footprintParam;    // optional: a parameter scaling the footprint (e.g. sigma * 3)
+  // How far (in viewport pixels) outside a region the effect reads: footprint + footprintScale *
+  // footprintParam. Masked and area instances run inside their region grown by it. Unbounded
+  // (the default, and "footprint": "unbounded") runs them over the whole viewport.
+  bool footprintBounded = false;
+  int footprint = 0;
+  std::string footprintParam;  // optional: a parameter scaling the footprint (e.g. sigma * 3)
   double footprintScale = 0.0;
   SourceLoc footprintLoc;  // the 'footprint' parameter's value, for errors about it
 

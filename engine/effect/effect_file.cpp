@@ -257,7 +257,12 @@ Result<EffectDesc> parseEffect(const json::Document& doc, const std::string& exp
               .value_or("");
       e.computed.push_back(cu);
     }
-  if (auto fp = root.find("footprint"); fp && c.check(json::expectObject(*fp))) {
+  auto fp = root.find("footprint");
+  if (fp && fp->isString()) {
+    if (auto v = c.take(json::get<std::string>(*fp)); v && *v != "unbounded")
+      c.add(fp->error("footprint '" + *v + "' is not 'unbounded' or an object"));
+  } else if (fp && c.check(json::expectObject(*fp))) {
+    e.footprintBounded = true;
     c.check(json::checkKeys(*fp, kFootprintKeys, "footprint"));
     if (auto px = fp->find("pixels"))
       e.footprint = c.take(json::getInt(*px, 0, graph::kMaxTextureSide)).value_or(0);

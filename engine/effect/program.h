@@ -2,6 +2,7 @@
 // executor binds and runs. Plain data, no GL.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -71,11 +72,22 @@ struct ExpandedChain {
   std::vector<Warning> warnings;
   std::string inputImage;  // the chain's default input image, "" when none
   std::string scenePath;   // the chain's scene, "" when none
-  // The `mask` passes (chain_mask.h): which scene mask each rasterises.
-  struct MaskPass {
-    std::string pass, mask;
+  // Masked and area entries (chain_mask.h): the screen region each one is confined to.
+  struct Region {
+    std::string instance;
+    std::string mask;                 // the mask's name; "" for an area
+    std::optional<ChainArea> area;    // set for an area
+    int stencil = 0;                  // the mask's stencil value; 0 for an area
+    int footprint = -1;               // viewport pixels the effect reads outside; -1 unbounded
+    std::vector<std::string> passes;  // the effect's passes: the region grown by the footprint
+    std::string composite;            // the stencil-tested composite: the region itself
   };
-  std::vector<MaskPass> masks;
+  std::vector<Region> regions;
+  // The mask pass ("" when no entry is masked) draws stencilMasks[i] with stencil value i + 1
+  // into kMaskStencil.
+  std::string maskPass;
+  std::vector<std::string> stencilMasks;
+  std::vector<ChainMask> chainMasks;  // masks the chain declares: the mask pass's geometry
 
   [[nodiscard]] const PassProgram* findProgram(const std::string& pass) const;
 };

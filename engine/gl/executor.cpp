@@ -191,6 +191,16 @@ Status Executor::prepare(const graph::Plan& plan, const effect::ExpandedChain& c
       for (int r : pp.reads)
         if (plan.resources[size_t(r)].format == graph::Format::depth24_stencil8) p.stencil = r;
     }
+    for (size_t r = 0; r < chain.regions.size(); ++r) {
+      const effect::ExpandedChain::Region& region = chain.regions[r];
+      if (region.composite == pp.name) {
+        p.region = int(r);
+        p.composite = true;
+        p.stencilValue = region.stencil;
+      }
+      if (std::find(region.passes.begin(), region.passes.end(), pp.name) != region.passes.end())
+        p.region = int(r);
+    }
     prepared.push_back(std::move(p));
     info.push_back(std::move(pi));
   }
@@ -228,6 +238,10 @@ Status Executor::prepare(const graph::Plan& plan, const effect::ExpandedChain& c
       for (uint32_t tex : physical[k].textures) glClearTexImage(tex, 0, GL_RGBA, GL_FLOAT, nullptr);
 
   plan_ = plan;
+  regions_ = chain.regions;
+  chainMasks_ = chain.chainMasks;
+  stencilMasks_ = chain.stencilMasks;
+  regionRects_.assign(regions_.size(), fullRect(plan.width, plan.height));
   prepared_ = std::move(prepared);
   passInfo_ = std::move(info);
   slots_ = std::move(slots);

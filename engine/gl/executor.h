@@ -12,6 +12,7 @@
 
 #include "engine/core/error.h"
 #include "engine/core/image.h"
+#include "engine/core/screen_rect.h"
 #include "engine/effect/glsl_wrap.h"
 #include "engine/effect/program.h"
 #include "engine/gl/gpu_timers.h"
@@ -98,6 +99,9 @@ class Executor {
     return wallSamples_[size_t(pass)];
   }
   [[nodiscard]] ExecutorStats stats() const;
+  // The viewport rectangle of every masked or area entry in the last frame, in
+  // ExpandedChain::regions order (engine/effect/region_bounds.h).
+  [[nodiscard]] const std::vector<PixelRect>& regionRects() const { return regionRects_; }
   [[nodiscard]] int frame() const { return frame_; }
 
  private:
@@ -119,12 +123,14 @@ class Executor {
     int planPass = -1;
     bool scene = false;                      // the scene pass: scene_ renders it
     int sceneBuffers[4] = {-1, -1, -1, -1};  // color, depth, velocity, normal resources; -1 none
-    // Masks (mask_pass.h): 1 a mask pass, 2 a masked composite; 0 neither.
+    // Masks (mask_pass.h): 1 the mask pass, 2 a masked or area composite; 0 neither.
     int maskKind = 0;
-    std::string maskName;
     int stencil = -1, maskDepth = -1;  // plan resources: the stencil, scene.depth (mask pass)
+    int stencilValue = 0;              // a composite's mask; 0 for an area
     uint32_t maskFbo = 0;
     int locInside = -1;
+    int region = -1;  // index into regions_: the pass runs inside that region's bounds
+    bool composite = false;
     const CachedProgram* program = nullptr;
     effect::ExecMode mode = effect::ExecMode::compute;
     std::vector<Binding> bindings;
@@ -151,7 +157,10 @@ class Executor {
                                    int pass, PreparedPass& p, PassInfo& info);
   void linkMaskFramebuffers();
   void runMask(const PreparedPass& p, const FrameInputs& inputs);
-  void drawMasked(const PreparedPass& p);
+  void updateRegions(const FrameInputs& inputs);
+  // Where pass `p` writes this frame: its region's bounds on its output, or all of it.
+  [[nodiscard]] PixelRect passRect(const PreparedPass& p) const;
+  void drawMasked(const PreparedPass& p, const PixelRect& rect);
   [[nodiscard]] uint32_t framebufferFor(uint32_t texture, graph::Format format);
   [[nodiscard]] uint32_t samplerFor(effect::Filter filter, effect::Wrap wrap);
   void setUniform(const UniformSlot& u, uint32_t program) const;
@@ -176,6 +185,11 @@ class Executor {
   ScenePassRenderer* scene_ = nullptr;
   MaskRasterizer masks_;
   std::vector<float> maskXyz_;  // reused by every mask pass
+  // From the expanded chain: masked and area entries, the chain's masks, the stencil's masks.
+  std::vector<effect::ExpandedChain::Region> regions_;
+  std::vector<effect::ChainMask> chainMasks_;
+  std::vector<std::string> stencilMasks_;
+  std::vector<PixelRect> regionRects_;  // this frame's, by region
   uint32_t vao_ = 0;
   int frame_ = 0;
   int historyFrames_ = 0;  // frames since history textures were (re)allocated

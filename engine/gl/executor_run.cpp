@@ -64,6 +64,7 @@ void Executor::runFrame(const FrameInputs& in) {
   glDisable(GL_BLEND);
   glDisable(GL_STENCIL_TEST);
   glDisable(GL_SCISSOR_TEST);
+  updateRegions(in);
   for (size_t k = 0; k < prepared_.size(); ++k) {
     const PreparedPass& p = prepared_[k];
     const GLuint prog = p.program ? p.program->id : 0;
@@ -139,22 +140,31 @@ void Executor::runFrame(const FrameInputs& in) {
       glBindSampler(GLuint(b.unit), b.sampler);
     }
     const uint32_t out = resourceTexture(p.output, false);
-    if (p.mode == effect::ExecMode::compute) {
-      if (p.locOrigin >= 0) glProgramUniform2i(prog, p.locOrigin, 0, 0);
-      if (p.locExtent >= 0) glProgramUniform2i(prog, p.locExtent, p.width, p.height);
+    const PixelRect rect = passRect(p);
+    if (p.maskKind == 2) {
+      drawMasked(p, rect);
+    } else if (rect.empty()) {
+      // A region off screen: nothing of this pass can reach the output.
+    } else if (p.mode == effect::ExecMode::compute) {
+      if (p.locOrigin >= 0) glProgramUniform2i(prog, p.locOrigin, rect.x0, rect.y0);
+      if (p.locExtent >= 0) glProgramUniform2i(prog, p.locExtent, rect.width(), rect.height());
       glBindImageTexture(0, out, 0, GL_FALSE, 0, GL_WRITE_ONLY, p.imageFormat);
-      glDispatchCompute(GLuint((p.width + effect::kGroupX - 1) / effect::kGroupX),
-                        GLuint((p.height + effect::kGroupY - 1) / effect::kGroupY), 1);
+      glDispatchCompute(GLuint((rect.width() + effect::kGroupX - 1) / effect::kGroupX),
+                        GLuint((rect.height() + effect::kGroupY - 1) / effect::kGroupY), 1);
       // Later passes sample this output (texture fetch), blit or read it back.
       glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT | GL_SHADER_IMAGE_ACCESS_BARRIER_BIT |
                       GL_FRAMEBUFFER_BARRIER_BIT | GL_TEXTURE_UPDATE_BARRIER_BIT |
                       GL_PIXEL_BUFFER_BARRIER_BIT);
-    } else if (p.maskKind == 2) {
-      drawMasked(p);
     } else {
       glBindFramebuffer(GL_FRAMEBUFFER, framebuffers_.at(out));
       glViewport(0, 0, p.width, p.height);
+      const bool scissor = rect != fullRect(p.width, p.height);
+      if (scissor) {
+        glEnable(GL_SCISSOR_TEST);
+        glScissor(rect.x0, rect.y0, rect.width(), rect.height());
+      }
       glDrawArrays(GL_TRIANGLES, 0, 3);
+      if (scissor) glDisable(GL_SCISSOR_TEST);
     }
     endPass();
   }

@@ -5,6 +5,7 @@
 #include <algorithm>
 
 #include "engine/effect/chain_mask.h"
+#include "engine/effect/region_bounds.h"
 #include "engine/gl/executor.h"
 #include "engine/gl/gl_format.h"
 
@@ -54,9 +55,8 @@ Status Executor::prepareMask(const graph::Plan& plan, const effect::ExpandedChai
   pi.name = pp.name;
   pi.mode = p.mode = effect::ExecMode::fragment;
   pi.modeReason = pp.modeReason;
-  for (const effect::ExpandedChain::MaskPass& m : chain.masks)
-    if (m.pass == pp.name) p.maskName = m.mask;
-  if (p.maskName.empty()) return makeError(pp.loc, "mask pass '" + pp.name + "' names no mask");
+  if (pp.name != chain.maskPass || chain.stencilMasks.empty())
+    return makeError(pp.loc, "mask pass '" + pp.name + "' draws no mask");
   if (!scene_) return makeError(pp.loc, "mask pass '" + pp.name + "' needs a scene");
   for (int r : pp.reads)
     if (plan.resources[size_t(r)].name == graph::kSceneDepth) p.maskDepth = r;
@@ -72,13 +72,13 @@ Status Executor::prepareMask(const graph::Plan& plan, const effect::ExpandedChai
   return masks_.init();
 }
 
-// After the textures of a new plan are known: one FBO per mask pass (its stencil) and per
-// composite (output + stencil).
+// After the textures of a new plan are known: one FBO for the mask pass (its stencil) and per
+// composite (output + stencil, if it has one).
 void Executor::linkMaskFramebuffers() {
   masks_.beginPlan();
   for (PreparedPass& p : prepared_) {
-    if (p.maskKind == 0 || p.stencil < 0) continue;
-    const uint32_t stencil = resourceTexture(p.stencil, false);
+    if (p.maskKind == 0) continue;
+    const uint32_t stencil = p.stencil >= 0 ? resourceTexture(p.stencil, false) : 0;
     if (p.maskKind == 1) {
       p.maskFbo = masks_.framebuffer(0, 0, stencil);
     } else {
@@ -89,28 +89,57 @@ void Executor::linkMaskFramebuffers() {
   }
 }
 
+void Executor::updateRegions(const FrameInputs& in) {
+  if (regions_.empty()) return;
+  const effect::SceneMaskTriangles scene = [this, &in](const std::string& mask,
+                                                       std::vector<float>* xyz) {
+    if (scene_) scene_->maskTriangles(mask, in, xyz);
+  };
+  effect::regionRects(regions_, chainMasks_, scene, in.viewProj, plan_.width, plan_.height,
+                      &regionRects_, &maskXyz_);
+}
+
+PixelRect Executor::passRect(const PreparedPass& p) const {
+  if (p.region < 0) return fullRect(p.width, p.height);
+  return effect::passRect(regionRects_[size_t(p.region)], regions_[size_t(p.region)].footprint,
+                          p.composite, plan_.width, plan_.height, p.width, p.height);
+}
+
 void Executor::runMask(const PreparedPass& p, const FrameInputs& in) {
-  scene_->maskTriangles(p.maskName, in, &maskXyz_);
-  masks_.draw(p.maskFbo, p.width, p.height, maskXyz_, in.viewProj,
-              resourceTexture(p.maskDepth, false));
+  const effect::SceneMaskTriangles scene = [this, &in](const std::string& mask,
+                                                       std::vector<float>* xyz) {
+    scene_->maskTriangles(mask, in, xyz);
+  };
+  masks_.clear(p.maskFbo);
+  const uint32_t depth = resourceTexture(p.maskDepth, false);
+  for (size_t i = 0; i < stencilMasks_.size(); ++i) {
+    effect::maskGeometry(chainMasks_, stencilMasks_[i], scene, &maskXyz_);
+    masks_.draw(p.maskFbo, p.width, p.height, maskXyz_, in.viewProj, depth, int(i) + 1);
+  }
   glBindVertexArray(vao_);
 }
 
 // The composite's program and bindings are set: the previous value everywhere, then the
-// effect's result where the stencil holds the mask.
-void Executor::drawMasked(const PreparedPass& p) {
+// effect's result inside the region's bounds where the stencil holds the mask's value.
+void Executor::drawMasked(const PreparedPass& p, const PixelRect& rect) {
   const GLuint prog = p.program->id;
   glBindFramebuffer(GL_FRAMEBUFFER, p.maskFbo);
   glViewport(0, 0, p.width, p.height);
   if (p.locInside >= 0) glProgramUniform1i(prog, p.locInside, 0);
   glDrawArrays(GL_TRIANGLES, 0, 3);
-  glEnable(GL_STENCIL_TEST);
-  glStencilMask(0x00);
-  glStencilFunc(GL_EQUAL, effect::kMaskStencilValue, 0xFF);
-  glStencilOp(GL_KEEP, GL_KEEP, GL_KEEP);
+  if (rect.empty()) return;
+  glEnable(GL_SCISSOR_TEST);
+  glScissor(rect.x0, rect.y0, rect.width(), rect.height());
+  if (p.stencilValue > 0) {
+    glEnable(GL_STENCIL_TEST);
+    glStencilMask(0x00);
+    glStencilFunc(GL_EQUAL, p.stencilValue, 0xFF);
+    glStencilOp(GL_KEEP, GL_KEEP, GL_KEEP);
+  }
   if (p.locInside >= 0) glProgramUniform1i(prog, p.locInside, 1);
   glDrawArrays(GL_TRIANGLES, 0, 3);
   glDisable(GL_STENCIL_TEST);
+  glDisable(GL_SCISSOR_TEST);
   glStencilMask(0xFF);
 }
 

@@ -2,7 +2,6 @@
 
 #include <glad/gl.h>
 
-#include "engine/effect/chain_mask.h"
 #include "engine/gl/shader.h"
 
 namespace fx::gl {
@@ -68,10 +67,12 @@ uint32_t MaskRasterizer::framebuffer(uint32_t color, uint32_t colorAttachment, u
   return fbo;
 }
 
+void MaskRasterizer::clear(uint32_t fbo) {
+  glClearNamedFramebufferfi(fbo, GL_DEPTH_STENCIL, 0, 1.0f, 0);
+}
+
 void MaskRasterizer::draw(uint32_t fbo, int width, int height, const std::vector<float>& xyz,
-                          const float* viewProj, uint32_t depth) {
-  const GLint zero = 0;
-  glClearNamedFramebufferiv(fbo, GL_STENCIL, 0, &zero);
+                          const float* viewProj, uint32_t sceneDepth, int value) {
   if (xyz.empty()) return;
   const size_t bytes = xyz.size() * sizeof(float);
   if (bytes > vboBytes_) {
@@ -84,15 +85,19 @@ void MaskRasterizer::draw(uint32_t fbo, int width, int height, const std::vector
   glViewport(0, 0, width, height);
   glUseProgram(program_);
   glProgramUniformMatrix4fv(program_, locViewProj_, 1, GL_FALSE, viewProj);
-  glBindTextureUnit(0, depth);
+  glBindTextureUnit(0, sceneDepth);
   glBindSampler(0, 0);
   glBindVertexArray(vao_);
+  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(GL_LESS);
+  glDepthMask(GL_TRUE);
   glEnable(GL_STENCIL_TEST);
   glStencilMask(0xFF);
-  glStencilFunc(GL_ALWAYS, effect::kMaskStencilValue, 0xFF);
+  glStencilFunc(GL_ALWAYS, value, 0xFF);
   glStencilOp(GL_KEEP, GL_KEEP, GL_REPLACE);
   glDrawArrays(GL_TRIANGLES, 0, GLsizei(xyz.size() / 3));
   glDisable(GL_STENCIL_TEST);
+  glDisable(GL_DEPTH_TEST);
 }
 
 }  // namespace fx::gl

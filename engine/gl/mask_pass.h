@@ -1,9 +1,8 @@
-// The plan's `mask` passes and `masked` composites (engine/effect/chain_mask.h). A mask pass
-// draws a scene mask's world-space triangles into its stencil texture (DEPTH24_STENCIL8, depth
-// unused) with stencil value kMaskStencilValue, discarding fragments behind scene.depth so that
-// a hidden part of an opening stays hidden. The composite then draws twice into a framebuffer
-// of its output plus that stencil: the previous chain value everywhere, then the effect's result
-// where the stencil matches.
+// The plan's mask pass and masked composites (engine/effect/chain_mask.h). The mask pass draws
+// every mask's world-space triangles into one DEPTH24_STENCIL8 texture, mask i with stencil
+// value i + 1. Fragments behind scene.depth are discarded, so a hidden part of an opening stays
+// hidden; the texture's own depth keeps the nearest mask where two overlap on screen. A
+// composite then draws into a framebuffer of its output plus that stencil.
 #pragma once
 
 #include <cstdint>
@@ -29,10 +28,12 @@ class MaskRasterizer {
   // A framebuffer with `color` (0: none) and `stencil` as its depth-stencil attachment.
   [[nodiscard]] uint32_t framebuffer(uint32_t color, uint32_t colorAttachment, uint32_t stencil);
 
-  // Clears the stencil of `fbo` and rasterises `xyz` (world space, 3 floats a vertex) with
-  // `viewProj`, depth-tested against the scene depth texture `depth`.
+  // Clears the stencil (to 0) and the depth (to the far plane) of `fbo`.
+  void clear(uint32_t fbo);
+  // Rasterises `xyz` (world space, 3 floats a vertex) with `viewProj` into the stencil of `fbo`
+  // as `value`, depth-tested against the scene depth texture `sceneDepth`.
   void draw(uint32_t fbo, int width, int height, const std::vector<float>& xyz,
-            const float* viewProj, uint32_t depth);
+            const float* viewProj, uint32_t sceneDepth, int value);
 
  private:
   uint32_t program_ = 0, vao_ = 0, vbo_ = 0;

@@ -8,7 +8,10 @@
 #include <string>
 #include <vector>
 
+#include <optional>
+
 #include "engine/core/error.h"
+#include "engine/core/screen_rect.h"
 #include "engine/graph/graph.h"
 
 namespace fx::graph {
@@ -22,7 +25,10 @@ struct PlanPass {
   bool culled = false;
   bool sideEffect = false;
   std::string mode, modeReason;  // copied from PassDesc; empty for raw graphs
-  int declIndex = 0;             // position in Graph::passes
+  // Masked and area passes: the pixels of the pass's output it writes, for the camera the plan
+  // was made with (engine/effect/region_bounds.h). Unset: the whole output. Not compiled.
+  std::optional<PixelRect> bounds;
+  int declIndex = 0;  // position in Graph::passes
   SourceLoc loc;
 };
 

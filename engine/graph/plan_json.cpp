@@ -36,6 +36,11 @@ json::Value planToJson(const Plan& plan) {
     j["side_effect"] = p.sideEffect;
     if (!p.mode.empty()) j["mode"] = p.mode;  // chains only: raw graphs carry no mode
     if (!p.modeReason.empty()) j["mode_reason"] = p.modeReason;
+    if (p.bounds)
+      j["bounds"] = {{"x", p.bounds->x0},
+                     {"y", p.bounds->y0},
+                     {"width", p.bounds->width()},
+                     {"height", p.bounds->height()}};
     passes.push_back(std::move(j));
   }
 

@@ -54,6 +54,11 @@ std::string passesTable(const Plan& plan) {
     if (p.sideEffect) status.push_back("side effect");
     if (!p.mode.empty())
       status.push_back(p.modeReason.empty() ? p.mode : p.mode + " (" + p.modeReason + ")");
+    if (p.bounds)
+      status.push_back(p.bounds->empty()
+                           ? "bounds empty"
+                           : "bounds " + size(p.bounds->width(), p.bounds->height()) + " at " +
+                                 std::to_string(p.bounds->x0) + "," + std::to_string(p.bounds->y0));
     rows.push_back({std::to_string(i), p.name, std::string(passKindName(p.kind)),
                     p.effect.empty() ? "-" : p.effect, names(plan, p.reads), names(plan, p.writes),
                     status.empty() ? "" : join(status)});

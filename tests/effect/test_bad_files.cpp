@@ -244,7 +244,29 @@ const std::vector<Bad> kBadChains = {
      {"@bad/malformed.chain.json:4:23: error: unexpected string; expected '}'"}},
     // a mask when the input has no scene masks
     {"mask.chain.json",
-     {"@bad/mask.chain.json:3:5: error: unknown mask 'window': this input has no scene masks"}},
+     {"@bad/mask.chain.json:3:32: error: unknown mask 'window': neither the chain nor the scene "
+      "declares masks"}},
+    // areas: a centre of 2 numbers, a zero edge and an unknown key, both a mask and an area, no
+    // centre
+    {"area.chain.json",
+     {"@bad/area.chain.json:3:43: error: 'center' must be 3 numbers [x, y, z], got 2",
+      "@bad/area.chain.json:4:62: error: area 'size' must be positive and finite",
+      "@bad/area.chain.json:4:73: error: unknown key 'radius' in area; expected one of 'center', "
+      "'size'",
+      "@bad/area.chain.json:5:50: error: an entry has either 'mask' or 'area', not both",
+      "@bad/area.chain.json:6:32: error: area is missing required key 'center'"}},
+    // chain masks: a self-crossing polygon, a line, no polygons, a misspelt key
+    {"masks.chain.json",
+     {"@bad/masks.chain.json:3:29: error: mask 'bowtie': polygon 0 is not a simple polygon with "
+      "area: it needs 3 or more points in order around its edge, not all on a line and not "
+      "crossing itself",
+      "@bad/masks.chain.json:4:27: error: mask 'line': polygon 0 is not a simple polygon with "
+      "area: it needs 3 or more points in order around its edge, not all on a line and not "
+      "crossing itself",
+      "@bad/masks.chain.json:5:27: error: mask 'empty' has no polygons",
+      "@bad/masks.chain.json:6:13: error: mask 'typo' is missing required key 'polygons'",
+      "@bad/masks.chain.json:6:14: error: unknown key 'polygon' in mask 'typo'; did you mean "
+      "'polygons'?"}},
     // an index out of range without a fallback
     {"no_fallback.chain.json",
      {"@bad/no_fallback/effect.json:4:73: error: 'down[i-1]' is -1 at i=0, outside 0..1, and the "

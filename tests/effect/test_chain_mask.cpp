@@ -36,21 +36,21 @@ const graph::PassDesc* find(const ExpandedChain& c, const std::string& name) {
 
 }  // namespace
 
-TEST_CASE("chain mask: a masked entry adds a mask pass and a stencil-tested composite") {
+TEST_CASE("chain mask: a masked entry adds the mask pass and a stencil-tested composite") {
   auto out =
       expandText(R"({"effects": [{"effect": "glow", "mask": "window"}]})", {"circle", "window"});
   REQUIRE(out.ok());
   const ExpandedChain& c = out.value();
   Names names;
   for (const graph::PassDesc& p : c.graph.passes) names.push_back(p.name);
-  CHECK(names == Names{"scene", "glow/bright", "glow/combine", "glow/mask", "glow/composite"});
-  const graph::PassDesc& mask = *find(c, "glow/mask");
+  CHECK(names == Names{"scene", "masks", "glow/bright", "glow/combine", "glow/composite"});
+  const graph::PassDesc& mask = *find(c, "masks");
   CHECK(mask.kind == graph::PassKind::mask);
   CHECK(mask.reads == Names{"scene.depth"});
-  CHECK(mask.writes == Names{"glow/stencil"});
-  REQUIRE(c.masks.size() == 1);
-  CHECK(c.masks[0].pass == "glow/mask");
-  CHECK(c.masks[0].mask == "window");
+  CHECK(mask.writes == Names{"masks/stencil"});
+  CHECK(mask.modeReason == "rasterises 'window' = 1 into the stencil");
+  CHECK(c.maskPass == "masks");
+  CHECK(c.stencilMasks == Names{"window"});
   // The scene renders depth, which the mask is tested against.
   const Names sceneWrites = find(c, "scene")->writes;
   CHECK(std::count(sceneWrites.begin(), sceneWrites.end(), "scene.depth") == 1);
@@ -58,7 +58,7 @@ TEST_CASE("chain mask: a masked entry adds a mask pass and a stencil-tested comp
   CHECK(find(c, "glow/bright")->reads == Names{"scene.color"});
   const graph::PassDesc& comp = *find(c, "glow/composite");
   CHECK(comp.kind == graph::PassKind::masked);
-  CHECK(comp.reads == Names{"scene.color", "glow/combine", "glow/stencil"});
+  CHECK(comp.reads == Names{"scene.color", "glow/combine", "masks/stencil"});
   CHECK(comp.writes == Names{"output"});
   CHECK(comp.mode == "fragment");
   const PassProgram* prog = c.findProgram("glow/composite");
@@ -66,14 +66,86 @@ TEST_CASE("chain mask: a masked entry adds a mask pass and a stencil-tested comp
   REQUIRE(prog->samplers.size() == 2);
   CHECK(prog->samplers[0].sampler == std::string(kMaskedPrevious));
   CHECK(prog->samplers[1].resource == "glow/combine");
+  // The region: the effect's passes grown by its footprint (1 + 6 * sigma 2), then the composite.
+  REQUIRE(c.regions.size() == 1);
+  const ExpandedChain::Region& r = c.regions[0];
+  CHECK(r.mask == "window");
+  CHECK(r.stencil == 1);
+  CHECK(r.footprint == 13);
+  CHECK(r.passes == Names{"glow/bright", "glow/combine"});
+  CHECK(r.composite == "glow/composite");
 }
 
-TEST_CASE("chain mask: an unknown mask name is an error at the entry, with a suggestion") {
+TEST_CASE(
+    "chain mask: masks share one stencil, a value each, and a repeated mask keeps its value") {
+  auto out = expandText(R"({"effects": [
+    {"effect": "glow", "mask": "window"},
+    {"effect": "glow", "mask": "circle", "params": {"sigma": 0.5}},
+    {"effect": "glow", "mask": "window"}]})",
+                        {"circle", "window"});
+  REQUIRE(out.ok());
+  const ExpandedChain& c = out.value();
+  CHECK(c.stencilMasks == Names{"window", "circle"});
+  CHECK(find(c, "masks")->modeReason == "rasterises 'window' = 1, 'circle' = 2 into the stencil");
+  REQUIRE(c.regions.size() == 3);
+  CHECK(c.regions[0].stencil == 1);
+  CHECK(c.regions[1].stencil == 2);
+  CHECK(c.regions[1].footprint == 4);
+  CHECK(c.regions[2].stencil == 1);
+  CHECK(c.regions[2].passes == Names{"glow#3/bright", "glow#3/combine"});
+  int maskPasses = 0;
+  for (const graph::PassDesc& p : c.graph.passes) maskPasses += p.kind == graph::PassKind::mask;
+  CHECK(maskPasses == 1);
+  CHECK(find(c, "glow#2/composite")->reads ==
+        Names{"glow/masked", "glow#2/combine", "masks/stencil"});
+}
+
+TEST_CASE("chain mask: an area entry has a composite and no mask pass") {
+  auto out = expandText(R"({"effects": [
+    {"effect": "glow", "area": {"center": [1, 2, 3], "size": 0.5}}]})",
+                        {});
+  REQUIRE(out.ok());
+  const ExpandedChain& c = out.value();
+  CHECK_FALSE(find(c, "masks"));
+  CHECK(c.maskPass.empty());
+  REQUIRE(c.regions.size() == 1);
+  const ExpandedChain::Region& r = c.regions[0];
+  REQUIRE(r.area);
+  CHECK(r.area->center == std::array<float, 3>{1, 2, 3});
+  CHECK(r.area->size == std::array<float, 3>{0.5f, 0.5f, 0.5f});
+  CHECK(r.stencil == 0);
+  CHECK(find(c, "glow/composite")->reads == Names{"scene.color", "glow/combine"});
+}
+
+TEST_CASE("chain mask: an effect without a footprint is unbounded") {
+  auto out = expandText(R"({"effects": [{"effect": "trail", "mask": "window"}]})", {"window"});
+  REQUIRE(out.ok());
+  REQUIRE(out->regions.size() == 1);
+  CHECK(out->regions[0].footprint == -1);
+}
+
+TEST_CASE("chain mask: masks declared in the chain, triangulated, hide scene masks") {
+  auto out = expandText(R"({
+    "masks": {"window": {"polygons": [[[0, 0, 0], [2, 0, 0], [2, 1, 0], [1, 1, 0], [1, 2, 0],
+                                       [0, 2, 0]]]},
+              "quad": {"polygons": [[[0, 0, 1], [1, 0, 1], [1, 1, 1], [0, 1, 1]]]}},
+    "effects": [{"effect": "glow", "mask": "quad"}, {"effect": "glow", "mask": "window"}]})",
+                        {"window"});
+  REQUIRE(out.ok());
+  REQUIRE(out->chainMasks.size() == 2);
+  // An L of 6 corners is 4 triangles, a quad 2.
+  CHECK(out->chainMasks[0].name == "window");
+  CHECK(out->chainMasks[0].triangles.size() == 4 * 9);
+  CHECK(out->chainMasks[1].triangles.size() == 2 * 9);
+  CHECK(out->stencilMasks == Names{"quad", "window"});
+}
+
+TEST_CASE("chain mask: an unknown mask name is an error at the mask, with a suggestion") {
   auto out = expandText(R"({"effects": [
     {"effect": "glow", "mask": "windw"}]})",
                         {"circle", "window"});
   REQUIRE_FALSE(out.ok());
   CHECK(out.error().str() ==
-        "dir/c.json:2:5: error: unknown mask 'windw'; did you mean 'window'? (the scene's "
-        "masks: 'circle', 'window')");
+        "dir/c.json:2:32: error: unknown mask 'windw'; did you mean 'window'? (the masks: "
+        "'circle', 'window')");
 }

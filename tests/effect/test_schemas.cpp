@@ -111,7 +111,7 @@ TEST_CASE("schemas: effect keys are the loader's keys") {
   for (const std::string& k : keys(d["size"]["oneOf"][1]["properties"])) sizeKeys.push_back(k);
   std::sort(sizeKeys.begin(), sizeKeys.end());
   CHECK(sizeKeys == expectedOneOf(effectText(effectWith("", "", "", "", "", "", kX))));
-  CHECK(keys(s["properties"]["footprint"]["properties"]) ==
+  CHECK(keys(s["properties"]["footprint"]["oneOf"][1]["properties"]) ==
         expectedOneOf(
             effectText(effectWith(R"(, "footprint": {"zzzzzzzz": 1})", "", "", "", "", "", ""))));
 }

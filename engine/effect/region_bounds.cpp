@@ -1,0 +1,56 @@
+#include "engine/effect/region_bounds.h"
+
+namespace fx::effect {
+
+void maskGeometry(const std::vector<ChainMask>& chainMasks, const std::string& name,
+                  const SceneMaskTriangles& scene, std::vector<float>* xyz) {
+  for (const ChainMask& m : chainMasks)
+    if (m.name == name) {
+      xyz->assign(m.triangles.begin(), m.triangles.end());
+      return;
+    }
+  xyz->clear();
+  if (scene) scene(name, xyz);
+}
+
+void regionRects(const std::vector<ExpandedChain::Region>& regions,
+                 const std::vector<ChainMask>& chainMasks, const SceneMaskTriangles& scene,
+                 const float* viewProj, int width, int height, std::vector<PixelRect>* rects,
+                 std::vector<float>* scratch) {
+  rects->resize(regions.size());
+  for (size_t i = 0; i < regions.size(); ++i) {
+    const ExpandedChain::Region& r = regions[i];
+    if (r.area)
+      boxTriangles(r.area->center.data(), r.area->size.data(), scratch);
+    else
+      maskGeometry(chainMasks, r.mask, scene, scratch);
+    (*rects)[i] = screenBounds(scratch->data(), scratch->size() / 3, viewProj, width, height);
+  }
+}
+
+PixelRect passRect(const PixelRect& region, int footprint, bool composite, int viewportW,
+                   int viewportH, int texW, int texH) {
+  if (!composite && footprint < 0) return fullRect(texW, texH);
+  const PixelRect grown = composite ? region : growRect(region, footprint, viewportW, viewportH);
+  return scaleRect(grown, viewportW, viewportH, texW, texH);
+}
+
+void annotateBounds(graph::Plan& plan, const ExpandedChain& chain,
+                    const std::vector<PixelRect>& rects) {
+  for (size_t i = 0; i < chain.regions.size() && i < rects.size(); ++i) {
+    const ExpandedChain::Region& r = chain.regions[i];
+    auto annotate = [&](const std::string& name, bool composite) {
+      const int p = plan.findPass(name);
+      if (p < 0) return;
+      graph::PlanPass& pass = plan.passes[size_t(p)];
+      if (pass.writes.empty()) return;
+      const graph::PlanResource& out = plan.resources[size_t(pass.writes[0])];
+      pass.bounds = passRect(rects[i], r.footprint, composite, plan.width, plan.height, out.width,
+                             out.height);
+    };
+    for (const std::string& name : r.passes) annotate(name, false);
+    annotate(r.composite, true);
+  }
+}
+
+}  // namespace fx::effect

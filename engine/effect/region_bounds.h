@@ -1,0 +1,42 @@
+// Screen bounds of masked and area entries (chain_mask.h), for one camera: the executor computes
+// them every frame, `fxgraph plan` once for the plan it prints. Plain math, no GL.
+//
+// A region's rectangle is the screen bounds of its geometry: a mask's triangles (clipped to the
+// near plane; occlusion is ignored, so the bounds are conservative) or an area's world-space box.
+// The effect's passes run inside that rectangle grown by the effect's footprint (mapped onto
+// each pass's own resolution); the composite inside the rectangle itself.
+#pragma once
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "engine/core/screen_rect.h"
+#include "engine/effect/program.h"
+#include "engine/graph/plan.h"
+
+namespace fx::effect {
+
+// The world-space triangles of a scene mask in this frame (x, y, z a vertex, 3 a triangle).
+using SceneMaskTriangles = std::function<void(const std::string& mask, std::vector<float>* xyz)>;
+
+// The triangles of mask `name`: the chain's own, else the scene's. `xyz` is reused.
+void maskGeometry(const std::vector<ChainMask>& chainMasks, const std::string& name,
+                  const SceneMaskTriangles& scene, std::vector<float>* xyz);
+
+// The viewport rectangle of every region, in order. `scratch` is reused.
+void regionRects(const std::vector<ExpandedChain::Region>& regions,
+                 const std::vector<ChainMask>& chainMasks, const SceneMaskTriangles& scene,
+                 const float* viewProj, int width, int height, std::vector<PixelRect>* rects,
+                 std::vector<float>* scratch);
+
+// Where a pass of a region writes, on its output of texW x texH: the region's rectangle, grown
+// by `footprint` (< 0: unbounded, the whole output) unless the pass is the composite.
+[[nodiscard]] PixelRect passRect(const PixelRect& region, int footprint, bool composite,
+                                 int viewportW, int viewportH, int texW, int texH);
+
+// Sets PlanPass::bounds of every region's passes.
+void annotateBounds(graph::Plan& plan, const ExpandedChain& chain,
+                    const std::vector<PixelRect>& rects);
+
+}  // namespace fx::effect

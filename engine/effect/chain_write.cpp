@@ -41,6 +41,37 @@ json::Value paramJson(const ParamValue& value, const ParamDesc& desc, const std:
   }
 }
 
+json::Value vec3(const std::array<float, 3>& v) {
+  json::Value a = json::Value::array();
+  for (float c : v) a.push_back(number(c));
+  return a;
+}
+
+json::Value areaJson(const ChainArea& area) {
+  json::Value a = json::Value::object();
+  a["center"] = vec3(area.center);
+  // A cube is written as its edge, the way a person writes it.
+  if (area.size[0] == area.size[1] && area.size[1] == area.size[2])
+    a["size"] = number(area.size[0]);
+  else
+    a["size"] = vec3(area.size);
+  return a;
+}
+
+json::Value masksJson(const std::vector<ChainMask>& masks) {
+  json::Value out = json::Value::object();
+  for (const ChainMask& m : masks) {
+    json::Value polygons = json::Value::array();
+    for (const auto& poly : m.polygons) {
+      json::Value points = json::Value::array();
+      for (const auto& p : poly) points.push_back(vec3(p));
+      polygons.push_back(points);
+    }
+    out[m.name]["polygons"] = polygons;
+  }
+  return out;
+}
+
 }  // namespace
 
 std::string relativePath(const std::string& path, const std::string& dir) {
@@ -66,6 +97,7 @@ Result<json::Value> chainToJson(const Chain& chain, const std::string& path, Eff
     for (const std::string& d : chain.effectPath) dirs.push_back(relativePath(d, dir));
     root["effect_path"] = dirs;
   }
+  if (!chain.masks.empty()) root["masks"] = masksJson(chain.masks);
   json::Value effects = json::Value::array();
   for (const ChainEntry& entry : chain.entries) {
     auto effect = library.find(entry.effect, entry.loc);
@@ -83,6 +115,7 @@ Result<json::Value> chainToJson(const Chain& chain, const std::string& path, Eff
     }
     if (!entry.enabled) e["enabled"] = false;
     if (!entry.mask.empty()) e["mask"] = entry.mask;
+    if (entry.area) e["area"] = areaJson(*entry.area);
     effects.push_back(e);
   }
   root["effects"] = effects;

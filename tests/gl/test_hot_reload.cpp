@@ -134,6 +134,7 @@ TEST_CASE("hot reload: edits, broken edits and recovery") {
     auto r = waitReload(hr);
     CHECK(r.ok);
     CHECK(r.programCompiles == 1);
+    CHECK_FALSE(r.uniformsOnly);
     CHECK(frame(renderer)[0] == near(0.5));
   }
   SUBCASE("a broken edit keeps the old pixels and reports file and line; a fix recovers") {
@@ -168,12 +169,31 @@ TEST_CASE("hot reload: edits, broken edits and recovery") {
     CHECK(r.programCompiles == 1);
     CHECK(frame(renderer)[0] == near(0.75));
   }
-  SUBCASE("a chain JSON edit re-expands and compiles nothing new") {
+  SUBCASE("a parameter value edit refreshes uniforms only: nothing allocated or compiled") {
+    const fx::gl::ExecutorStats before = renderer.executor().stats();
     write(f.path("chain.json"), chainJson(2.0f));
     auto r = waitReload(hr);
     CHECK(r.ok);
+    CHECK(r.uniformsOnly);
     CHECK(r.programCompiles == 0);
+    CHECK(renderer.executor().stats().textureAllocations == before.textureAllocations);
     CHECK(frame(renderer)[1] == near(0.5));
+    // The running chain holds the new values too: a later full prepare keeps them.
+    CHECK(renderer.chain().findProgram("b/p")->uniforms.front().v[0] == doctest::Approx(2.0));
+    write(f.path("effects/b/effect.json"), R"({"name": "b", "params": {"gain": {"type": "float",
+  "default": 3.0}}, "passes": [{"name": "p", "shader": "b.glsl", "inputs": {"src": "input"}}]})");
+    r = waitReload(hr);  // an effect JSON edit of a default: the override still wins
+    CHECK(r.ok);
+    CHECK(r.uniformsOnly);
+    CHECK(frame(renderer)[1] == near(0.5));
+  }
+  SUBCASE("a chain JSON edit that changes the structure re-prepares") {
+    write(f.path("chain.json"), chainJson(1.0f, "effects/c/pattern2.pfm"));
+    auto r = waitReload(hr);
+    CHECK(r.ok);
+    CHECK_FALSE(r.uniformsOnly);
+    CHECK(r.programCompiles == 0);
+    CHECK(frame(renderer)[2] == near(0.25));
   }
   SUBCASE("invalid effect JSON reports file:line:col and keeps running; a fix recovers") {
     const std::string effect = f.path("effects/b/effect.json");
@@ -207,6 +227,7 @@ TEST_CASE("hot reload: edits, broken edits and recovery") {
     write(f.path("effects/c/pattern.pfm"), pfm(0.375f));
     auto r = waitReload(hr);
     CHECK(r.ok);
+    CHECK_FALSE(r.uniformsOnly);  // only a prepare uploads it
     CHECK(r.programCompiles == 0);
     CHECK(frame(renderer)[2] == near(0.375));
     write(f.path("effects/c/pattern.pfm"), pfm(0.5f).substr(0, 20));

@@ -1,0 +1,78 @@
+// When a parameter edit may skip the prepare: effect::sameStructure on real expansions of the
+// effect library. Value changes keep the structure (the viewer then only refreshes uniforms);
+// repeat counts, textures and masks change it (a new prepare).
+#include <doctest/doctest.h>
+
+#include <string>
+
+#include "engine/effect/chain_expand.h"
+#include "engine/effect/library.h"
+#include "engine/effect/program_structure.h"
+#include "tests/cli_runner.h"
+
+namespace {
+
+fx::effect::ExpandedChain expand(const std::string& effects, bool masks = false) {
+  const std::string path =
+      fx::test::writeScratch("structure_chain.json", "{\"effects\": [" + effects + "]}");
+  fx::effect::ExpandOptions options;
+  options.scenePass = true;
+  if (masks) options.masks = {"window"};
+  auto chain =
+      fx::effect::loadAndExpandChain(path, {std::string(FXGRAPH_SOURCE_DIR) + "/effects"}, options);
+  REQUIRE_MESSAGE(chain.ok(), fx::errorText(chain));
+  return std::move(chain.value());
+}
+
+const std::string kLuts = std::string(FXGRAPH_SOURCE_DIR) + "/assets/luts/";
+
+std::string bloom(double intensity, int levels) {
+  return R"({"effect": "bloom", "params": {"intensity": )" + std::to_string(intensity) +
+         R"(, "levels": )" + std::to_string(levels) + "}}";
+}
+std::string grade(const std::string& lut, const std::string& space) {
+  return R"({"effect": "color_grade", "params": {"lut": ")" + kLuts + lut + R"(", "lut_space": ")" +
+         space + "\"}}";
+}
+
+}  // namespace
+
+TEST_CASE("uniform updates: value edits keep the structure, structural edits do not") {
+  const auto base = expand(bloom(0.3, 5) + ", " + grade("warm_33.cube", "srgb"));
+  CHECK(fx::effect::sameStructure(base, base));
+  CHECK(fx::effect::sameStructure(base,
+                                  expand(bloom(0.3, 5) + ", " + grade("warm_33.cube", "srgb"))));
+
+  SUBCASE("a float and an enum value: uniforms only") {
+    const auto edited = expand(bloom(0.9, 5) + ", " + grade("warm_33.cube", "linear"));
+    CHECK(fx::effect::sameStructure(base, edited));
+    bool valueDiffers = false;  // and the new values are there for updateUniforms
+    for (size_t p = 0; p < base.programs.size(); ++p)
+      for (size_t u = 0; u < base.programs[p].uniforms.size(); ++u)
+        for (int k = 0; k < 4; ++k)
+          valueDiffers = valueDiffers ||
+                         base.programs[p].uniforms[u].v[k] != edited.programs[p].uniforms[u].v[k];
+    CHECK(valueDiffers);
+  }
+  SUBCASE("a repeat count: other passes") {
+    CHECK_FALSE(fx::effect::sameStructure(
+        base, expand(bloom(0.3, 4) + ", " + grade("warm_33.cube", "srgb"))));
+  }
+  SUBCASE("a texture parameter: another texture") {
+    CHECK_FALSE(fx::effect::sameStructure(
+        base, expand(bloom(0.3, 5) + ", " + grade("identity_17.cube", "srgb"))));
+  }
+  SUBCASE("an entry more, or disabled") {
+    CHECK_FALSE(fx::effect::sameStructure(
+        base, expand(bloom(0.3, 5) + ", " + grade("warm_33.cube", "srgb") +
+                     R"(, {"effect": "negative"})")));
+    CHECK_FALSE(fx::effect::sameStructure(
+        base, expand(bloom(0.3, 5) + R"(, {"effect": "color_grade", "enabled": false})")));
+  }
+}
+
+TEST_CASE("uniform updates: a chain with a masked entry always re-prepares") {
+  const std::string masked = R"({"effect": "negative", "mask": "window"})";
+  const auto a = expand(masked, true);
+  CHECK_FALSE(fx::effect::sameStructure(a, expand(masked, true)));
+}

@@ -311,6 +311,9 @@ class Expander {
           gp.mode = chooseMode(prog, PassMode::auto_, &gp.modeReason) == ExecMode::compute
                         ? "compute"
                         : "fragment";
+          if (gp.kind == graph::PassKind::masked)
+            gp.modeReason =
+                gp.reads.size() == 3 ? "stencil-tested composite" : "scissored composite";
         }
   }
 

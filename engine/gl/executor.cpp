@@ -93,7 +93,7 @@ Status Executor::prepare(const graph::Plan& plan, const effect::ExpandedChain& c
     if (pp.culled) continue;
     if (pp.kind == graph::PassKind::scene || pp.kind == graph::PassKind::mask) {
       // Without a scene renderer the caller provides the scene buffers (an input image).
-      if (!scene_ && pp.kind == graph::PassKind::scene) continue;
+      if (!scene_ && (pp.kind == graph::PassKind::scene || options.shadersOnly)) continue;
       PreparedPass p;
       PassInfo pi;
       if (Status st = pp.kind == graph::PassKind::scene ? prepareScene(plan, int(k), p, pi)

@@ -28,6 +28,9 @@ namespace fx::gl {
 struct ExecutorOptions {
   effect::PassMode force = effect::PassMode::auto_;  // --mode compute|fragment
   bool timers = true;
+  // `fxgraph validate`: compile every program; a mask pass without a scene renderer is skipped
+  // instead of being an error.
+  bool shadersOnly = false;
 };
 
 struct FrameInputs {

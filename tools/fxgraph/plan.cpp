@@ -1,8 +1,10 @@
-// fxgraph plan FILE [--size WxH] [--json|--dot] [--check GOLDEN.json]
+// fxgraph plan FILE [--size WxH] [--json|--dot] [--check GOLDEN.json] [--scene F] [--camera N]
+//               [--time T]
 //
-// Compiles a graph (later also a chain) without GL and prints the plan: a table by default,
-// the plan JSON with --json, Graphviz with --dot. --check compares against a golden plan JSON
-// instead and prints the differences.
+// Compiles a raw graph or a chain without GL and prints the plan: a table by default, the plan
+// JSON with --json, Graphviz with --dot. --check compares against a golden plan JSON instead and
+// prints the differences. A chain with a scene plans its scene pass and masks as `render` runs
+// them, with the bounds of masked and area passes for the camera at that time.
 #include <cstdio>
 #include <memory>
 
@@ -24,7 +26,32 @@ struct PlanArgs {
   bool json = false;
   bool dot = false;
   std::string golden;
+  std::string scene;
+  int camera = -1;
+  double time = 0.0;
 };
+
+Result<graph::Plan> planFile(const PlanArgs& args) {
+  graph::CompileOptions options;
+  options.viewportWidth = args.size.width;
+  options.viewportHeight = args.size.height;
+  Result<json::Document> doc = json::Document::load(args.file);
+  if (!doc) return doc.errors();
+  if (detectInputKind(doc.value()) == InputKind::graph) {
+    Result<graph::Graph> graph = loadGraphInput(args.file);
+    if (!graph) return graph.errors();
+    return graph::compile(graph.value(), options);
+  }
+  Result<ChainInput> in = loadChainInput(args.file, args.scene);
+  if (!in) return in.errors();
+  if (options.viewportWidth == 0)
+    defaultSceneSize(in.value(), args.camera, &options.viewportWidth, &options.viewportHeight);
+  Result<graph::Plan> plan = graph::compile(in->chain.graph, options);
+  if (!plan) return plan.errors();
+  if (Status st = annotateBounds(plan.value(), in.value(), args.camera, args.time); !st)
+    return st.errors();
+  return plan;
+}
 
 int check(const graph::Plan& plan, const PlanArgs& args) {
   Result<json::Document> golden = json::Document::load(args.golden);
@@ -46,12 +73,7 @@ int check(const graph::Plan& plan, const PlanArgs& args) {
 }
 
 int run(const PlanArgs& args) {
-  Result<graph::Graph> graph = loadGraphInput(args.file);
-  if (!graph) return reportErrors(graph.errors());
-  graph::CompileOptions options;
-  options.viewportWidth = args.size.width;
-  options.viewportHeight = args.size.height;
-  Result<graph::Plan> plan = graph::compile(graph.value(), options);
+  Result<graph::Plan> plan = planFile(args);
   if (!plan) return reportErrors(plan.errors());
 
   if (!args.golden.empty()) return check(plan.value(), args);
@@ -66,8 +88,10 @@ int run(const PlanArgs& args) {
 
 Command registerPlan(CLI::App& root) {
   auto args = std::make_shared<PlanArgs>();
-  CLI::App* app = root.add_subcommand("plan", "Compile a graph file without GL and print its plan");
-  app->add_option("FILE", args->file, "Raw graph file (docs/graph-format.md)")->required();
+  CLI::App* app =
+      root.add_subcommand("plan", "Compile a chain or graph file without GL and print its plan");
+  app->add_option("FILE", args->file, "Chain file, or raw graph file (docs/graph-format.md)")
+      ->required();
   addSizeOption(*app, args->size, "Viewport size; default: the file's \"viewport\" or 1920x1080");
   auto* json = app->add_flag("--json", args->json, "Print the plan as JSON (the golden format)");
   auto* dot = app->add_flag("--dot", args->dot, "Print the plan as Graphviz DOT");
@@ -75,6 +99,14 @@ Command registerPlan(CLI::App& root) {
                                  "Compare with a golden plan JSON: exit 0 if equal, else print "
                                  "the differences and exit 1");
   golden->type_name("GOLDEN.json");
+  app->add_option("--scene", args->scene, "glTF scene instead of the chain's \"scene\"")
+      ->type_name("FILE");
+  app->add_option("--camera", args->camera,
+                  "glTF camera for the bounds of masked passes; default: the first, or one "
+                  "framing the scene")
+      ->type_name("N");
+  app->add_option("--time", args->time, "Animation time in seconds for those bounds (default 0)")
+      ->type_name("T");
   json->excludes(dot);
   golden->excludes(json)->excludes(dot);
   return Command{app, [args] { return run(*args); }};

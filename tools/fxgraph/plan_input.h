@@ -1,11 +1,15 @@
-// The files `fxgraph plan` (and later `render` and `bench`) accept, turned into a Graph.
+// The files `fxgraph plan` and `fxgraph validate` accept, turned into a Graph without GL.
 #pragma once
 
+#include <memory>
 #include <string>
 
 #include "engine/core/error.h"
 #include "engine/core/json_doc.h"
+#include "engine/effect/program.h"
 #include "engine/graph/graph.h"
+#include "engine/graph/plan.h"
+#include "engine/scene/scene.h"
 
 namespace fx::cli {
 
@@ -14,6 +18,24 @@ enum class InputKind { graph, chain };
 // Chain files list "effects" (DESIGN.md "Chain file"); anything else is read as a raw graph, so
 // a broken graph still gets the graph loader's errors. A `.chain.json` name also means a chain.
 [[nodiscard]] InputKind detectInputKind(const json::Document& doc);
+
+// A chain expanded as `render` expands it: with its scene's pass and masks when it has a scene
+// (`sceneOverride`, else the chain's "scene"), the scene loaded on the CPU only.
+struct ChainInput {
+  effect::ExpandedChain chain;
+  std::unique_ptr<scene::Scene> scene;  // null without one
+};
+[[nodiscard]] Result<ChainInput> loadChainInput(const std::string& path,
+                                                const std::string& sceneOverride = "");
+
+// The default viewport of a chain's plan: render's, 1920 wide at the scene camera's aspect;
+// 0x0 (the graph's own) without a scene.
+void defaultSceneSize(const ChainInput& input, int camera, int* width, int* height);
+
+// Sets the bounds of the plan's masked and area passes (PlanPass::bounds) for the scene's
+// camera `camera` (-1: the default) at animation time `time`.
+[[nodiscard]] Status annotateBounds(graph::Plan& plan, const ChainInput& input, int camera,
+                                    double time);
 
 // Loads a raw graph file, or expands a chain file into its graph.
 [[nodiscard]] Result<graph::Graph> loadGraphInput(const std::string& path);

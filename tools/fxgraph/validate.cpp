@@ -38,6 +38,7 @@ Errors compileShaders(const effect::ExpandedChain& chain) {
     gl::ExecutorOptions options;
     options.force = mode;
     options.timers = false;
+    options.shadersOnly = true;
     if (Status st = executor.prepare(plan.value(), chain, options); !st) {
       for (const Error& e : st.errors()) {
         bool seen = false;
@@ -69,12 +70,13 @@ Errors validateEffect(const std::string& path, bool gl) {
 }
 
 Errors validateChain(const std::string& path, bool gl) {
-  auto chain = effect::loadAndExpandChain(path, effect::defaultEffectPath());
-  if (!chain) return chain.errors();
-  for (const effect::Warning& w : chain->warnings) std::fprintf(stderr, "%s\n", w.str().c_str());
-  auto plan = graph::compile(chain->graph);
+  auto in = loadChainInput(path);
+  if (!in) return in.errors();
+  const effect::ExpandedChain& chain = in->chain;
+  for (const effect::Warning& w : chain.warnings) std::fprintf(stderr, "%s\n", w.str().c_str());
+  auto plan = graph::compile(chain.graph);
   if (!plan) return plan.errors();
-  return gl ? compileShaders(chain.value()) : Errors{};
+  return gl ? compileShaders(chain) : Errors{};
 }
 
 Errors validateFile(const std::string& path, bool gl) {

@@ -119,8 +119,11 @@ void SceneRenderer::maskTriangles(const std::string& mask, const FrameInputs& in
   xyz->clear();
   for (const scene::Mask& m : scene_->masks) {
     if (m.name != mask) continue;
-    const scene::FrameTransforms frame = scene::evaluate(*scene_, in.time, options_.playback);
-    for (const glm::vec3& v : scene::maskTriangles(*scene_, m, frame))
+    if (maskTime_ != in.time) {
+      maskFrame_ = scene::evaluate(*scene_, in.time, options_.playback);
+      maskTime_ = in.time;
+    }
+    for (const glm::vec3& v : scene::maskTriangles(*scene_, m, maskFrame_))
       xyz->insert(xyz->end(), {v.x, v.y, v.z});
   }
 }

@@ -91,6 +91,11 @@ class SceneRenderer final : public ScenePassRenderer {
   void drawItem(const Item& item, const scene::FrameTransforms& now,
                 const scene::FrameTransforms& before);
 
+  // maskTriangles() is asked once per mask and twice a frame (bounds, then the stencil): the
+  // transforms of the last time asked are kept.
+  mutable double maskTime_ = -1.0e300;
+  mutable scene::FrameTransforms maskFrame_;
+
   const scene::Scene* scene_ = nullptr;
   const scene::Camera* camera_ = nullptr;
   SceneRendererOptions options_;

@@ -82,6 +82,15 @@ bool ChainModel::setEnabled(int index, bool enabled) {
 bool ChainModel::setMask(int index, const std::string& mask) {
   if (!valid(index)) return false;
   chain_.entries[size_t(index)].mask = mask;
+  chain_.entries[size_t(index)].area.reset();
+  edited(false);
+  return true;
+}
+
+bool ChainModel::setArea(int index, const effect::ChainArea& area) {
+  if (!valid(index)) return false;
+  chain_.entries[size_t(index)].mask.clear();
+  chain_.entries[size_t(index)].area = area;
   edited(false);
   return true;
 }

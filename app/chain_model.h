@@ -26,7 +26,8 @@ class ChainModel {
   bool move(int from, int to);
   bool duplicate(int index);  // the copy goes right after the original, with its own name
   bool setEnabled(int index, bool enabled);
-  bool setMask(int index, const std::string& mask);
+  bool setMask(int index, const std::string& mask);        // clears an area (the two are exclusive)
+  bool setArea(int index, const effect::ChainArea& area);  // clears a mask
   bool setParam(int index, const std::string& param, const effect::ParamValue& value);
   bool resetParam(int index, const std::string& param);
 

@@ -2,6 +2,9 @@
 // library to add from; save and reload.
 #include <imgui.h>
 
+#include <algorithm>
+#include <glm/glm.hpp>
+
 #include "app/panels.h"
 
 namespace fx::viewer {
@@ -26,17 +29,52 @@ void drawEntry(ViewerState& s, int i) {
   ImGui::PopID();
 }
 
+// A new area starts at the scene's centre, a quarter of its extent wide (or a unit cube).
+effect::ChainArea defaultArea(const ViewerState& s) {
+  effect::ChainArea area;
+  if (const scene::Scene* scene = s.renderer.scene()) {
+    const glm::vec3 centre = 0.5f * (scene->boundsMin + scene->boundsMax);
+    const glm::vec3 extent = scene->boundsMax - scene->boundsMin;
+    const float edge = std::max(0.25f * std::max(extent.x, std::max(extent.y, extent.z)), 0.1f);
+    area.center = {centre.x, centre.y, centre.z};
+    area.size = {edge, edge, edge};
+  }
+  return area;
+}
+
+// "none", the scene's masks (glTF extras.fx_mask), the chain's own masks, or an area: a
+// world-space box (centre and edge lengths) whose screen rectangle confines the effect.
 void drawMask(ViewerState& s) {
   if (s.selected < 0 || s.selected >= s.model.size()) return;
-  const std::string& mask = s.model.chain().entries[size_t(s.selected)].mask;
+  const effect::ChainEntry& entry = s.model.chain().entries[size_t(s.selected)];
+  const std::string& mask = entry.mask;
+  const std::string current = entry.area     ? "area"
+                              : mask.empty() ? "none (full screen)"
+                                             : mask.c_str();
   ImGui::SetNextItemWidth(160);
-  // "" is full screen; the others are the scene's masks (glTF extras.fx_mask).
-  if (ImGui::BeginCombo("mask", mask.empty() ? "none (full screen)" : mask.c_str())) {
-    if (ImGui::Selectable("none (full screen)", mask.empty())) s.model.setMask(s.selected, "");
+  if (ImGui::BeginCombo("mask", current.c_str())) {
+    if (ImGui::Selectable("none (full screen)", mask.empty() && !entry.area))
+      s.model.setMask(s.selected, "");
     if (const scene::Scene* scene = s.renderer.scene())
       for (const scene::Mask& m : scene->masks)
         if (ImGui::Selectable(m.name.c_str(), m.name == mask)) s.model.setMask(s.selected, m.name);
+    for (const effect::ChainMask& m : s.model.chain().masks)
+      if (ImGui::Selectable((m.name + " (chain)").c_str(), m.name == mask))
+        s.model.setMask(s.selected, m.name);
+    if (ImGui::Selectable("area", entry.area.has_value()) && !entry.area)
+      s.model.setArea(s.selected, defaultArea(s));
     ImGui::EndCombo();
+  }
+  if (!entry.area) return;
+  effect::ChainArea area = *entry.area;
+  bool changed = false;
+  ImGui::SetNextItemWidth(200);
+  changed |= ImGui::DragFloat3("center", area.center.data(), 0.02f, -1e4f, 1e4f, "%.2f");
+  ImGui::SetNextItemWidth(200);
+  changed |= ImGui::DragFloat3("size", area.size.data(), 0.02f, 0.01f, 1e4f, "%.2f");
+  if (changed) {
+    for (float& v : area.size) v = std::max(v, 0.01f);  // typed values skip the drag's clamp
+    s.model.setArea(s.selected, area);
   }
 }
 

@@ -83,7 +83,7 @@ std::vector<std::string> ViewerReload::extraFiles() const {
 void reported(ViewerState& s, const gl::HotReloadResult& r, double ms, const std::string& what) {
   if (!r.reloaded) return;
   if (!r.ok) {
-    s.status = "reload failed: the last good state keeps running";
+    s.status = "reload failed: last good state kept";
     return;
   }
   s.errors.clear();

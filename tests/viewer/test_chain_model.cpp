@@ -122,6 +122,45 @@ TEST_CASE("chain model: save round trip reloads an equal chain, and saving twice
   fs::remove_all(dir.parent_path());
 }
 
+TEST_CASE("chain model: an area replaces a mask, and a mask an area; both survive a save") {
+  ChainModel m(effectPath());
+  REQUIRE(m.load(defaultChain()));
+  REQUIRE(m.setMask(1, "window"));
+  fx::effect::ChainArea area;
+  area.center = {0.5f, 1.25f, -4.0f};
+  area.size = {2.0f, 1.0f, 0.5f};
+  const int r0 = m.revision();
+  CHECK(m.setArea(1, area));
+  CHECK(m.revision() > r0);
+  CHECK_FALSE(m.onlyParamsChanged());  // the plan changes: a new prepare
+  CHECK(m.chain().entries[1].mask.empty());
+  REQUIRE(m.chain().entries[1].area);
+  CHECK(!m.setArea(42, area));
+  area.size = {1.5f, 1.5f, 1.5f};  // a cube: written as one edge length
+  REQUIRE(m.setArea(2, area));
+  REQUIRE(m.setMask(3, "window"));
+  const fs::path dir = fs::temp_directory_path() / "fxgraph_viewer_test_area";
+  fs::create_directories(dir);
+  const std::string path = (dir / "area.json").string();
+  REQUIRE(m.save(path));
+  ChainModel back(effectPath());
+  REQUIRE_MESSAGE(back.load(path), readText(path));
+  for (int i : {1, 2}) {
+    REQUIRE(back.chain().entries[size_t(i)].area);
+    const fx::effect::ChainArea& a = *back.chain().entries[size_t(i)].area;
+    const fx::effect::ChainArea& b = *m.chain().entries[size_t(i)].area;
+    for (int k = 0; k < 3; ++k) {
+      CHECK(a.center[size_t(k)] == doctest::Approx(b.center[size_t(k)]));
+      CHECK(a.size[size_t(k)] == doctest::Approx(b.size[size_t(k)]));
+    }
+  }
+  CHECK(back.chain().entries[3].mask == "window");
+  CHECK_FALSE(back.chain().entries[3].area);
+  CHECK(m.setMask(1, ""));
+  CHECK_FALSE(m.chain().entries[1].area);
+  fs::remove_all(dir);
+}
+
 TEST_CASE("chain model: a failed load keeps the chain") {
   ChainModel m(effectPath());
   REQUIRE(m.load(defaultChain()));

@@ -191,6 +191,12 @@ Status Executor::prepare(const graph::Plan& plan, const effect::ExpandedChain& c
       for (int r : pp.reads)
         if (plan.resources[size_t(r)].format == graph::Format::depth24_stencil8) p.stencil = r;
     }
+    if (masked && !p.bindings.empty() && p.bindings[0].resource >= 0) {
+      const graph::PlanResource& prev = plan.resources[size_t(p.bindings[0].resource)];
+      if (prev.format == out.format && prev.width == out.width && prev.height == out.height &&
+          !p.bindings[0].history)
+        p.copyFrom = p.bindings[0].resource;
+    }
     for (size_t r = 0; r < chain.regions.size(); ++r) {
       const effect::ExpandedChain::Region& region = chain.regions[r];
       if (region.composite == pp.name) {

@@ -134,6 +134,7 @@ class Executor {
     int locInside = -1;
     int region = -1;  // index into regions_: the pass runs inside that region's bounds
     bool composite = false;
+    int copyFrom = -1;  // a composite whose previous value can be copied (same format and size)
     const CachedProgram* program = nullptr;
     effect::ExecMode mode = effect::ExecMode::compute;
     std::vector<Binding> bindings;

@@ -120,13 +120,22 @@ void Executor::runMask(const PreparedPass& p, const FrameInputs& in) {
 }
 
 // The composite's program and bindings are set: the previous value everywhere, then the
-// effect's result inside the region's bounds where the stencil holds the mask's value.
+// effect's result inside the region's bounds where the stencil holds the mask's value. The
+// previous value is a texture copy where formats allow: a full-screen fragment pass is the
+// slow path on GPUs with few raster units (GL-NOTES.md).
 void Executor::drawMasked(const PreparedPass& p, const PixelRect& rect) {
   const GLuint prog = p.program->id;
+  if (p.copyFrom >= 0) {
+    glCopyImageSubData(resourceTexture(p.copyFrom, false), GL_TEXTURE_2D, 0, 0, 0, 0,
+                       resourceTexture(p.output, false), GL_TEXTURE_2D, 0, 0, 0, 0, p.width,
+                       p.height, 1);
+  }
   glBindFramebuffer(GL_FRAMEBUFFER, p.maskFbo);
   glViewport(0, 0, p.width, p.height);
-  if (p.locInside >= 0) glProgramUniform1i(prog, p.locInside, 0);
-  glDrawArrays(GL_TRIANGLES, 0, 3);
+  if (p.copyFrom < 0) {
+    if (p.locInside >= 0) glProgramUniform1i(prog, p.locInside, 0);
+    glDrawArrays(GL_TRIANGLES, 0, 3);
+  }
   if (rect.empty()) return;
   glEnable(GL_SCISSOR_TEST);
   glScissor(rect.x0, rect.y0, rect.width(), rect.height());

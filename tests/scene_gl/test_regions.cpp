@@ -163,3 +163,17 @@ TEST_CASE("scene_gl: an area behind the camera changes nothing") {
     changed += !samePixel(masked->out, masked->color, px);
   CHECK(changed == 0);
 }
+
+TEST_CASE("scene_gl: a composite over an rgba8 value draws it instead of copying it") {
+  // tonemap writes rgba8 and the composite rgba16f, so no texture copy can carry the value.
+  auto masked = render("mask_after_tonemap",
+                       R"({"effect": "tonemap"}, {"effect": "negative", "mask": "window"})");
+  // negative at amount 0 is an exact copy, so `before` quantises tonemap's result to rgba8 too.
+  auto before = render("tonemap_only",
+                       R"({"effect": "tonemap"}, {"effect": "negative", "params": {"amount": 0}})");
+  auto full = render("tonemap_negative", R"({"effect": "tonemap"}, {"effect": "negative"})");
+  const Counts c = compare(*masked, before->out, full->out, visibleMask(*masked, "window", -5.5f));
+  CHECK(c.expected > 3800);
+  CHECK(c.mismatched <= kEdgeTolerance);
+  CHECK(c.wrongInside == 0);
+}

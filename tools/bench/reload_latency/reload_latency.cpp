@@ -3,10 +3,15 @@
 // Cases: a single-pass GLSL edit (negative.glsl) and an effect JSON edit (negative's default
 // amount), on copies of effects/ in a temp folder, the default chain's effects + negative on a
 // noise input (--light: negative alone, so the frame itself costs little). Prints each case's
-// median, min and max over --runs saves, and the reload part (update()'s time).
+// median, min and max over --runs saves, the medians of its parts (wait: save -> the update()
+// that sees it; reload: that update(); frame: the first frame with the change), and how many
+// reloads only refreshed uniforms (an edit of a default value needs no prepare).
 // --cycles N then runs N more reloads (GLSL + JSON edits, a broken one every 10th) with a
 // frame each and checks the GL object counts equal those after the first.
-//   reload_latency [--size WxH] [--runs N] [--debounce MS] [--polling] [--light] [--cycles N]
+// --full-prepare re-prepares on every reload (as before uniform-only reloads), for comparison;
+// --settle MS sets the watcher's settle time after a completed write (default 5).
+//   reload_latency [--size WxH] [--runs N] [--debounce MS] [--settle MS] [--polling] [--light]
+//                  [--full-prepare] [--cycles N]
 #include <glad/gl.h>
 
 #include <algorithm>
@@ -47,10 +52,17 @@ Stats stats(std::vector<double> v) {
   return {v[v.size() / 2], v.front(), v.back()};
 }
 
+// One save's latency, in parts: waiting (save -> the update() that sees it: the rest of the
+// frame in flight plus the debounce), reload (that update()), frame (the first frame with it).
+struct Sample {
+  double total = 0, wait = 0, reload = 0, frame = 0;
+  bool uniformsOnly = false;
+};
+
 // One save at a random point of a frame (as an editor's save lands in a running viewer), then
-// frames until one rendered with it. Returns {total ms, reload ms}.
-std::pair<double, double> measure(fx::gl::HotReloader& hr, const fs::path& file,
-                                  const std::string& text, double frameMs, std::mt19937& rng) {
+// frames until one rendered with it.
+Sample measure(fx::gl::HotReloader& hr, const fs::path& file, const std::string& text,
+               double frameMs, std::mt19937& rng) {
   const auto delay = std::chrono::microseconds(
       int64_t(std::uniform_real_distribution<double>(0.0, frameMs * 1000.0)(rng)));
   Clock::time_point saved;
@@ -62,16 +74,35 @@ std::pair<double, double> measure(fx::gl::HotReloader& hr, const fs::path& file,
   for (;;) {
     const Clock::time_point before = Clock::now();
     fx::gl::HotReloadResult r = hr.update();
-    const double reloadMs = ms(Clock::now() - before);
+    const Clock::time_point reloaded = Clock::now();
     hr.renderer().renderFrame(0.0, 1.0 / 60.0);
     glFinish();
     if (r.reloaded) {  // only the writer changes files, so it has saved by now
       writer.join();
       if (!r.ok) std::fprintf(stderr, "%s\n", fx::formatErrors(hr.errors()).c_str());
-      return {ms(Clock::now() - saved), reloadMs};
+      const Clock::time_point end = Clock::now();
+      return {ms(end - saved), ms(before - saved), ms(reloaded - before), ms(end - reloaded),
+              r.uniformsOnly};
     }
   }
 }
+
+// The chain-file target, optionally without uniform-only reloads (--full-prepare).
+class FullPrepareTarget : public fx::gl::ChainFileTarget {
+ public:
+  FullPrepareTarget(fx::gl::ChainRenderer& renderer, std::string chain,
+                    fx::gl::RenderSettings settings, bool always)
+      : ChainFileTarget(renderer, std::move(chain), std::move(settings)), always_(always) {}
+  [[nodiscard]] fx::Status reload(const fx::gl::ReloadRequest& request,
+                                  bool* uniformsOnly) override {
+    fx::gl::ReloadRequest r = request;
+    r.texturesChanged = r.texturesChanged || always_;  // only a prepare may follow
+    return ChainFileTarget::reload(r, uniformsOnly);
+  }
+
+ private:
+  bool always_;
+};
 
 double frameTime(fx::gl::ChainRenderer& renderer) {
   const Clock::time_point t0 = Clock::now();
@@ -83,8 +114,8 @@ double frameTime(fx::gl::ChainRenderer& renderer) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  int width = 640, height = 360, runs = 15, debounce = 40, cycles = 0;
-  bool polling = false, light = false;
+  int width = 640, height = 360, runs = 15, debounce = 40, settle = 5, cycles = 0;
+  bool polling = false, light = false, fullPrepare = false;
   for (int k = 1; k < argc; ++k) {
     if (!std::strcmp(argv[k], "--size") && k + 1 < argc) {
       std::sscanf(argv[++k], "%dx%d", &width, &height);
@@ -92,6 +123,10 @@ int main(int argc, char** argv) {
       runs = std::atoi(argv[++k]);
     } else if (!std::strcmp(argv[k], "--debounce") && k + 1 < argc) {
       debounce = std::atoi(argv[++k]);
+    } else if (!std::strcmp(argv[k], "--settle") && k + 1 < argc) {
+      settle = std::atoi(argv[++k]);
+    } else if (!std::strcmp(argv[k], "--full-prepare")) {
+      fullPrepare = true;
     } else if (!std::strcmp(argv[k], "--polling")) {
       polling = true;
     } else if (!std::strcmp(argv[k], "--cycles") && k + 1 < argc) {
@@ -100,8 +135,8 @@ int main(int argc, char** argv) {
       light = true;
     } else {
       std::fprintf(stderr,
-                   "usage: reload_latency [--size WxH] [--runs N] [--debounce MS] "
-                   "[--polling] [--light] [--cycles N]\n");
+                   "usage: reload_latency [--size WxH] [--runs N] [--debounce MS] [--settle MS] "
+                   "[--polling] [--light] [--full-prepare] [--cycles N]\n");
       return 2;
     }
   }
@@ -136,9 +171,9 @@ int main(int argc, char** argv) {
   settings.searchPath = {(dir / "effects").string()};
   settings.timers = false;
   fx::gl::ChainRenderer renderer;
-  fx::gl::HotReloader hr(
-      renderer, (dir / "chain.json").string(), settings,
-      {polling ? fx::WatchBackend::polling : fx::WatchBackend::automatic, debounce});
+  FullPrepareTarget target(renderer, (dir / "chain.json").string(), settings, fullPrepare);
+  fx::gl::HotReloader hr(target, {polling ? fx::WatchBackend::polling : fx::WatchBackend::automatic,
+                                  debounce, settle});
   if (fx::Status st = hr.load(); !st) {
     std::fprintf(stderr, "%s\n", fx::formatErrors(st.errors()).c_str());
     return 1;
@@ -149,19 +184,16 @@ int main(int argc, char** argv) {
   const fs::path glsl = dir / "effects/negative/negative.glsl";
   const fs::path json = dir / "effects/negative/effect.json";
   const std::string glslText = readText(glsl), jsonText = readText(json);
-  std::vector<double> glslTotal, glslReload, jsonTotal, jsonReload;
+  std::vector<Sample> glslRuns, jsonRuns;
   for (int k = 0; k < runs; ++k) {
     // Each save differs from every earlier one, so the program cache cannot answer it.
     std::string g = glslText;
     g.replace(g.find("amount"), 6, "amount * " + std::to_string(0.5 + 0.01 * k));
-    auto [gt, gr] = measure(hr, glsl, g, frameMs, rng);
-    glslTotal.push_back(gt);
-    glslReload.push_back(gr);
+    glslRuns.push_back(measure(hr, glsl, g, frameMs, rng));
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
     std::string j = jsonText;
     j.replace(j.find("\"default\": 1.0"), 14, "\"default\": " + std::to_string(0.5 + 0.01 * k));
-    auto [jt, jr] = measure(hr, json, j, frameMs, rng);
-    jsonTotal.push_back(jt);
-    jsonReload.push_back(jr);
+    jsonRuns.push_back(measure(hr, json, j, frameMs, rng));
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
   }
   fx::gl::ExecutorStats first, last;
@@ -179,18 +211,28 @@ int main(int argc, char** argv) {
   std::error_code ec;
   fs::remove_all(dir, ec);
 
-  std::printf("renderer: %s; %s chain; %dx%d; %d runs; debounce %d ms; %s\n",
+  std::printf("renderer: %s; %s chain; %dx%d; %d runs; debounce %d ms, settle %d ms; %s%s\n",
               ctx.value()->info().renderer.c_str(), light ? "negative-only" : "default+negative",
-              width, height, runs, debounce, hr.watcher().usingInotify() ? "inotify" : "polling");
+              width, height, runs, debounce, settle,
+              hr.watcher().usingInotify() ? "inotify" : "polling",
+              fullPrepare ? "; full prepare on every reload" : "");
   std::printf("frame without reload: %.1f ms\n", frameMs);
-  auto row = [](const char* name, const std::vector<double>& total,
-                const std::vector<double>& reload) {
-    const Stats t = stats(total), r = stats(reload);
-    std::printf("%-22s save->frame median %.1f ms (min %.1f, max %.1f); reload median %.1f ms\n",
-                name, t.median, t.min, t.max, r.median);
+  auto row = [](const char* name, const std::vector<Sample>& samples) {
+    std::vector<double> total, wait, reload, frame;
+    int uniformsOnly = 0;
+    for (const Sample& r : samples) {
+      total.push_back(r.total), wait.push_back(r.wait), reload.push_back(r.reload);
+      frame.push_back(r.frame), uniformsOnly += r.uniformsOnly ? 1 : 0;
+    }
+    const Stats t = stats(total);
+    std::printf(
+        "%-22s save->frame median %.1f ms (min %.1f, max %.1f); medians: wait %.1f, reload "
+        "%.1f, frame %.1f ms; uniforms only %d/%zu\n",
+        name, t.median, t.min, t.max, stats(wait).median, stats(reload).median, stats(frame).median,
+        uniformsOnly, samples.size());
   };
-  row("single-pass GLSL edit", glslTotal, glslReload);
-  row("effect JSON edit", jsonTotal, jsonReload);
+  row("single-pass GLSL edit", glslRuns);
+  row("effect JSON edit", jsonRuns);
   if (cycles > 1) {
     const bool flat = first.textures == last.textures && first.programs == last.programs &&
                       first.framebuffers == last.framebuffers && first.samplers == last.samplers;

@@ -1,11 +1,12 @@
-# The viewer. Logic that needs no window (chain edits, parameter widgets, timing, arguments) is
-# its own library so tests/viewer runs it without a display; the rest draws with ImGui.
+# The viewer. Logic that needs no window (chain edits, parameter widgets, timing, arguments, the
+# reload target on a headless context) is its own library so tests/viewer runs it without a
+# display; the rest draws with ImGui.
 set(FX_VIEWER_LOGIC chain_model.cpp orbit_camera.cpp param_widgets.cpp timing_history.cpp
-                    viewer_args.cpp)
+                    viewer_args.cpp viewer_apply.cpp)
 list(TRANSFORM FX_VIEWER_LOGIC PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/)
 add_library(fx_viewer_logic STATIC ${FX_VIEWER_LOGIC})
 target_include_directories(fx_viewer_logic PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(fx_viewer_logic PUBLIC fx_effect fx_scene PRIVATE fx_warnings)
+target_link_libraries(fx_viewer_logic PUBLIC fx_effect fx_scene fx_gl_scene PRIVATE fx_warnings)
 
 file(GLOB FX_VIEWER_SRCS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 list(REMOVE_ITEM FX_VIEWER_SRCS ${FX_VIEWER_LOGIC})

@@ -11,9 +11,23 @@ fi
 out=${OUT:-out}
 mkdir -p "$out"
 fx=build-gpu/tools/fxgraph
+# tinygltf and stb are shared libraries in Debian; the device lacks them (build-gpu/lib).
+export LD_LIBRARY_PATH=$PWD/build-gpu/lib${LD_LIBRARY_PATH:+:$LD_LIBRARY_PATH}
 nvidia-smi --query-gpu=name,driver_version,clocks.sm,clocks.mem --format=csv || true
 date -u
 frames=${FRAMES:-100}
+# Masks and areas on the default scene (docs/masks.md) against the same effects full screen.
+for c in openings bench/openings_fullscreen; do
+  for size in 1920x1080 3840x2160; do
+    $fx bench assets/chains/$c.json --scene assets/scenes/default.gltf --size $size \
+      --frames "$frames" --json > "$out/$(basename $c)_$size.json" && echo "$c $size ok"
+  done
+done
+if [ "${ONLY:-}" = openings ]; then
+  $fx bench assets/chains/openings.json --scene assets/scenes/default.gltf --size 3840x2160 \
+    --frames "$frames"
+  exit 0
+fi
 for size in 1920x1080 3840x2160; do
   $fx bench assets/chains/default.json --size $size --frames "$frames" --baselines \
     --json > "$out/default_$size.json" && echo "default $size ok"

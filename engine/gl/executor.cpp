@@ -191,11 +191,23 @@ Status Executor::prepare(const graph::Plan& plan, const effect::ExpandedChain& c
       for (int r : pp.reads)
         if (plan.resources[size_t(r)].format == graph::Format::depth24_stencil8) p.stencil = r;
     }
-    if (masked && !p.bindings.empty() && p.bindings[0].resource >= 0) {
-      const graph::PlanResource& prev = plan.resources[size_t(p.bindings[0].resource)];
-      if (prev.format == out.format && prev.width == out.width && prev.height == out.height &&
-          !p.bindings[0].history)
-        p.copyFrom = p.bindings[0].resource;
+    if (masked) {
+      auto copy = programs_.get(effect::wrapShader(*prog, effect::ExecMode::compute), true,
+                                prog->pass + " (copy)", &rawLog);
+      if (!copy) {
+        errors.insert(errors.end(), copy.errors().begin(), copy.errors().end());
+        continue;
+      }
+      p.copyProgram = copy.value();
+      const CachedProgram& cc = *p.copyProgram;
+      const char* names[5] = {"fx_resolution", "fx_texel", "fx_origin", "fx_extent",
+                              effect::kMaskedInside};
+      for (int i = 0; i < 5; ++i) p.copyLocs[i] = cc.location(names[i]);
+      for (size_t b = 0; b < prog->samplers.size() && b < 2; ++b) {
+        p.copySizeLocs[b] = cc.location(prog->samplers[b].sampler + "_size");
+        if (int loc = cc.location(prog->samplers[b].sampler); loc >= 0)
+          glProgramUniform1i(cc.id, loc, p.bindings[b].unit);
+      }
     }
     for (size_t r = 0; r < chain.regions.size(); ++r) {
       const effect::ExpandedChain::Region& region = chain.regions[r];

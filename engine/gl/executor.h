@@ -105,6 +105,9 @@ class Executor {
   // The viewport rectangle of every masked or area entry in the last frame, in
   // ExpandedChain::regions order (engine/effect/region_bounds.h).
   [[nodiscard]] const std::vector<PixelRect>& regionRects() const { return regionRects_; }
+  // Where pass k of passes() wrote in the last frame: its output's pixels, or part of them for
+  // the effect passes of a masked or area entry. `composite`: it is that entry's composite.
+  [[nodiscard]] PixelRect passBounds(int k, bool* composite = nullptr) const;
   [[nodiscard]] int frame() const { return frame_; }
 
  private:
@@ -134,7 +137,11 @@ class Executor {
     int locInside = -1;
     int region = -1;  // index into regions_: the pass runs inside that region's bounds
     bool composite = false;
-    int copyFrom = -1;  // a composite whose previous value can be copied (same format and size)
+    // A composite's compute twin: copies the previous value over the whole output (fast), so
+    // only the stencil-tested draw of the result, inside the bounds, is a fragment pass.
+    const CachedProgram* copyProgram = nullptr;
+    int copyLocs[6] = {-1, -1, -1, -1, -1, -1};  // resolution, texel, origin, extent, inside, -
+    int copySizeLocs[2] = {-1, -1};              // NAME_size of the previous value and result
     const CachedProgram* program = nullptr;
     effect::ExecMode mode = effect::ExecMode::compute;
     std::vector<Binding> bindings;

@@ -105,6 +105,12 @@ PixelRect Executor::passRect(const PreparedPass& p) const {
                           p.composite, plan_.width, plan_.height, p.width, p.height);
 }
 
+PixelRect Executor::passBounds(int k, bool* composite) const {
+  const PreparedPass& p = prepared_[size_t(k)];
+  if (composite) *composite = p.composite;
+  return passRect(p);
+}
+
 void Executor::runMask(const PreparedPass& p, const FrameInputs& in) {
   const effect::SceneMaskTriangles scene = [this, &in](const std::string& mask,
                                                        std::vector<float>* xyz) {
@@ -119,24 +125,35 @@ void Executor::runMask(const PreparedPass& p, const FrameInputs& in) {
   glBindVertexArray(vao_);
 }
 
-// The composite's program and bindings are set: the previous value everywhere, then the
-// effect's result inside the region's bounds where the stencil holds the mask's value. The
-// previous value is a texture copy where formats allow: a full-screen fragment pass is the
-// slow path on GPUs with few raster units (GL-NOTES.md).
+// The composite's program and bindings are set. Its compute twin copies the previous value
+// everywhere; then the fragment program draws the effect's result inside the region's bounds
+// where the stencil holds the mask's value. A full-screen fragment pass is the slow path on
+// GPUs with few raster units (GL-NOTES.md): this keeps the raster work to the bounds.
 void Executor::drawMasked(const PreparedPass& p, const PixelRect& rect) {
   const GLuint prog = p.program->id;
-  if (p.copyFrom >= 0) {
-    glCopyImageSubData(resourceTexture(p.copyFrom, false), GL_TEXTURE_2D, 0, 0, 0, 0,
-                       resourceTexture(p.output, false), GL_TEXTURE_2D, 0, 0, 0, 0, p.width,
-                       p.height, 1);
+  const GLuint copy = p.copyProgram->id;
+  glUseProgram(copy);
+  glProgramUniform2f(copy, p.copyLocs[0], float(p.width), float(p.height));
+  glProgramUniform2f(copy, p.copyLocs[1], 1.0f / float(p.width), 1.0f / float(p.height));
+  glProgramUniform2i(copy, p.copyLocs[2], 0, 0);
+  glProgramUniform2i(copy, p.copyLocs[3], p.width, p.height);
+  glProgramUniform1i(copy, p.copyLocs[4], 0);
+  for (size_t b = 0; b < 2 && b < p.bindings.size(); ++b) {
+    if (p.copySizeLocs[b] < 0 || p.bindings[b].resource < 0) continue;
+    const graph::PlanResource& r = plan_.resources[size_t(p.bindings[b].resource)];
+    glProgramUniform4f(copy, p.copySizeLocs[b], float(r.width), float(r.height),
+                       1.0f / float(r.width), 1.0f / float(r.height));
   }
+  glBindImageTexture(0, resourceTexture(p.output, false), 0, GL_FALSE, 0, GL_WRITE_ONLY,
+                     p.imageFormat);
+  glDispatchCompute(GLuint((p.width + effect::kGroupX - 1) / effect::kGroupX),
+                    GLuint((p.height + effect::kGroupY - 1) / effect::kGroupY), 1);
+  glMemoryBarrier(GL_FRAMEBUFFER_BARRIER_BIT | GL_TEXTURE_FETCH_BARRIER_BIT |
+                  GL_SHADER_IMAGE_ACCESS_BARRIER_BIT | GL_TEXTURE_UPDATE_BARRIER_BIT);
+  glUseProgram(prog);
+  if (rect.empty()) return;
   glBindFramebuffer(GL_FRAMEBUFFER, p.maskFbo);
   glViewport(0, 0, p.width, p.height);
-  if (p.copyFrom < 0) {
-    if (p.locInside >= 0) glProgramUniform1i(prog, p.locInside, 0);
-    glDrawArrays(GL_TRIANGLES, 0, 3);
-  }
-  if (rect.empty()) return;
   glEnable(GL_SCISSOR_TEST);
   glScissor(rect.x0, rect.y0, rect.width(), rect.height());
   if (p.stencilValue > 0) {

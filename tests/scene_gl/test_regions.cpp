@@ -164,8 +164,8 @@ TEST_CASE("scene_gl: an area behind the camera changes nothing") {
   CHECK(changed == 0);
 }
 
-TEST_CASE("scene_gl: a composite over an rgba8 value draws it instead of copying it") {
-  // tonemap writes rgba8 and the composite rgba16f, so no texture copy can carry the value.
+TEST_CASE("scene_gl: a composite converts an rgba8 previous value exactly") {
+  // tonemap writes rgba8 and the composite rgba16f: its compute copy converts every value.
   auto masked = render("mask_after_tonemap",
                        R"({"effect": "tonemap"}, {"effect": "negative", "mask": "window"})");
   // negative at amount 0 is an exact copy, so `before` quantises tonemap's result to rgba8 too.

@@ -1,22 +1,28 @@
 // fxgraph bench CHAIN [--size WxH] [--frames N] [--json] [--mode ...] [--baselines]
+//               [--scene FILE [--camera N]]
 //
 // Median GPU time per pass over N frames (GL_TIME_ELAPSED; wall time around glFinish per pass
 // where the driver's timers read 0, as llvmpipe's do for compute), bytes read and written per
 // pass, effective GB/s, and the same figures for a plain compute copy of the input measured in
 // the same run: the card's practical bandwidth. The input is noise unless --input is given,
-// since smooth images compress in hardware and inflate bandwidth (GL-NOTES.md).
+// since smooth images compress in hardware and inflate bandwidth (GL-NOTES.md). With --scene
+// the chain runs on that glTF scene instead (masked and area entries need one), scene pass
+// included; the copy baseline still copies noise.
 #include <glad/gl.h>
 
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <functional>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <random>
 
 #include "engine/effect/chain_expand.h"
 #include "engine/gl/chain_renderer.h"
 #include "engine/gl/context.h"
+#include "engine/gl/scene/scene_chain_renderer.h"
 #include "tools/fxgraph/command.h"
 #include "tools/fxgraph/gpu_args.h"
 
@@ -26,6 +32,7 @@ namespace {
 struct BenchArgs {
   std::string chain;
   GpuArgs gpu;
+  SceneArgs scene;
   int frames = 50;
   bool json = false;
   bool baselines = false;
@@ -36,6 +43,7 @@ struct PassTiming {
   int width = 0, height = 0;
   double ms = 0;
   uint64_t bytes = 0;
+  std::optional<PixelRect> bounds;  // a bounded pass: the rectangle it ran on
 };
 
 struct RunTiming {
@@ -62,20 +70,18 @@ Image noise(int w, int h) {
   return img;
 }
 
-// Runs warm-up frames, then `frames` timed ones, and reads every pass's median.
-Result<RunTiming> measure(const std::string& chainPath, gl::RenderSettings settings, int frames,
-                          const std::string& label) {
-  gl::ChainRenderer renderer;
-  if (Status st = renderer.load(chainPath, settings); !st) return st.errors();
-  gl::Executor& ex = renderer.executor();
-  for (int f = 0; f < 5; ++f) renderer.renderFrame(f / 60.0, 1 / 60.0);
+// Runs warm-up frames, then `frames` timed ones, and reads every pass's median. `frame(t)`
+// renders one frame at time t through `ex`.
+RunTiming measure(gl::Executor& ex, const std::function<void(double)>& frame, int frames,
+                  const std::string& label) {
+  for (int f = 0; f < 5; ++f) frame(f / 60.0);
   glFinish();
   ex.timers().reset(int(ex.passes().size()));
   ex.setWallTiming(false);
   std::vector<double> frameMs;
   for (int f = 0; f < frames; ++f) {
     const auto t0 = std::chrono::steady_clock::now();
-    renderer.renderFrame(f / 60.0, 1 / 60.0);
+    frame(f / 60.0);
     glFinish();
     frameMs.push_back(
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
@@ -91,7 +97,7 @@ Result<RunTiming> measure(const std::string& chainPath, gl::RenderSettings setti
   const bool zeros = gpuSum < 0.1 * run.frameMs;
   if (zeros) {
     ex.setWallTiming(true);
-    for (int f = 0; f < frames; ++f) renderer.renderFrame(f / 60.0, 1 / 60.0);
+    for (int f = 0; f < frames; ++f) frame(f / 60.0);
   }
   for (size_t k = 0; k < ex.passes().size(); ++k) {
     const gl::PassInfo& p = ex.passes()[k];
@@ -101,6 +107,14 @@ Result<RunTiming> measure(const std::string& chainPath, gl::RenderSettings setti
     t.width = p.width;
     t.height = p.height;
     t.bytes = p.bytesRead + p.bytesWritten;
+    // A bounded effect pass of a masked or area entry touches only its rectangle (its composite
+    // copies the whole previous value, so it keeps the full count).
+    bool composite = false;
+    const PixelRect b = ex.passBounds(int(k), &composite);
+    if (!composite && p.width > 0 && p.height > 0 && b != fullRect(p.width, p.height)) {
+      t.bounds = b;
+      t.bytes = uint64_t(double(t.bytes) * b.width() * b.height() / (double(p.width) * p.height));
+    }
     t.ms = median(zeros ? ex.wallSamplesMs(int(k)) : ex.timers().samplesMs(int(k)));
     run.totalMs += t.ms;
     run.passes.push_back(t);
@@ -117,9 +131,13 @@ void printRun(const RunTiming& run, double copyGbps) {
               "bytes", "GB/s", "%copy");
   for (const PassTiming& p : run.passes) {
     const double g = gbps(p.bytes, p.ms);
-    std::printf("  %-28s %-8s %5dx%-5d %10.4f %12llu %9.1f %6.1f%%\n", p.name.c_str(),
+    std::printf("  %-28s %-8s %5dx%-5d %10.4f %12llu %9.1f %6.1f%%%s\n", p.name.c_str(),
                 p.mode.c_str(), p.width, p.height, p.ms, (unsigned long long)p.bytes, g,
-                copyGbps > 0 ? 100.0 * g / copyGbps : 0.0);
+                copyGbps > 0 ? 100.0 * g / copyGbps : 0.0,
+                p.bounds ? ("  bounds " + std::to_string(p.bounds->width()) + "x" +
+                            std::to_string(p.bounds->height()))
+                               .c_str()
+                         : "");
   }
   std::printf("  total %.4f ms (sum of pass medians); frame %.4f ms (median wall, with glFinish)\n",
               run.totalMs, run.frameMs);
@@ -127,13 +145,17 @@ void printRun(const RunTiming& run, double copyGbps) {
 
 nlohmann::json runJson(const RunTiming& run) {
   nlohmann::json j = {{"label", run.label}, {"total_ms", run.totalMs}, {"frame_ms", run.frameMs}};
-  for (const PassTiming& p : run.passes)
-    j["passes"].push_back({{"name", p.name},
-                           {"mode", p.mode},
-                           {"size", {p.width, p.height}},
-                           {"median_ms", p.ms},
-                           {"bytes", p.bytes},
-                           {"gbps", gbps(p.bytes, p.ms)}});
+  for (const PassTiming& p : run.passes) {
+    nlohmann::json pj = {{"name", p.name},
+                         {"mode", p.mode},
+                         {"size", {p.width, p.height}},
+                         {"median_ms", p.ms},
+                         {"bytes", p.bytes},
+                         {"gbps", gbps(p.bytes, p.ms)}};
+    if (p.bounds)
+      pj["bounds"] = {p.bounds->x0, p.bounds->y0, p.bounds->width(), p.bounds->height()};
+    j["passes"].push_back(pj);
+  }
   return j;
 }
 
@@ -149,9 +171,21 @@ int run(const BenchArgs& args) {
   }
   std::vector<RunTiming> runs;
   auto add = [&](const std::string& chain, gl::RenderSettings s, const std::string& label) {
-    auto r = measure(chain, std::move(s), args.frames, label);
-    if (!r) return reportErrors(r.errors());
-    runs.push_back(std::move(r.value()));
+    if (!args.scene.scene.empty() && !s.copyOnly) {
+      gl::SceneRenderSettings ss = args.scene.settings(args.gpu);
+      ss.render.mode = s.mode;
+      ss.render.timers = true;
+      gl::SceneChainRenderer r;
+      if (Status st = r.load(chain, ss); !st) return reportErrors(st.errors());
+      runs.push_back(measure(
+          r.executor(), [&](double t) { r.renderFrame(args.scene.time + t, 1 / 60.0); },
+          args.frames, label + " on " + args.scene.scene));
+      return int(kOk);
+    }
+    gl::ChainRenderer r;
+    if (Status st = r.load(chain, s); !st) return reportErrors(st.errors());
+    runs.push_back(measure(
+        r.executor(), [&](double t) { r.renderFrame(t, 1 / 60.0); }, args.frames, label));
     return int(kOk);
   };
   if (int rc = add(args.chain, settings, "chain " + args.chain + " (mode " + args.gpu.mode + ")"))
@@ -197,6 +231,11 @@ Command registerBench(CLI::App& root) {
   CLI::App* app = root.add_subcommand("bench", "GPU time, bytes and GB/s per pass of a chain");
   app->add_option("CHAIN", args->chain, "Chain file")->required();
   addGpuOptions(*app, args->gpu);
+  addSceneOptions(*app, args->scene);
+  // Unlike render, bench keeps its noise input unless a scene is named.
+  app->get_option("--scene")->description(
+      "glTF scene rendered as the scene buffers (needed by masked and area entries); default: "
+      "none, the input is noise or --input");
   app->add_option("--frames", args->frames, "Timed frames (after 5 warm-up frames)")
       ->check(CLI::Range(1, 100000));
   app->add_flag("--json", args->json, "Print JSON instead of tables");

@@ -49,20 +49,27 @@ bool sameProgram(const PassProgram& a, const PassProgram& b) {
                     sameUniformSlot);
 }
 
-// A region's bounds depend on its mask and on footprints that parameters may scale; they are not
-// compared here, so a chain with masked or area passes is never "the same".
-bool hasRegions(const graph::Graph& g) {
-  return std::any_of(g.passes.begin(), g.passes.end(), [](const graph::PassDesc& p) {
-    return p.kind == graph::PassKind::mask || p.kind == graph::PassKind::masked;
-  });
+// Footprints and areas are values (the executor's updateUniforms takes them, and chain masks'
+// geometry); which passes a region bounds and which stencil value it tests are structure.
+bool sameRegion(const ExpandedChain::Region& a, const ExpandedChain::Region& b) {
+  return a.instance == b.instance && a.mask == b.mask && a.area.has_value() == b.area.has_value() &&
+         a.stencil == b.stencil && a.passes == b.passes && a.composite == b.composite;
+}
+
+bool sameMaskNames(const std::vector<ChainMask>& a, const std::vector<ChainMask>& b) {
+  return std::equal(a.begin(), a.end(), b.begin(), b.end(),
+                    [](const ChainMask& x, const ChainMask& y) { return x.name == y.name; });
 }
 
 }  // namespace
 
 bool sameStructure(const ExpandedChain& a, const ExpandedChain& b) {
-  if (hasRegions(a.graph) || hasRegions(b.graph)) return false;
-  return a.textures == b.textures && a.files == b.files && a.inputImage == b.inputImage &&
-         a.scenePath == b.scenePath && sameGraph(a.graph, b.graph) &&
+  return std::equal(a.regions.begin(), a.regions.end(), b.regions.begin(), b.regions.end(),
+                    sameRegion) &&
+         a.maskPass == b.maskPass && a.stencilMasks == b.stencilMasks &&
+         sameMaskNames(a.chainMasks, b.chainMasks) && a.textures == b.textures &&
+         a.files == b.files && a.inputImage == b.inputImage && a.scenePath == b.scenePath &&
+         sameGraph(a.graph, b.graph) &&
          std::equal(a.programs.begin(), a.programs.end(), b.programs.begin(), b.programs.end(),
                     sameProgram);
 }

@@ -283,6 +283,10 @@ Status Executor::prepare(const graph::Plan& plan, const effect::ExpandedChain& c
 }
 
 void Executor::updateUniforms(const effect::ExpandedChain& chain) {
+  // Same structure (effect::sameStructure): the regions' footprints and areas and the chain
+  // masks' triangles are values too.
+  if (chain.regions.size() == regions_.size()) regions_ = chain.regions;
+  if (chain.chainMasks.size() == chainMasks_.size()) chainMasks_ = chain.chainMasks;
   for (PreparedPass& p : prepared_) {
     const effect::PassProgram* prog = chain.findProgram(plan_.passes[size_t(p.planPass)].name);
     if (!prog || prog->uniforms.size() != p.uniforms.size()) continue;

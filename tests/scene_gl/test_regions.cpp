@@ -1,5 +1,6 @@
 // Several masks in one stencil, the screen bounds that confine masked passes, chain-declared
 // masks and area entries, on the default scene at 640x360 (mask_test_util.h).
+#include "engine/effect/program_structure.h"
 #include "engine/effect/region_bounds.h"
 #include "tests/scene_gl/mask_test_util.h"
 
@@ -176,4 +177,26 @@ TEST_CASE("scene_gl: a composite converts an rgba8 previous value exactly") {
   CHECK(c.expected > 3800);
   CHECK(c.mismatched <= kEdgeTolerance);
   CHECK(c.wrongInside == 0);
+}
+
+TEST_CASE("scene_gl: moving an area is a uniform update: the next frame uses the new box") {
+  auto run = render("area_move_a",
+                    R"({"effect": "negative", "area": {"center": [0, 1.5, -8], "size": 1}})");
+  const fx::PixelRect before = run->r.executor().regionRects().at(0);
+  const std::string moved = fx::test::writeScratch(
+      "area_move_a.json",  // the same file, edited
+      R"({"output_format": "rgba16f", "effects": [{"effect": "negative", "area": {"center": [1, 1.5, -8], "size": 2}}]})");
+  fx::gl::RenderSettings settings;
+  settings.scene = run->r.sceneRenderer();
+  auto chain = fx::gl::ChainRenderer::expand(moved, settings);
+  REQUIRE(chain.ok());
+  REQUIRE(fx::effect::sameStructure(run->r.chain().chain(), chain.value()));
+  const uint64_t compiles = run->r.executor().stats().programCompiles;
+  run->r.chain().updateUniforms(std::move(chain.value()));
+  run->r.renderFrame(0.0, 1.0 / 60.0);
+  const fx::PixelRect after = run->r.executor().regionRects().at(0);
+  CHECK(run->r.executor().stats().programCompiles == compiles);
+  CHECK(after != before);
+  CHECK(after.width() > before.width());
+  CHECK(after.x0 > before.x0);
 }

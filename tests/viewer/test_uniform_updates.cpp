@@ -1,6 +1,6 @@
 // When a parameter edit may skip the prepare: effect::sameStructure on real expansions of the
 // effect library. Value changes keep the structure (the viewer then only refreshes uniforms);
-// repeat counts, textures and masks change it (a new prepare).
+// repeat counts, textures and which mask or area an entry uses change it (a new prepare).
 #include <doctest/doctest.h>
 
 #include <string>
@@ -71,8 +71,23 @@ TEST_CASE("uniform updates: value edits keep the structure, structural edits do 
   }
 }
 
-TEST_CASE("uniform updates: a chain with a masked entry always re-prepares") {
-  const std::string masked = R"({"effect": "negative", "mask": "window"})";
-  const auto a = expand(masked, true);
-  CHECK_FALSE(fx::effect::sameStructure(a, expand(masked, true)));
+TEST_CASE("uniform updates: masked and area entries keep their structure across value edits") {
+  auto blur = [](double sigma, const std::string& where) {
+    return R"({"effect": "gaussian_blur", "params": {"sigma": )" + std::to_string(sigma) + "}" +
+           (where.empty() ? "" : ", " + where) + "}";
+  };
+  const std::string window = R"("mask": "window")";
+  const auto a = expand(blur(2, window), true);
+  CHECK(fx::effect::sameStructure(a, expand(blur(2, window), true)));
+  // A new sigma scales the footprint: a value the executor takes without a prepare.
+  const auto wider = expand(blur(5, window), true);
+  CHECK(fx::effect::sameStructure(a, wider));
+  CHECK(wider.regions.at(0).footprint == 15);
+  // So is an area's box; a mask instead of an area is not.
+  const auto area = expand(blur(2, R"("area": {"center": [0, 1, -3], "size": 1})"), true);
+  const auto moved = expand(blur(2, R"("area": {"center": [1, 1, -3], "size": 2})"), true);
+  CHECK(fx::effect::sameStructure(area, moved));
+  CHECK(moved.regions.at(0).area->center[0] == 1);
+  CHECK_FALSE(fx::effect::sameStructure(a, area));
+  CHECK_FALSE(fx::effect::sameStructure(a, expand(blur(2, ""), true)));
 }

@@ -1,5 +1,6 @@
 // The compiled plan: passes in order (culled greyed) with inputs, outputs and physical
-// textures; the physical textures; memory; scene buffers. Click a resource to view it.
+// textures, and the live bounds of masked and area passes; the physical textures; memory;
+// scene buffers. Click a resource to view it.
 #include <imgui.h>
 
 #include <string>
@@ -16,6 +17,21 @@ void resourceButton(ViewerState& s, const graph::Plan& plan, int r) {
     label += " [#" + std::to_string(plan.physical[size_t(res.physical)].id) + "]";
   ImGui::SameLine();
   if (ImGui::SmallButton(label.c_str())) s.inspect = res.name;
+}
+
+// The live rectangle a masked or area pass wrote in the last frame; "" for a whole-output pass.
+std::string liveBounds(ViewerState& s, const graph::PlanPass& pass) {
+  gl::Executor& ex = s.renderer.executor();
+  for (size_t k = 0; k < ex.passes().size(); ++k) {
+    const gl::PassInfo& info = ex.passes()[k];
+    if (info.name != pass.name) continue;
+    const PixelRect b = ex.passBounds(int(k));
+    if (b == fullRect(info.width, info.height)) return "";
+    return b.empty() ? "  bounds: empty"
+                     : "  bounds " + std::to_string(b.width()) + "x" + std::to_string(b.height()) +
+                           " at " + std::to_string(b.x0) + "," + std::to_string(b.y0);
+  }
+  return "";
 }
 
 std::string megabytes(uint64_t bytes) {
@@ -45,8 +61,8 @@ void drawPlanPanel(ViewerState& s) {
       const graph::PlanPass& p = plan.passes[i];
       ImGui::PushID(int(i));
       if (p.culled) ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(0.45f, 0.45f, 0.5f, 1.0f));
-      const bool open = ImGui::TreeNode(p.name.c_str(), "%zu %s%s", i, p.name.c_str(),
-                                        p.culled ? " (culled)" : "");
+      const bool open = ImGui::TreeNode(p.name.c_str(), "%zu %s%s%s", i, p.name.c_str(),
+                                        p.culled ? " (culled)" : "", liveBounds(s, p).c_str());
       if (p.culled) ImGui::PopStyleColor();
       if (open) {
         ImGui::TextDisabled("in");

@@ -84,10 +84,7 @@ Status ChainRenderer::loadScene(effect::ExpandedChain chain, const RenderSetting
 
 Status ChainRenderer::finish(effect::ExpandedChain chain, graph::Plan plan,
                              const RenderSettings& settings, ScenePassRenderer* scene) {
-  ExecutorOptions execOptions;
-  execOptions.force = settings.mode;
-  execOptions.timers = settings.timers;
-  if (Status st = executor_.prepare(plan, chain, execOptions); !st) {
+  if (Status st = executor_.prepare(plan, chain, executorOptionsFor(settings)); !st) {
     executor_.setSceneRenderer(scene_);  // the running plan keeps its own
     return st;
   }

@@ -31,6 +31,14 @@ struct RenderSettings {
 
 inline constexpr int kSceneDefaultWidth = 1920;
 
+// The executor options a chain renders with under `settings` (--mode, timers).
+[[nodiscard]] inline ExecutorOptions executorOptionsFor(const RenderSettings& settings) {
+  ExecutorOptions options;
+  options.force = settings.mode;
+  options.timers = settings.timers;
+  return options;
+}
+
 class ChainRenderer {
  public:
   // Errors carry file:line:col; warnings (clamped parameters) are in warnings().

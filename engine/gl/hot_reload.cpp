@@ -45,12 +45,7 @@ std::vector<std::string> ChainFileTarget::extraFiles() const {
   return files;
 }
 
-ExecutorOptions ChainFileTarget::executorOptions() const {
-  ExecutorOptions options;
-  options.force = settings_.mode;
-  options.timers = settings_.timers;
-  return options;
-}
+ExecutorOptions ChainFileTarget::executorOptions() const { return executorOptionsFor(settings_); }
 
 HotReloader::HotReloader(ReloadTarget& target, FileWatchOptions watch)
     : target_(target), watcher_(watch) {}

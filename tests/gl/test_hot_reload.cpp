@@ -14,6 +14,7 @@
 
 #include "engine/gl/hot_reload.h"
 #include "tests/gl/gl_test_context.h"
+#include "tests/gl/hot_reload_wait.h"
 
 namespace fs = std::filesystem;
 
@@ -99,18 +100,6 @@ std::array<float, 4> frame(fx::gl::ChainRenderer& r) {
   return {p[0], p[1], p[2], p[3]};
 }
 
-// update() until a reload ran (or 2 s passed).
-fx::gl::HotReloadResult waitReload(fx::gl::HotReloader& hr) {
-  const auto end = std::chrono::steady_clock::now() + std::chrono::seconds(2);
-  while (std::chrono::steady_clock::now() < end) {
-    fx::gl::HotReloadResult r = hr.update();
-    if (r.reloaded) return r;
-    std::this_thread::sleep_for(std::chrono::milliseconds(1));
-  }
-  FAIL("no reload within 2 s");
-  return {};
-}
-
 // The output is 8-bit: one step of tolerance.
 doctest::Approx near(double v) { return doctest::Approx(v).epsilon(0.6 / 255).scale(1); }
 
@@ -131,7 +120,7 @@ TEST_CASE("hot reload: edits, broken edits and recovery") {
 
   SUBCASE("a GLSL edit changes the next frame, compiling only its program") {
     write(f.path("effects/a/a.glsl"), aGlsl(" - 0.25"));
-    auto r = waitReload(hr);
+    auto r = fx::test::waitReload(hr);
     CHECK(r.ok);
     CHECK(r.programCompiles == 1);
     CHECK_FALSE(r.uniformsOnly);
@@ -139,7 +128,7 @@ TEST_CASE("hot reload: edits, broken edits and recovery") {
   }
   SUBCASE("a broken edit keeps the old pixels and reports file and line; a fix recovers") {
     write(f.path("effects/a/a.glsl"), "vec4 effect(vec2 uv, ivec2 pixel) {\n\n  return nope;\n}\n");
-    auto r = waitReload(hr);
+    auto r = fx::test::waitReload(hr);
     CHECK_FALSE(r.ok);
     REQUIRE_FALSE(hr.errors().empty());
     const fx::Error& e = hr.errors().front();
@@ -147,13 +136,13 @@ TEST_CASE("hot reload: edits, broken edits and recovery") {
     CHECK(e.loc.line == 3);
     CHECK(frame(renderer)[0] == near(0.75));
     write(f.path("effects/a/a.glsl"), aGlsl(" + 0.125"));
-    CHECK(waitReload(hr).ok);
+    CHECK(fx::test::waitReload(hr).ok);
     CHECK(hr.errors().empty());
     CHECK(frame(renderer)[0] == near(0.875));
   }
   SUBCASE("an include edit recompiles its dependants only") {
     write(f.path("effects/common/lib.glsl"), "float libValue() { return 0.0; }\n");
-    auto r = waitReload(hr);
+    auto r = fx::test::waitReload(hr);
     CHECK(r.ok);
     CHECK(r.programCompiles == 1);
     CHECK(frame(renderer)[0] == near(0.25));
@@ -161,10 +150,10 @@ TEST_CASE("hot reload: edits, broken edits and recovery") {
   SUBCASE("a new include is watched after the reload that added it") {
     write(f.path("effects/common/extra.glsl"), "float extra() { return 0.125; }\n");
     write(f.path("effects/a/a.glsl"), "#include \"../common/extra.glsl\"\n" + aGlsl(" + extra()"));
-    CHECK(waitReload(hr).ok);
+    CHECK(fx::test::waitReload(hr).ok);
     CHECK(frame(renderer)[0] == near(0.875));
     write(f.path("effects/common/extra.glsl"), "float extra() { return 0.0; }\n");
-    auto r = waitReload(hr);
+    auto r = fx::test::waitReload(hr);
     CHECK(r.ok);
     CHECK(r.programCompiles == 1);
     CHECK(frame(renderer)[0] == near(0.75));
@@ -172,7 +161,7 @@ TEST_CASE("hot reload: edits, broken edits and recovery") {
   SUBCASE("a parameter value edit refreshes uniforms only: nothing allocated or compiled") {
     const fx::gl::ExecutorStats before = renderer.executor().stats();
     write(f.path("chain.json"), chainJson(2.0f));
-    auto r = waitReload(hr);
+    auto r = fx::test::waitReload(hr);
     CHECK(r.ok);
     CHECK(r.uniformsOnly);
     CHECK(r.programCompiles == 0);
@@ -182,14 +171,14 @@ TEST_CASE("hot reload: edits, broken edits and recovery") {
     CHECK(renderer.chain().findProgram("b/p")->uniforms.front().v[0] == doctest::Approx(2.0));
     write(f.path("effects/b/effect.json"), R"({"name": "b", "params": {"gain": {"type": "float",
   "default": 3.0}}, "passes": [{"name": "p", "shader": "b.glsl", "inputs": {"src": "input"}}]})");
-    r = waitReload(hr);  // an effect JSON edit of a default: the override still wins
+    r = fx::test::waitReload(hr);  // an effect JSON edit of a default: the override still wins
     CHECK(r.ok);
     CHECK(r.uniformsOnly);
     CHECK(frame(renderer)[1] == near(0.5));
   }
   SUBCASE("a chain JSON edit that changes the structure re-prepares") {
     write(f.path("chain.json"), chainJson(1.0f, "effects/c/pattern2.pfm"));
-    auto r = waitReload(hr);
+    auto r = fx::test::waitReload(hr);
     CHECK(r.ok);
     CHECK_FALSE(r.uniformsOnly);
     CHECK(r.programCompiles == 0);
@@ -198,7 +187,7 @@ TEST_CASE("hot reload: edits, broken edits and recovery") {
   SUBCASE("invalid effect JSON reports file:line:col and keeps running; a fix recovers") {
     const std::string effect = f.path("effects/b/effect.json");
     write(effect, "{\"name\": \"b\",\n  \"passes\": [,]}");
-    CHECK_FALSE(waitReload(hr).ok);
+    CHECK_FALSE(fx::test::waitReload(hr).ok);
     REQUIRE_FALSE(hr.errors().empty());
     CHECK(fs::path(hr.errors().front().loc.file).filename() == "effect.json");
     CHECK(hr.errors().front().loc.line == 2);
@@ -206,36 +195,36 @@ TEST_CASE("hot reload: edits, broken edits and recovery") {
     CHECK(frame(renderer)[1] == near(0.25));
     write(effect, R"({"name": "b", "params": {"gain": {"type": "float", "default": 1.0}},
       "passes": [{"name": "p", "shader": "b.glsl", "inputs": {"src": "input"}}]})");
-    CHECK(waitReload(hr).ok);
+    CHECK(fx::test::waitReload(hr).ok);
     CHECK(frame(renderer)[1] == near(0.25));
   }
   SUBCASE("a save by temp file and rename is seen") {
     write(f.path("effects/a/a.glsl.swp"), aGlsl(" + 0.25"));
     fs::rename(f.path("effects/a/a.glsl.swp"), f.path("effects/a/a.glsl"));
-    CHECK(waitReload(hr).ok);
+    CHECK(fx::test::waitReload(hr).ok);
     CHECK(frame(renderer)[0] == near(1.0));
   }
   SUBCASE("a deleted and re-created file recovers") {
     fs::remove(f.path("effects/a/a.glsl"));
-    CHECK_FALSE(waitReload(hr).ok);
+    CHECK_FALSE(fx::test::waitReload(hr).ok);
     CHECK(frame(renderer)[0] == near(0.75));
     write(f.path("effects/a/a.glsl"), aGlsl(" - 0.5"));
-    CHECK(waitReload(hr).ok);
+    CHECK(fx::test::waitReload(hr).ok);
     CHECK(frame(renderer)[0] == near(0.25));
   }
   SUBCASE("a texture edit re-uploads; a half-written one keeps the old texture") {
     write(f.path("effects/c/pattern.pfm"), pfm(0.375f));
-    auto r = waitReload(hr);
+    auto r = fx::test::waitReload(hr);
     CHECK(r.ok);
     CHECK_FALSE(r.uniformsOnly);  // only a prepare uploads it
     CHECK(r.programCompiles == 0);
     CHECK(frame(renderer)[2] == near(0.375));
     write(f.path("effects/c/pattern.pfm"), pfm(0.5f).substr(0, 20));
-    CHECK_FALSE(waitReload(hr).ok);
+    CHECK_FALSE(fx::test::waitReload(hr).ok);
     CHECK(hr.errors().front().message.find("truncated") != std::string::npos);
     CHECK(frame(renderer)[2] == near(0.375));
     write(f.path("effects/c/pattern.pfm"), pfm(0.5f));
-    CHECK(waitReload(hr).ok);
+    CHECK(fx::test::waitReload(hr).ok);
     CHECK(frame(renderer)[2] == near(0.5));
   }
 }
@@ -250,7 +239,7 @@ TEST_CASE("hot reload: a chain broken at start loads once fixed") {
   CHECK_FALSE(hr.running());
   CHECK(hr.errors().front().loc.line == 2);
   write(f.path("chain.json"), chainJson(1.0f));
-  CHECK(waitReload(hr).ok);
+  CHECK(fx::test::waitReload(hr).ok);
   CHECK(hr.running());
   CHECK(frame(renderer)[0] == near(0.75));
 }

@@ -15,6 +15,7 @@
 #include "engine/gl/hot_reload.h"
 #include "engine/gl/scene/scene_chain_renderer.h"
 #include "tests/gl/gl_test_context.h"
+#include "tests/gl/hot_reload_wait.h"
 #include "tests/scene_gl/scene_gl_util.h"
 
 namespace fs = std::filesystem;
@@ -61,17 +62,6 @@ double sceneMean(fx::gl::SceneChainRenderer& r) {
   return sum / double(img->rgba.size() / 4);
 }
 
-fx::gl::HotReloadResult waitReload(fx::gl::HotReloader& hr) {
-  const auto end = std::chrono::steady_clock::now() + std::chrono::seconds(3);
-  while (std::chrono::steady_clock::now() < end) {
-    fx::gl::HotReloadResult r = hr.update();
-    if (r.reloaded) return r;
-    std::this_thread::sleep_for(std::chrono::milliseconds(1));
-  }
-  FAIL("no reload within 3 s");
-  return {};
-}
-
 }  // namespace
 
 TEST_CASE("scene hot reload: glTF and .bin edits reload the scene, broken ones keep it") {
@@ -95,7 +85,7 @@ TEST_CASE("scene hot reload: glTF and .bin edits reload the scene, broken ones k
 
   SUBCASE("a chain edit reloads the chain on the same scene, uniforms only") {
     write(c.dir / "chain.json", chainJson(1.0));
-    auto r = waitReload(hr);
+    auto r = fx::test::waitReload(hr);
     CHECK(r.ok);
     CHECK(r.uniformsOnly);
     CHECK(renderer.sceneRenderer() == first);
@@ -106,21 +96,21 @@ TEST_CASE("scene hot reload: glTF and .bin edits reload the scene, broken ones k
         std::regex_replace(gltf, std::regex(R"("intensity": [0-9.]+)"), R"("intensity": 0.0)");
     REQUIRE(dark != gltf);
     write(c.dir / "default.gltf", dark);
-    auto r = waitReload(hr);
+    auto r = fx::test::waitReload(hr);
     REQUIRE_MESSAGE(r.ok, fx::formatErrors(hr.errors()));
     CHECK_FALSE(r.uniformsOnly);
     const double darker = sceneMean(renderer);
     CHECK(darker < 0.8 * lit);
 
     write(c.dir / "default.gltf", gltf.substr(0, gltf.size() / 2));  // half-written
-    r = waitReload(hr);
+    r = fx::test::waitReload(hr);
     CHECK_FALSE(r.ok);
     REQUIRE_FALSE(hr.errors().empty());
     CHECK(fs::path(hr.errors().front().loc.file).filename() == "default.gltf");
     CHECK(sceneMean(renderer) == doctest::Approx(darker));
 
     write(c.dir / "default.gltf", gltf);
-    r = waitReload(hr);
+    r = fx::test::waitReload(hr);
     CHECK(r.ok);
     CHECK(hr.errors().empty());
     CHECK(sceneMean(renderer) == doctest::Approx(lit));
@@ -128,13 +118,13 @@ TEST_CASE("scene hot reload: glTF and .bin edits reload the scene, broken ones k
   SUBCASE("a truncated .bin keeps the scene; restoring it recovers") {
     const std::string bin = readText(c.dir / "default.bin");
     write(c.dir / "default.bin", bin.substr(0, bin.size() / 2));
-    auto r = waitReload(hr);
+    auto r = fx::test::waitReload(hr);
     CHECK_FALSE(r.ok);
     CHECK_FALSE(hr.errors().empty());
     CHECK(renderer.sceneRenderer() == first);
     CHECK(sceneMean(renderer) == doctest::Approx(lit));
     write(c.dir / "default.bin", bin);
-    r = waitReload(hr);
+    r = fx::test::waitReload(hr);
     CHECK(r.ok);
     CHECK(renderer.sceneRenderer() != first);  // a new scene renderer for the reloaded scene
     CHECK(sceneMean(renderer) == doctest::Approx(lit));

@@ -14,6 +14,7 @@
 #include "app/viewer_apply.h"
 #include "engine/effect/library.h"
 #include "tests/gl/gl_test_context.h"
+#include "tests/gl/hot_reload_wait.h"
 
 namespace fs = std::filesystem;
 using fx::viewer::ViewerReload;
@@ -29,17 +30,6 @@ std::string chainJson(double intensity, int levels) {
          R"(/assets/scenes/default.gltf", "effects": [{"effect": "bloom", "params": {"intensity": )" +
          std::to_string(intensity) + R"(, "levels": )" + std::to_string(levels) +
          R"(}}, {"effect": "tonemap"}]})";
-}
-
-fx::gl::HotReloadResult waitReload(fx::gl::HotReloader& hr) {
-  const auto end = std::chrono::steady_clock::now() + std::chrono::seconds(3);
-  while (std::chrono::steady_clock::now() < end) {
-    fx::gl::HotReloadResult r = hr.update();
-    if (r.reloaded) return r;
-    std::this_thread::sleep_for(std::chrono::milliseconds(1));
-  }
-  FAIL("no reload within 3 s");
-  return {};
 }
 
 }  // namespace
@@ -87,14 +77,14 @@ TEST_CASE("viewer reload: model edits, the chain file on disk, errors with the u
   }
   SUBCASE("a broken chain file keeps the model and names the chain; a good one replaces it") {
     write(chain, "{\"effects\": [\n  {\"effect\": }]}");
-    auto r = waitReload(hr);
+    auto r = fx::test::waitReload(hr);
     CHECK_FALSE(r.ok);
     REQUIRE_FALSE(hr.errors().empty());
     CHECK(hr.errors().front().loc.file == chain.string());
     CHECK(hr.errors().front().loc.line == 2);
     CHECK(s.model.size() == 2);
     write(chain, chainJson(0.35, 4));
-    r = waitReload(hr);
+    r = fx::test::waitReload(hr);
     CHECK(r.ok);
     CHECK(hr.errors().empty());
     CHECK(s.model.param(0, "levels")->v[0] == 4);

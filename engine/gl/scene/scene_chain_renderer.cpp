@@ -130,10 +130,7 @@ std::vector<std::string> SceneChainRenderer::extraFiles() const {
 }
 
 ExecutorOptions SceneChainRenderer::executorOptions() const {
-  ExecutorOptions options;
-  options.force = chainSettings_.mode;
-  options.timers = chainSettings_.timers;
-  return options;
+  return executorOptionsFor(chainSettings_);
 }
 
 }  // namespace fx::gl

@@ -146,9 +146,10 @@ int runViewer(const ViewerArgs& args) {
     const Clock::time_point loadStart = Clock::now();
     const Status loaded = hr.load();
     if (!loaded) {
-      // Nothing good to keep running yet: say why and stop (a scripted run, a wrong path).
+      // Nothing good to run yet. A scripted run stops; a person gets the window with the
+      // errors panel, and the fix loads by itself (the files stay watched).
       std::fprintf(stderr, "%s\n", formatErrors(loaded.errors()).c_str());
-      exitCode = 1;
+      if (args.frames > 0) exitCode = 1;
     }
     gl::HotReloadResult first;
     first.reloaded = true;
@@ -166,14 +167,19 @@ int runViewer(const ViewerArgs& args) {
       if (s.playing) s.time += dt * s.speed;
       update(s, target, hr, applied);
 
-      const Clock::time_point cpu0 = Clock::now();
-      s.renderer.renderFrame(s.time, dt);
-      recordTimings(s, std::chrono::duration<double, std::milli>(Clock::now() - cpu0).count());
-
       int fbw = 0, fbh = 0;
       window.value()->framebufferSize(&fbw, &fbh);
-      blit.toScreen(s.renderer.executor().texture("output"), s.renderer.width(),
-                    s.renderer.height(), fbw, fbh);
+      if (hr.running()) {
+        const Clock::time_point cpu0 = Clock::now();
+        s.renderer.renderFrame(s.time, dt);
+        recordTimings(s, std::chrono::duration<double, std::milli>(Clock::now() - cpu0).count());
+        blit.toScreen(s.renderer.executor().texture("output"), s.renderer.width(),
+                      s.renderer.height(), fbw, fbh);
+      } else {
+        glBindFramebuffer(GL_FRAMEBUFFER, 0);
+        glClearColor(0.08f, 0.08f, 0.1f, 1.0f);
+        glClear(GL_COLOR_BUFFER_BIT);
+      }
       ImGui_ImplOpenGL3_NewFrame();
       ImGui_ImplGlfw_NewFrame();
       ImGui::NewFrame();

@@ -2,6 +2,7 @@ file(GLOB FXGRAPH_CLI_SRCS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/fxgraph
 if(FXGRAPH_CLI_SRCS)
   add_executable(fxgraph ${FXGRAPH_CLI_SRCS})
   target_link_libraries(fxgraph PRIVATE fx_gl_scene fx_gl fx_effect fx_graph fx_core CLI11::CLI11 fx_warnings)
+  target_compile_definitions(fxgraph PRIVATE FXGRAPH_VERSION="${PROJECT_VERSION}")
 endif()
 
 if(FXGRAPH_BENCH)

@@ -10,7 +10,7 @@
 
 namespace fx::cli {
 
-inline constexpr const char* kVersion = "0.1.0";  // keep in step with project() in CMakeLists.txt
+inline constexpr const char* kVersion = FXGRAPH_VERSION;  // project()'s, from CMakeLists.txt
 
 // Exit codes (DESIGN.md): success, bad input (errors on stderr as file:line:col), wrong usage.
 enum ExitCode : int { kOk = 0, kBadInput = 1, kUsage = 2 };

@@ -49,6 +49,20 @@ TEST_CASE("cli: render writes PNG, PFM and HDR files of the result") {
   CHECK(a.pixel(7, 5)[1] == doctest::Approx(b.pixel(7, 5)[1]).epsilon(1e-6));
 }
 
+TEST_CASE("cli: a chain with neither scene nor input renders the default scene") {
+  const std::string chain = writeScratch("bare.json", R"({"effects": [{"effect": "negative"}]})");
+  const std::string bare = (fx::test::scratchDir() / "bare.png").string();
+  const std::string explicit_ = (fx::test::scratchDir() / "explicit.png").string();
+  auto r = fxgraph("render '" + chain + "' --size 64x36 --out '" + bare + "'");
+  REQUIRE_MESSAGE(r.code == 0, r.err);
+  r = fxgraph("render '" + chain + "' --size 64x36 --scene '" + kRepo +
+              "/assets/scenes/default.gltf' --out '" + explicit_ + "'");
+  REQUIRE_MESSAGE(r.code == 0, r.err);
+  auto a = fx::loadImage(bare, fx::ColorSpace::raw).value();
+  auto b = fx::loadImage(explicit_, fx::ColorSpace::raw).value();
+  CHECK(a.rgba == b.rgba);
+}
+
 TEST_CASE("cli: render reports bad input with a location and wrong usage with exit 2") {
   const std::string broken =
       writeScratch("broken.json", "{\"effects\": [{\"effect\": \"negatve\"}]}");

@@ -58,7 +58,18 @@ std::string SceneChainRenderer::wantedScene() const {
       !settings_.render.input.empty() || !settings_.render.inputImage.rgba.empty();
   if (imageGiven) return "";
   // Only the chain's "scene" is wanted here; its errors come from ChainRenderer::load.
-  if (auto chain = effect::loadChainFile(chainPath_)) return chain->scene;
+  if (auto chain = effect::loadChainFile(chainPath_))
+    return !chain->scene.empty() ? chain->scene : chain->input.empty() ? defaultScenePath() : "";
+  return "";
+}
+
+std::string defaultScenePath() {
+  const std::string rel = "assets/scenes/default.gltf";
+  if (std::filesystem::is_regular_file(rel)) return rel;
+#ifdef FXGRAPH_SOURCE_DIR
+  if (std::filesystem::is_regular_file(std::string(FXGRAPH_SOURCE_DIR) + "/" + rel))
+    return std::string(FXGRAPH_SOURCE_DIR) + "/" + rel;
+#endif
   return "";
 }
 

@@ -1,6 +1,7 @@
 // A chain rendered on a glTF scene: `fxgraph render CHAIN [--scene FILE] [--camera N]`. The scene
-// is --scene, else the chain's "scene"; with neither (or with an explicit --input image) it is
-// ChainRenderer's input-image path unchanged. A failed (re)load keeps the last good state.
+// is --scene, else the chain's "scene", else (without the chain's "input") the default scene;
+// with an explicit --input image, or a chain "input" and no scene, it is ChainRenderer's
+// input-image path unchanged. A failed (re)load keeps the last good state.
 // As a ReloadTarget (hot_reload.h) it reloads the scene when one of its files changed, else
 // only the chain on the loaded scene.
 #pragma once
@@ -15,6 +16,10 @@
 #include "engine/scene/scene.h"
 
 namespace fx::gl {
+
+// The scene of a chain with neither "scene" nor "input": assets/scenes/default.gltf in the
+// working directory, else in the source tree; "" when neither exists.
+[[nodiscard]] std::string defaultScenePath();
 
 struct SceneRenderSettings {
   RenderSettings render;  // size (default: 1280 wide at the camera's aspect), mode, precision

@@ -70,6 +70,7 @@ std::vector<bool> projectedMask(Run& run, const std::vector<glm::vec3>& triangle
     tri.push_back({(c.x / c.w * 0.5f + 0.5f) * kW, (c.y / c.w * 0.5f + 0.5f) * kH});
   }
   REQUIRE(!tri.empty());
+  REQUIRE_MESSAGE(!run.depth.rgba.empty(), "the reference needs a chain that renders scene.depth");
   auto edge = [](glm::vec2 a, glm::vec2 b, glm::vec2 p) {
     return (b.x - a.x) * (p.y - a.y) - (b.y - a.y) * (p.x - a.x);
   };

@@ -200,3 +200,33 @@ TEST_CASE("scene_gl: moving an area is a uniform update: the next frame uses the
   CHECK(after.width() > before.width());
   CHECK(after.x0 > before.x0);
 }
+
+TEST_CASE("scene_gl: effects stack inside one mask, and one effect is full screen and masked") {
+  // A masked chain renders scene.depth, which the reference needs.
+  const std::vector<bool> window = visibleMask(
+      *render("stack_ref", R"({"effect": "negative", "mask": "window"})"), "window", -5.5f);
+  auto check = [&](const std::string& name, const std::string& masked, const std::string& inside,
+                   const std::string& outside) {
+    auto m = render(name, masked);
+    auto in = render(name + "_in", inside);
+    auto out = render(name + "_out", outside);
+    size_t wrongIn = 0, wrongOut = 0, count = 0;
+    for (size_t px = 0; px < window.size(); ++px) {
+      count += window[px];
+      (window[px] ? wrongIn : wrongOut) += !samePixel(m->out, window[px] ? in->out : out->out, px);
+    }
+    MESSAGE(name << ": " << count << " inside, " << wrongIn << " and " << wrongOut << " differ");
+    CHECK(count > 3800);
+    CHECK(wrongIn <= kEdgeTolerance);
+    CHECK(wrongOut <= kEdgeTolerance);
+  };
+  // A blur then a negative, both in the window: inside is negative(blur(scene)).
+  check(
+      "stack",
+      R"({"effect": "gaussian_blur", "mask": "window"}, {"effect": "negative", "mask": "window"})",
+      R"({"effect": "gaussian_blur"}, {"effect": "negative"})",
+      R"({"effect": "negative", "params": {"amount": 0}})");
+  // A negative everywhere, then again in the window only.
+  check("twice", R"({"effect": "negative"}, {"effect": "negative", "mask": "window"})",
+        R"({"effect": "negative"}, {"effect": "negative"})", R"({"effect": "negative"})");
+}

@@ -215,6 +215,11 @@ Status Executor::prepare(const graph::Plan& plan, const effect::ExpandedChain& c
         p.region = int(r);
         p.composite = true;
         p.stencilValue = region.stencil;
+        // Without a scene there is no camera to project the area's box with.
+        if (region.area && !scene_ && !options.shadersOnly)
+          errors.push_back(makeError(pp.loc, "the area of '" + region.instance +
+                                                 "' needs a scene: pass --scene or set \"scene\" "
+                                                 "in the chain"));
       }
       if (std::find(region.passes.begin(), region.passes.end(), pp.name) != region.passes.end())
         p.region = int(r);

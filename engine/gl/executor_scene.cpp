@@ -57,7 +57,10 @@ Status Executor::prepareMask(const graph::Plan& plan, const effect::ExpandedChai
   pi.modeReason = pp.modeReason;
   if (pp.name != chain.maskPass || chain.stencilMasks.empty())
     return makeError(pp.loc, "mask pass '" + pp.name + "' draws no mask");
-  if (!scene_) return makeError(pp.loc, "mask pass '" + pp.name + "' needs a scene");
+  if (!scene_)
+    return makeError(pp.loc,
+                     "the masks of this chain need a scene: pass --scene or set "
+                     "\"scene\" in the chain");
   for (int r : pp.reads)
     if (plan.resources[size_t(r)].name == graph::kSceneDepth) p.maskDepth = r;
   if (pp.writes.size() != 1 || p.maskDepth < 0)

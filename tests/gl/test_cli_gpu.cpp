@@ -63,6 +63,25 @@ TEST_CASE("cli: a chain with neither scene nor input renders the default scene")
   CHECK(a.rgba == b.rgba);
 }
 
+TEST_CASE("cli: masks and areas on an input image, without a scene, are errors at the entry") {
+  const std::string image = kRepo + "/assets/images/input_small.png";
+  const std::string area = writeScratch("area_image.json", R"({"input": ")" + image + R"(",
+ "effects": [{"effect": "negative", "area": {"center": [0, 0, 0], "size": 1}}]})");
+  auto r = fxgraph("render '" + area + "'");
+  CHECK(r.code == 1);
+  CHECK(r.err == area +
+                     ":2:14: error: the area of 'negative' needs a scene: pass --scene or set "
+                     "\"scene\" in the chain\n");
+  const std::string mask = writeScratch("mask_image.json", R"({"input": ")" + image + R"(",
+ "masks": {"q": {"polygons": [[[0, 0, 0], [1, 0, 0], [1, 1, 0]]]}},
+ "effects": [{"effect": "negative", "mask": "q"}]})");
+  r = fxgraph("render '" + mask + "'");
+  CHECK(r.code == 1);
+  CHECK(r.err == mask +
+                     ":3:14: error: the masks of this chain need a scene: pass --scene or set "
+                     "\"scene\" in the chain\n");
+}
+
 TEST_CASE("cli: render reports bad input with a location and wrong usage with exit 2") {
   const std::string broken =
       writeScratch("broken.json", "{\"effects\": [{\"effect\": \"negatve\"}]}");

@@ -43,6 +43,21 @@ int footprintOf(const EffectDesc& effect, const ChainEntry& entry) {
   return int(std::clamp(std::ceil(px), 0.0, double(graph::kMaxTextureSide)));
 }
 
+// Whether a resource is an image of the screen: sized by the viewport, directly or through
+// relative sizes. One of an absolute size (a 1x1 average, a 16x1 histogram) has no rectangle to
+// bound, so its pass runs whole.
+bool imageOfScreen(const graph::Graph& g, std::string name) {
+  for (size_t hops = 0; hops <= g.resources.size(); ++hops) {
+    const auto r = std::find_if(g.resources.begin(), g.resources.end(),
+                                [&](const graph::ResourceDesc& d) { return d.name == name; });
+    if (r == g.resources.end()) return false;
+    if (r->size.mode == graph::SizeSpec::Mode::viewport) return true;
+    if (r->size.mode == graph::SizeSpec::Mode::absolute) return false;
+    name = r->size.relativeTo;
+  }
+  return false;  // a cycle of relative sizes; the compiler reports it
+}
+
 std::string maskReason(const std::vector<std::string>& masks) {
   std::string s = "rasterises ";
   for (size_t i = 0; i < masks.size(); ++i)
@@ -102,7 +117,9 @@ Result<std::string> addRegionComposite(ExpandedChain& out, const ChainEntry& ent
   ExpandedChain::Region region;
   region.instance = instance;
   region.footprint = footprintOf(effect, entry);
-  for (size_t k = firstPass; k < g.passes.size(); ++k) region.passes.push_back(g.passes[k].name);
+  for (size_t k = firstPass; k < g.passes.size(); ++k)
+    if (!g.passes[k].writes.empty() && imageOfScreen(g, g.passes[k].writes[0]))
+      region.passes.push_back(g.passes[k].name);
   if (entry.area) {
     region.area = entry.area;
   } else {

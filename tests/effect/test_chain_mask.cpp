@@ -149,3 +149,11 @@ TEST_CASE("chain mask: an unknown mask name is an error at the mask, with a sugg
         "dir/c.json:2:32: error: unknown mask 'windw'; did you mean 'window'? (the masks: "
         "'circle', 'window')");
 }
+
+TEST_CASE("chain mask: a pass of an absolute size is not bounded") {
+  auto out = expandText(R"({"effects": [{"effect": "feedback", "mask": "window"}]})", {"window"});
+  REQUIRE(out.ok());
+  REQUIRE(out->regions.size() == 1);
+  // feedback/stats is 16x1: a statistic, not an image of the screen.
+  CHECK(out->regions[0].passes == Names{"feedback/accumulate", "feedback/resolve"});
+}

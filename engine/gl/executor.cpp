@@ -137,6 +137,7 @@ Status Executor::prepare(const graph::Plan& plan, const effect::ExpandedChain& c
     p.width = pi.width = out.width;
     p.height = pi.height = out.height;
     p.imageFormat = glFormat(out.format).internalFormat;
+    p.outputMips = out.mips;
     p.iteration = prog->iteration;
     p.iterations = prog->iterations;
     pi.bytesWritten = uint64_t(out.width) * uint64_t(out.height) * graph::bytesPerPixel(out.format);
@@ -235,7 +236,7 @@ Status Executor::prepare(const graph::Plan& plan, const effect::ExpandedChain& c
   std::vector<ResourceSlot> physical(plan.physical.size());
   for (size_t k = 0; k < plan.physical.size(); ++k) {
     const graph::PhysicalTexture& ph = plan.physical[k];
-    const TextureKey key{ph.format, ph.width, ph.height};
+    const TextureKey key{ph.format, ph.width, ph.height, ph.mips};
     physical[k].history = ph.history;
     physical[k].textures[0] = pool_.acquire(key);
     if (ph.history) physical[k].textures[1] = pool_.acquire(key);

@@ -146,7 +146,8 @@ class Executor {
     effect::ExecMode mode = effect::ExecMode::compute;
     std::vector<Binding> bindings;
     std::vector<UniformSlot> uniforms;
-    int output = -1;  // plan resource index
+    int output = -1;          // plan resource index
+    bool outputMips = false;  // rebuild the output's mip chain after the pass
     uint32_t imageFormat = 0;
     int width = 0, height = 0;
     int iteration = 0, iterations = 1;

@@ -166,6 +166,8 @@ void Executor::runFrame(const FrameInputs& in) {
       glDrawArrays(GL_TRIANGLES, 0, 3);
       if (scissor) glDisable(GL_SCISSOR_TEST);
     }
+    // Read with mipmap filtering: every level follows level 0 (after the compute barrier).
+    if (p.outputMips) glGenerateTextureMipmap(out);
     endPass();
   }
   glBindFramebuffer(GL_FRAMEBUFFER, 0);

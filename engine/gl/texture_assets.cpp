@@ -7,6 +7,7 @@
 
 #include "engine/core/image.h"
 #include "engine/effect/cube_lut.h"
+#include "engine/gl/texture_pool.h"
 #include "engine/gl/texture_upload.h"
 
 namespace fx::gl {
@@ -52,8 +53,7 @@ Result<uint32_t> TextureAssets::get(const effect::TextureAsset& asset) {
   } else {
     auto image = loadImage(asset.path, asset.srgb ? ColorSpace::srgb_to_linear : ColorSpace::raw);
     if (!image) return image.errors();
-    const int levels =
-        mips ? 1 + int(std::floor(std::log2(double(std::max(image->width, image->height))))) : 1;
+    const int levels = mips ? mipLevels(image->width, image->height) : 1;
     tex = createTexture(image.value(), graph::Format::rgba16f, levels);
   }
   textures_[key] = tex;

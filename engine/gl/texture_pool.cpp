@@ -2,6 +2,8 @@
 
 #include <glad/gl.h>
 
+#include <algorithm>
+
 #include "engine/gl/gl_format.h"
 
 namespace fx::gl {
@@ -9,6 +11,12 @@ namespace fx::gl {
 TexturePool::~TexturePool() {
   for (auto& [key, list] : slots_)
     for (Slot& s : list) glDeleteTextures(1, &s.texture);
+}
+
+int mipLevels(int width, int height) {
+  int levels = 1;
+  for (int s = std::max(width, height); s > 1; s /= 2) ++levels;
+  return levels;
 }
 
 uint32_t TexturePool::acquire(const TextureKey& key) {
@@ -20,7 +28,8 @@ uint32_t TexturePool::acquire(const TextureKey& key) {
     }
   GLuint tex = 0;
   glCreateTextures(GL_TEXTURE_2D, 1, &tex);
-  glTextureStorage2D(tex, 1, glFormat(key.format).internalFormat, key.width, key.height);
+  glTextureStorage2D(tex, key.mips ? mipLevels(key.width, key.height) : 1,
+                     glFormat(key.format).internalFormat, key.width, key.height);
   glTextureParameteri(tex, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
   glTextureParameteri(tex, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
   glTextureParameteri(tex, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);

@@ -14,10 +14,14 @@ namespace fx::gl {
 struct TextureKey {
   graph::Format format;
   int width, height;
+  bool mips = false;  // a full mip chain
   bool operator<(const TextureKey& o) const {
-    return std::tie(format, width, height) < std::tie(o.format, o.width, o.height);
+    return std::tie(format, width, height, mips) < std::tie(o.format, o.width, o.height, o.mips);
   }
 };
+
+// Levels of a full mip chain down to 1x1.
+[[nodiscard]] int mipLevels(int width, int height);
 
 class TexturePool {
  public:

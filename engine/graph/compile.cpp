@@ -23,6 +23,7 @@ void buildPlan(const CompileState& s, Plan& plan) {
     res.height = s.height[r];
     res.history = desc.history;
     res.imported = desc.imported;
+    res.mips = desc.mips && !desc.imported;
     res.culled = !s.resourceLive[r];
     res.loc = desc.loc;
     plan.resources.push_back(std::move(res));

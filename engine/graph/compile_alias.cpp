@@ -1,12 +1,12 @@
 // Phase 6, alias: place live virtual resources on physical textures.
 //
 // Two resources may share a texture when their descriptors are equal (format, resolved width and
-// height) and their lifetimes are disjoint: last_a < first_b, strictly, because a pass never reads
-// and writes one texture. Within each descriptor class this is interval-graph colouring, and the
-// greedy sweep by first use is optimal: walk the resources in order of `first`, free every texture
-// whose resident ended before this one starts, and reuse the free texture with the lowest id, or
-// create one. The number of textures equals the largest number of lifetimes that overlap at one
-// pass, so a chain of full-screen effects ping-pongs between 2 textures.
+// height, mip chain or not) and their lifetimes are disjoint: last_a < first_b, strictly, because a
+// pass never reads and writes one texture. Within each descriptor class this is interval-graph
+// colouring, and the greedy sweep by first use is optimal: walk the resources in order of `first`,
+// free every texture whose resident ended before this one starts, and reuse the free texture with
+// the lowest id, or create one. The number of textures equals the largest number of lifetimes that
+// overlap at one pass, so a chain of full-screen effects ping-pongs between 2 textures.
 //
 // Imported resources are never allocated. History resources get a texture each, never shared,
 // flagged history, counting its bytes twice (read last frame's, write this frame's). Physical ids
@@ -28,12 +28,16 @@ struct DescriptorClass {
 };
 
 uint64_t descriptorKey(const PlanResource& r) {
-  return uint64_t(r.format) << 40 | uint64_t(uint32_t(r.width)) << 20 |
+  return uint64_t(r.mips) << 62 | uint64_t(r.format) << 40 | uint64_t(uint32_t(r.width)) << 20 |
          uint64_t(uint32_t(r.height));
 }
 
 uint64_t textureBytes(const PlanResource& r) {
-  uint64_t bytes = uint64_t(r.width) * uint64_t(r.height) * bytesPerPixel(r.format);
+  uint64_t bytes = 0;
+  for (int w = r.width, h = r.height;; w = std::max(1, w / 2), h = std::max(1, h / 2)) {
+    bytes += uint64_t(w) * uint64_t(h) * bytesPerPixel(r.format);
+    if (!r.mips || (w == 1 && h == 1)) break;
+  }
   return r.history ? 2 * bytes : bytes;
 }
 
@@ -59,6 +63,7 @@ void allocatePhysical(Plan& plan) {
     tex.width = res.width;
     tex.height = res.height;
     tex.history = res.history;
+    tex.mips = res.mips;
     tex.bytes = textureBytes(res);
     plan.physical.push_back(std::move(tex));
     return plan.physical.back().id;

@@ -36,6 +36,7 @@ struct ResourceDesc {
   SizeSpec size;
   bool history = false;   // read in frame N+1 as written in frame N; never aliased
   bool imported = false;  // owned outside the graph (scene buffers, output); never allocated
+  bool mips = false;      // read with mipmap filtering: a full mip chain, rebuilt after each write
   SourceLoc loc;
 };
 

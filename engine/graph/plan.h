@@ -41,6 +41,7 @@ struct PlanResource {
   bool history = false;
   bool imported = false;
   bool culled = false;  // no live pass reads or writes it
+  bool mips = false;    // a full mip chain (ResourceDesc::mips)
   SourceLoc loc;
 };
 
@@ -50,6 +51,7 @@ struct PhysicalTexture {
   int width = 0, height = 0;
   uint64_t bytes = 0;  // history textures count twice: they are double-buffered
   bool history = false;
+  bool mips = false;           // a full mip chain; its bytes count every level
   std::vector<int> resources;  // the virtual resources placed here, by first use
 };
 

@@ -55,6 +55,7 @@ json::Value planToJson(const Plan& plan) {
     j["first"] = r.first;
     j["last"] = r.last;
     j["history"] = r.history;
+    if (r.mips) j["mips"] = true;  // chains only; absent keeps older goldens valid
     j["imported"] = r.imported;
     j["culled"] = r.culled;
     resources.push_back(std::move(j));
@@ -69,6 +70,7 @@ json::Value planToJson(const Plan& plan) {
     j["height"] = t.height;
     j["bytes"] = t.bytes;
     j["history"] = t.history;
+    if (t.mips) j["mips"] = true;
     j["resources"] = names(plan, t.resources);
     physical.push_back(std::move(j));
   }

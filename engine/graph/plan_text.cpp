@@ -72,6 +72,7 @@ std::string resourcesTable(const Plan& plan) {
     std::vector<std::string> notes;
     if (r.imported) notes.push_back("imported");
     if (r.history) notes.push_back("history");
+    if (r.mips) notes.push_back("mips");
     if (r.culled) notes.push_back("culled");
     const std::string lifetime =
         r.first < 0 ? "-" : std::to_string(r.first) + ".." + std::to_string(r.last);
@@ -87,6 +88,7 @@ std::string physicalTable(const Plan& plan) {
   for (const PhysicalTexture& t : plan.physical) {
     std::string placed = names(plan, t.resources);
     if (t.history) placed += " (history, double-buffered)";
+    if (t.mips) placed += " (mip chain)";
     rows.push_back({"#" + std::to_string(t.id), std::string(formatName(t.format)),
                     size(t.width, t.height), humanBytes(t.bytes), placed});
   }

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <map>
 
+#include "engine/effect/chain_annotate.h"
 #include "engine/effect/chain_file.h"
 #include "engine/effect/chain_mask.h"
 #include "engine/effect/glsl_source.h"
@@ -78,8 +79,8 @@ class Expander {
     if (!errors_.empty()) return errors_;
     finishOutput(current);
     if (options.scenePass) addScenePass();
-    markMipmappedReads();
-    annotateModes();
+    markMipmappedReads(out_);
+    annotateModes(out_);
     return std::move(out_);
   }
 
@@ -302,42 +303,6 @@ class Expander {
       if (graph::ResourceDesc* r = findResource(name)) r->history = true;
     pendingHistory_.clear();
     return result;
-  }
-
-  // The mode each pass runs in by default, for the plan (the executor decides the same way).
-  // A pass output read with `filter: mipmap` gets a mip chain that the executor rebuilds after
-  // each write. Imports (the scene buffers) are not ours to give levels: they sample level 0.
-  void markMipmappedReads() {
-    for (const PassProgram& prog : out_.programs)
-      for (const SamplerBinding& b : prog.samplers) {
-        if (b.filter != Filter::mipmap || b.resource.empty()) continue;
-        graph::ResourceDesc* r = findResource(b.resource);
-        if (r && !r->imported) {
-          r->mips = true;
-        } else if (r) {
-          const std::string w = "'" + b.resource + "' is an import and has no mip levels; '" +
-                                b.sampler + "' samples it like 'linear'";
-          const bool seen = std::any_of(out_.warnings.begin(), out_.warnings.end(),
-                                        [&](const Warning& x) { return x.message == w; });
-          SourceLoc at;
-          for (const graph::PassDesc& gp : out_.graph.passes)
-            if (gp.name == prog.pass) at = gp.loc;
-          if (!seen) out_.warnings.push_back({at, w});
-        }
-      }
-  }
-
-  void annotateModes() {
-    for (graph::PassDesc& gp : out_.graph.passes)
-      for (const PassProgram& prog : out_.programs)
-        if (prog.pass == gp.name) {
-          gp.mode = chooseMode(prog, PassMode::auto_, &gp.modeReason) == ExecMode::compute
-                        ? "compute"
-                        : "fragment";
-          if (gp.kind == graph::PassKind::masked)
-            gp.modeReason =
-                gp.reads.size() == 3 ? "stencil-tested composite" : "scissored composite";
-        }
   }
 
   // Point the last pass at `output`, or add a copy when its result must stay a resource.

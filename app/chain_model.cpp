@@ -22,7 +22,7 @@ Status ChainModel::load(const std::string& path) {
     description = d->value().get<std::string>();
   chain_ = std::move(chain.value());
   description_ = std::move(description);
-  edited(false);
+  edited();
   return Ok{};
 }
 
@@ -43,14 +43,14 @@ Status ChainModel::add(const std::string& effect, int at) {
     entry.name = uniqueName(effect);
   const int index = (at < 0 || at > size()) ? size() : at;
   chain_.entries.insert(chain_.entries.begin() + index, std::move(entry));
-  edited(false);
+  edited();
   return Ok{};
 }
 
 bool ChainModel::remove(int index) {
   if (!valid(index)) return false;
   chain_.entries.erase(chain_.entries.begin() + index);
-  edited(false);
+  edited();
   return true;
 }
 
@@ -59,7 +59,7 @@ bool ChainModel::move(int from, int to) {
   effect::ChainEntry entry = std::move(chain_.entries[size_t(from)]);
   chain_.entries.erase(chain_.entries.begin() + from);
   chain_.entries.insert(chain_.entries.begin() + to, std::move(entry));
-  edited(false);
+  edited();
   return true;
 }
 
@@ -68,14 +68,14 @@ bool ChainModel::duplicate(int index) {
   effect::ChainEntry copy = chain_.entries[size_t(index)];
   copy.name = uniqueName(copy.name.empty() ? copy.effect : copy.name);
   chain_.entries.insert(chain_.entries.begin() + index + 1, std::move(copy));
-  edited(false);
+  edited();
   return true;
 }
 
 bool ChainModel::setEnabled(int index, bool enabled) {
   if (!valid(index)) return false;
   chain_.entries[size_t(index)].enabled = enabled;
-  edited(false);
+  edited();
   return true;
 }
 
@@ -83,7 +83,7 @@ bool ChainModel::setMask(int index, const std::string& mask) {
   if (!valid(index)) return false;
   chain_.entries[size_t(index)].mask = mask;
   chain_.entries[size_t(index)].area.reset();
-  edited(false);
+  edited();
   return true;
 }
 
@@ -91,7 +91,7 @@ bool ChainModel::setArea(int index, const effect::ChainArea& area) {
   if (!valid(index)) return false;
   chain_.entries[size_t(index)].mask.clear();
   chain_.entries[size_t(index)].area = area;
-  edited(false);
+  edited();
   return true;
 }
 
@@ -99,13 +99,13 @@ bool ChainModel::setParam(int index, const std::string& param, const effect::Par
   const effect::EffectDesc* desc = effectOf(index);
   if (!desc || !desc->findParam(param)) return false;
   chain_.entries[size_t(index)].params[param] = value;
-  edited(true);
+  edited();
   return true;
 }
 
 bool ChainModel::resetParam(int index, const std::string& param) {
   if (!valid(index) || chain_.entries[size_t(index)].params.erase(param) == 0) return false;
-  edited(true);
+  edited();
   return true;
 }
 

@@ -44,14 +44,10 @@ class ChainModel {
 
   // Bumped by every edit; the viewer re-applies the chain when it changes.
   [[nodiscard]] int revision() const { return revision_; }
-  // True when the last edit changed only parameter values (no re-expand needed in principle).
-  [[nodiscard]] bool onlyParamsChanged() const { return onlyParams_; }
 
  private:
-  void edited(bool onlyParams) {
-    ++revision_;
-    onlyParams_ = onlyParams;
-  }
+  // Whether an edit needs a prepare is decided by the expansion (effect::sameStructure).
+  void edited() { ++revision_; }
   [[nodiscard]] bool valid(int index) const { return index >= 0 && index < size(); }
   [[nodiscard]] std::string uniqueName(const std::string& base) const;
 
@@ -59,7 +55,6 @@ class ChainModel {
   effect::Chain chain_;
   std::string description_;
   int revision_ = 0;
-  bool onlyParams_ = false;
 };
 
 }  // namespace fx::viewer

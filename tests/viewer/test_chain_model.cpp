@@ -87,7 +87,6 @@ TEST_CASE("chain model: add, remove, reorder, duplicate, enable, mask") {
   fx::effect::ParamValue v;
   v.v[0] = 0.7;
   CHECK(m.setParam(0, "intensity", v));
-  CHECK(m.onlyParamsChanged());
   CHECK(m.param(0, "intensity")->v[0] == 0.7);
   CHECK(!m.setParam(0, "nope", v));
   CHECK(m.resetParam(0, "intensity"));
@@ -132,7 +131,6 @@ TEST_CASE("chain model: an area replaces a mask, and a mask an area; both surviv
   const int r0 = m.revision();
   CHECK(m.setArea(1, area));
   CHECK(m.revision() > r0);
-  CHECK_FALSE(m.onlyParamsChanged());  // the plan changes: a new prepare
   CHECK(m.chain().entries[1].mask.empty());
   REQUIRE(m.chain().entries[1].area);
   CHECK(!m.setArea(42, area));

@@ -129,4 +129,12 @@ inline Counts compare(const Run& masked, const fx::Image& before, const fx::Imag
 // an edge) or from the depth comparison at the pillar's silhouette.
 constexpr size_t kEdgeTolerance = 8;
 
+// The masked result matches: at least `minExpected` pixels in the reference, at most
+// `tolerance` classified differently, and every changed pixel the full effect's.
+inline void checkMasked(const Counts& c, size_t minExpected, size_t tolerance = kEdgeTolerance) {
+  CHECK(c.expected > minExpected);
+  CHECK(c.mismatched <= tolerance);
+  CHECK(c.wrongInside == 0);
+}
+
 }  // namespace fx::test::masks

@@ -11,9 +11,7 @@ TEST_CASE("scene_gl: a masked negative changes exactly the window opening") {
   const Counts c = compare(*masked, masked->color, full->out, ref);
   MESSAGE("window: " << c.changed << " changed, " << c.expected << " in the CPU reference, "
                      << c.mismatched << " differ");
-  CHECK(c.expected > 3800);  // docs/default-scene.md: 3932 at 640x360
-  CHECK(c.mismatched <= kEdgeTolerance);
-  CHECK(c.wrongInside == 0);
+  checkMasked(c, 3800);  // docs/default-scene.md: 3932 at 640x360
 }
 
 TEST_CASE("scene_gl: the part of the triangle opening hidden by the pillar stays unchanged") {

@@ -121,9 +121,7 @@ TEST_CASE("scene_gl: a mask declared in the chain changes exactly its projected 
   const Counts c = compare(*masked, masked->color, full->out, ref);
   MESSAGE("patch: " << c.changed << " changed, " << c.expected << " in the CPU reference ("
                     << hidden << " hidden), " << c.mismatched << " differ");
-  CHECK(c.expected > 1000);
-  CHECK(c.mismatched <= kEdgeTolerance);
-  CHECK(c.wrongInside == 0);
+  checkMasked(c, 1000);
 }
 
 TEST_CASE("scene_gl: an area entry changes exactly the screen rectangle of its world box") {
@@ -150,9 +148,7 @@ TEST_CASE("scene_gl: an area entry changes exactly the screen rectangle of its w
   const Counts c = compare(*masked, masked->color, full->out, ref);
   MESSAGE("area: " << expect.width() << "x" << expect.height() << " at " << expect.x0 << ","
                    << expect.y0 << ", " << c.changed << " changed");
-  CHECK(c.expected > 400);
-  CHECK(c.mismatched == 0);
-  CHECK(c.wrongInside == 0);
+  checkMasked(c, 400, 0);
 }
 
 TEST_CASE("scene_gl: an area behind the camera changes nothing") {
@@ -174,9 +170,7 @@ TEST_CASE("scene_gl: a composite converts an rgba8 previous value exactly") {
                        R"({"effect": "tonemap"}, {"effect": "negative", "params": {"amount": 0}})");
   auto full = render("tonemap_negative", R"({"effect": "tonemap"}, {"effect": "negative"})");
   const Counts c = compare(*masked, before->out, full->out, visibleMask(*masked, "window", -5.5f));
-  CHECK(c.expected > 3800);
-  CHECK(c.mismatched <= kEdgeTolerance);
-  CHECK(c.wrongInside == 0);
+  checkMasked(c, 3800);
 }
 
 TEST_CASE("scene_gl: moving an area is a uniform update: the next frame uses the new box") {

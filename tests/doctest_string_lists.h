@@ -1,10 +1,13 @@
-// Lists of names and messages print one per line when a CHECK on them fails.
+// Lists of names and messages print one per line when a CHECK on them fails; errorStrings()
+// turns a result's errors into such a list.
 #pragma once
 
 #include <doctest/doctest.h>
 
 #include <string>
 #include <vector>
+
+#include "engine/core/error.h"
 
 namespace doctest {
 template <>
@@ -17,3 +20,16 @@ struct StringMaker<std::vector<std::string>> {
   }
 };
 }  // namespace doctest
+
+namespace fx::test {
+
+// "file:line:col: error: message" of each error; empty for a good result.
+template <class T>
+std::vector<std::string> errorStrings(const Result<T>& r) {
+  std::vector<std::string> out;
+  if (!r.ok())
+    for (const Error& e : r.errors()) out.push_back(e.str());
+  return out;
+}
+
+}  // namespace fx::test

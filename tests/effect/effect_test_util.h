@@ -26,13 +26,7 @@ inline std::vector<std::string> fixtureSearchPath() {
   return {fixture("effects"), testDir() + "/bad"};
 }
 
-template <class T>
-std::vector<std::string> errorStrings(const Result<T>& r) {
-  std::vector<std::string> out;
-  if (!r.ok())
-    for (const Error& e : r.errors()) out.push_back(e.str());
-  return out;
-}
+using fx::test::errorStrings;
 
 inline std::vector<std::string> warningStrings(const std::vector<Warning>& warnings) {
   std::vector<std::string> out;

@@ -20,7 +20,7 @@ Result<ExpandedChain> expandText(const std::string& text, const Names& masks) {
   REQUIRE(doc.ok());
   auto chain = parseChain(doc.value());
   REQUIRE(chain.ok());
-  EffectLibrary lib(test::fixtureSearchPath());
+  EffectLibrary lib(effect::test::fixtureSearchPath());
   REQUIRE(resolveChain(chain.value(), lib, nullptr).ok());
   ExpandOptions options;
   options.scenePass = true;

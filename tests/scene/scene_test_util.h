@@ -17,19 +17,12 @@
 #include "engine/scene/scene.h"
 
 #include "tests/doctest_string_lists.h"
+#include "tests/gltf_samples.h"
 
 namespace fx::scene::test {
 
-inline std::string samplesDir() {
-  return std::string(FXGRAPH_SOURCE_DIR) + "/../shared/gltf-samples";
-}
-
-// Whether the shared models are there; a test that needs them skips with a message otherwise.
-inline bool haveSamples() {
-  if (std::filesystem::is_directory(samplesDir())) return true;
-  MESSAGE("skipped: " << samplesDir() << " is absent (the shared glTF sample models)");
-  return false;
-}
+using fx::test::haveSamples;
+using fx::test::samplesDir;
 
 inline std::string scratchDir(const std::string& sub = "") {
   const auto dir = std::filesystem::temp_directory_path() /
@@ -93,13 +86,7 @@ struct BufferBuilder {
   }
 };
 
-template <class T>
-std::vector<std::string> errorStrings(const Result<T>& r) {
-  std::vector<std::string> out;
-  if (!r.ok())
-    for (const Error& e : r.errors()) out.push_back(e.str());
-  return out;
-}
+using fx::test::errorStrings;
 
 inline Result<Scene> loadSample(const std::string& rel, const LoadOptions& o = {}) {
   return loadGltf(samplesDir() + "/" + rel, o);

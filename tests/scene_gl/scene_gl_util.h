@@ -13,21 +13,12 @@
 #include "engine/gl/scene/scene_chain_renderer.h"
 #include "tests/cli_runner.h"
 #include "tests/gl/gl_test_context.h"
+#include "tests/gltf_samples.h"
 
 namespace fx::test {
 
-inline std::string samplesDir() {
-  return std::string(FXGRAPH_SOURCE_DIR) + "/../shared/gltf-samples";
-}
 inline std::string defaultScene() {
   return std::string(FXGRAPH_SOURCE_DIR) + "/assets/scenes/default.gltf";
-}
-
-// False (with a MESSAGE saying why) when the shared models are not there.
-inline bool haveSamples() {
-  if (std::filesystem::is_directory(samplesDir())) return true;
-  MESSAGE("skipped: " << samplesDir() << " is absent (the 10 shared glTF models)");
-  return false;
 }
 
 // A chain with one probe per buffer ("depth", "velocity", "normal"): each reads scene.BUFFER,

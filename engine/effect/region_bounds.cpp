@@ -1,6 +1,7 @@
 #include "engine/effect/region_bounds.h"
 
 namespace fx::effect {
+namespace {
 
 void maskGeometry(const std::vector<ChainMask>& chainMasks, const std::string& name,
                   const SceneMaskTriangles& scene, std::vector<float>* xyz) {
@@ -13,18 +14,31 @@ void maskGeometry(const std::vector<ChainMask>& chainMasks, const std::string& n
   if (scene) scene(name, xyz);
 }
 
+}  // namespace
+
+void stencilGeometry(const std::vector<std::string>& stencilMasks,
+                     const std::vector<ChainMask>& chainMasks, const SceneMaskTriangles& scene,
+                     std::vector<std::vector<float>>* xyz) {
+  xyz->resize(stencilMasks.size());
+  for (size_t i = 0; i < stencilMasks.size(); ++i)
+    maskGeometry(chainMasks, stencilMasks[i], scene, &(*xyz)[i]);
+}
+
 void regionRects(const std::vector<ExpandedChain::Region>& regions,
-                 const std::vector<ChainMask>& chainMasks, const SceneMaskTriangles& scene,
-                 const float* viewProj, int width, int height, std::vector<PixelRect>* rects,
+                 const std::vector<std::vector<float>>& stencilXyz, const float* viewProj,
+                 int width, int height, std::vector<PixelRect>* rects,
                  std::vector<float>* scratch) {
   rects->resize(regions.size());
   for (size_t i = 0; i < regions.size(); ++i) {
     const ExpandedChain::Region& r = regions[i];
+    const std::vector<float>* xyz = scratch;
     if (r.area)
       boxTriangles(r.area->center.data(), r.area->size.data(), scratch);
+    else if (r.stencil >= 1 && size_t(r.stencil) <= stencilXyz.size())
+      xyz = &stencilXyz[size_t(r.stencil - 1)];
     else
-      maskGeometry(chainMasks, r.mask, scene, scratch);
-    (*rects)[i] = screenBounds(scratch->data(), scratch->size() / 3, viewProj, width, height);
+      scratch->clear();
+    (*rects)[i] = screenBounds(xyz->data(), xyz->size() / 3, viewProj, width, height);
   }
 }
 

@@ -20,15 +20,18 @@ namespace fx::effect {
 // The world-space triangles of a scene mask in this frame (x, y, z a vertex, 3 a triangle).
 using SceneMaskTriangles = std::function<void(const std::string& mask, std::vector<float>* xyz)>;
 
-// The triangles of mask `name`: the chain's own, else the scene's. `xyz` is reused.
-void maskGeometry(const std::vector<ChainMask>& chainMasks, const std::string& name,
-                  const SceneMaskTriangles& scene, std::vector<float>* xyz);
+// The triangles of every mask the stencil holds, in ExpandedChain::stencilMasks order (the
+// mask with stencil value v at index v - 1), for this frame: a chain mask's own, else the
+// scene's. Vectors are reused.
+void stencilGeometry(const std::vector<std::string>& stencilMasks,
+                     const std::vector<ChainMask>& chainMasks, const SceneMaskTriangles& scene,
+                     std::vector<std::vector<float>>* xyz);
 
-// The viewport rectangle of every region, in order. `scratch` is reused.
+// The viewport rectangle of every region, in order: a mask's from `stencilXyz`, an area's from
+// its box. The mask pass draws the same triangles, so a frame evaluates each mask once.
 void regionRects(const std::vector<ExpandedChain::Region>& regions,
-                 const std::vector<ChainMask>& chainMasks, const SceneMaskTriangles& scene,
-                 const float* viewProj, int width, int height, std::vector<PixelRect>* rects,
-                 std::vector<float>* scratch);
+                 const std::vector<std::vector<float>>& stencilXyz, const float* viewProj,
+                 int width, int height, std::vector<PixelRect>* rects, std::vector<float>* scratch);
 
 // Where a pass of a region writes, on its output of texW x texH: the region's rectangle, grown
 // by `footprint` (< 0: unbounded, the whole output) unless the pass is the composite.

@@ -196,7 +196,8 @@ class Executor {
   GpuTimers timers_;
   ScenePassRenderer* scene_ = nullptr;
   MaskRasterizer masks_;
-  std::vector<float> maskXyz_;  // reused by every mask pass
+  std::vector<float> boxXyz_;                   // scratch: an area's box
+  std::vector<std::vector<float>> stencilXyz_;  // this frame's triangles of each stencil mask
   // From the expanded chain: masked and area entries, the chain's masks, the stencil's masks.
   std::vector<effect::ExpandedChain::Region> regions_;
   std::vector<effect::ChainMask> chainMasks_;

@@ -98,8 +98,9 @@ void Executor::updateRegions(const FrameInputs& in) {
                                                        std::vector<float>* xyz) {
     if (scene_) scene_->maskTriangles(mask, in, xyz);
   };
-  effect::regionRects(regions_, chainMasks_, scene, in.viewProj, plan_.width, plan_.height,
-                      &regionRects_, &maskXyz_);
+  effect::stencilGeometry(stencilMasks_, chainMasks_, scene, &stencilXyz_);
+  effect::regionRects(regions_, stencilXyz_, in.viewProj, plan_.width, plan_.height, &regionRects_,
+                      &boxXyz_);
 }
 
 PixelRect Executor::passRect(const PreparedPass& p) const {
@@ -114,17 +115,12 @@ PixelRect Executor::passBounds(int k, bool* composite) const {
   return passRect(p);
 }
 
+// The masks' triangles are this frame's, from updateRegions().
 void Executor::runMask(const PreparedPass& p, const FrameInputs& in) {
-  const effect::SceneMaskTriangles scene = [this, &in](const std::string& mask,
-                                                       std::vector<float>* xyz) {
-    scene_->maskTriangles(mask, in, xyz);
-  };
   masks_.clear(p.maskFbo);
   const uint32_t depth = resourceTexture(p.maskDepth, false);
-  for (size_t i = 0; i < stencilMasks_.size(); ++i) {
-    effect::maskGeometry(chainMasks_, stencilMasks_[i], scene, &maskXyz_);
-    masks_.draw(p.maskFbo, p.width, p.height, maskXyz_, in.viewProj, depth, int(i) + 1);
-  }
+  for (size_t i = 0; i < stencilXyz_.size(); ++i)
+    masks_.draw(p.maskFbo, p.width, p.height, stencilXyz_[i], in.viewProj, depth, int(i) + 1);
   glBindVertexArray(vao_);
 }
 

@@ -72,10 +72,12 @@ Status annotateBounds(graph::Plan& plan, const ChainInput& input, int camera, do
         for (const glm::vec3& v : scene::maskTriangles(*input.scene, m, frame))
           xyz->insert(xyz->end(), {v.x, v.y, v.z});
   };
+  std::vector<std::vector<float>> masks;
   std::vector<PixelRect> rects;
   std::vector<float> scratch;
-  effect::regionRects(input.chain.regions, input.chain.chainMasks, sceneMasks,
-                      glm::value_ptr(viewProj), plan.width, plan.height, &rects, &scratch);
+  effect::stencilGeometry(input.chain.stencilMasks, input.chain.chainMasks, sceneMasks, &masks);
+  effect::regionRects(input.chain.regions, masks, glm::value_ptr(viewProj), plan.width, plan.height,
+                      &rects, &scratch);
   effect::annotateBounds(plan, input.chain, rects);
   return Ok{};
 }

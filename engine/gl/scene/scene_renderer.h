@@ -91,8 +91,8 @@ class SceneRenderer final : public ScenePassRenderer {
   void drawItem(const Item& item, const scene::FrameTransforms& now,
                 const scene::FrameTransforms& before);
 
-  // maskTriangles() is asked once per mask and twice a frame (bounds, then the stencil): the
-  // transforms of the last time asked are kept.
+  // maskTriangles() is asked once per mask every frame: the transforms of the last time asked
+  // are kept, so the scene is evaluated once, not once per mask.
   mutable double maskTime_ = -1.0e300;
   mutable scene::FrameTransforms maskFrame_;
 

@@ -90,9 +90,8 @@ void SceneRenderer::render(const FrameInputs& in, const SceneTargets& targets) {
     return;
   }
   const float aspect = float(targets.width) / float(std::max(targets.height, 1));
-  const scene::FrameTransforms now = scene::evaluate(*scene_, in.time, options_.playback);
-  const scene::FrameTransforms before =
-      scene::evaluate(*scene_, in.time - in.deltaTime, options_.playback);
+  const scene::FrameTransforms& now = transformsAt(in.time);
+  const scene::FrameTransforms& before = transformsAt(in.time - in.deltaTime);
   const SceneView view = viewAt(*camera_, now, aspect);
   const SceneView prevView = viewAt(*camera_, before, aspect);
   uploadFrame(now, before);

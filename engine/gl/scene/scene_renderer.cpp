@@ -87,9 +87,24 @@ Status SceneRenderer::prepare(const ScenePassSetup& setup) {
   return Ok{};
 }
 
+const scene::FrameTransforms& SceneRenderer::transformsAt(double t) const {
+  CachedTransforms* slot = &transforms_[0];
+  for (CachedTransforms& c : transforms_) {
+    if (c.valid && c.time == t) {
+      c.used = ++transformUses_;
+      return c.frame;
+    }
+    if (!c.valid || c.used < slot->used) slot = &c;
+  }
+  slot->frame = scene::evaluate(*scene_, t, options_.playback);
+  slot->time = t;
+  slot->valid = true;
+  slot->used = ++transformUses_;
+  return slot->frame;
+}
+
 SceneView SceneRenderer::view(double t, float aspect) const {
-  const scene::FrameTransforms frame = scene::evaluate(*scene_, t, options_.playback);
-  return viewAt(*camera_, frame, aspect);
+  return viewAt(*camera_, transformsAt(t), aspect);
 }
 
 void SceneRenderer::fillCamera(FrameInputs& in, int width, int height) const {
@@ -119,11 +134,7 @@ void SceneRenderer::maskTriangles(const std::string& mask, const FrameInputs& in
   xyz->clear();
   for (const scene::Mask& m : scene_->masks) {
     if (m.name != mask) continue;
-    if (maskTime_ != in.time) {
-      maskFrame_ = scene::evaluate(*scene_, in.time, options_.playback);
-      maskTime_ = in.time;
-    }
-    for (const glm::vec3& v : scene::maskTriangles(*scene_, m, maskFrame_))
+    for (const glm::vec3& v : scene::maskTriangles(*scene_, m, transformsAt(in.time)))
       xyz->insert(xyz->end(), {v.x, v.y, v.z});
   }
 }

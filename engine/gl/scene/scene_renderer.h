@@ -91,10 +91,19 @@ class SceneRenderer final : public ScenePassRenderer {
   void drawItem(const Item& item, const scene::FrameTransforms& now,
                 const scene::FrameTransforms& before);
 
-  // maskTriangles() is asked once per mask every frame: the transforms of the last time asked
-  // are kept, so the scene is evaluated once, not once per mask.
-  mutable double maskTime_ = -1.0e300;
-  mutable scene::FrameTransforms maskFrame_;
+  // The scene's transforms at time t. A frame asks for t and t - dt several times (the camera
+  // for the effects, the scene pass, each mask): the two latest times are kept, so each is
+  // evaluated once, and the next frame's t - dt is usually this frame's t. The reference stays
+  // valid until transforms of two other times are asked for.
+  [[nodiscard]] const scene::FrameTransforms& transformsAt(double t) const;
+  struct CachedTransforms {
+    double time = 0.0;
+    bool valid = false;
+    uint64_t used = 0;
+    scene::FrameTransforms frame;
+  };
+  mutable CachedTransforms transforms_[2];
+  mutable uint64_t transformUses_ = 0;
 
   const scene::Scene* scene_ = nullptr;
   const scene::Camera* camera_ = nullptr;

@@ -1,5 +1,5 @@
 // Explicit texel math for filtered reads. Hardware bilinear filtering uses few fractional bits
-// on some GPUs (GL-NOTES.md: H100 ran 0.13% high), so effects that need a reference-exact
+// on some GPUs (docs/gl-notes.md: H100 ran 0.13% high), so effects that need a reference-exact
 // result filter in the shader from texelFetch taps with fp32 weights.
 #ifndef FX_COMMON_SAMPLING_GLSL
 #define FX_COMMON_SAMPLING_GLSL

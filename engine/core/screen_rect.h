@@ -1,7 +1,7 @@
-// Screen-space rectangles for masked and area passes (DESIGN: "a masked effect runs only inside
-// its mask's screen bounds, expanded by its filter footprint"). Pixels in GL window convention:
-// x right and y up from the bottom-left corner, the convention of glScissor and of an effect's
-// `pixel`. Plain math, no GL.
+// Screen-space rectangles for masked and area passes, which run only inside their region's
+// screen bounds grown by the effect's footprint (docs/masks.md, "Bounds"). Pixels follow GL's
+// window convention: x right and y up from the bottom-left corner, as glScissor and an effect's
+// `pixel` do. Plain math, no GL.
 #pragma once
 
 #include <cstddef>

@@ -15,7 +15,7 @@
 
 namespace fx::effect {
 
-// Area post-processing (DESIGN): an entry confined to the screen bounds of a world-space box.
+// Area post-processing (docs/masks.md): an entry confined to the screen bounds of a world box.
 struct ChainArea {
   std::array<float, 3> center = {0, 0, 0};
   std::array<float, 3> size = {1, 1, 1};  // edge lengths in world units

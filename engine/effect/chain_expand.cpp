@@ -120,7 +120,7 @@ class Expander {
   }
 
   // The scene pass writes scene.color and the other scene buffers only where a pass reads them,
-  // so the plan shows what is rendered (DESIGN: compute only what the scene needs). First in
+  // so the plan shows what is rendered (docs/architecture.md, "Principles"). First in
   // declaration order, as the source of the frame.
   void addScenePass() {
     graph::PassDesc scene;

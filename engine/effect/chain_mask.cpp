@@ -87,7 +87,7 @@ Result<int> useMask(ExpandedChain& out, const ChainEntry& entry) {
     mask.writes = {kMaskStencil};
     mask.mode = "fragment";
     mask.loc = entry.loc;
-    // First in declaration order, so the plan runs it right after the scene (DESIGN's frame).
+    // First in declaration order, so the plan runs it right after the scene (docs/masks.md).
     g.passes.insert(g.passes.begin(), mask);
     out.maskPass = mask.name;
   }

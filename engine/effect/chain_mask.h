@@ -1,4 +1,4 @@
-// Masked and area chain entries (DESIGN: "Polygon and area post-processing").
+// Masked and area chain entries (docs/masks.md, "What an entry expands to").
 //
 // An entry with "mask": NAME or "area": {...} is confined to a screen region. It expands to
 //   masks              kind mask, one for the whole chain, first after the scene pass: draws

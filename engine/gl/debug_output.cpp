@@ -21,7 +21,7 @@ const char* sourceName(GLenum source) {
   }
 }
 
-// glad2 declares the callback with GLAD_API_PTR, not APIENTRY (GL-NOTES.md).
+// glad2 declares the callback with GLAD_API_PTR, not APIENTRY (docs/gl-notes.md, "Toolchain").
 void GLAD_API_PTR onDebugMessage(GLenum source, GLenum type, GLuint id, GLenum severity,
                                  GLsizei length, const GLchar* message, const void*) {
   if (severity == GL_DEBUG_SEVERITY_NOTIFICATION) return;

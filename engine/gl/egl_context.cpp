@@ -47,7 +47,8 @@ struct Candidate {
 };
 
 // The EXT entry points are looked up directly: glad's first load (before eglInitialize) knows
-// only the client extensions, and its second load resets those flags (GL-NOTES.md).
+// only the client extensions, and its second load resets those flags (docs/gl-notes.md,
+// "Headless EGL").
 std::vector<Candidate> openDisplays(const std::string& clientExts, const std::string& want) {
   std::vector<Candidate> out;
   auto getPlatformDisplay = reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(

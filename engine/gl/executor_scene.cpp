@@ -127,7 +127,8 @@ void Executor::runMask(const PreparedPass& p, const FrameInputs& in) {
 // The composite's program and bindings are set. Its compute twin copies the previous value
 // everywhere; then the fragment program draws the effect's result inside the region's bounds
 // where the stencil holds the mask's value. A full-screen fragment pass is the slow path on
-// GPUs with few raster units (GL-NOTES.md): this keeps the raster work to the bounds.
+// GPUs with few raster units (docs/gl-notes.md, "Fragment against compute"): this keeps the
+// raster work to the bounds.
 void Executor::drawMasked(const PreparedPass& p, const PixelRect& rect) {
   const GLuint prog = p.program->id;
   const GLuint copy = p.copyProgram->id;

@@ -1,7 +1,8 @@
 // Plan <-> JSON: the `fxgraph plan --json` output and the golden files tests compare against.
 //
-// Keys and their order are a contract (DESIGN.md "Plan JSON"); see docs/graph-format.md for the
-// full list. Output is deterministic: the same plan always gives the same bytes.
+// Keys and their order are a contract (docs/architecture.md, "Plan JSON"); see
+// docs/graph-format.md for the full list. Output is deterministic: the same plan always gives the
+// same bytes.
 #pragma once
 
 #include <string>

@@ -64,7 +64,7 @@ TEST_CASE("motion_blur_feedback: 10 frames of a changing input match the recurre
 
 TEST_CASE("motion_blur_feedback: the rgba16f accumulator rounds toward zero like the reference") {
   // The default (no fp32 expansion): the history is rgba16f and every store rounds toward zero
-  // (GL-NOTES.md). The reference stores the same way; the GPU's fp32 mix may still land on the
+  // (docs/gl-notes.md). The reference stores the same way; the GPU's fp32 mix may still land on the
   // other side of an fp16 step, so each frame allows one fp16 ulp more, damped by `blend`.
   const double blend = double(float(0.6));
   const auto chain = feedbackChain(0.6, false);

@@ -1,7 +1,7 @@
 // Double-precision CPU references of gaussian_blur and box_blur, and the small image toolkit
 // the bloom, frost and pixelate references share: a double RGBA image, clamp-to-edge reads,
 // row flips between image order (top row first) and GL order (bottom row first), and fp16
-// round-toward-zero stores (GL-NOTES.md: both imageStore and fragment output truncate).
+// round-toward-zero stores (docs/gl-notes.md, "fp16 stores round toward zero").
 #pragma once
 
 #include <algorithm>

@@ -1,5 +1,6 @@
 // Double-precision reference of effects/motion_blur_feedback: one step of the recurrence, and the
-// round-toward-zero fp16 store of the GPU (GL-NOTES.md) for the rgba16f accumulator.
+// round-toward-zero fp16 store of the GPU (docs/gl-notes.md, "fp16 stores round toward zero") for
+// the rgba16f accumulator.
 #pragma once
 
 #include <cmath>

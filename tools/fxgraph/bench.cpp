@@ -5,9 +5,9 @@
 // where the driver's timers read 0, as llvmpipe's do for compute), bytes read and written per
 // pass, effective GB/s, and the same figures for a plain compute copy of the input measured in
 // the same run: the card's practical bandwidth. The input is noise unless --input is given,
-// since smooth images compress in hardware and inflate bandwidth (GL-NOTES.md). With --scene
-// the chain runs on that glTF scene instead (masked and area entries need one), scene pass
-// included; the copy baseline still copies noise.
+// since smooth images compress in hardware and inflate bandwidth (docs/gl-notes.md, "Benchmark
+// on noise"). With --scene the chain runs on that glTF scene instead (masked and area entries
+// need one), scene pass included; the copy baseline still copies noise.
 #include <glad/gl.h>
 
 #include <algorithm>

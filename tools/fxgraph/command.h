@@ -12,7 +12,8 @@ namespace fx::cli {
 
 inline constexpr const char* kVersion = FXGRAPH_VERSION;  // project()'s, from CMakeLists.txt
 
-// Exit codes (DESIGN.md): success, bad input (errors on stderr as file:line:col), wrong usage.
+// Exit codes (docs/architecture.md, "Command line"): success, bad input (errors on stderr as
+// file:line:col), wrong usage.
 enum ExitCode : int { kOk = 0, kBadInput = 1, kUsage = 2 };
 
 // A registered subcommand: its CLI11 app, and what to run once parsing succeeded.

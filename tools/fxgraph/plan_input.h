@@ -15,8 +15,9 @@ namespace fx::cli {
 
 enum class InputKind { graph, chain };
 
-// Chain files list "effects" (DESIGN.md "Chain file"); anything else is read as a raw graph, so
-// a broken graph still gets the graph loader's errors. A `.chain.json` name also means a chain.
+// Chain files list "effects" (docs/effect-format.md, "Chains"); anything else is read as a raw
+// graph, so a broken graph still gets the graph loader's errors. A `.chain.json` name also means
+// a chain.
 [[nodiscard]] InputKind detectInputKind(const json::Document& doc);
 
 // A chain expanded as `render` expands it: with its scene's pass and masks when it has a scene

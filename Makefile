@@ -1,11 +1,12 @@
 # The two commands of the README:
 #   make run    installs missing packages, builds, and does the main job
-#   make test   installs missing packages, builds with warnings as errors, runs the whole suite
+#   make test   installs missing packages, checks formatting, builds with warnings as errors,
+#               runs the whole suite
 BUILD ?= build
 JOBS ?= $(shell nproc)
 CMAKE_FLAGS ?=
 
-.PHONY: all deps configure build run test bench format clean
+.PHONY: all deps configure build run test format-check bench format clean
 
 all: build
 
@@ -22,14 +23,28 @@ build: configure
 run: build
 	@tools/run-main.sh $(BUILD)
 
-test: build
+test: format-check build
 	@ctest --test-dir $(BUILD) --output-on-failure -j$(JOBS)
 
 bench: build
 	@$(BUILD)/tools/graph_compile_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 
+# Every tracked C++ source must be exactly as clang-format (Debian's, which deps installs) writes
+# it with the repository's .clang-format. Fails listing the files that are not; `make format`
+# fixes them. git is asked with safe.directory so that root can check a clone it does not own.
+GIT_FILES = git -c safe.directory='*' ls-files '*.cpp' '*.h'
+
+format-check: deps
+	@files=$$($(GIT_FILES)) && [ -n "$$files" ] \
+	  || { echo "format-check: no tracked sources (is this a git checkout?)" >&2; exit 1; }; \
+	out=$$(printf '%s\n' "$$files" | xargs -d '\n' clang-format --dry-run -Werror 2>&1) && exit 0; \
+	bad=$$(printf '%s\n' "$$out" | sed -n 's/^\([^ :]*\):[0-9]*:[0-9]*: error:.*/\1/p' | sort -u); \
+	echo "format-check: not formatted as .clang-format says (make format fixes them):" >&2; \
+	if [ -n "$$bad" ]; then printf '  %s\n' $$bad >&2; else printf '%s\n' "$$out" >&2; fi; \
+	exit 1
+
 format:
-	@git ls-files '*.cpp' '*.h' | xargs clang-format -i
+	@$(GIT_FILES) | xargs -d '\n' clang-format -i
 
 clean:
 	@rm -rf $(BUILD) $(BUILD).configure.log

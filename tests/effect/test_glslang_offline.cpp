@@ -23,8 +23,8 @@ std::string glslang(const std::string& source, const std::string& stage, const s
   const fs::path file = dir / (name + "." + stage);
   const fs::path log = dir / (name + "." + stage + ".log");
   std::ofstream(file) << source;
-  const std::string cmd = "glslangValidator -S " + stage + " " + file.string() + " > " +
-                          log.string() + " 2>&1";
+  const std::string cmd =
+      "glslangValidator -S " + stage + " " + file.string() + " > " + log.string() + " 2>&1";
   const int rc = std::system(cmd.c_str());
   if (rc == 0) return "";
   std::ifstream in(log);
@@ -54,11 +54,11 @@ TEST_CASE("every library effect compiles with glslangValidator in both modes") {
       std::string tag = prog.pass;
       for (char& c : tag)
         if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
-      const std::string compute = glslang(
-          fx::effect::wrapShader(prog, fx::effect::ExecMode::compute), "comp", tag);
+      const std::string compute =
+          glslang(fx::effect::wrapShader(prog, fx::effect::ExecMode::compute), "comp", tag);
       CHECK_MESSAGE(compute.empty(), prog.pass << " (compute):\n" << compute);
-      const std::string fragment = glslang(
-          fx::effect::wrapShader(prog, fx::effect::ExecMode::fragment), "frag", tag);
+      const std::string fragment =
+          glslang(fx::effect::wrapShader(prog, fx::effect::ExecMode::fragment), "frag", tag);
       CHECK_MESSAGE(fragment.empty(), prog.pass << " (fragment):\n" << fragment);
       checked += 2;
     }

@@ -146,12 +146,8 @@ void printRun(const RunTiming& run, double copyGbps) {
 nlohmann::json runJson(const RunTiming& run) {
   nlohmann::json j = {{"label", run.label}, {"total_ms", run.totalMs}, {"frame_ms", run.frameMs}};
   for (const PassTiming& p : run.passes) {
-    nlohmann::json pj = {{"name", p.name},
-                         {"mode", p.mode},
-                         {"size", {p.width, p.height}},
-                         {"median_ms", p.ms},
-                         {"bytes", p.bytes},
-                         {"gbps", gbps(p.bytes, p.ms)}};
+    nlohmann::json pj = {{"name", p.name},    {"mode", p.mode},   {"size", {p.width, p.height}},
+                         {"median_ms", p.ms}, {"bytes", p.bytes}, {"gbps", gbps(p.bytes, p.ms)}};
     if (p.bounds)
       pj["bounds"] = {p.bounds->x0, p.bounds->y0, p.bounds->width(), p.bounds->height()};
     j["passes"].push_back(pj);

@@ -43,10 +43,17 @@ inline Result<std::vector<Image>> renderSequence(
   return outputs;
 }
 
-// Mesa's software rasteriser (CI) rather than a hardware GPU.
-// Both execution modes, for tests that run every effect each way.
-inline constexpr effect::PassMode kBothModes[] = {effect::PassMode::compute,
-                                                  effect::PassMode::fragment};
+// renderSequence in each mode (forEachMode), handing the outputs to `check(mode, outputs)`. A
+// render that fails ends the test case, with its errors.
+template <class Check>
+void sequenceEachMode(const effect::ExpandedChain& chain, const std::vector<Image>& inputs,
+                      Check&& check) {
+  forEachMode([&](effect::PassMode mode) {
+    const Result<std::vector<Image>> out = renderSequence(chain, inputs, mode);
+    REQUIRE_MESSAGE(out.ok(), errorText(out));
+    check(mode, out.value());
+  });
+}
 
 // A double with all its digits, for parameter values written into chain JSON.
 inline std::string jsonNumber(double v) {
@@ -56,12 +63,9 @@ inline std::string jsonNumber(double v) {
   return s.str();
 }
 
+// Mesa's software rasteriser (CI) rather than a hardware GPU.
 inline bool isLlvmpipe() {
   return glContext().info().renderer.find("llvmpipe") != std::string::npos;
-}
-
-inline const char* modeName(effect::PassMode m) {
-  return m == effect::PassMode::compute ? "compute" : "fragment";
 }
 
 // The worst error of a comparison and where it happened.

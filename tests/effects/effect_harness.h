@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <random>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "engine/core/image.h"
@@ -102,6 +103,46 @@ Diff compare(const Image& gpu, const Ref& ref, int channels = 4) {
         d.maxRel = std::max(d.maxRel, rel);
       }
   return d;
+}
+
+// ---- Every test runs each effect in both execution modes --------------------------------------
+
+inline std::string modeName(effect::PassMode m) {
+  return m == effect::PassMode::compute ? "compute" : "fragment";
+}
+
+// Runs `body(mode)` once per execution mode, compute then fragment. Every check that fails
+// inside says which mode it failed in ("mode: fragment").
+template <class Body>
+void forEachMode(Body&& body) {
+  for (effect::PassMode mode : {effect::PassMode::compute, effect::PassMode::fragment}) {
+    INFO("mode: " << modeName(mode));
+    body(mode);
+  }
+}
+
+// How renderEachMode renders: renderChain's frames and scene.color format.
+struct RenderOptions {
+  int frames = 1;
+  graph::Format inputFormat = graph::Format::rgba32f;
+};
+
+// Renders `chain` over `input` in each mode (forEachMode) and hands the result to
+// `check(mode, result)`. A render that fails ends the test case, with its errors.
+template <class Check>
+void renderEachMode(const effect::ExpandedChain& chain, const Image& input,
+                    const RenderOptions& options, Check&& check) {
+  forEachMode([&](effect::PassMode mode) {
+    const Result<RenderResult> r =
+        renderChain(chain, input, mode, options.frames, options.inputFormat);
+    REQUIRE_MESSAGE(r.ok(), errorText(r));
+    check(mode, r.value());
+  });
+}
+
+template <class Check>
+void renderEachMode(const effect::ExpandedChain& chain, const Image& input, Check&& check) {
+  renderEachMode(chain, input, RenderOptions{}, std::forward<Check>(check));
 }
 
 }  // namespace fx::test

@@ -15,8 +15,7 @@ using fx::effect::PassMode;
 using fx::ref::BloomParams;
 using fx::ref::ImageD;
 using fx::test::Diff;
-
-const PassMode kModes[] = {PassMode::compute, PassMode::fragment};
+using fx::test::RenderResult;
 
 std::string chainFor(const BloomParams& p, const std::string& format = "rgba32f") {
   return fx::test::oneEffectChain("bloom",
@@ -43,20 +42,17 @@ fx::Image hdrNoise(int w, int h, uint32_t seed) {
 void checkFp32(const fx::Image& input, const BloomParams& p, double tol) {
   auto chain = fx::test::chainFromText(chainFor(p), fx::test::fp32Options());
   REQUIRE_MESSAGE(chain.ok(), fx::errorText(chain));
-  for (PassMode mode : kModes) {
-    auto r = fx::test::renderChain(chain.value(), input, mode);
-    REQUIRE_MESSAGE(r.ok(), fx::errorText(r));
-    CHECK(r->passes.size() == size_t(2 + 2 * p.levels));
-    const ImageD ref = fx::ref::bloom(fx::ref::toDouble(r->input), p).output;
-    const Diff d = fx::test::compareRef(r->output, ref);
+  fx::test::renderEachMode(chain.value(), input, [&](PassMode mode, const RenderResult& r) {
+    CHECK(r.passes.size() == size_t(2 + 2 * p.levels));
+    const ImageD ref = fx::ref::bloom(fx::ref::toDouble(r.input), p).output;
+    const Diff d = fx::test::compareRef(r.output, ref);
     fx::test::reportDiff("bloom " + sizeName(input) + " levels " + std::to_string(p.levels) +
                              " knee " + std::to_string(p.knee) + " " + fx::test::modeName(mode),
                          d);
-    CHECK_MESSAGE(!d.nonFinite, fx::test::modeName(mode));
-    CHECK_MESSAGE(d.maxAbs <= tol, sizeName(input) << " levels " << p.levels << " "
-                                                   << fx::test::modeName(mode) << ": " << d.maxAbs
+    CHECK(!d.nonFinite);
+    CHECK_MESSAGE(d.maxAbs <= tol, sizeName(input) << " levels " << p.levels << ": " << d.maxAbs
                                                    << " at " << d.x << "," << d.y << " c" << d.c);
-  }
+  });
 }
 
 // The fp16 bound of the native test (derivation there): 2 (1 + 2L) 2^-10 S intensity / L.
@@ -100,11 +96,7 @@ TEST_CASE("bloom: matches the reference in both modes (fp32, 1e-4 absolute)") {
   // only fp32 rounding separates GPU and reference: ~1e-6 at these magnitudes (up to ~4 plus
   // the bloom). 1e-4 absolute is the blur-class bound.
   const fx::Image input = hdrNoise(128, 96, 31);
-  BloomParams p;
-  p.threshold = 1.0;
-  p.knee = 0.5;
-  p.intensity = 0.8;
-  p.levels = 5;
+  BloomParams p{1.0, 0.5, 0.8, 5};  // threshold, knee, intensity, levels
   checkFp32(input, p, 1e-4);
   p.knee = 0.0;  // hard threshold
   p.levels = 3;
@@ -114,10 +106,7 @@ TEST_CASE("bloom: matches the reference in both modes (fp32, 1e-4 absolute)") {
 TEST_CASE("bloom: 1x1 and odd sizes, more levels than the pyramid has") {
   // 67x33 halves to 33x16, 16x8, 8x4, 4x2, 2x1, 1x1, 1x1: levels 8 keeps going at 1x1. A 1x1
   // or 3x5 input is 1x1 from the first step on; every read clamps.
-  BloomParams p;
-  p.threshold = 0.5;
-  p.intensity = 1.0;
-  p.levels = 8;
+  BloomParams p{0.5, 0.5, 1.0, 8};  // threshold, knee, intensity, levels
   for (auto [w, h] : {std::pair{1, 1}, {3, 5}, {67, 33}, {2, 1}}) {
     checkFp32(hdrNoise(w, h, uint32_t(w * 31 + h)), p, 1e-4);
   }
@@ -130,20 +119,14 @@ TEST_CASE("bloom: a flat image above the threshold adds exactly intensity * its 
   // it again: out = c + intensity * (c - threshold) per channel, here with c = 3, t = 1.
   fx::Image input = fx::test::noiseImage(40, 24, 1);
   for (size_t k = 0; k < input.rgba.size(); ++k) input.rgba[k] = k % 4 == 3 ? 1.0f : 3.0f;
-  BloomParams p;
-  p.threshold = 1.0;
-  p.knee = 0.0;
-  p.intensity = 0.5;
-  p.levels = 4;
+  const BloomParams p{1.0, 0.0, 0.5, 4};  // threshold, knee, intensity, levels
   auto chain = fx::test::chainFromText(chainFor(p), fx::test::fp32Options());
   REQUIRE(chain.ok());
-  for (PassMode mode : kModes) {
-    auto r = fx::test::renderChain(chain.value(), input, mode);
-    REQUIRE_MESSAGE(r.ok(), fx::errorText(r));
-    const Diff d = fx::test::compare(
-        r->output, [](int, int, int c) { return c == 3 ? 1.0 : 3.0 + 0.5 * 2.0; });
-    CHECK_MESSAGE(d.maxAbs <= 1e-5, fx::test::modeName(mode) << ": " << d.maxAbs);
-  }
+  fx::test::renderEachMode(chain.value(), input, [](PassMode, const RenderResult& r) {
+    const Diff d =
+        fx::test::compare(r.output, [](int, int, int c) { return c == 3 ? 1.0 : 3.0 + 0.5 * 2.0; });
+    CHECK_MESSAGE(d.maxAbs <= 1e-5, d.maxAbs);
+  });
 }
 
 TEST_CASE("bloom: NaN, Inf, 1e6 and 70000 pixels do not spread") {
@@ -162,11 +145,8 @@ TEST_CASE("bloom: NaN, Inf, 1e6 and 70000 pixels do not spread") {
                      {0, 0, 1, 70000.0f}, {63, 47, 0, nan}, {30, 20, 0, 7e4f}, {5, 40, 1, -5.0f}};
   for (const Bad& b : bad) input.pixel(b.x, b.y)[b.c] = b.v;
   input.pixel(30, 20)[1] = 70000.0f;
-  input.pixel(30, 20)[2] = 70000.0f;  // a white 70000 pixel
-  BloomParams p;
-  p.threshold = 1.0;
-  p.intensity = 0.7;
-  p.levels = 6;
+  input.pixel(30, 20)[2] = 70000.0f;      // a white 70000 pixel
+  const BloomParams p{1.0, 0.5, 0.7, 6};  // threshold, knee, intensity, levels
   // fp32: everything rgba32f. fp16: rgba16f levels with an rgba32f input, so 1e6 and 70000
   // reach the effect as they are. fp16in: an rgba16f input too, whose upload may turn 1e6 and
   // 70000 into Inf (or clamp them) before the effect sees them.
@@ -176,14 +156,12 @@ TEST_CASE("bloom: NaN, Inf, 1e6 and 70000 pixels do not spread") {
     auto chain = fx::test::chainFromText(
         chainFor(p), fp32 ? fx::test::fp32Options() : fx::effect::ExpandOptions{});
     REQUIRE(chain.ok());
-    for (PassMode mode : kModes) {
+    const fx::test::RenderOptions how{
+        1, fp16in ? fx::graph::Format::rgba16f : fx::graph::Format::rgba32f};
+    fx::test::renderEachMode(chain.value(), input, how, [&](PassMode mode, const RenderResult& r) {
       const std::string what = std::string(variant) + " " + fx::test::modeName(mode);
       CAPTURE(what);
-      auto r =
-          fx::test::renderChain(chain.value(), input, mode, 1,
-                                fp16in ? fx::graph::Format::rgba16f : fx::graph::Format::rgba32f);
-      REQUIRE_MESSAGE(r.ok(), fx::errorText(r));
-      const fx::ref::BloomResult ref = fx::ref::bloom(fx::ref::toDouble(r->input), p, !fp32);
+      const fx::ref::BloomResult ref = fx::ref::bloom(fx::ref::toDouble(r.input), p, !fp32);
       CHECK(ref.largestStored <= 65504.0);
       auto isBad = [&](int x, int y) {
         for (const Bad& b : bad)
@@ -194,7 +172,7 @@ TEST_CASE("bloom: NaN, Inf, 1e6 and 70000 pixels do not spread") {
       for (int y = 0; y < input.height; ++y)
         for (int x = 0; x < input.width; ++x)
           for (int c = 0; c < 4; ++c) {
-            const double g = r->output.pixel(x, y)[c], e = ref.output.at(x, y, c);
+            const double g = r.output.pixel(x, y)[c], e = ref.output.at(x, y, c);
             if (!isBad(x, y)) {
               REQUIRE_MESSAGE(std::isfinite(g),
                               "pixel " << x << "," << y << " c" << c << " = " << g);
@@ -215,12 +193,12 @@ TEST_CASE("bloom: NaN, Inf, 1e6 and 70000 pixels do not spread") {
       // Exactly the non-finite input channels stay non-finite: NaN, Inf, -Inf, NaN, plus, for an
       // rgba16f input, whatever the upload made of the values above 65504 (Mesa: 65504).
       int inputBad = 0;
-      for (float v : r->input.rgba) inputBad += !std::isfinite(v);
+      for (float v : r.input.rgba) inputBad += !std::isfinite(v);
       CHECK(inputBad >= 4);
       CHECK(badChannels == inputBad);
       if (fp16in && std::getenv("FX_EFFECT_ERRORS"))
-        MESSAGE("rgba16f upload of 1e6: " << r->input.pixel(50, 40)[0]
-                                          << ", of 70000: " << r->input.pixel(0, 0)[1]);
+        MESSAGE("rgba16f upload of 1e6: " << r.input.pixel(50, 40)[0]
+                                          << ", of 70000: " << r.input.pixel(0, 0)[1]);
       // Everything else matches the reference. Near the clamped pixels the bloom is in the
       // thousands, so both bounds scale with the largest stored value S.
       const double tol = fp32 ? fp32Bound(p, ref.largestStored) : fp16Bound(p, ref.largestStored);
@@ -230,10 +208,10 @@ TEST_CASE("bloom: NaN, Inf, 1e6 and 70000 pixels do not spread") {
           for (int c = 0; c < 4; ++c)
             if (!isBad(x, y))
               worst = std::max(worst,
-                               std::abs(double(r->output.pixel(x, y)[c]) - ref.output.at(x, y, c)));
+                               std::abs(double(r.output.pixel(x, y)[c]) - ref.output.at(x, y, c)));
       fx::test::reportDiff("bloom bad pixels " + what, {worst, 0, 0, 0, 0, false});
       CHECK_MESSAGE(worst <= tol, worst << " > " << tol);
-    }
+    });
   }
 }
 
@@ -246,25 +224,20 @@ TEST_CASE("bloom: native rgba16f pyramid within the fp16 round-toward-zero bound
   // bloom sum at most twice its size: |bloom error| <= 2 (1 + 2L) 2^-10 S, S = the largest value
   // stored, and the output carries intensity / L of it.
   const fx::Image input = hdrNoise(96, 72, 5);
-  BloomParams p;
-  p.threshold = 1.0;
-  p.knee = 0.5;
-  p.intensity = 1.0;
-  p.levels = 5;
+  const BloomParams p{1.0, 0.5, 1.0, 5};  // threshold, knee, intensity, levels
   auto chain = fx::test::chainFromText(chainFor(p));
   REQUIRE(chain.ok());
-  for (PassMode mode : kModes) {
-    auto r = fx::test::renderChain(chain.value(), input, mode, 1, fx::graph::Format::rgba16f);
-    REQUIRE_MESSAGE(r.ok(), fx::errorText(r));
-    const fx::ref::BloomResult ref = fx::ref::bloom(fx::ref::toDouble(r->input), p, true);
+  const fx::test::RenderOptions how{1, fx::graph::Format::rgba16f};
+  fx::test::renderEachMode(chain.value(), input, how, [&](PassMode mode, const RenderResult& r) {
+    const fx::ref::BloomResult ref = fx::ref::bloom(fx::ref::toDouble(r.input), p, true);
     const double tol = fp16Bound(p, ref.largestStored);
-    const Diff d = fx::test::compareRef(r->output, ref.output);
+    const Diff d = fx::test::compareRef(r.output, ref.output);
     fx::test::reportDiff(std::string("bloom fp16 ") + fx::test::modeName(mode) + " (tol " +
                              std::to_string(tol) + ")",
                          d);
-    CHECK_MESSAGE(!d.nonFinite, fx::test::modeName(mode));
-    CHECK_MESSAGE(d.maxAbs <= tol, fx::test::modeName(mode) << ": " << d.maxAbs << " > " << tol);
-  }
+    CHECK(!d.nonFinite);
+    CHECK_MESSAGE(d.maxAbs <= tol, d.maxAbs << " > " << tol);
+  });
 }
 
 TEST_CASE("bloom: a 1x1 image of 1e6 saturates every level at 65504, never Inf") {
@@ -273,25 +246,20 @@ TEST_CASE("bloom: a 1x1 image of 1e6 saturates every level at 65504, never Inf")
   // 1e6 + intensity / levels * 65504.
   fx::Image input = fx::test::noiseImage(1, 1, 1);
   input.rgba = {1e6f, 1e6f, 1e6f, 1.0f};
-  BloomParams p;
-  p.threshold = 1.0;
-  p.intensity = 0.7;
-  p.levels = 8;
+  const BloomParams p{1.0, 0.5, 0.7, 8};  // threshold, knee, intensity, levels
   for (bool fp32 : {true, false}) {
     auto chain = fx::test::chainFromText(
         chainFor(p), fp32 ? fx::test::fp32Options() : fx::effect::ExpandOptions{});
     REQUIRE(chain.ok());
-    for (PassMode mode : kModes) {
-      auto r = fx::test::renderChain(chain.value(), input, mode);
-      REQUIRE_MESSAGE(r.ok(), fx::errorText(r));
-      const fx::ref::BloomResult ref = fx::ref::bloom(fx::ref::toDouble(r->input), p, !fp32);
+    fx::test::renderEachMode(chain.value(), input, [&](PassMode, const RenderResult& r) {
+      const fx::ref::BloomResult ref = fx::ref::bloom(fx::ref::toDouble(r.input), p, !fp32);
       CHECK(ref.up.back().at(0, 0, 0) == 65504.0);
       const double expected = double(1e6f) + double(0.7f) / 8.0 * 65504.0;
       CHECK(ref.output.at(0, 0, 0) == doctest::Approx(expected).epsilon(1e-12));
       for (int c = 0; c < 3; ++c)
-        CHECK_MESSAGE(double(r->output.pixel(0, 0)[c]) == doctest::Approx(expected).epsilon(1e-7),
-                      (fp32 ? "fp32 " : "fp16 ") << fx::test::modeName(mode));
-      CHECK(r->output.pixel(0, 0)[3] == 1.0f);
-    }
+        CHECK_MESSAGE(double(r.output.pixel(0, 0)[c]) == doctest::Approx(expected).epsilon(1e-7),
+                      (fp32 ? "fp32" : "fp16"));
+      CHECK(r.output.pixel(0, 0)[3] == 1.0f);
+    });
   }
 }

@@ -8,8 +8,7 @@ namespace {
 using fx::effect::PassMode;
 using fx::ref::ImageD;
 using fx::test::Diff;
-
-const PassMode kModes[] = {PassMode::compute, PassMode::fragment};
+using fx::test::RenderResult;
 
 std::string chainFor(int radius, int iterations, const std::string& format = "rgba32f") {
   return fx::test::oneEffectChain(
@@ -31,19 +30,16 @@ TEST_CASE("box_blur: k iterations match the reference in both modes (fp32, 1e-4 
     for (int i = 1; i < iterations; ++i)
       CHECK(chain->programs[size_t(i)].samplers[0].resource ==
             "box_blur/box[" + std::to_string(i - 1) + "]");
-    for (PassMode mode : kModes) {
-      auto r = fx::test::renderChain(chain.value(), input, mode);
-      REQUIRE_MESSAGE(r.ok(), fx::errorText(r));
-      CHECK(r->passes.size() == size_t(iterations));
-      const ImageD ref = fx::ref::boxBlur(fx::ref::toDouble(r->input), radius, iterations);
-      const Diff d = fx::test::compareRef(r->output, ref);
+    fx::test::renderEachMode(chain.value(), input, [&](PassMode mode, const RenderResult& r) {
+      CHECK(r.passes.size() == size_t(iterations));
+      const ImageD ref = fx::ref::boxBlur(fx::ref::toDouble(r.input), radius, iterations);
+      const Diff d = fx::test::compareRef(r.output, ref);
       fx::test::reportDiff("box r" + std::to_string(radius) + " k" + std::to_string(iterations) +
                                " " + fx::test::modeName(mode),
                            d);
-      CHECK_MESSAGE(d.maxAbs <= 1e-4, fx::test::modeName(mode)
-                                          << " r" << radius << " k" << iterations << ": "
-                                          << d.maxAbs << " at " << d.x << "," << d.y);
-    }
+      CHECK_MESSAGE(d.maxAbs <= 1e-4, "r" << radius << " k" << iterations << ": " << d.maxAbs
+                                          << " at " << d.x << "," << d.y);
+    });
   }
 }
 
@@ -51,13 +47,7 @@ TEST_CASE("box_blur: radius 0 is the identity, exactly") {
   const fx::Image input = fx::test::noiseImage(67, 33, 4, -3.0f, 3.0f);
   auto chain = fx::test::chainFromText(chainFor(0, 3), fx::test::fp32Options());
   REQUIRE(chain.ok());
-  for (PassMode mode : kModes) {
-    auto r = fx::test::renderChain(chain.value(), input, mode);
-    REQUIRE_MESSAGE(r.ok(), fx::errorText(r));
-    const Diff d = fx::test::compare(
-        r->output, [&](int x, int y, int c) { return double(r->input.pixel(x, y)[c]); });
-    CHECK_MESSAGE(d.maxAbs == 0.0, fx::test::modeName(mode));
-  }
+  fx::test::checkIdentity(chain.value(), input);
 }
 
 TEST_CASE("box_blur: 1x1 and odd sizes (clamp-to-edge)") {
@@ -66,51 +56,32 @@ TEST_CASE("box_blur: 1x1 and odd sizes (clamp-to-edge)") {
     const fx::Image input = fx::test::noiseImage(w, h, uint32_t(w + 7 * h), 0.0f, 1.0f);
     auto chain = fx::test::chainFromText(chainFor(4, 2), fx::test::fp32Options());
     REQUIRE(chain.ok());
-    for (PassMode mode : kModes) {
-      auto r = fx::test::renderChain(chain.value(), input, mode);
-      REQUIRE_MESSAGE(r.ok(), fx::errorText(r));
+    fx::test::renderEachMode(chain.value(), input, [&](PassMode, const RenderResult& r) {
       const Diff d =
-          fx::test::compareRef(r->output, fx::ref::boxBlur(fx::ref::toDouble(r->input), 4, 2));
+          fx::test::compareRef(r.output, fx::ref::boxBlur(fx::ref::toDouble(r.input), 4, 2));
       fx::test::reportDiff("box " + std::to_string(w) + "x" + std::to_string(h), d);
-      CHECK_MESSAGE(d.maxAbs <= 1e-4,
-                    w << "x" << h << " " << fx::test::modeName(mode) << ": " << d.maxAbs);
-    }
+      CHECK_MESSAGE(d.maxAbs <= 1e-4, w << "x" << h << ": " << d.maxAbs);
+    });
   }
 }
 
 TEST_CASE("box_blur: rgba8 output within 1 LSB") {
-  // fp32 intermediates, the last pass writes rgba8: quantising to k / 255 is off by at most half
-  // a step when rounding to nearest, one step whatever rounding the driver uses.
+  // fp32 intermediates, the last pass writes rgba8 (checkRgba8 says why 1 LSB).
   const fx::Image input = fx::test::noiseImage(64, 64, 5, 0.0f, 1.0f);
   auto chain = fx::test::chainFromText(chainFor(2, 2, "rgba8"), fx::test::fp32Options());
   REQUIRE(chain.ok());
-  for (PassMode mode : kModes) {
-    auto r = fx::test::renderChain(chain.value(), input, mode);
-    REQUIRE_MESSAGE(r.ok(), fx::errorText(r));
-    const Diff d =
-        fx::test::compareRef(r->output, fx::ref::boxBlur(fx::ref::toDouble(r->input), 2, 2));
-    fx::test::reportDiff(std::string("box rgba8 ") + fx::test::modeName(mode), d);
-    CHECK_MESSAGE(d.maxAbs <= 1.0 / 255.0, fx::test::modeName(mode)
-                                               << ": " << d.maxAbs * 255 << " LSB");
-  }
+  fx::test::checkRgba8(chain.value(), input, "box",
+                       [](const ImageD& in) { return fx::ref::boxBlur(in, 2, 2); });
 }
 
 TEST_CASE("box_blur: native rgba16f pipeline within the fp16 round-toward-zero bound") {
   // Three iterations: box[0] and box[1] are rgba16f intermediates and the output is rgba16f, so
-  // three truncating stores. The reference truncates at the same stores; fp32 and double may
-  // still fall on different sides of an fp16 step, 1 ulp <= 2^-10 |v| per store, and a mean
-  // passes an input error on undamped. Bound: 3 * 2^-10 * M, M = max |input|.
+  // three truncating stores, emulated by the reference. Bound (checkFp16Pipeline's
+  // derivation): 3 * 2^-10 * M, M = max |input|.
   const fx::Image input = fx::test::noiseImage(72, 50, 9, 0.0f, 2.0f);
   auto chain = fx::test::chainFromText(chainFor(2, 3, "rgba16f"));
   REQUIRE(chain.ok());
-  for (PassMode mode : kModes) {
-    auto r = fx::test::renderChain(chain.value(), input, mode, 1, fx::graph::Format::rgba16f);
-    REQUIRE_MESSAGE(r.ok(), fx::errorText(r));
-    const ImageD in = fx::ref::toDouble(r->input);
-    const double tol = 3.0 * std::ldexp(1.0, -10) * fx::ref::maxAbs(in);
-    const ImageD ref = fx::ref::store(fx::ref::boxBlur(in, 2, 3, true), true);
-    const Diff d = fx::test::compareRef(r->output, ref);
-    fx::test::reportDiff(std::string("box fp16 ") + fx::test::modeName(mode), d);
-    CHECK_MESSAGE(d.maxAbs <= tol, fx::test::modeName(mode) << ": " << d.maxAbs << " > " << tol);
-  }
+  fx::test::checkFp16Pipeline(chain.value(), input, "box", 3, [](const ImageD& in) {
+    return fx::ref::store(fx::ref::boxBlur(in, 2, 3, true), true);
+  });
 }

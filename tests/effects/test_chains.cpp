@@ -11,8 +11,7 @@ namespace {
 
 using fx::effect::PassMode;
 using fx::ref::Rgb;
-
-const PassMode kModes[] = {PassMode::compute, PassMode::fragment};
+using fx::test::RenderResult;
 
 fx::effect::ExpandOptions fp32() {
   fx::effect::ExpandOptions o;
@@ -97,17 +96,18 @@ double checkChain(const std::vector<Stage>& stages, const fx::Image& input, fx::
   auto chain = fx::test::chainFromText(chainJson(stages), fp32());
   REQUIRE_MESSAGE(chain.ok(), fx::errorText(chain));
   double worst = 0;
-  for (PassMode mode : kModes) {
-    const std::string modeStr = fx::test::modeName(mode);
-    CAPTURE(modeStr);
-    auto r = fx::test::renderChain(chain.value(), input, mode);
-    REQUIRE_MESSAGE(r.ok(), fx::errorText(r));
-    const auto w = fx::test::worstOf(r->output, 3, [&](int x, int y, int c, double g, double* ref) {
-      const float* px = r->input.pixel(x, y);
+  fx::test::renderEachMode(chain.value(), input, [&](PassMode, const RenderResult& r) {
+    // The composed references at (x, y), channel c, and in *err their propagated tolerance.
+    auto composed = [&](int x, int y, int c, double* err) {
+      const float* px = r.input.pixel(x, y);
       Rgb v = {px[0], px[1], px[2]};
+      *err = 0;
+      for (const Stage& s : stages) v = s.apply(v, x, input.height - 1 - y, err);
+      return v[size_t(c)];
+    };
+    const auto w = fx::test::worstOf(r.output, 3, [&](int x, int y, int c, double g, double* ref) {
       double err = 0;
-      for (const Stage& s : stages) v = s.apply(v, x, input.height - 1 - y, &err);
-      *ref = v[size_t(c)];
+      *ref = composed(x, y, c, &err);
       return std::abs(g - *ref) / err;
     });
     CHECK_MESSAGE(w.err <= 1.0, w.str());
@@ -117,12 +117,9 @@ double checkChain(const std::vector<Stage>& stages, const fx::Image& input, fx::
     // color_grade amplifies earlier errors up to ~3x (measured worst 5.5e-6): 2e-5.
     if (fx::test::isLlvmpipe()) {
       const auto t =
-          fx::test::worstOf(r->output, 3, [&](int x, int y, int c, double g, double* ref) {
-            const float* px = r->input.pixel(x, y);
-            Rgb v = {px[0], px[1], px[2]};
+          fx::test::worstOf(r.output, 3, [&](int x, int y, int c, double g, double* ref) {
             double err = 0;
-            for (const Stage& s : stages) v = s.apply(v, x, input.height - 1 - y, &err);
-            *ref = v[size_t(c)];
+            *ref = composed(x, y, c, &err);
             return std::abs(g - *ref) / std::max(std::abs(*ref), 0.1);
           });
       CHECK_MESSAGE(t.err <= 2e-5, t.str());
@@ -130,10 +127,21 @@ double checkChain(const std::vector<Stage>& stages, const fx::Image& input, fx::
     // Alpha passes through every stage unchanged.
     for (int y = 0; y < input.height; ++y)
       for (int x = 0; x < input.width; ++x)
-        CHECK(r->output.pixel(x, y)[3] == r->input.pixel(x, y)[3]);
-    if (out) *out = r->output;
-  }
+        CHECK(r.output.pixel(x, y)[3] == r.input.pixel(x, y)[3]);
+    if (out) *out = r.output;
+  });
   return worst;
+}
+
+// An effect used twice: each instance has its own program (`first`, `second`), and the chain
+// matches the composition of its stages.
+void checkTwice(const std::vector<Stage>& stages, const fx::Image& input, const char* first,
+                const char* second) {
+  auto chain = fx::test::chainFromText(chainJson(stages), fp32());
+  REQUIRE(chain.ok());
+  CHECK(chain->findProgram(first) != nullptr);
+  CHECK(chain->findProgram(second) != nullptr);
+  MESSAGE(first << " and " << second << ": " << checkChain(stages, input, nullptr));
 }
 
 }  // namespace
@@ -173,22 +181,14 @@ TEST_CASE("chains: the same effect twice (negative and negative#2, tint twice, t
   s.width = input.width;
   s.height = input.height;
   SUBCASE("negative twice") {
-    const std::vector<Stage> stages = {s.negative(0.75), s.negative(0.3125)};
-    auto chain = fx::test::chainFromText(chainJson(stages), fp32());
-    REQUIRE(chain.ok());
-    CHECK(chain->findProgram("negative/invert") != nullptr);
-    CHECK(chain->findProgram("negative#2/invert") != nullptr);
-    MESSAGE("negative twice: " << checkChain(stages, input, nullptr));
+    checkTwice({s.negative(0.75), s.negative(0.3125)}, input, "negative/invert",
+               "negative#2/invert");
   }
   SUBCASE("named instances and tint twice with other colours") {
-    const std::vector<Stage> stages = {
-        s.tint({{1.0, 0.5, 0.25}, {0.25, 0.5, 1.0}, 0.0, 0.0, 1.0}, "warm"), s.negative(0.5),
-        s.tint({{0.5, 0.5, 0.5}, {0.75, 1.0, 0.25}, 0.0, 90.0, 0.5}, "warm")};
-    auto chain = fx::test::chainFromText(chainJson(stages), fp32());
-    REQUIRE(chain.ok());
-    CHECK(chain->findProgram("warm/tint") != nullptr);
-    CHECK(chain->findProgram("warm#2/tint") != nullptr);
-    MESSAGE("tint twice: " << checkChain(stages, input, nullptr));
+    checkTwice(
+        {s.tint({{1.0, 0.5, 0.25}, {0.25, 0.5, 1.0}, 0.0, 0.0, 1.0}, "warm"), s.negative(0.5),
+         s.tint({{0.5, 0.5, 0.5}, {0.75, 1.0, 0.25}, 0.0, 90.0, 0.5}, "warm")},
+        input, "warm/tint", "warm#2/tint");
   }
   SUBCASE("color_grade twice with different LUTs and domains") {
     // One shader source, so one program for both passes: each pass must still get its own LUT
@@ -210,35 +210,32 @@ TEST_CASE("chains: the same effect twice (negative and negative#2, tint twice, t
             other + R"(", "lut_space": "linear"}}]})",
         fp32());
     REQUIRE_MESSAGE(chain.ok(), fx::errorText(chain));
-    for (PassMode mode : kModes) {
-      auto r = fx::test::renderChain(chain.value(), input, mode);
-      REQUIRE_MESSAGE(r.ok(), fx::errorText(r));
+    fx::test::renderEachMode(chain.value(), input, [&](PassMode, const RenderResult& r) {
       // Filter bounds (test_color_grade.cpp's derivation): warm_33's ~3.1e-4 per channel,
       // carried by the second LUT's slopes (d(0.5 r^2)/dr <= 2, 1 along g, 0.25 along b), plus
       // the second LUT's own 2^-7 times its largest lattice step (0.5 * (2^2 - 1.25^2) = 1.22,
       // along r), rounded up to 3 * 1.125 * 2^-7.
+      auto graded = [&](int x, int y, int c) {  // LUT a, then LUT b
+        const Rgb mid = fx::ref::colorGrade(a, r.input.pixel(x, y));
+        const float midf[3] = {float(mid[0]), float(mid[1]), float(mid[2])};
+        return fx::ref::colorGrade(b, midf)[size_t(c)];
+      };
       const auto w =
-          fx::test::worstOf(r->output, 3, [&](int x, int y, int c, double g, double* ref) {
-            const float* px = r->input.pixel(x, y);
-            const Rgb mid = fx::ref::colorGrade(a, px);
-            const float midf[3] = {float(mid[0]), float(mid[1]), float(mid[2])};
-            *ref = fx::ref::colorGrade(b, midf)[size_t(c)];
+          fx::test::worstOf(r.output, 3, [&](int x, int y, int c, double g, double* ref) {
+            *ref = graded(x, y, c);
             return std::abs(g - *ref) / (2.0 * 3.1e-4 + 3.0 * std::ldexp(1.125, -7) + 1e-5);
           });
       CHECK_MESSAGE(w.err <= 1.0, w.str());
       if (fx::test::isLlvmpipe()) {  // fp32 filter weights there: fp32 accuracy
         const auto t =
-            fx::test::worstOf(r->output, 3, [&](int x, int y, int c, double g, double* ref) {
-              const float* px = r->input.pixel(x, y);
-              const Rgb mid = fx::ref::colorGrade(a, px);
-              const float midf[3] = {float(mid[0]), float(mid[1]), float(mid[2])};
-              *ref = fx::ref::colorGrade(b, midf)[size_t(c)];
+            fx::test::worstOf(r.output, 3, [&](int x, int y, int c, double g, double* ref) {
+              *ref = graded(x, y, c);
               return std::abs(g - *ref) / std::max(std::abs(*ref), 0.1);
             });
         CHECK_MESSAGE(t.err <= 1e-5, t.str());
         MESSAGE("two LUTs (llvmpipe): " << t.str());
       }
-    }
+    });
   }
 }
 
@@ -254,19 +251,19 @@ TEST_CASE("chains: the default chain expands, and renders its input image in bot
     CHECK_MESSAGE(chain->findProgram(pass) != nullptr, pass);
   auto image = fx::loadImage(chain->inputImage, fx::ColorSpace::srgb_to_linear);
   REQUIRE_MESSAGE(image.ok(), fx::errorText(image));
-  for (PassMode mode : kModes) {
-    auto r = fx::test::renderChain(chain.value(), image.value(), mode, 2);
-    REQUIRE_MESSAGE(r.ok(), fx::errorText(r));
-    double sum = 0;
-    bool inRange = true;
-    for (size_t k = 0; k < r->output.rgba.size(); ++k) {
-      const float v = r->output.rgba[k];
-      inRange &= v >= 0.0f && v <= 1.0f;
-      if (k % 4 != 3) sum += v;
-    }
-    CHECK(inRange);
-    const double mean = sum / (double(r->output.rgba.size()) * 0.75);
-    MESSAGE("default chain " << std::string(fx::test::modeName(mode)) << ": mean " << mean);
-    CHECK((mean > 0.1 && mean < 0.9));  // neither black nor washed out
-  }
+  const fx::test::RenderOptions twoFrames{2};
+  fx::test::renderEachMode(
+      chain.value(), image.value(), twoFrames, [](PassMode mode, const RenderResult& r) {
+        double sum = 0;
+        bool inRange = true;
+        for (size_t k = 0; k < r.output.rgba.size(); ++k) {
+          const float v = r.output.rgba[k];
+          inRange &= v >= 0.0f && v <= 1.0f;
+          if (k % 4 != 3) sum += v;
+        }
+        CHECK(inRange);
+        const double mean = sum / (double(r.output.rgba.size()) * 0.75);
+        MESSAGE("default chain " << fx::test::modeName(mode) << ": mean " << mean);
+        CHECK((mean > 0.1 && mean < 0.9));  // neither black nor washed out
+      });
 }

@@ -10,8 +10,7 @@ namespace {
 
 using fx::effect::PassMode;
 using fx::ref::ColorGradeParams;
-
-const auto& kModes = fx::test::kBothModes;
+using fx::test::RenderResult;
 
 // The chain for `p` with `lutPath`; the reference gets the float-rounded values the GPU sees.
 fx::effect::ExpandedChain gradeChain(const ColorGradeParams& p, const std::string& lutPath,
@@ -98,23 +97,19 @@ TEST_CASE("color_grade: balance, brightness, contrast, saturation and hue match 
   for (const ColorGradeParams& set : sets) {
     const ColorGradeParams p = floatParams(set);
     const auto chain = gradeChain(p, lut);
-    for (PassMode mode : kModes) {
-      const std::string modeStr = fx::test::modeName(mode);
-      CAPTURE(modeStr);
-      CAPTURE(p.contrast);
-      CAPTURE(p.hueShift);
-      auto r = fx::test::renderChain(chain, input, mode);
-      REQUIRE_MESSAGE(r.ok(), fx::errorText(r));
+    CAPTURE(p.contrast);
+    CAPTURE(p.hueShift);
+    fx::test::renderEachMode(chain, input, [&](PassMode mode, const RenderResult& r) {
       const auto w =
-          fx::test::worstOf(r->output, 4, [&](int x, int y, int c, double g, double* ref) {
-            const float* px = r->input.pixel(x, y);
+          fx::test::worstOf(r.output, 4, [&](int x, int y, int c, double g, double* ref) {
+            const float* px = r.input.pixel(x, y);
             double scale = 0;
             *ref = c == 3 ? double(px[3]) : fx::ref::colorGrade(p, px, &scale)[size_t(c)];
             return std::abs(g - *ref) / std::max({std::abs(*ref), scale, 0.1});
           });
-      MESSAGE("adjustments " << modeStr << ": " << w.str());
+      MESSAGE("adjustments " << fx::test::modeName(mode) << ": " << w.str());
       CHECK_MESSAGE(w.err <= kTol, w.str());
-    }
+    });
   }
 }
 
@@ -160,38 +155,34 @@ TEST_CASE("color_grade: LUT lookups match cube_lut.h's sampleCube within the fil
     ColorGradeParams p{&lut, false, 1.0, 1.0, 0.0, 1.0, 0.0, {1, 1, 1}};
     const auto chain = gradeChain(p, k.path);
     const fx::Image input = gradeInput(97, 41, 5, k.lo, k.hi);
-    for (PassMode mode : kModes) {
-      const std::string modeStr = fx::test::modeName(mode);
-      CAPTURE(modeStr);
-      CAPTURE(k.path);
-      auto r = fx::test::renderChain(chain, input, mode);
-      REQUIRE_MESSAGE(r.ok(), fx::errorText(r));
+    CAPTURE(k.path);
+    fx::test::renderEachMode(chain, input, [&](PassMode mode, const RenderResult& r) {
       // In units of the bound: <= 1 passes.
       const auto w =
-          fx::test::worstOf(r->output, 3, [&](int x, int y, int c, double g, double* ref) {
-            *ref = fx::ref::colorGrade(p, r->input.pixel(x, y))[size_t(c)];
+          fx::test::worstOf(r.output, 3, [&](int x, int y, int c, double g, double* ref) {
+            *ref = fx::ref::colorGrade(p, r.input.pixel(x, y))[size_t(c)];
             return std::abs(g - *ref) / (bound[size_t(c)] + 1e-6 * std::max(1.0, std::abs(*ref)));
           });
       const auto abs =
-          fx::test::worstOf(r->output, 3, [&](int x, int y, int c, double g, double* ref) {
-            *ref = fx::ref::colorGrade(p, r->input.pixel(x, y))[size_t(c)];
+          fx::test::worstOf(r.output, 3, [&](int x, int y, int c, double g, double* ref) {
+            *ref = fx::ref::colorGrade(p, r.input.pixel(x, y))[size_t(c)];
             return std::abs(g - *ref);
           });
-      MESSAGE("LUT " << k.path << " " << modeStr << ": bound " << bound[0] << " " << bound[1] << " "
-                     << bound[2] << "; max |error| " << abs.str());
+      MESSAGE("LUT " << k.path << " " << fx::test::modeName(mode) << ": bound " << bound[0] << " "
+                     << bound[1] << " " << bound[2] << "; max |error| " << abs.str());
       CHECK_MESSAGE(w.err <= 1.0, w.str());
       // llvmpipe filters float textures with fp32 weights (measured: ~1e-7 on warm_33), so
       // there the lookup must also meet the fp32 tolerance of 1e-5 relative to max(|ref|, 0.1).
       if (fx::test::isLlvmpipe()) {
         const auto tight = fx::test::relativeError(
-            r->output,
+            r.output,
             [&](int x, int y, int c) {
-              return fx::ref::colorGrade(p, r->input.pixel(x, y))[size_t(c)];
+              return fx::ref::colorGrade(p, r.input.pixel(x, y))[size_t(c)];
             },
             0.1, 3);
         CHECK_MESSAGE(tight.err <= 1e-5, tight.str());
       }
-    }
+    });
   }
 }
 
@@ -208,13 +199,9 @@ TEST_CASE("color_grade: the sRGB LUT space with partial strength and adjustments
   auto eotfSlope = [](double v) {
     return v <= 0.04045 ? 1.0 / 12.92 : 2.4 / 1.055 * std::pow((v + 0.055) / 1.055, 1.4);
   };
-  for (PassMode mode : kModes) {
-    const std::string modeStr = fx::test::modeName(mode);
-    CAPTURE(modeStr);
-    auto r = fx::test::renderChain(chain, input, mode);
-    REQUIRE_MESSAGE(r.ok(), fx::errorText(r));
-    const auto w = fx::test::worstOf(r->output, 3, [&](int x, int y, int c, double g, double* ref) {
-      const float* px = r->input.pixel(x, y);
+  fx::test::renderEachMode(chain, input, [&](PassMode mode, const RenderResult& r) {
+    const auto w = fx::test::worstOf(r.output, 3, [&](int x, int y, int c, double g, double* ref) {
+      const float* px = r.input.pixel(x, y);
       *ref = fx::ref::colorGrade(p, px)[size_t(c)];
       // The encoded LUT output this channel came from, for the EOTF slope.
       ColorGradeParams noLut = p;
@@ -226,9 +213,10 @@ TEST_CASE("color_grade: the sRGB LUT space with partial strength and adjustments
           p.lutStrength * slope * bound[size_t(c)] + 1e-5 * std::max(std::abs(*ref), 0.1);
       return std::abs(g - *ref) / tol;
     });
-    MESSAGE("sRGB LUT space " << modeStr << ": " << w.str() << " (in units of the tolerance)");
+    MESSAGE("sRGB LUT space " << fx::test::modeName(mode) << ": " << w.str()
+                              << " (in units of the tolerance)");
     CHECK_MESSAGE(w.err <= 1.0, w.str());
-  }
+  });
 }
 
 TEST_CASE("color_grade: the defaults are an identity, for HDR values and negatives too") {
@@ -243,19 +231,17 @@ TEST_CASE("color_grade: the defaults are an identity, for HDR values and negativ
       }());
   REQUIRE_MESSAGE(chain.ok(), fx::errorText(chain));
   const fx::Image input = gradeInput(50, 30, 12, -2.0f, 60.0f);
-  for (PassMode mode : kModes) {
-    auto r = fx::test::renderChain(chain.value(), input, mode);
-    REQUIRE_MESSAGE(r.ok(), fx::errorText(r));
-    const auto w = fx::test::worstOf(r->output, 4, [&](int x, int y, int c, double g, double* ref) {
-      *ref = r->input.pixel(x, y)[c];
+  fx::test::renderEachMode(chain.value(), input, [&](PassMode mode, const RenderResult& r) {
+    const auto w = fx::test::worstOf(r.output, 4, [&](int x, int y, int c, double g, double* ref) {
+      *ref = r.input.pixel(x, y)[c];
       // Filter bound 2^-11 in encoded units times the EOTF's largest slope inside the domain
       // (2.4 / 1.055 at 1), plus 1e-5 relative to max(|ref|, 0.1) for the pow round trip.
       return std::abs(g - *ref) /
              (2.4 / 1.055 * std::ldexp(1.0, -11) + 1e-5 * std::max(std::abs(*ref), 0.1));
     });
-    MESSAGE("identity " << std::string(fx::test::modeName(mode)) << ": " << w.str());
+    MESSAGE("identity " << fx::test::modeName(mode) << ": " << w.str());
     CHECK_MESSAGE(w.err <= 1.0, w.str());
-  }
+  });
 }
 
 TEST_CASE("color_grade: NaN, Inf, 1e6 and fp16 overflow give finite values within 65504") {
@@ -274,30 +260,26 @@ TEST_CASE("color_grade: NaN, Inf, 1e6 and fp16 overflow give finite values withi
   const std::array<double, 3> bound = lutFilterBound(lut);
   const ColorGradeParams p = floatParams({&lut, true, 1.0, 2.2, 1.0, 2.0, 30.0, {1.2, 1, 0.7}});
   const auto chain = gradeChain(p, path);
-  for (PassMode mode : kModes) {
-    const std::string modeStr = fx::test::modeName(mode);
-    CAPTURE(modeStr);
-    auto r = fx::test::renderChain(chain, input, mode);
-    REQUIRE_MESSAGE(r.ok(), fx::errorText(r));
+  fx::test::renderEachMode(chain, input, [&](PassMode, const RenderResult& r) {
     for (int y = 0; y < 3; ++y)
       for (int x = 0; x < n; ++x)
         for (int c = 0; c < 3; ++c) {
-          const float g = r->output.pixel(x, y)[c];
+          const float g = r.output.pixel(x, y)[c];
           CHECK_MESSAGE((std::isfinite(g) && std::abs(g) <= 65504.0f), x << "," << y << ": " << g);
         }
     // Against the reference: fp32 relative to the pixel's scale, plus the LUT filter bound
     // through the EOTF's largest slope inside the domain (2.4 / 1.055).
-    const auto w = fx::test::worstOf(r->output, 3, [&](int x, int y, int c, double g, double* ref) {
+    const auto w = fx::test::worstOf(r.output, 3, [&](int x, int y, int c, double g, double* ref) {
       double scale = 0;
-      *ref = fx::ref::colorGrade(p, r->input.pixel(x, y), &scale)[size_t(c)];
+      *ref = fx::ref::colorGrade(p, r.input.pixel(x, y), &scale)[size_t(c)];
       return std::abs(g - *ref) /
              (1e-5 * std::max({std::abs(*ref), scale, 0.1}) + 2.4 / 1.055 * bound[size_t(c)]);
     });
     CHECK_MESSAGE(w.err <= 1.0, w.str());
     // NaN and +-Inf count as 0: the NaN, Inf and -Inf greys match the 0 grey exactly.
     for (int x : {0, 1, 2})
-      for (int c = 0; c < 3; ++c) CHECK(r->output.pixel(x, 0)[c] == r->output.pixel(8, 0)[c]);
-  }
+      for (int c = 0; c < 3; ++c) CHECK(r.output.pixel(x, 0)[c] == r.output.pixel(8, 0)[c]);
+  });
 }
 
 TEST_CASE("color_grade: 1x1 and odd sizes") {
@@ -308,19 +290,17 @@ TEST_CASE("color_grade: 1x1 and odd sizes") {
   const std::array<double, 3> bound = lutFilterBound(lut);
   for (auto [w, h] : {std::pair{1, 1}, std::pair{37, 19}, std::pair{255, 3}}) {
     const fx::Image input = gradeInput(w, h, 21, 0.0f, 1.2f);
-    for (PassMode mode : kModes) {
-      CAPTURE(w);
-      CAPTURE(h);
-      auto r = fx::test::renderChain(chain, input, mode);
-      REQUIRE_MESSAGE(r.ok(), fx::errorText(r));
+    CAPTURE(w);
+    CAPTURE(h);
+    fx::test::renderEachMode(chain, input, [&](PassMode, const RenderResult& r) {
       const auto e =
-          fx::test::worstOf(r->output, 3, [&](int x, int y, int c, double g, double* ref) {
+          fx::test::worstOf(r.output, 3, [&](int x, int y, int c, double g, double* ref) {
             double scale = 0;
-            *ref = fx::ref::colorGrade(p, r->input.pixel(x, y), &scale)[size_t(c)];
+            *ref = fx::ref::colorGrade(p, r.input.pixel(x, y), &scale)[size_t(c)];
             return std::abs(g - *ref) / (1e-5 * std::max({std::abs(*ref), scale, 0.1}) +
                                          p.lutStrength * bound[size_t(c)]);
           });
       CHECK_MESSAGE(e.err <= 1.0, e.str());
-    }
+    });
   }
 }

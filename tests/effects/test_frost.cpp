@@ -10,8 +10,7 @@ using fx::effect::PassMode;
 using fx::ref::FrostParams;
 using fx::ref::ImageD;
 using fx::test::Diff;
-
-const PassMode kModes[] = {PassMode::compute, PassMode::fragment};
+using fx::test::RenderResult;
 
 std::string chainFor(const FrostParams& p, const std::string& format = "rgba32f") {
   return fx::test::oneEffectChain("frost",
@@ -39,17 +38,15 @@ std::string describe(const fx::Image& in, const FrostParams& p) {
 void checkFp32(const fx::Image& input, const FrostParams& p, double tol) {
   auto chain = fx::test::chainFromText(chainFor(p), fx::test::fp32Options());
   REQUIRE_MESSAGE(chain.ok(), fx::errorText(chain));
-  for (PassMode mode : kModes) {
-    auto r = fx::test::renderChain(chain.value(), input, mode);
-    REQUIRE_MESSAGE(r.ok(), fx::errorText(r));
-    CHECK(r->passes.size() == 2);
-    const ImageD ref = fx::ref::frost(fx::ref::toDouble(r->input), noise(), p);
-    const Diff d = fx::test::compareRef(r->output, ref);
+  fx::test::renderEachMode(chain.value(), input, [&](PassMode mode, const RenderResult& r) {
+    CHECK(r.passes.size() == 2);
+    const ImageD ref = fx::ref::frost(fx::ref::toDouble(r.input), noise(), p);
+    const Diff d = fx::test::compareRef(r.output, ref);
     fx::test::reportDiff("frost " + describe(input, p) + " " + fx::test::modeName(mode), d);
-    CHECK_MESSAGE(!d.nonFinite, fx::test::modeName(mode));
-    CHECK_MESSAGE(d.maxAbs <= tol, describe(input, p) << " " << fx::test::modeName(mode) << ": "
-                                                      << d.maxAbs << " at " << d.x << "," << d.y);
-  }
+    CHECK(!d.nonFinite);
+    CHECK_MESSAGE(d.maxAbs <= tol, describe(input, p)
+                                       << ": " << d.maxAbs << " at " << d.x << "," << d.y);
+  });
 }
 
 }  // namespace
@@ -104,32 +101,18 @@ TEST_CASE("frost: the noise really moves pixels, and amount 0 with blur 0 is the
   // GPU side: no offset and no blur must give the input back exactly (bilinear weight 0).
   auto chain = fx::test::chainFromText(chainFor({2.0, 0.0, 0}), fx::test::fp32Options());
   REQUIRE(chain.ok());
-  for (PassMode mode : kModes) {
-    auto r = fx::test::renderChain(chain.value(), input, mode);
-    REQUIRE_MESSAGE(r.ok(), fx::errorText(r));
-    const Diff d = fx::test::compare(
-        r->output, [&](int x, int y, int c) { return double(r->input.pixel(x, y)[c]); });
-    CHECK_MESSAGE(d.maxAbs == 0.0, fx::test::modeName(mode));
-  }
+  fx::test::checkIdentity(chain.value(), input);
 }
 
 TEST_CASE("frost: native rgba16f pipeline within the fp16 round-toward-zero bound") {
-  // rgba16f input, distort intermediate and output: two truncating stores. The reference
-  // truncates at both; fp32 and double may still fall on different sides of an fp16 step, 1 ulp
-  // <= 2^-10 |v| per store, and the box mean passes an input error on undamped. Bound:
-  // 2 * 2^-10 * M, M = max |input| (bilinear reads and means never exceed it).
+  // rgba16f input, distort intermediate and output: two truncating stores, emulated by the
+  // reference. Bound (checkFp16Pipeline's derivation): 2 * 2^-10 * M, M = max |input| (bilinear
+  // reads and means never exceed it).
   const fx::Image input = fx::test::noiseImage(70, 52, 12, 0.0f, 3.0f);
   const FrostParams p{2.0, 2.0, 1};
   auto chain = fx::test::chainFromText(chainFor(p, "rgba16f"));
   REQUIRE(chain.ok());
-  for (PassMode mode : kModes) {
-    auto r = fx::test::renderChain(chain.value(), input, mode, 1, fx::graph::Format::rgba16f);
-    REQUIRE_MESSAGE(r.ok(), fx::errorText(r));
-    const ImageD in = fx::ref::toDouble(r->input);
-    const double tol = 2.0 * std::ldexp(1.0, -10) * fx::ref::maxAbs(in);
-    const ImageD ref = fx::ref::store(fx::ref::frost(in, noise(), p, true), true);
-    const Diff d = fx::test::compareRef(r->output, ref);
-    fx::test::reportDiff(std::string("frost fp16 ") + fx::test::modeName(mode), d);
-    CHECK_MESSAGE(d.maxAbs <= tol, fx::test::modeName(mode) << ": " << d.maxAbs << " > " << tol);
-  }
+  fx::test::checkFp16Pipeline(chain.value(), input, "frost", 2, [&](const ImageD& in) {
+    return fx::ref::store(fx::ref::frost(in, noise(), p, true), true);
+  });
 }

@@ -9,8 +9,7 @@ namespace {
 using fx::effect::PassMode;
 using fx::ref::ImageD;
 using fx::test::Diff;
-
-const PassMode kModes[] = {PassMode::compute, PassMode::fragment};
+using fx::test::RenderResult;
 
 std::string chainFor(double sigma, const std::string& format = "rgba32f") {
   return fx::test::oneEffectChain("gaussian_blur", "\"sigma\": " + std::to_string(sigma), format);
@@ -21,21 +20,18 @@ std::string chainFor(double sigma, const std::string& format = "rgba32f") {
 void checkFp32(const fx::Image& input, double sigma, double tol) {
   auto chain = fx::test::chainFromText(chainFor(sigma), fx::test::fp32Options());
   REQUIRE_MESSAGE(chain.ok(), fx::errorText(chain));
-  for (PassMode mode : kModes) {
-    auto r = fx::test::renderChain(chain.value(), input, mode);
-    REQUIRE_MESSAGE(r.ok(), fx::errorText(r));
-    CHECK(r->passes.size() == 2);
-    const ImageD ref = fx::ref::gaussianBlur(fx::ref::toDouble(r->input), sigma);
-    const Diff d = fx::test::compareRef(r->output, ref);
+  fx::test::renderEachMode(chain.value(), input, [&](PassMode mode, const RenderResult& r) {
+    CHECK(r.passes.size() == 2);
+    const ImageD ref = fx::ref::gaussianBlur(fx::ref::toDouble(r.input), sigma);
+    const Diff d = fx::test::compareRef(r.output, ref);
     fx::test::reportDiff("gaussian sigma " + std::to_string(sigma) + " " +
                              std::to_string(input.width) + "x" + std::to_string(input.height) +
                              " " + fx::test::modeName(mode),
                          d);
-    CHECK_MESSAGE(!d.nonFinite, fx::test::modeName(mode));
-    CHECK_MESSAGE(d.maxAbs <= tol, fx::test::modeName(mode)
-                                       << " sigma " << sigma << ": max error " << d.maxAbs << " at "
-                                       << d.x << "," << d.y);
-  }
+    CHECK(!d.nonFinite);
+    CHECK_MESSAGE(d.maxAbs <= tol,
+                  "sigma " << sigma << ": max error " << d.maxAbs << " at " << d.x << "," << d.y);
+  });
 }
 
 }  // namespace
@@ -73,15 +69,12 @@ TEST_CASE("gaussian_blur: a constant image stays constant to 1e-6") {
   for (double sigma : {1.0, 5.0, 20.0}) {
     auto chain = fx::test::chainFromText(chainFor(sigma), fx::test::fp32Options());
     REQUIRE(chain.ok());
-    for (PassMode mode : kModes) {
-      auto r = fx::test::renderChain(chain.value(), input, mode);
-      REQUIRE_MESSAGE(r.ok(), fx::errorText(r));
+    fx::test::renderEachMode(chain.value(), input, [&](PassMode, const RenderResult& r) {
       const Diff d =
-          fx::test::compare(r->output, [](int, int, int c) { return c == 3 ? 1.0 : double(0.7f); });
+          fx::test::compare(r.output, [](int, int, int c) { return c == 3 ? 1.0 : double(0.7f); });
       fx::test::reportDiff("gaussian constant sigma " + std::to_string(sigma), d);
-      CHECK_MESSAGE(d.maxAbs <= 1e-6, fx::test::modeName(mode)
-                                          << " sigma " << sigma << ": " << d.maxAbs);
-    }
+      CHECK_MESSAGE(d.maxAbs <= 1e-6, "sigma " << sigma << ": " << d.maxAbs);
+    });
   }
 }
 
@@ -89,15 +82,10 @@ TEST_CASE("gaussian_blur: sigma 0 and 1e-6 are the identity, exactly") {
   // Below 1e-3 the kernel is the single weight 1.0: a float multiply by 1 changes nothing.
   const fx::Image input = fx::test::noiseImage(67, 33, 3, -5.0f, 5.0f);
   for (double sigma : {0.0, 1e-6}) {
+    CAPTURE(sigma);
     auto chain = fx::test::chainFromText(chainFor(sigma), fx::test::fp32Options());
     REQUIRE(chain.ok());
-    for (PassMode mode : kModes) {
-      auto r = fx::test::renderChain(chain.value(), input, mode);
-      REQUIRE_MESSAGE(r.ok(), fx::errorText(r));
-      const Diff d = fx::test::compare(
-          r->output, [&](int x, int y, int c) { return double(r->input.pixel(x, y)[c]); });
-      CHECK_MESSAGE(d.maxAbs == 0.0, fx::test::modeName(mode) << " sigma " << sigma);
-    }
+    fx::test::checkIdentity(chain.value(), input);
   }
 }
 
@@ -120,23 +108,20 @@ TEST_CASE("gaussian_blur: native rgba16f pipeline within the fp16 round-toward-z
   const double sigma = 3.0;
   auto chain = fx::test::chainFromText(chainFor(sigma, "rgba16f"));
   REQUIRE(chain.ok());
-  for (PassMode mode : kModes) {
-    auto r = fx::test::renderChain(chain.value(), input, mode, 1, fx::graph::Format::rgba16f);
-    REQUIRE_MESSAGE(r.ok(), fx::errorText(r));
-    const ImageD in = fx::ref::toDouble(r->input);
-    const double tol = 2.0 * std::ldexp(1.0, -10) * fx::ref::maxAbs(in);
-    const ImageD ref = fx::ref::store(fx::ref::gaussianBlur(in, sigma, true), true);
-    const Diff d = fx::test::compareRef(r->output, ref);
-    fx::test::reportDiff(std::string("gaussian fp16 ") + fx::test::modeName(mode), d);
-    CHECK_MESSAGE(d.maxAbs <= tol, fx::test::modeName(mode) << ": " << d.maxAbs << " > " << tol);
-    // Without the truncation the reference would be above the GPU almost everywhere: the GPU
-    // result must never exceed the exact (untruncated) one by more than fp32 noise.
-    const ImageD exact = fx::ref::gaussianBlur(in, sigma);
-    double above = 0.0;
-    for (int y = 0; y < in.height; ++y)
-      for (int x = 0; x < in.width; ++x)
-        for (int c = 0; c < 4; ++c)
-          above = std::max(above, double(r->output.pixel(x, y)[c]) - exact.at(x, y, c));
-    CHECK_MESSAGE(above <= 1e-5, "fp16 stores should truncate (round toward zero): " << above);
-  }
+  fx::test::checkFp16Pipeline(
+      chain.value(), input, "gaussian", 2,
+      [&](const ImageD& in) {
+        return fx::ref::store(fx::ref::gaussianBlur(in, sigma, true), true);
+      },
+      [&](const RenderResult& r, const ImageD& in) {
+        // Without the truncation the reference would be above the GPU almost everywhere: the GPU
+        // result must never exceed the exact (untruncated) one by more than fp32 noise.
+        const ImageD exact = fx::ref::gaussianBlur(in, sigma);
+        double above = 0.0;
+        for (int y = 0; y < in.height; ++y)
+          for (int x = 0; x < in.width; ++x)
+            for (int c = 0; c < 4; ++c)
+              above = std::max(above, double(r.output.pixel(x, y)[c]) - exact.at(x, y, c));
+        CHECK_MESSAGE(above <= 1e-5, "fp16 stores should truncate (round toward zero): " << above);
+      });
 }

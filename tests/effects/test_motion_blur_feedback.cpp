@@ -9,8 +9,7 @@
 namespace {
 
 using fx::effect::PassMode;
-
-const PassMode kModes[] = {PassMode::compute, PassMode::fragment};
+using Outputs = std::vector<fx::Image>;
 
 fx::effect::ExpandedChain feedbackChain(double blend, bool fp32) {
   fx::effect::ExpandOptions options;
@@ -38,18 +37,14 @@ TEST_CASE("motion_blur_feedback: 10 frames of a changing input match the recurre
   const double blend = double(float(0.85));
   const auto chain = feedbackChain(0.85, true);
   const std::vector<fx::Image> inputs = frames(64, 48, 10, -1.0f, 4.0f);
-  for (PassMode mode : kModes) {
-    const std::string modeStr = fx::test::modeName(mode);
-    CAPTURE(modeStr);
-    auto out = fx::test::renderSequence(chain, inputs, mode);
-    REQUIRE_MESSAGE(out.ok(), fx::errorText(out));
+  fx::test::sequenceEachMode(chain, inputs, [&](PassMode mode, const Outputs& out) {
     std::vector<double> acc(inputs[0].rgba.size());
     double worst = 0;
     for (size_t f = 0; f < inputs.size(); ++f) {
       for (size_t k = 0; k < acc.size(); ++k)
         acc[k] = fx::ref::motionBlurStep(inputs[f].rgba[k], acc[k], f > 0, blend);
       const auto w = fx::test::relativeError(
-          out.value()[f],
+          out[f],
           [&](int x, int y, int c) {
             return acc[(size_t(y) * size_t(inputs[f].width) + size_t(x)) * 4 + size_t(c)];
           },
@@ -58,8 +53,9 @@ TEST_CASE("motion_blur_feedback: 10 frames of a changing input match the recurre
       CHECK_MESSAGE(w.err <= 1e-5, w.str());
       worst = std::max(worst, w.err);
     }
-    MESSAGE("feedback fp32 " << modeStr << ": worst relative error over 10 frames " << worst);
-  }
+    MESSAGE("feedback fp32 " << fx::test::modeName(mode) << ": worst relative error over 10 frames "
+                             << worst);
+  });
 }
 
 TEST_CASE("motion_blur_feedback: the rgba16f accumulator rounds toward zero like the reference") {
@@ -69,11 +65,7 @@ TEST_CASE("motion_blur_feedback: the rgba16f accumulator rounds toward zero like
   const double blend = double(float(0.6));
   const auto chain = feedbackChain(0.6, false);
   const std::vector<fx::Image> inputs = frames(40, 30, 10, -2.0f, 3.0f);
-  for (PassMode mode : kModes) {
-    const std::string modeStr = fx::test::modeName(mode);
-    CAPTURE(modeStr);
-    auto out = fx::test::renderSequence(chain, inputs, mode);
-    REQUIRE_MESSAGE(out.ok(), fx::errorText(out));
+  fx::test::sequenceEachMode(chain, inputs, [&](PassMode mode, const Outputs& out) {
     std::vector<double> acc(inputs[0].rgba.size()), tol(acc.size(), 0.0);
     double worst = 0;
     for (size_t f = 0; f < inputs.size(); ++f) {
@@ -82,19 +74,18 @@ TEST_CASE("motion_blur_feedback: the rgba16f accumulator rounds toward zero like
             fx::ref::motionBlurStep(inputs[f].rgba[k], acc[k], f > 0, blend));
         tol[k] = tol[k] * blend + fx::ref::halfUlp(acc[k]);
       }
-      const auto w =
-          fx::test::worstOf(out.value()[f], 4, [&](int x, int y, int c, double g, double* ref) {
-            const size_t k = (size_t(y) * size_t(inputs[f].width) + size_t(x)) * 4 + size_t(c);
-            *ref = acc[k];
-            return std::abs(g - *ref) / tol[k];
-          });
+      const auto w = fx::test::worstOf(out[f], 4, [&](int x, int y, int c, double g, double* ref) {
+        const size_t k = (size_t(y) * size_t(inputs[f].width) + size_t(x)) * 4 + size_t(c);
+        *ref = acc[k];
+        return std::abs(g - *ref) / tol[k];
+      });
       CAPTURE(f);
       CHECK_MESSAGE(w.err <= 1.0, w.str());
       worst = std::max(worst, w.err);
     }
-    MESSAGE("feedback rgba16f " << modeStr << ": worst error " << worst
+    MESSAGE("feedback rgba16f " << fx::test::modeName(mode) << ": worst error " << worst
                                 << " of the accumulated ulp bound");
-  }
+  });
 }
 
 TEST_CASE("motion_blur_feedback: NaN, Inf, 1e6 and 70000 do not poison the accumulator") {
@@ -117,12 +108,8 @@ TEST_CASE("motion_blur_feedback: NaN, Inf, 1e6 and 70000 do not poison the accum
   for (bool fp32 : {true, false}) {
     const double blend = double(float(0.9));
     const auto chain = feedbackChain(0.9, fp32);
-    for (PassMode mode : kModes) {
-      const std::string modeStr = fx::test::modeName(mode);
-      CAPTURE(modeStr);
-      CAPTURE(fp32);
-      auto out = fx::test::renderSequence(chain, inputs, mode);
-      REQUIRE_MESSAGE(out.ok(), fx::errorText(out));
+    CAPTURE(fp32);
+    fx::test::sequenceEachMode(chain, inputs, [&](PassMode, const Outputs& out) {
       std::vector<double> acc(inputs[0].rgba.size()), tol(acc.size(), 0.0);
       for (size_t f = 0; f < inputs.size(); ++f) {
         CAPTURE(f);
@@ -132,7 +119,7 @@ TEST_CASE("motion_blur_feedback: NaN, Inf, 1e6 and 70000 do not poison the accum
           tol[k] = tol[k] * blend +
                    (fp32 ? 1e-6 * std::max(std::abs(acc[k]), 0.1) : fx::ref::halfUlp(acc[k]));
         }
-        const fx::Image& img = out.value()[f];
+        const fx::Image& img = out[f];
         bool finite = true;
         for (float v : img.rgba) finite &= std::isfinite(v) && std::abs(v) <= 65504.0f;
         CHECK(finite);
@@ -143,7 +130,7 @@ TEST_CASE("motion_blur_feedback: NaN, Inf, 1e6 and 70000 do not poison the accum
         });
         CHECK_MESSAGE(e.err <= 1.0, e.str());
       }
-    }
+    });
   }
 }
 
@@ -153,27 +140,25 @@ TEST_CASE("motion_blur_feedback: blend 0 copies, the first frame is the input, 1
     for (double blend : {0.0, 0.5}) {
       const double b = double(float(blend));
       const auto chain = feedbackChain(blend, true);
-      for (PassMode mode : kModes) {
-        CAPTURE(w);
-        CAPTURE(blend);
-        auto out = fx::test::renderSequence(chain, inputs, mode);
-        REQUIRE_MESSAGE(out.ok(), fx::errorText(out));
+      CAPTURE(w);
+      CAPTURE(blend);
+      fx::test::sequenceEachMode(chain, inputs, [&](PassMode, const Outputs& out) {
         // Frame 0 is the input exactly (fx_history_valid is false, history cleared).
-        CHECK(out.value()[0].rgba == inputs[0].rgba);
+        CHECK(out[0].rgba == inputs[0].rgba);
         std::vector<double> acc(inputs[0].rgba.size());
         for (size_t f = 0; f < inputs.size(); ++f) {
           for (size_t k = 0; k < acc.size(); ++k)
             acc[k] = fx::ref::motionBlurStep(inputs[f].rgba[k], acc[k], f > 0, b);
-          if (blend == 0.0) CHECK(out.value()[f].rgba == inputs[f].rgba);
+          if (blend == 0.0) CHECK(out[f].rgba == inputs[f].rgba);
           const auto e = fx::test::relativeError(
-              out.value()[f],
+              out[f],
               [&](int x, int y, int c) {
                 return acc[(size_t(y) * size_t(w) + size_t(x)) * 4 + size_t(c)];
               },
               0.1);
           CHECK_MESSAGE(e.err <= 1e-5, e.str());
         }
-      }
+      });
     }
   }
 }

@@ -3,6 +3,7 @@
 namespace {
 
 using fx::effect::PassMode;
+using fx::test::RenderResult;
 
 double negativeRef(const fx::Image& in, int x, int y, int c, double amount) {
   const double v = in.pixel(x, y)[c];
@@ -16,13 +17,11 @@ TEST_CASE("negative matches its reference in compute and fragment modes") {
       R"({"effects": [{"effect": "negative", "params": {"amount": 0.75}}], "output_format": "rgba32f"})");
   REQUIRE_MESSAGE(chain.ok(), fx::errorText(chain));
   const fx::Image input = fx::test::noiseImage(67, 33, 1, -2.0f, 3.0f);
-  for (PassMode mode : {PassMode::compute, PassMode::fragment}) {
-    auto r = fx::test::renderChain(chain.value(), input, mode);
-    REQUIRE_MESSAGE(r.ok(), fx::errorText(r));
-    CHECK(r->passes.size() == 1);
+  fx::test::renderEachMode(chain.value(), input, [](PassMode, const RenderResult& r) {
+    CHECK(r.passes.size() == 1);
     const auto d = fx::test::compare(
-        r->output, [&](int x, int y, int c) { return negativeRef(r->input, x, y, c, 0.75); });
+        r.output, [&](int x, int y, int c) { return negativeRef(r.input, x, y, c, 0.75); });
     // fp32 target, one mix: a few ulps of the largest magnitude (3).
     CHECK_MESSAGE(d.maxAbs <= 1e-6, "max error " << d.maxAbs << " at " << d.x << "," << d.y);
-  }
+  });
 }

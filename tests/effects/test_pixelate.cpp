@@ -9,8 +9,7 @@ namespace {
 using fx::effect::PassMode;
 using fx::ref::ImageD;
 using fx::test::Diff;
-
-const PassMode kModes[] = {PassMode::compute, PassMode::fragment};
+using fx::test::RenderResult;
 
 std::string chainFor(int size, const std::string& format = "rgba32f") {
   return fx::test::oneEffectChain("pixelate", "\"pixel_size\": " + std::to_string(size), format);
@@ -23,23 +22,19 @@ void checkFp32(const fx::Image& input, int size) {
   REQUIRE_MESSAGE(chain.ok(), fx::errorText(chain));
   const std::string what = std::to_string(input.width) + "x" + std::to_string(input.height) + " s" +
                            std::to_string(size);
-  for (PassMode mode : kModes) {
-    auto r = fx::test::renderChain(chain.value(), input, mode);
-    REQUIRE_MESSAGE(r.ok(), fx::errorText(r));
-    const ImageD ref = fx::ref::pixelateDirect(fx::ref::toDouble(r->input), size);
-    const Diff d = fx::test::compareRef(r->output, ref);
+  fx::test::renderEachMode(chain.value(), input, [&](PassMode mode, const RenderResult& r) {
+    const ImageD ref = fx::ref::pixelateDirect(fx::ref::toDouble(r.input), size);
+    const Diff d = fx::test::compareRef(r.output, ref);
     fx::test::reportDiff("pixelate " + what + " " + fx::test::modeName(mode), d);
     // Means of at most 64 values in [-1, 2): fp32 sums are good to ~1e-6; 1e-4 is the blur bound.
-    CHECK_MESSAGE(d.maxAbs <= 1e-4, what << " " << fx::test::modeName(mode) << ": " << d.maxAbs
-                                         << " at " << d.x << "," << d.y);
+    CHECK_MESSAGE(d.maxAbs <= 1e-4, what << ": " << d.maxAbs << " at " << d.x << "," << d.y);
     int uneven = 0;
     for (int y = 0; y < input.height; ++y)
       for (int x = 0; x < input.width; ++x)
         for (int c = 0; c < 4; ++c)
-          uneven +=
-              r->output.pixel(x, y)[c] != r->output.pixel(x / size * size, y / size * size)[c];
-    CHECK_MESSAGE(uneven == 0, what << " " << fx::test::modeName(mode));
-  }
+          uneven += r.output.pixel(x, y)[c] != r.output.pixel(x / size * size, y / size * size)[c];
+    CHECK_MESSAGE(uneven == 0, what);
+  });
 }
 
 }  // namespace
@@ -53,13 +48,7 @@ TEST_CASE("pixelate: pixel_size 1 is the identity, exactly") {
   const fx::Image input = fx::test::noiseImage(67, 33, 52, -1.0f, 2.0f);
   auto chain = fx::test::chainFromText(chainFor(1), fx::test::fp32Options());
   REQUIRE(chain.ok());
-  for (PassMode mode : kModes) {
-    auto r = fx::test::renderChain(chain.value(), input, mode);
-    REQUIRE_MESSAGE(r.ok(), fx::errorText(r));
-    const Diff d = fx::test::compare(
-        r->output, [&](int x, int y, int c) { return double(r->input.pixel(x, y)[c]); });
-    CHECK_MESSAGE(d.maxAbs == 0.0, fx::test::modeName(mode));
-  }
+  fx::test::checkIdentity(chain.value(), input);
 }
 
 TEST_CASE(
@@ -81,29 +70,20 @@ TEST_CASE("pixelate: blocks start at the top-left pixel of the image") {
       for (int c = 0; c < 4; ++c) input.pixel(x, y)[c] = float(x + 10 * y);
   auto chain = fx::test::chainFromText(chainFor(4), fx::test::fp32Options());
   REQUIRE(chain.ok());
-  for (PassMode mode : kModes) {
-    auto r = fx::test::renderChain(chain.value(), input, mode);
-    REQUIRE_MESSAGE(r.ok(), fx::errorText(r));
-    CHECK(r->output.pixel(0, 0)[0] == doctest::Approx(1.5 + 15.0));  // mean x 1.5, mean y 1.5
-    CHECK(r->output.pixel(4, 0)[0] == doctest::Approx(4.0 + 15.0));  // a 1-wide block
-    CHECK(r->output.pixel(0, 4)[0] == doctest::Approx(1.5 + 40.0));  // a 1-high block
-    CHECK(r->output.pixel(4, 4)[0] == doctest::Approx(44.0));
-  }
+  fx::test::renderEachMode(chain.value(), input, [](PassMode, const RenderResult& r) {
+    CHECK(r.output.pixel(0, 0)[0] == doctest::Approx(1.5 + 15.0));  // mean x 1.5, mean y 1.5
+    CHECK(r.output.pixel(4, 0)[0] == doctest::Approx(4.0 + 15.0));  // a 1-wide block
+    CHECK(r.output.pixel(0, 4)[0] == doctest::Approx(1.5 + 40.0));  // a 1-high block
+    CHECK(r.output.pixel(4, 4)[0] == doctest::Approx(44.0));
+  });
 }
 
 TEST_CASE("pixelate: rgba8 output within 1 LSB") {
   const fx::Image input = fx::test::noiseImage(64, 48, 57, 0.0f, 1.0f);
   auto chain = fx::test::chainFromText(chainFor(5, "rgba8"), fx::test::fp32Options());
   REQUIRE(chain.ok());
-  for (PassMode mode : kModes) {
-    auto r = fx::test::renderChain(chain.value(), input, mode);
-    REQUIRE_MESSAGE(r.ok(), fx::errorText(r));
-    const Diff d =
-        fx::test::compareRef(r->output, fx::ref::pixelateDirect(fx::ref::toDouble(r->input), 5));
-    fx::test::reportDiff("pixelate rgba8 " + fx::test::modeName(mode), d);
-    CHECK_MESSAGE(d.maxAbs <= 1.0 / 255.0, fx::test::modeName(mode)
-                                               << ": " << d.maxAbs * 255 << " LSB");
-  }
+  fx::test::checkRgba8(chain.value(), input, "pixelate",
+                       [](const ImageD& in) { return fx::ref::pixelateDirect(in, 5); });
 }
 
 TEST_CASE("pixelate: native rgba16f pipeline within the fp16 round-toward-zero bound") {
@@ -113,14 +93,7 @@ TEST_CASE("pixelate: native rgba16f pipeline within the fp16 round-toward-zero b
   const fx::Image input = fx::test::noiseImage(70, 45, 58, 0.0f, 3.0f);
   auto chain = fx::test::chainFromText(chainFor(6, "rgba16f"));
   REQUIRE(chain.ok());
-  for (PassMode mode : kModes) {
-    auto r = fx::test::renderChain(chain.value(), input, mode, 1, fx::graph::Format::rgba16f);
-    REQUIRE_MESSAGE(r.ok(), fx::errorText(r));
-    const ImageD in = fx::ref::toDouble(r->input);
-    const double tol = 2.0 * std::ldexp(1.0, -10) * fx::ref::maxAbs(in);
-    const ImageD ref = fx::ref::store(fx::ref::pixelate(in, 6, true), true);
-    const Diff d = fx::test::compareRef(r->output, ref);
-    fx::test::reportDiff("pixelate fp16 " + fx::test::modeName(mode), d);
-    CHECK_MESSAGE(d.maxAbs <= tol, fx::test::modeName(mode) << ": " << d.maxAbs << " > " << tol);
-  }
+  fx::test::checkFp16Pipeline(chain.value(), input, "pixelate", 2, [](const ImageD& in) {
+    return fx::ref::store(fx::ref::pixelate(in, 6, true), true);
+  });
 }

@@ -9,8 +9,6 @@ namespace {
 using fx::effect::PassMode;
 using fx::ref::TintParams;
 
-const auto& kModes = fx::test::kBothModes;
-
 std::string rgb(const fx::ref::Rgb& c) {
   return "[" + fx::test::jsonNumber(c[0]) + ", " + fx::test::jsonNumber(c[1]) + ", " +
          fx::test::jsonNumber(c[2]) + "]";
@@ -52,21 +50,16 @@ double checkFrames(const TintParams& set, const fx::Image& input, int frames, do
   const auto chain = tintChain(p);
   const std::vector<fx::Image> inputs(size_t(frames), input);
   double worst = 0;
-  for (PassMode mode : kModes) {
-    const std::string modeStr = fx::test::modeName(mode);
-    CAPTURE(modeStr);
-    auto out = fx::test::renderSequence(chain, inputs, mode);
-    REQUIRE_MESSAGE(out.ok(), fx::errorText(out));
+  fx::test::sequenceEachMode(chain, inputs, [&](PassMode, const std::vector<fx::Image>& out) {
     for (int f = 0; f < frames; ++f) {
       CAPTURE(f);
       const auto w = fx::test::relativeError(
-          out.value()[size_t(f)],
-          [&](int x, int y, int c) { return tintRef(p, input, x, y, c, f); }, 0.1);
+          out[size_t(f)], [&](int x, int y, int c) { return tintRef(p, input, x, y, c, f); }, 0.1);
       CHECK_MESSAGE(w.err <= tol, w.str());
       CHECK(!w.nonFinite);
       worst = std::max(worst, w.err);
     }
-  }
+  });
   return worst;
 }
 

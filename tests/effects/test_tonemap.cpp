@@ -10,6 +10,7 @@ namespace {
 
 using fx::effect::PassMode;
 using fx::ref::Tonemap;
+using fx::test::RenderResult;
 
 const Tonemap kOps[] = {Tonemap::reinhard,
                         Tonemap::reinhard_extended,
@@ -72,19 +73,15 @@ TEST_CASE("tonemap: every operator matches its reference into rgba8 within 1 LSB
   for (Tonemap op : kOps) {
     const fx::ref::TonemapParams p = floatParams({op, 0.7, 3.0, 8.0});
     const auto chain = tonemapChain(p, "rgba8");
-    for (PassMode mode : {PassMode::compute, PassMode::fragment}) {
-      const std::string opName = tonemapName(op);
-      CAPTURE(opName);
-      const std::string modeStr = fx::test::modeName(mode);
-      CAPTURE(modeStr);
-      auto r = fx::test::renderChain(chain, input, mode);
-      REQUIRE_MESSAGE(r.ok(), fx::errorText(r));
+    const std::string opName = tonemapName(op);
+    CAPTURE(opName);
+    fx::test::renderEachMode(chain, input, [&](PassMode mode, const RenderResult& r) {
       const auto w = fx::test::lsbError(
-          r->output, [&](int x, int y, int c) { return refChannel(p, r->input, x, y, c); });
-      MESSAGE(opName << " " << modeStr << " rgba8: " << w.str());
+          r.output, [&](int x, int y, int c) { return refChannel(p, r.input, x, y, c); });
+      MESSAGE(opName << " " << fx::test::modeName(mode) << " rgba8: " << w.str());
       CHECK_MESSAGE(w.err <= 1.0, w.str());
       CHECK(!w.nonFinite);
-    }
+    });
   }
 }
 
@@ -98,18 +95,14 @@ TEST_CASE("tonemap: the encoded curve matches its reference in fp32") {
   for (Tonemap op : kOps) {
     const fx::ref::TonemapParams p = floatParams({op, -0.3, 6.0, 11.2});
     const auto chain = tonemapChain(p, "rgba32f");
-    for (PassMode mode : {PassMode::compute, PassMode::fragment}) {
-      const std::string opName = tonemapName(op);
-      CAPTURE(opName);
-      const std::string modeStr = fx::test::modeName(mode);
-      CAPTURE(modeStr);
-      auto r = fx::test::renderChain(chain, input, mode);
-      REQUIRE_MESSAGE(r.ok(), fx::errorText(r));
+    const std::string opName = tonemapName(op);
+    CAPTURE(opName);
+    fx::test::renderEachMode(chain, input, [&](PassMode mode, const RenderResult& r) {
       const auto w = fx::test::relativeError(
-          r->output, [&](int x, int y, int c) { return refChannel(p, r->input, x, y, c); }, 0.1);
-      MESSAGE(opName << " " << modeStr << " fp32: " << w.str());
+          r.output, [&](int x, int y, int c) { return refChannel(p, r.input, x, y, c); }, 0.1);
+      MESSAGE(opName << " " << fx::test::modeName(mode) << " fp32: " << w.str());
       CHECK_MESSAGE(w.err <= kTol, w.str());
-    }
+    });
   }
 }
 
@@ -119,20 +112,16 @@ TEST_CASE("tonemap: 0, negatives, 1e-8, 1e4, fp16 overflow, Inf and NaN give fin
     const fx::ref::TonemapParams p = floatParams({op, 0.0, 4.0, 11.2});
     for (const std::string format : {"rgba8", "rgba32f"}) {
       const auto chain = tonemapChain(p, format.c_str());
-      for (PassMode mode : {PassMode::compute, PassMode::fragment}) {
-        const std::string opName = tonemapName(op);
-        CAPTURE(opName);
-        CAPTURE(format);
-        const std::string modeStr = fx::test::modeName(mode);
-        CAPTURE(modeStr);
-        auto r = fx::test::renderChain(chain, input, mode);
-        REQUIRE_MESSAGE(r.ok(), fx::errorText(r));
-        const fx::Image& out = r->output;
+      const std::string opName = tonemapName(op);
+      CAPTURE(opName);
+      CAPTURE(format);
+      fx::test::renderEachMode(chain, input, [&](PassMode, const RenderResult& r) {
+        const fx::Image& out = r.output;
         bool inRange = true;
         for (float v : out.rgba) inRange &= v >= 0.0f && v <= 1.0f;  // false for NaN
         CHECK(inRange);
         const auto w = fx::test::lsbError(
-            out, [&](int x, int y, int c) { return refChannel(p, r->input, x, y, c); });
+            out, [&](int x, int y, int c) { return refChannel(p, r.input, x, y, c); });
         CHECK_MESSAGE(w.err <= 1.0, w.str());
         // Every operator sends 0 to 0 (aces_hill and agx through their final clamp), and
         // negatives, -Inf and NaN are 0 before the curve: identical to the 0 column.
@@ -148,7 +137,7 @@ TEST_CASE("tonemap: 0, negatives, 1e-8, 1e4, fp16 overflow, Inf and NaN give fin
           CHECK(out.pixel(14, 0)[c] == out.pixel(10, 0)[c]);
           CHECK(out.pixel(11, 0)[c] == out.pixel(10, 0)[c]);
         }
-      }
+      });
     }
   }
 }
@@ -187,23 +176,19 @@ TEST_CASE("tonemap: monotonic on a grey ramp from 1e-8 to 1e4, and per channel f
       for (size_t c = 0; c < 3; ++c) CHECK(b[c] >= a[c]);
     }
     const auto chain = tonemapChain(p, "rgba32f");
-    for (PassMode mode : {PassMode::compute, PassMode::fragment}) {
-      const std::string modeStr = fx::test::modeName(mode);
-      CAPTURE(modeStr);
-      auto r = fx::test::renderChain(chain, input, mode);
-      REQUIRE_MESSAGE(r.ok(), fx::errorText(r));
+    fx::test::renderEachMode(chain, input, [&](PassMode, const RenderResult& r) {
       double worstDrop = 0;
       for (int y = 0; y < rows; ++y)
         for (int x = 1; x < n; ++x)
           for (int c = 0; c < 3; ++c) {
             if (y > 0 && c != y - 1) continue;
-            worstDrop = std::max(worstDrop,
-                                 double(r->output.pixel(x - 1, y)[c] - r->output.pixel(x, y)[c]));
+            worstDrop =
+                std::max(worstDrop, double(r.output.pixel(x - 1, y)[c] - r.output.pixel(x, y)[c]));
           }
       CHECK_MESSAGE(worstDrop <= 2e-6, "GPU output decreases by " << worstDrop);
-      CHECK(r->output.pixel(0, 0)[0] <= 1e-6f);
-      CHECK(r->output.pixel(n - 1, 0)[0] >= 0.9f);  // 1e4 is (near) white for every operator
-    }
+      CHECK(r.output.pixel(0, 0)[0] <= 1e-6f);
+      CHECK(r.output.pixel(n - 1, 0)[0] >= 0.9f);  // 1e4 is (near) white for every operator
+    });
   }
 }
 
@@ -212,17 +197,13 @@ TEST_CASE("tonemap: 1x1 and odd sizes") {
     const fx::Image input = fx::test::logNoiseImage(w, h, 11, 1e-3, 1e2);
     const fx::ref::TonemapParams p = floatParams({Tonemap::agx, 1.0, 4.0, 11.2});
     const auto chain = tonemapChain(p, "rgba8");
-    for (PassMode mode : {PassMode::compute, PassMode::fragment}) {
-      CAPTURE(w);
-      CAPTURE(h);
-      const std::string modeStr = fx::test::modeName(mode);
-      CAPTURE(modeStr);
-      auto r = fx::test::renderChain(chain, input, mode);
-      REQUIRE_MESSAGE(r.ok(), fx::errorText(r));
+    CAPTURE(w);
+    CAPTURE(h);
+    fx::test::renderEachMode(chain, input, [&](PassMode, const RenderResult& r) {
       const auto e = fx::test::lsbError(
-          r->output, [&](int x, int y, int c) { return refChannel(p, r->input, x, y, c); });
+          r.output, [&](int x, int y, int c) { return refChannel(p, r.input, x, y, c); });
       CHECK_MESSAGE(e.err <= 1.0, e.str());
-    }
+    });
   }
 }
 

@@ -37,16 +37,31 @@ fx::Image flat(int w, int h, float v) {
 const char* kTwoNegatives =
     R"({"effects": [{"effect": "negative"}, {"effect": "negative", "params": {"amount": 0.5}}]})";
 
+fx::graph::Plan compiled(const fx::effect::ExpandedChain& chain, int w, int h) {
+  auto plan = fx::graph::compile(chain.graph, {w, h});
+  REQUIRE(plan.ok());
+  return std::move(plan.value());
+}
+
+// kTwoNegatives compiled at w x h, and an executor (not prepared yet) whose scene.color is
+// flat(w, h, value) in rgba16f.
+struct TwoNegatives {
+  TwoNegatives(int w, int h, float value)
+      : chain(expand(kTwoNegatives)), plan(compiled(chain, w, h)) {
+    ex.setImportImage(fx::graph::kSceneColor, flat(w, h, value), fx::graph::Format::rgba16f);
+  }
+  fx::gl::HeadlessContext& context = fx::test::glContext();  // first: the executor needs it
+  fx::effect::ExpandedChain chain;
+  fx::graph::Plan plan;
+  fx::gl::Executor ex;
+};
+
 }  // namespace
 
 TEST_CASE("steady frames and an unchanged re-prepare allocate and compile nothing") {
-  fx::test::glContext();
-  const auto chain = expand(kTwoNegatives);
-  auto plan = fx::graph::compile(chain.graph, {32, 16});
-  REQUIRE(plan.ok());
-  fx::gl::Executor ex;
-  ex.setImportImage(fx::graph::kSceneColor, flat(32, 16, 0.25f), fx::graph::Format::rgba16f);
-  REQUIRE(ex.prepare(plan.value(), chain).ok());
+  TwoNegatives t(32, 16, 0.25f);
+  fx::gl::Executor& ex = t.ex;
+  REQUIRE(ex.prepare(t.plan, t.chain).ok());
   ex.runFrame({});
   const fx::gl::ExecutorStats first = ex.stats();
   // One source, but the second instance writes the rgba8 output: its imageStore format differs.
@@ -57,7 +72,7 @@ TEST_CASE("steady frames and an unchanged re-prepare allocate and compile nothin
   CHECK(steady.programCompiles == first.programCompiles);
   CHECK(steady.textures == first.textures);
 
-  REQUIRE(ex.prepare(plan.value(), chain).ok());
+  REQUIRE(ex.prepare(t.plan, t.chain).ok());
   ex.runFrame({});
   const fx::gl::ExecutorStats again = ex.stats();
   CHECK(again.textureAllocations == first.textureAllocations);
@@ -72,15 +87,11 @@ TEST_CASE("steady frames and an unchanged re-prepare allocate and compile nothin
 }
 
 TEST_CASE("timer queries come back through the ring without stalling") {
-  fx::test::glContext();
-  const auto chain = expand(kTwoNegatives);
-  auto plan = fx::graph::compile(chain.graph, {64, 64});
-  REQUIRE(plan.ok());
-  fx::gl::Executor ex;
-  ex.setImportImage(fx::graph::kSceneColor, flat(64, 64, 0.5f), fx::graph::Format::rgba16f);
+  TwoNegatives t(64, 64, 0.5f);
+  fx::gl::Executor& ex = t.ex;
   fx::gl::ExecutorOptions options;
   options.force = fx::effect::PassMode::fragment;  // llvmpipe's timers see fragment work
-  REQUIRE(ex.prepare(plan.value(), chain, options).ok());
+  REQUIRE(ex.prepare(t.plan, t.chain, options).ok());
   for (int f = 0; f < 2 * fx::gl::GpuTimers::kFramesInFlight; ++f) ex.runFrame({});
   ex.timers().collectAll();
   for (int p = 0; p < 2; ++p) {
@@ -90,19 +101,15 @@ TEST_CASE("timer queries come back through the ring without stalling") {
 }
 
 TEST_CASE("a GLSL error in a re-prepare keeps the previous plan running") {
-  fx::test::glContext();
-  const auto good = expand(kTwoNegatives);
-  auto plan = fx::graph::compile(good.graph, {8, 8});
-  REQUIRE(plan.ok());
-  fx::gl::Executor ex;
-  ex.setImportImage(fx::graph::kSceneColor, flat(8, 8, 0.25f), fx::graph::Format::rgba16f);
-  REQUIRE(ex.prepare(plan.value(), good).ok());
+  TwoNegatives t(8, 8, 0.25f);
+  fx::gl::Executor& ex = t.ex;
+  REQUIRE(ex.prepare(t.plan, t.chain).ok());
 
-  fx::effect::ExpandedChain broken = good;
+  fx::effect::ExpandedChain broken = t.chain;
   broken.programs[0].source.text =
       fx::effect::lineDirective(1, 1) + "vec4 effect(vec2 uv, ivec2 pixel) {\n  return nope;\n}\n";
   broken.programs[0].source.files = {"<prelude>", "effects/negative/negative.glsl"};
-  const fx::Status st = ex.prepare(plan.value(), broken);
+  const fx::Status st = ex.prepare(t.plan, broken);
   REQUIRE_FALSE(st.ok());
   CHECK(st.error().str().find("effects/negative/negative.glsl:2:") == 0);
 

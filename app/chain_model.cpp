@@ -1,9 +1,12 @@
 #include "app/chain_model.h"
 
 #include <algorithm>
+#include <numeric>
 #include <set>
 
+#include "app/chain_locations.h"
 #include "engine/core/json_read.h"
+#include "engine/core/json_write.h"
 #include "engine/effect/chain_file.h"
 #include "engine/effect/chain_write.h"
 
@@ -22,6 +25,9 @@ Status ChainModel::load(const std::string& path) {
     description = d->value().get<std::string>();
   chain_ = std::move(chain.value());
   description_ = std::move(description);
+  source_ = std::move(doc.value());
+  origin_.resize(chain_.entries.size());
+  std::iota(origin_.begin(), origin_.end(), 0);
   edited();
   return Ok{};
 }
@@ -29,7 +35,30 @@ Status ChainModel::load(const std::string& path) {
 Status ChainModel::save(const std::string& path) {
   effect::ChainWriteOptions options;
   options.description = description_;
-  return effect::writeChainFile(chain_, path, library_, options);
+  if (Status st = effect::writeChainFile(chain_, path, library_, options); !st) return st;
+  if (path == file()) rebase();
+  return Ok{};
+}
+
+Result<json::Document> ChainModel::document() {
+  effect::ChainWriteOptions options;
+  options.description = description_;
+  auto value = effect::chainToJson(chain_, file(), library_, options);
+  if (!value) return value.errors();
+  return json::Document::parse(json::dumpPretty(value.value()), file());
+}
+
+void ChainModel::rebase() {
+  auto doc = document();
+  if (!doc) return;
+  source_ = std::move(doc.value());
+  origin_.resize(chain_.entries.size());
+  std::iota(origin_.begin(), origin_.end(), 0);
+}
+
+SourceLoc ChainModel::userLoc(const SourceLoc& loc, const json::Document& written) const {
+  if (!source_) return loc;
+  return originalLoc(loc, written, *source_, origin_);
 }
 
 Status ChainModel::add(const std::string& effect, int at) {
@@ -43,6 +72,7 @@ Status ChainModel::add(const std::string& effect, int at) {
     entry.name = uniqueName(effect);
   const int index = (at < 0 || at > size()) ? size() : at;
   chain_.entries.insert(chain_.entries.begin() + index, std::move(entry));
+  origin_.insert(origin_.begin() + index, -1);
   edited();
   return Ok{};
 }
@@ -50,6 +80,7 @@ Status ChainModel::add(const std::string& effect, int at) {
 bool ChainModel::remove(int index) {
   if (!valid(index)) return false;
   chain_.entries.erase(chain_.entries.begin() + index);
+  origin_.erase(origin_.begin() + index);
   edited();
   return true;
 }
@@ -59,6 +90,9 @@ bool ChainModel::move(int from, int to) {
   effect::ChainEntry entry = std::move(chain_.entries[size_t(from)]);
   chain_.entries.erase(chain_.entries.begin() + from);
   chain_.entries.insert(chain_.entries.begin() + to, std::move(entry));
+  const int origin = origin_[size_t(from)];
+  origin_.erase(origin_.begin() + from);
+  origin_.insert(origin_.begin() + to, origin);
   edited();
   return true;
 }
@@ -68,6 +102,7 @@ bool ChainModel::duplicate(int index) {
   effect::ChainEntry copy = chain_.entries[size_t(index)];
   copy.name = uniqueName(copy.name.empty() ? copy.effect : copy.name);
   chain_.entries.insert(chain_.entries.begin() + index + 1, std::move(copy));
+  origin_.insert(origin_.begin() + index + 1, -1);  // the file has no such entry yet
   edited();
   return true;
 }

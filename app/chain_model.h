@@ -1,11 +1,14 @@
 // The chain being edited: plain data plus the edits the chain panel makes. No window, no GL, so
-// tests/viewer checks every edit. The renderer sees edits through save() to a file.
+// tests/viewer checks every edit. The renderer reads the edits from memory (document()), and
+// userLoc() takes that document's locations back to the user's file.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "engine/core/error.h"
+#include "engine/core/json_doc.h"
 #include "engine/effect/chain.h"
 #include "engine/effect/library.h"
 
@@ -19,6 +22,12 @@ class ChainModel {
   [[nodiscard]] Status load(const std::string& path);
   // Writes the chain to `path` (stable formatting); the model's own file stays the same.
   [[nodiscard]] Status save(const std::string& path);
+  // The chain as save() would write it to file(), parsed with file() as its path: what the
+  // renderer loads, with nothing written to disk.
+  [[nodiscard]] Result<json::Document> document();
+  // A location in a document() (the one the location came from) in the user's file as last
+  // loaded or saved (chain_locations.h); other files' locations are returned as they are.
+  [[nodiscard]] SourceLoc userLoc(const SourceLoc& loc, const json::Document& written) const;
 
   // Edits. Indices out of range do nothing and return false.
   [[nodiscard]] Status add(const std::string& effect, int at = -1);  // -1: the end
@@ -51,10 +60,15 @@ class ChainModel {
   [[nodiscard]] bool valid(int index) const { return index >= 0 && index < size(); }
   [[nodiscard]] std::string uniqueName(const std::string& base) const;
 
+  // The file now reads as the model: its lines are document()'s.
+  void rebase();
+
   effect::EffectLibrary library_;
   effect::Chain chain_;
   std::string description_;
   int revision_ = 0;
+  std::optional<json::Document> source_;  // the user's file as last loaded or saved
+  std::vector<int> origin_;  // per entry: its index in source_'s "effects"; -1 added since
 };
 
 }  // namespace fx::viewer

@@ -63,7 +63,7 @@ void update(ViewerState& s, ViewerReload& target, gl::HotReloader& hr, int& appl
     const Clock::time_point start = Clock::now();
     target.next(next);
     const gl::HotReloadResult r = hr.reloadNow();
-    reported(s, r, msSince(start), what);
+    reported(s, target, r, msSince(start), what);
     applied = s.model.revision();
   };
   if (s.reloadRequested) {
@@ -76,7 +76,7 @@ void update(ViewerState& s, ViewerReload& target, gl::HotReloader& hr, int& appl
   }
   const Clock::time_point start = Clock::now();
   const gl::HotReloadResult r = hr.update();  // files saved on disk (debounced)
-  reported(s, r, msSince(start), "");
+  reported(s, target, r, msSince(start), "");
   if (r.reloaded) applied = s.model.revision();
   if (s.model.revision() != applied) now(ViewerReload::Next::edit, "edit");
   if (s.saveRequested) {
@@ -154,7 +154,7 @@ int runViewer(const ViewerArgs& args) {
     gl::HotReloadResult first;
     first.reloaded = true;
     first.ok = loaded.ok();
-    reported(s, first, msSince(loadStart), "loaded");
+    reported(s, target, first, msSince(loadStart), "loaded");
     GpuBlit blit;
     int applied = s.model.revision();
     Clock::time_point last = Clock::now();

@@ -1,8 +1,16 @@
 file(GLOB FXGRAPH_CLI_SRCS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/fxgraph/*.cpp)
 if(FXGRAPH_CLI_SRCS)
+  # `fxgraph plan` and the chain input it shares with validate need no GL: a library without fx_gl.
+  set(FXGRAPH_PLAN_SRCS ${CMAKE_CURRENT_SOURCE_DIR}/fxgraph/plan.cpp
+                        ${CMAKE_CURRENT_SOURCE_DIR}/fxgraph/plan_input.cpp
+                        ${CMAKE_CURRENT_SOURCE_DIR}/fxgraph/common.cpp)
+  list(REMOVE_ITEM FXGRAPH_CLI_SRCS ${FXGRAPH_PLAN_SRCS})
+  add_library(fxgraph_plan STATIC ${FXGRAPH_PLAN_SRCS})
+  target_link_libraries(fxgraph_plan PUBLIC fx_scene fx_effect fx_graph fx_core CLI11::CLI11
+                                     PRIVATE fx_warnings)
+  target_compile_definitions(fxgraph_plan PUBLIC FXGRAPH_VERSION="${PROJECT_VERSION}")
   add_executable(fxgraph ${FXGRAPH_CLI_SRCS})
-  target_link_libraries(fxgraph PRIVATE fx_gl_scene fx_gl fx_effect fx_graph fx_core CLI11::CLI11 fx_warnings)
-  target_compile_definitions(fxgraph PRIVATE FXGRAPH_VERSION="${PROJECT_VERSION}")
+  target_link_libraries(fxgraph PRIVATE fxgraph_plan fx_gl_scene fx_gl fx_effect fx_graph fx_core CLI11::CLI11 fx_warnings)
 endif()
 
 if(FXGRAPH_BENCH)

@@ -381,19 +381,4 @@ Result<ExpandedChain> expandChain(const Chain& chain, EffectLibrary& library,
   return out;
 }
 
-Result<ExpandedChain> loadAndExpandChain(const std::string& path,
-                                         const std::vector<std::string>& searchPath,
-                                         const ExpandOptions& options) {
-  auto chain = loadChainFile(path);
-  if (!chain) return chain.errors();
-  std::vector<std::string> dirs = chain->effectPath;
-  dirs.insert(dirs.end(), searchPath.begin(), searchPath.end());
-  EffectLibrary library(dirs);
-  std::vector<Warning> warnings;
-  if (Status st = resolveChain(chain.value(), library, &warnings); !st) return st.errors();
-  auto out = expandChain(chain.value(), library, options);
-  if (out) out->warnings.insert(out->warnings.begin(), warnings.begin(), warnings.end());
-  return out;
-}
-
 }  // namespace fx::effect

@@ -28,10 +28,4 @@ struct ExpandOptions {
 [[nodiscard]] Result<ExpandedChain> expandChain(const Chain& chain, EffectLibrary& library,
                                                 const ExpandOptions& options = {});
 
-// Loads, resolves and expands a chain file in one step, with the chain's own effect folders
-// searched before `searchPath`.
-[[nodiscard]] Result<ExpandedChain> loadAndExpandChain(const std::string& path,
-                                                       const std::vector<std::string>& searchPath,
-                                                       const ExpandOptions& options = {});
-
 }  // namespace fx::effect

@@ -14,8 +14,6 @@ void maskGeometry(const std::vector<ChainMask>& chainMasks, const std::string& n
   if (scene) scene(name, xyz);
 }
 
-}  // namespace
-
 void stencilGeometry(const std::vector<std::string>& stencilMasks,
                      const std::vector<ChainMask>& chainMasks, const SceneMaskTriangles& scene,
                      std::vector<std::vector<float>>* xyz) {
@@ -40,6 +38,18 @@ void regionRects(const std::vector<ExpandedChain::Region>& regions,
       scratch->clear();
     (*rects)[i] = screenBounds(xyz->data(), xyz->size() / 3, viewProj, width, height);
   }
+}
+
+}  // namespace
+
+void evaluateRegions(const std::vector<ExpandedChain::Region>& regions,
+                     const std::vector<std::string>& stencilMasks,
+                     const std::vector<ChainMask>& chainMasks, const SceneMaskTriangles& scene,
+                     const float* viewProj, int width, int height,
+                     std::vector<std::vector<float>>* stencilXyz, std::vector<PixelRect>* rects,
+                     std::vector<float>* scratch) {
+  stencilGeometry(stencilMasks, chainMasks, scene, stencilXyz);
+  regionRects(regions, *stencilXyz, viewProj, width, height, rects, scratch);
 }
 
 PixelRect passRect(const PixelRect& region, int footprint, bool composite, int viewportW,

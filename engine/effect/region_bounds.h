@@ -20,18 +20,18 @@ namespace fx::effect {
 // The world-space triangles of a scene mask in this frame (x, y, z a vertex, 3 a triangle).
 using SceneMaskTriangles = std::function<void(const std::string& mask, std::vector<float>* xyz)>;
 
-// The triangles of every mask the stencil holds, in ExpandedChain::stencilMasks order (the
-// mask with stencil value v at index v - 1), for this frame: a chain mask's own, else the
-// scene's. Vectors are reused.
-void stencilGeometry(const std::vector<std::string>& stencilMasks,
+// This frame's regions, for one camera: the triangles of every mask the stencil holds into
+// `stencilXyz` (in `stencilMasks` order, ExpandedChain::stencilMasks: the mask with stencil
+// value v at index v - 1; a chain mask's own triangles, else the scene's), and the viewport
+// rectangle of every region into `rects` (in `regions` order: a mask's from those triangles, an
+// area's from its box in `scratch`). The mask pass draws the same triangles, so a frame
+// evaluates each mask once. Vectors are reused.
+void evaluateRegions(const std::vector<ExpandedChain::Region>& regions,
+                     const std::vector<std::string>& stencilMasks,
                      const std::vector<ChainMask>& chainMasks, const SceneMaskTriangles& scene,
-                     std::vector<std::vector<float>>* xyz);
-
-// The viewport rectangle of every region, in order: a mask's from `stencilXyz`, an area's from
-// its box. The mask pass draws the same triangles, so a frame evaluates each mask once.
-void regionRects(const std::vector<ExpandedChain::Region>& regions,
-                 const std::vector<std::vector<float>>& stencilXyz, const float* viewProj,
-                 int width, int height, std::vector<PixelRect>* rects, std::vector<float>* scratch);
+                     const float* viewProj, int width, int height,
+                     std::vector<std::vector<float>>* stencilXyz, std::vector<PixelRect>* rects,
+                     std::vector<float>* scratch);
 
 // Where a pass of a region writes, on its output of texW x texH: the region's rectangle, grown
 // by `footprint` (< 0: unbounded, the whole output) unless the pass is the composite.

@@ -1,5 +1,8 @@
-// A chain file, rendered: load -> expand -> compile -> prepare, then frames. Used by the CLI's
-// render and bench commands and by the tests; a failed (re)load keeps the last good state.
+// A chain, rendered: read -> expand -> compile -> prepare, then frames. Used by the CLI's render
+// and bench commands, the viewer and the tests; a failed (re)load keeps the last good state.
+// Every chain renders on a SceneSource (scene_pass.h) that gives it scene.color, its default
+// size and the files to watch: the caller's scene, else the input image the settings or the
+// chain name.
 #pragma once
 
 #include <memory>
@@ -8,14 +11,16 @@
 
 #include "engine/core/error.h"
 #include "engine/core/image.h"
+#include "engine/effect/chain_load.h"
 #include "engine/effect/program.h"
 #include "engine/gl/executor.h"
+#include "engine/gl/image_source.h"
 #include "engine/graph/plan.h"
 
 namespace fx::gl {
 
 struct RenderSettings {
-  int width = 0, height = 0;  // 0: the input image's size (with a scene: kSceneDefaultWidth)
+  int width = 0, height = 0;  // 0: the source's (an input image's size; a scene's, scene_pass.h)
   std::string input;          // image file; "" uses the chain's "input"
   Image inputImage;           // used instead of any file when it has pixels (benchmarks: noise)
   effect::PassMode mode = effect::PassMode::auto_;
@@ -23,13 +28,10 @@ struct RenderSettings {
   std::vector<std::string> searchPath;  // empty: effect::defaultEffectPath()
   bool timers = true;
   bool copyOnly = false;  // ignore the chain: one compute copy of the input (bench baseline)
-  // Renders the chain's scene pass (engine/gl/scene: SceneChainRenderer sets it). Not owned.
-  // When set, no input image is read: the scene renders scene.color and the buffers read.
-  ScenePassRenderer* scene = nullptr;
-  float sceneAspect = 16.0f / 9.0f;  // with a scene and no height: height = width / aspect
+  // What gives scene.color (engine/gl/scene: SceneChainRenderer sets its glTF scene). Not
+  // owned. Null: the input image above, else the chain's "input".
+  SceneSource* scene = nullptr;
 };
-
-inline constexpr int kSceneDefaultWidth = 1920;
 
 // The executor options a chain renders with under `settings` (--mode, timers).
 [[nodiscard]] inline ExecutorOptions executorOptionsFor(const RenderSettings& settings) {
@@ -41,12 +43,24 @@ inline constexpr int kSceneDefaultWidth = 1920;
 
 class ChainRenderer {
  public:
-  // Errors carry file:line:col; warnings (clamped parameters) are in warnings().
-  [[nodiscard]] Status load(const std::string& chainPath, const RenderSettings& settings);
+  // Errors carry file:line:col (the source's path for a chain in memory); warnings (clamped
+  // parameters) are in warnings().
+  [[nodiscard]] Status load(const effect::ChainSource& source, const RenderSettings& settings);
+  [[nodiscard]] Status load(const std::string& chainPath, const RenderSettings& settings) {
+    return load(effect::ChainSource::file(chainPath), settings);
+  }
   // The same in two steps, for callers that compare the expansion with the running chain first
-  // (hot reload: effect::sameStructure, then updateUniforms instead of a prepare).
-  [[nodiscard]] static Result<effect::ExpandedChain> expand(const std::string& chainPath,
+  // (hot reload: effect::sameStructure, then updateUniforms instead of a prepare), or that read
+  // the chain first (its scene decides the expansion).
+  [[nodiscard]] static Result<effect::ExpandedChain> expand(const effect::ChainSource& source,
                                                             const RenderSettings& settings);
+  [[nodiscard]] static Result<effect::ExpandedChain> expand(const std::string& chainPath,
+                                                            const RenderSettings& settings) {
+    return expand(effect::ChainSource::file(chainPath), settings);
+  }
+  [[nodiscard]] static Result<effect::ExpandedChain> expand(effect::Chain chain,
+                                                            const RenderSettings& settings);
+  // `chainPath` names the chain in the error for a missing input image.
   [[nodiscard]] Status load(effect::ExpandedChain chain, const std::string& chainPath,
                             const RenderSettings& settings);
   // Only parameter values changed: `chain` has the running chain's structure
@@ -55,23 +69,22 @@ class ChainRenderer {
 
   void renderFrame(double time, double deltaTime);
 
-  [[nodiscard]] int width() const { return plan_.width; }
-  [[nodiscard]] int height() const { return plan_.height; }
-  [[nodiscard]] const graph::Plan& plan() const { return plan_; }
+  [[nodiscard]] int width() const { return plan().width; }
+  [[nodiscard]] int height() const { return plan().height; }
+  // The running plan: the executor's, which holds the only copy.
+  [[nodiscard]] const graph::Plan& plan() const { return executor_.plan(); }
   [[nodiscard]] const effect::ExpandedChain& chain() const { return chain_; }
   [[nodiscard]] const std::vector<effect::Warning>& warnings() const { return chain_.warnings; }
   [[nodiscard]] Executor& executor() { return executor_; }
+  // The running chain's source files (an input image, a scene's files); none before a load.
+  [[nodiscard]] std::vector<std::string> sourceFiles() const;
 
  private:
-  [[nodiscard]] Status loadScene(effect::ExpandedChain chain, const RenderSettings& settings);
-  [[nodiscard]] Status finish(effect::ExpandedChain chain, graph::Plan plan,
-                              const RenderSettings& settings, ScenePassRenderer* scene);
-
   Executor executor_;
   effect::ExpandedChain chain_;
-  graph::Plan plan_;
   FrameInputs frame_;
-  ScenePassRenderer* scene_ = nullptr;
+  SceneSource* source_ = nullptr;       // gives the running plan scene.color
+  std::unique_ptr<ImageSource> image_;  // source_ when it is an input image read here
 };
 
 }  // namespace fx::gl

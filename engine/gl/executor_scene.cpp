@@ -98,9 +98,8 @@ void Executor::updateRegions(const FrameInputs& in) {
                                                        std::vector<float>* xyz) {
     if (scene_) scene_->maskTriangles(mask, in, xyz);
   };
-  effect::stencilGeometry(stencilMasks_, chainMasks_, scene, &stencilXyz_);
-  effect::regionRects(regions_, stencilXyz_, in.viewProj, plan_.width, plan_.height, &regionRects_,
-                      &boxXyz_);
+  effect::evaluateRegions(regions_, stencilMasks_, chainMasks_, scene, in.viewProj, plan_.width,
+                          plan_.height, &stencilXyz_, &regionRects_, &boxXyz_);
 }
 
 PixelRect Executor::passRect(const PreparedPass& p) const {

@@ -9,39 +9,38 @@
 
 namespace fx::gl {
 
-Status reloadChain(ChainRenderer& renderer, const std::string& chainPath,
-                   const RenderSettings& settings, bool allowUniformsOnly, bool* uniformsOnly) {
+bool ReloadRequest::touches(const std::vector<std::string>& files) const {
+  return std::any_of(files.begin(), files.end(), [&](const std::string& f) {
+    return std::find(changed.begin(), changed.end(), FileWatcher::normalize(f)) != changed.end();
+  });
+}
+
+Status reloadChain(ChainRenderer& renderer, effect::ExpandedChain chain,
+                   const std::string& chainPath, const RenderSettings& settings,
+                   bool allowUniformsOnly, bool* uniformsOnly) {
   *uniformsOnly = false;
-  Result<effect::ExpandedChain> chain = ChainRenderer::expand(chainPath, settings);
-  if (!chain) return chain.errors();
   // A prepare costs a frame or more on llvmpipe; a changed default or chain value needs none.
   if (allowUniformsOnly && !renderer.plan().passes.empty() &&
-      effect::sameStructure(chain.value(), renderer.chain())) {
-    renderer.updateUniforms(std::move(chain.value()));
+      effect::sameStructure(chain, renderer.chain())) {
+    renderer.updateUniforms(std::move(chain));
     *uniformsOnly = true;
     return Ok{};
   }
-  return renderer.load(std::move(chain.value()), chainPath, settings);
-}
-
-std::string ChainFileTarget::inputFile() const {
-  if (!settings_.inputImage.rgba.empty() || settings_.scene) return "";
-  return !settings_.input.empty() ? settings_.input : renderer_.chain().inputImage;
+  return renderer.load(std::move(chain), chainPath, settings);
 }
 
 Status ChainFileTarget::reload(const ReloadRequest& request, bool* uniformsOnly) {
-  // The input image is read by load() only.
-  const std::string input = inputFile().empty() ? "" : FileWatcher::normalize(inputFile());
-  const bool inputChanged =
-      !input.empty() &&
-      std::find(request.changed.begin(), request.changed.end(), input) != request.changed.end();
-  return reloadChain(renderer_, chainPath_, settings_, !request.texturesChanged && !inputChanged,
+  *uniformsOnly = false;
+  Result<effect::ExpandedChain> chain = ChainRenderer::expand(source_, settings_);
+  if (!chain) return chain.errors();
+  return reloadChain(renderer_, std::move(chain.value()), source_.path(), settings_,
+                     !request.texturesChanged && !request.touches(renderer_.sourceFiles()),
                      uniformsOnly);
 }
 
 std::vector<std::string> ChainFileTarget::extraFiles() const {
-  std::vector<std::string> files = {chainPath_};
-  if (std::string input = inputFile(); !input.empty()) files.push_back(std::move(input));
+  std::vector<std::string> files = {source_.path()};
+  for (std::string& f : renderer_.sourceFiles()) files.push_back(std::move(f));
   return files;
 }
 

@@ -25,6 +25,8 @@ namespace fx::gl {
 struct ReloadRequest {
   std::vector<std::string> changed;  // normalised paths (FileWatcher::normalize); empty: a load
   bool texturesChanged = false;      // changed textures were dropped: only a prepare uploads them
+  // One of `files` (any spelling) changed.
+  [[nodiscard]] bool touches(const std::vector<std::string>& files) const;
 };
 
 // What a HotReloader reloads: a chain file (ChainFileTarget), a chain on a glTF scene
@@ -42,27 +44,32 @@ class ReloadTarget {
   [[nodiscard]] virtual ExecutorOptions executorOptions() const = 0;
 };
 
-// ChainRenderer::load, except that with `allowUniformsOnly` and a running chain that differs
-// from the new expansion only in parameter values, the uniforms are refreshed instead of
-// re-preparing (*uniformsOnly). `settings` must be those the running chain was loaded with.
-[[nodiscard]] Status reloadChain(ChainRenderer& renderer, const std::string& chainPath,
-                                 const RenderSettings& settings, bool allowUniformsOnly,
-                                 bool* uniformsOnly);
+// ChainRenderer::load of a new expansion, except that with `allowUniformsOnly` and a running
+// chain that differs from it only in parameter values, the uniforms are refreshed instead of
+// re-preparing (*uniformsOnly). `chain` must have been expanded with `settings`, those the
+// running chain was loaded with. A change to the running source's files (an input image) needs
+// a load: pass allowUniformsOnly false.
+[[nodiscard]] Status reloadChain(ChainRenderer& renderer, effect::ExpandedChain chain,
+                                 const std::string& chainPath, const RenderSettings& settings,
+                                 bool allowUniformsOnly, bool* uniformsOnly);
 
-// A chain file on a ChainRenderer, with the same settings every time.
+// A chain (a file, or one held in memory) on a ChainRenderer, with the same settings every time.
 class ChainFileTarget : public ReloadTarget {
  public:
+  ChainFileTarget(ChainRenderer& renderer, effect::ChainSource source, RenderSettings settings)
+      : renderer_(renderer), source_(std::move(source)), settings_(std::move(settings)) {}
   ChainFileTarget(ChainRenderer& renderer, std::string chainPath, RenderSettings settings)
-      : renderer_(renderer), chainPath_(std::move(chainPath)), settings_(std::move(settings)) {}
+      : ChainFileTarget(renderer, effect::ChainSource::file(std::move(chainPath)),
+                        std::move(settings)) {}
   [[nodiscard]] ChainRenderer& chainRenderer() override { return renderer_; }
   [[nodiscard]] Status reload(const ReloadRequest& request, bool* uniformsOnly) override;
+  // The chain's path and the running source's files.
   [[nodiscard]] std::vector<std::string> extraFiles() const override;
   [[nodiscard]] ExecutorOptions executorOptions() const override;
 
  private:
-  [[nodiscard]] std::string inputFile() const;  // "" when none is read from disk
   ChainRenderer& renderer_;
-  std::string chainPath_;
+  effect::ChainSource source_;
   RenderSettings settings_;
 };
 

@@ -8,8 +8,8 @@
 
 #include "engine/core/error.h"
 #include "engine/core/json_doc.h"
-#include "engine/effect/chain_expand.h"
 #include "engine/effect/chain_file.h"
+#include "engine/effect/chain_load.h"
 #include "engine/effect/effect_file.h"
 
 #include "tests/doctest_string_lists.h"

@@ -16,16 +16,11 @@ using Names = std::vector<std::string>;
 namespace {
 
 Result<ExpandedChain> expandText(const std::string& text, const Names& masks) {
-  auto doc = json::Document::parse(text, "dir/c.json");
-  REQUIRE(doc.ok());
-  auto chain = parseChain(doc.value());
-  REQUIRE(chain.ok());
-  EffectLibrary lib(effect::test::fixtureSearchPath());
-  REQUIRE(resolveChain(chain.value(), lib, nullptr).ok());
   ExpandOptions options;
   options.scenePass = true;
   options.masks = masks;
-  return expandChain(chain.value(), lib, options);
+  return loadAndExpandChain(ChainSource::text(text, "dir/c.json"),
+                            effect::test::fixtureSearchPath(), options);
 }
 
 const graph::PassDesc* find(const ExpandedChain& c, const std::string& name) {

@@ -11,8 +11,7 @@
 #include <vector>
 
 #include "engine/core/image.h"
-#include "engine/effect/chain_expand.h"
-#include "engine/effect/chain_file.h"
+#include "engine/effect/chain_load.h"
 #include "engine/gl/executor.h"
 #include "engine/graph/plan.h"
 #include "tests/gl/gl_test_context.h"
@@ -25,15 +24,9 @@ inline std::string repoPath(const std::string& rel) {
 
 // A chain from JSON text, resolved against the repo's effects/.
 inline Result<effect::ExpandedChain> chainFromText(const std::string& text,
-                                                   effect::ExpandOptions options = {}) {
-  auto doc = json::Document::parse(text, "test-chain.json");
-  if (!doc) return doc.errors();
-  auto chain = effect::parseChain(doc.value());
-  if (!chain) return chain.errors();
-  effect::EffectLibrary library({repoPath("effects")});
-  std::vector<effect::Warning> warnings;
-  if (Status st = effect::resolveChain(chain.value(), library, &warnings); !st) return st.errors();
-  return effect::expandChain(chain.value(), library, options);
+                                                   const effect::ExpandOptions& options = {}) {
+  return effect::loadAndExpandChain(effect::ChainSource::text(text, "test-chain.json"),
+                                    {repoPath("effects")}, options);
 }
 
 // Uniform noise in [lo, hi), RGBA, from a fixed seed.

@@ -6,7 +6,7 @@
 #include <string>
 
 #include "engine/effect/chain_expand.h"
-#include "engine/effect/chain_file.h"
+#include "engine/effect/chain_load.h"
 #include "engine/effect/glsl_source.h"
 #include "engine/gl/executor.h"
 #include "engine/graph/plan.h"
@@ -15,13 +15,8 @@
 namespace {
 
 fx::effect::ExpandedChain expand(const std::string& text) {
-  auto doc = fx::json::Document::parse(text, "chain.json");
-  REQUIRE(doc.ok());
-  auto chain = fx::effect::parseChain(doc.value());
-  REQUIRE_MESSAGE(chain.ok(), fx::errorText(chain));
-  fx::effect::EffectLibrary library({std::string(FXGRAPH_SOURCE_DIR) + "/effects"});
-  REQUIRE(fx::effect::resolveChain(chain.value(), library, nullptr).ok());
-  auto expanded = fx::effect::expandChain(chain.value(), library);
+  auto expanded = fx::effect::loadAndExpandChain(fx::effect::ChainSource::text(text, "chain.json"),
+                                                 {std::string(FXGRAPH_SOURCE_DIR) + "/effects"});
   REQUIRE_MESSAGE(expanded.ok(), fx::errorText(expanded));
   return std::move(expanded.value());
 }

@@ -275,3 +275,48 @@ TEST_CASE("hot reload: object counts stay flat over 200 reload cycles") {
   CHECK(last.samplers == first.samplers);
   CHECK(frame(renderer)[0] == near(0.75));  // cycle 199 is broken: 198's shader runs
 }
+
+TEST_CASE("hot reload: the chain's input image is its source: watched, and a change loads it") {
+  fx::test::glContext();
+  Fixture f;
+  write(f.path("in.pfm"), pfm(0.25f));
+  write(f.path("chain.json"), R"({"input": "in.pfm", "effects": [{"effect": "b"}]})");
+  fx::gl::RenderSettings settings = f.settings();
+  settings.inputImage = {};  // the chain's "input", read from disk
+  fx::gl::ChainRenderer renderer;
+  fx::gl::HotReloader hr(renderer, f.path("chain.json"), settings, kWatch);
+  REQUIRE_MESSAGE(hr.load().ok(), fx::formatErrors(hr.errors()));
+  CHECK(renderer.width() == 2);  // the image's size
+  REQUIRE(renderer.sourceFiles().size() == 1);
+  CHECK(fx::FileWatcher::normalize(renderer.sourceFiles()[0]) ==
+        fx::FileWatcher::normalize(f.path("in.pfm")));
+  CHECK(frame(renderer)[1] == near(0.25));
+  write(f.path("in.pfm"), pfm(0.5f));
+  auto r = fx::test::waitReload(hr);
+  CHECK(r.ok);
+  CHECK_FALSE(r.uniformsOnly);
+  CHECK(frame(renderer)[1] == near(0.5));
+}
+
+TEST_CASE("hot reload: a chain held in memory renders, and its errors name the path it is given") {
+  fx::test::glContext();
+  Fixture f;
+  const std::string path = f.path("edited.json");  // never written
+  fx::gl::ChainRenderer renderer;
+  fx::gl::ChainFileTarget good(renderer, fx::effect::ChainSource::text(chainJson(2.0f), path),
+                               f.settings());
+  fx::gl::HotReloader hr(good, kWatch);
+  REQUIRE_MESSAGE(hr.load().ok(), fx::formatErrors(hr.errors()));
+  CHECK(frame(renderer)[1] == near(0.5));
+  fx::gl::ChainFileTarget broken(
+      renderer,
+      fx::effect::ChainSource::text("{\"effects\": [\n  {\"effect\": \"a\"},\n  {}]}", path),
+      f.settings());
+  fx::gl::HotReloader again(broken, kWatch);
+  CHECK_FALSE(again.load().ok());
+  REQUIRE_FALSE(again.errors().empty());
+  CHECK(again.errors().front().loc.file == path);
+  CHECK(again.errors().front().loc.line == 3);
+  CHECK(frame(renderer)[1] == near(0.5));  // the good chain keeps running
+  CHECK_FALSE(fs::exists(path));
+}

@@ -169,3 +169,50 @@ TEST_CASE("chain model: a failed load keeps the chain") {
   CHECK(m.size() == 4);
   fs::remove(bad);
 }
+
+TEST_CASE("chain model: the model's document maps back to the user's lines, entries moved") {
+  ChainModel m(effectPath());
+  REQUIRE(m.load(defaultChain()));
+  REQUIRE(m.move(3, 0));          // tonemap, the file's entry 3 (line 11), first
+  REQUIRE(m.add("negative", 1));  // not in the file
+  auto doc = m.document();
+  REQUIRE_MESSAGE(doc.ok(), fx::errorText(doc));
+  CHECK(doc->file() == m.file());
+  REQUIRE(doc->text().find("\"tonemap\"") < doc->text().find("\"bloom\""));
+
+  const std::string text = readText(defaultChain());
+  size_t lineStart = 0;
+  for (int line = 1; line < 11; ++line) lineStart = text.find('\n', lineStart) + 1;
+  const std::string line11 = text.substr(lineStart, text.find('\n', lineStart) - lineStart);
+  const fx::SourceLoc exposure = m.userLoc(doc->loc("/effects/0/params/exposure"), doc.value());
+  CHECK(exposure.file == defaultChain());
+  CHECK(exposure.line == 11);
+  CHECK(exposure.col == int(line11.find("0.0}}")) + 1);
+  CHECK(m.userLoc(doc->loc("/effects/2"), doc.value()).line == 6);  // bloom
+  CHECK(m.userLoc(doc->loc("/effects/1"), doc.value()).line == 5);  // new: the "effects" array
+  CHECK(m.userLoc(doc->loc("/effects/1/effect"), doc.value()).line == 5);  // inside it, too
+  const fx::SourceLoc elsewhere{"/x/effect.json", 3, 4};                   // another file: as it is
+  CHECK(m.userLoc(elsewhere, doc.value()).file == elsewhere.file);
+  CHECK(m.userLoc(elsewhere, doc.value()).line == 3);
+
+  // Saved to its own file, the file reads as the document: every location maps to itself.
+  const fs::path dir = fs::temp_directory_path() / "fxgraph_viewer_test_lines";
+  fs::create_directories(dir);
+  const fs::path copy = dir / "chain.json";
+  {
+    std::ofstream(copy, std::ios::binary)
+        << "{\"effects\": [\n  {\"effect\": \"bloom\", \"params\": {\"intensity\": 0.35}},\n"
+           "  {\"effect\": \"tonemap\", \"params\": {\"exposure\": 0.5}}\n]}\n";
+  }
+  ChainModel c(effectPath());
+  REQUIRE(c.load(copy.string()));
+  REQUIRE(c.move(1, 0));
+  REQUIRE(c.save(copy.string()));
+  auto saved = c.document();
+  REQUIRE(saved.ok());
+  CHECK(saved->text() == readText(copy.string()));
+  const fx::SourceLoc at = saved->loc("/effects/0/params/exposure");
+  CHECK(c.userLoc(at, saved.value()).line == at.line);
+  CHECK(c.userLoc(at, saved.value()).col == at.col);
+  fs::remove_all(dir);
+}

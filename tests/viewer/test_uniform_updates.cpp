@@ -5,21 +5,18 @@
 
 #include <string>
 
-#include "engine/effect/chain_expand.h"
-#include "engine/effect/library.h"
+#include "engine/effect/chain_load.h"
 #include "engine/effect/program_structure.h"
-#include "tests/cli_runner.h"
 
 namespace {
 
 fx::effect::ExpandedChain expand(const std::string& effects, bool masks = false) {
-  const std::string path =
-      fx::test::writeScratch("structure_chain.json", "{\"effects\": [" + effects + "]}");
   fx::effect::ExpandOptions options;
   options.scenePass = true;
   if (masks) options.masks = {"window"};
-  auto chain =
-      fx::effect::loadAndExpandChain(path, {std::string(FXGRAPH_SOURCE_DIR) + "/effects"}, options);
+  auto chain = fx::effect::loadAndExpandChain(
+      fx::effect::ChainSource::text("{\"effects\": [" + effects + "]}", "structure_chain.json"),
+      {std::string(FXGRAPH_SOURCE_DIR) + "/effects"}, options);
   REQUIRE_MESSAGE(chain.ok(), fx::errorText(chain));
   return std::move(chain.value());
 }

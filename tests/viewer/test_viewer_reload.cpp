@@ -1,8 +1,10 @@
 // The viewer's reload target on the headless context (no window): edits to the chain model go
 // through the HotReloader; value edits refresh uniforms only, structural ones re-prepare; the
-// chain file on disk, broken and fixed, replaces the model or keeps it with its errors, which
-// name the user's file and not the temp copy the renderer reads.
+// chain file on disk, broken and fixed, replaces the model or keeps it with its errors. The
+// renderer reads the model from memory, through no temporary file, and its errors and warnings
+// name the user's file at the user's lines, also after entries moved.
 #include <doctest/doctest.h>
+#include <unistd.h>
 
 #include <chrono>
 #include <filesystem>
@@ -30,6 +32,11 @@ std::string chainJson(double intensity, int levels) {
          R"(/assets/scenes/default.gltf", "effects": [{"effect": "bloom", "params": {"intensity": )" +
          std::to_string(intensity) + R"(, "levels": )" + std::to_string(levels) +
          R"(}}, {"effect": "tonemap"}]})";
+}
+
+// What the viewer wrote to a temporary file before it rendered from memory.
+fs::path oldTempCopy() {
+  return fs::temp_directory_path() / ("fxgraph-viewer-" + std::to_string(::getpid()) + ".json");
 }
 
 }  // namespace
@@ -89,7 +96,7 @@ TEST_CASE("viewer reload: model edits, the chain file on disk, errors with the u
     CHECK(hr.errors().empty());
     CHECK(s.model.param(0, "levels")->v[0] == 4);
   }
-  SUBCASE("an error in the model's chain names the user's file, not the temp copy") {
+  SUBCASE("an error in the model's chain names the user's file, not a temp copy") {
     REQUIRE(s.model.setMask(1, "no_such_mask"));
     auto r = hr.reloadNow();
     CHECK_FALSE(r.ok);
@@ -99,5 +106,34 @@ TEST_CASE("viewer reload: model edits, the chain file on disk, errors with the u
     REQUIRE(s.model.setMask(1, ""));
     CHECK(hr.reloadNow().ok);
   }
+  SUBCASE("errors and warnings of an edited model are at the user's lines") {
+    write(chain, "{\"scene\": \"" + std::string(FXGRAPH_SOURCE_DIR) +
+                     "/assets/scenes/default.gltf\",\n"
+                     "  \"effects\": [\n"
+                     "    {\"effect\": \"bloom\",\n"
+                     "     \"params\": {\"intensity\": 0.35}},\n"
+                     "    {\"effect\": \"tonemap\"}\n"
+                     "  ]}\n");
+    target.next(ViewerReload::Next::disk);
+    REQUIRE_MESSAGE(hr.reloadNow().ok, fx::formatErrors(hr.errors()));
+    REQUIRE(s.model.move(1, 0));  // tonemap (line 5) first, bloom (lines 3-4) second
+    v.v[0] = 50.0;                // out of range: clamped, with a warning
+    REQUIRE(s.model.setParam(1, "intensity", v));
+    auto r = hr.reloadNow();
+    REQUIRE_MESSAGE(r.ok, fx::formatErrors(hr.errors()));
+    REQUIRE(target.warnings().size() == 1);
+    CHECK(target.warnings()[0].loc.file == chain.string());
+    CHECK(target.warnings()[0].loc.line == 4);  // the intensity value in the user's file
+    REQUIRE(s.model.setMask(0, "no_such_mask"));
+    r = hr.reloadNow();
+    CHECK_FALSE(r.ok);
+    REQUIRE_FALSE(hr.errors().empty());
+    CHECK(hr.errors().front().loc.file == chain.string());
+    CHECK(hr.errors().front().loc.line == 5);  // tonemap's entry: the file has no "mask" yet
+  }
+  // Nothing was written beside the user's file or to the temp folder.
+  CHECK_FALSE(fs::exists(oldTempCopy()));
+  for (const fs::directory_entry& e : fs::directory_iterator(dir))
+    CHECK(e.path().filename() == "chain.json");
   fs::remove_all(dir);
 }

@@ -9,6 +9,7 @@
 #include <memory>
 
 #include "engine/core/json_doc.h"
+#include "engine/graph/graph_file.h"
 #include "engine/graph/plan.h"
 #include "engine/graph/plan_diff.h"
 #include "engine/graph/plan_dot.h"
@@ -35,14 +36,15 @@ Result<graph::Plan> planFile(const PlanArgs& args) {
   graph::CompileOptions options;
   options.viewportWidth = args.size.width;
   options.viewportHeight = args.size.height;
+  // Read once: the kind, then the graph or the chain, come from the same document.
   Result<json::Document> doc = json::Document::load(args.file);
   if (!doc) return doc.errors();
   if (detectInputKind(doc.value()) == InputKind::graph) {
-    Result<graph::Graph> graph = loadGraphInput(args.file);
+    Result<graph::Graph> graph = graph::graphFromDocument(doc.value());
     if (!graph) return graph.errors();
     return graph::compile(graph.value(), options);
   }
-  Result<ChainInput> in = loadChainInput(args.file, args.scene);
+  Result<ChainInput> in = loadChainInput(effect::ChainSource::document(doc.value()), args.scene);
   if (!in) return in.errors();
   if (options.viewportWidth == 0)
     defaultSceneSize(in.value(), args.camera, &options.viewportWidth, &options.viewportHeight);

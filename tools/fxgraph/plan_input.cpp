@@ -2,13 +2,9 @@
 
 #include <glm/gtc/type_ptr.hpp>
 
-#include "engine/effect/chain_expand.h"
-#include "engine/effect/chain_file.h"
 #include "engine/effect/library.h"
 #include "engine/effect/region_bounds.h"
-#include "engine/gl/chain_renderer.h"
-#include "engine/gl/scene/scene_camera.h"
-#include "engine/graph/graph_file.h"
+#include "engine/scene/scene_camera.h"
 
 namespace fx::cli {
 namespace {
@@ -27,12 +23,13 @@ InputKind detectInputKind(const json::Document& doc) {
   return InputKind::graph;
 }
 
-Result<ChainInput> loadChainInput(const std::string& path, const std::string& sceneOverride) {
-  auto file = effect::loadChainFile(path);
-  if (!file) return file.errors();
+Result<ChainInput> loadChainInput(const effect::ChainSource& source,
+                                  const std::string& sceneOverride) {
+  auto chain = effect::readChain(source);
+  if (!chain) return chain.errors();
   ChainInput in;
   effect::ExpandOptions options;
-  const std::string scenePath = !sceneOverride.empty() ? sceneOverride : file->scene;
+  const std::string scenePath = !sceneOverride.empty() ? sceneOverride : chain->scene;
   if (!scenePath.empty()) {
     auto scene = scene::loadGltf(scenePath);
     if (!scene) return scene.errors();
@@ -40,18 +37,19 @@ Result<ChainInput> loadChainInput(const std::string& path, const std::string& sc
     options.scenePass = true;
     for (const scene::Mask& m : in.scene->masks) options.masks.push_back(m.name);
   }
-  auto chain = effect::loadAndExpandChain(path, effect::defaultEffectPath(), options);
-  if (!chain) return chain.errors();
-  in.chain = std::move(chain.value());
+  auto expanded =
+      effect::resolveAndExpand(std::move(chain.value()), effect::defaultEffectPath(), options);
+  if (!expanded) return expanded.errors();
+  in.chain = std::move(expanded.value());
   return in;
 }
 
 void defaultSceneSize(const ChainInput& input, int camera, int* width, int* height) {
   if (!input.scene) return;
-  auto cam = gl::pickCamera(*input.scene, camera);
-  const float aspect = cam ? gl::preferredAspect(*cam.value()) : 16.0f / 9.0f;
-  *width = gl::kSceneDefaultWidth;
-  *height = std::max(1, int(float(*width) / std::max(aspect, 1e-3f) + 0.5f));
+  auto cam = scene::pickCamera(*input.scene, camera);
+  *width = scene::kDefaultViewportWidth;
+  *height =
+      scene::viewportHeight(*width, cam ? scene::preferredAspect(*cam.value()) : 16.0f / 9.0f);
 }
 
 Status annotateBounds(graph::Plan& plan, const ChainInput& input, int camera, double time) {
@@ -59,10 +57,10 @@ Status annotateBounds(graph::Plan& plan, const ChainInput& input, int camera, do
   glm::mat4 viewProj(1.0f);
   scene::FrameTransforms frame;
   if (input.scene) {
-    auto cam = gl::pickCamera(*input.scene, camera);
+    auto cam = scene::pickCamera(*input.scene, camera);
     if (!cam) return cam.errors();
     frame = scene::evaluate(*input.scene, time);
-    viewProj = gl::viewAt(*cam.value(), frame, float(plan.width) / float(plan.height)).viewProj;
+    viewProj = scene::viewAt(*cam.value(), frame, float(plan.width) / float(plan.height)).viewProj;
   }
   const effect::SceneMaskTriangles sceneMasks = [&](const std::string& name,
                                                     std::vector<float>* xyz) {
@@ -75,25 +73,11 @@ Status annotateBounds(graph::Plan& plan, const ChainInput& input, int camera, do
   std::vector<std::vector<float>> masks;
   std::vector<PixelRect> rects;
   std::vector<float> scratch;
-  effect::stencilGeometry(input.chain.stencilMasks, input.chain.chainMasks, sceneMasks, &masks);
-  effect::regionRects(input.chain.regions, masks, glm::value_ptr(viewProj), plan.width, plan.height,
-                      &rects, &scratch);
+  effect::evaluateRegions(input.chain.regions, input.chain.stencilMasks, input.chain.chainMasks,
+                          sceneMasks, glm::value_ptr(viewProj), plan.width, plan.height, &masks,
+                          &rects, &scratch);
   effect::annotateBounds(plan, input.chain, rects);
   return Ok{};
-}
-
-Result<graph::Graph> loadGraphInput(const std::string& path) {
-  Result<json::Document> doc = json::Document::load(path);
-  if (!doc) return doc.errors();
-  switch (detectInputKind(doc.value())) {
-    case InputKind::graph: return graph::graphFromDocument(doc.value());
-    case InputKind::chain: {
-      auto in = loadChainInput(path);
-      if (!in) return in.errors();
-      return std::move(in->chain.graph);
-    }
-  }
-  return doc->root().error("unrecognised input file");
 }
 
 }  // namespace fx::cli

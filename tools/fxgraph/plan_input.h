@@ -6,6 +6,7 @@
 
 #include "engine/core/error.h"
 #include "engine/core/json_doc.h"
+#include "engine/effect/chain_load.h"
 #include "engine/effect/program.h"
 #include "engine/graph/graph.h"
 #include "engine/graph/plan.h"
@@ -21,12 +22,13 @@ enum class InputKind { graph, chain };
 [[nodiscard]] InputKind detectInputKind(const json::Document& doc);
 
 // A chain expanded as `render` expands it: with its scene's pass and masks when it has a scene
-// (`sceneOverride`, else the chain's "scene"), the scene loaded on the CPU only.
+// (`sceneOverride`, else the chain's "scene"), the scene loaded on the CPU only. The chain is
+// read once.
 struct ChainInput {
   effect::ExpandedChain chain;
   std::unique_ptr<scene::Scene> scene;  // null without one
 };
-[[nodiscard]] Result<ChainInput> loadChainInput(const std::string& path,
+[[nodiscard]] Result<ChainInput> loadChainInput(const effect::ChainSource& source,
                                                 const std::string& sceneOverride = "");
 
 // The default viewport of a chain's plan: render's, 1920 wide at the scene camera's aspect;
@@ -37,8 +39,5 @@ void defaultSceneSize(const ChainInput& input, int camera, int* width, int* heig
 // camera `camera` (-1: the default) at animation time `time`.
 [[nodiscard]] Status annotateBounds(graph::Plan& plan, const ChainInput& input, int camera,
                                     double time);
-
-// Loads a raw graph file, or expands a chain file into its graph.
-[[nodiscard]] Result<graph::Graph> loadGraphInput(const std::string& path);
 
 }  // namespace fx::cli

@@ -8,8 +8,7 @@
 #include <memory>
 
 #include "engine/core/json_doc.h"
-#include "engine/effect/chain_expand.h"
-#include "engine/effect/chain_file.h"
+#include "engine/effect/chain_load.h"
 #include "engine/effect/effect_file.h"
 #include "engine/effect/library.h"
 #include "engine/gl/context.h"
@@ -63,14 +62,14 @@ Errors validateEffect(const std::string& path, bool gl) {
   entry.effect = name;
   entry.loc = {path, 1, 1};
   chain.entries.push_back(entry);
-  effect::EffectLibrary library({file.parent_path().parent_path().generic_string()});
-  auto expanded = effect::expandChain(chain, library);
+  auto expanded = effect::resolveAndExpand(std::move(chain),
+                                           {file.parent_path().parent_path().generic_string()});
   if (!expanded) return expanded.errors();
   return compileShaders(expanded.value());
 }
 
-Errors validateChain(const std::string& path, bool gl) {
-  auto in = loadChainInput(path);
+Errors validateChain(const json::Document& doc, bool gl) {
+  auto in = loadChainInput(effect::ChainSource::document(doc));
   if (!in) return in.errors();
   const effect::ExpandedChain& chain = in->chain;
   for (const effect::Warning& w : chain.warnings) std::fprintf(stderr, "%s\n", w.str().c_str());
@@ -83,7 +82,7 @@ Errors validateFile(const std::string& path, bool gl) {
   auto doc = json::Document::load(path);
   if (!doc) return doc.errors();
   if (fs::path(path).filename() == "effect.json") return validateEffect(path, gl);
-  if (detectInputKind(doc.value()) == InputKind::chain) return validateChain(path, gl);
+  if (detectInputKind(doc.value()) == InputKind::chain) return validateChain(doc.value(), gl);
   auto graph = graph::graphFromDocument(doc.value());
   if (!graph) return graph.errors();
   auto plan = graph::compile(graph.value());

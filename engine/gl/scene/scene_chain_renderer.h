@@ -1,7 +1,8 @@
 // A chain rendered on a glTF scene: `fxgraph render CHAIN [--scene FILE] [--camera N]`. The scene
 // is --scene, else the chain's "scene", else (without the chain's "input") the default scene;
-// with an explicit --input image, or a chain "input" and no scene, it is ChainRenderer's
-// input-image path unchanged. A failed (re)load keeps the last good state.
+// with an explicit --input image, or a chain "input" and no scene, the chain renders on that
+// image (ChainRenderer's own source). The chain is a file or one held in memory (the viewer's
+// edited model); it is read once per (re)load. A failed (re)load keeps the last good state.
 // As a ReloadTarget (hot_reload.h) it reloads the scene when one of its files changed, else
 // only the chain on the loaded scene.
 #pragma once
@@ -10,8 +11,10 @@
 #include <string>
 #include <vector>
 
+#include "engine/effect/chain_load.h"
 #include "engine/gl/chain_renderer.h"
 #include "engine/gl/hot_reload.h"
+#include "engine/gl/scene/gltf_files.h"
 #include "engine/gl/scene/scene_renderer.h"
 #include "engine/scene/scene.h"
 
@@ -22,23 +25,29 @@ namespace fx::gl {
 [[nodiscard]] std::string defaultScenePath();
 
 struct SceneRenderSettings {
-  RenderSettings render;  // size (default: 1280 wide at the camera's aspect), mode, precision
+  RenderSettings render;  // size (default: 1920 wide at the camera's aspect), mode, precision
   std::string scene;      // glTF file; "" uses the chain's "scene"
   SceneRendererOptions renderer;
 };
 
 class SceneChainRenderer : public ReloadTarget {
  public:
-  // Remembers `chainPath` and `settings` for reload(), also when it fails.
-  [[nodiscard]] Status load(const std::string& chainPath, const SceneRenderSettings& settings);
+  // Remembers `source` and `settings` for reload(), also when it fails.
+  [[nodiscard]] Status load(const effect::ChainSource& source, const SceneRenderSettings& settings);
+  [[nodiscard]] Status load(const std::string& chainPath, const SceneRenderSettings& settings) {
+    return load(effect::ChainSource::file(chainPath), settings);
+  }
+  // The chain the next reload() reads, with the same settings: an edit held in memory.
+  void setSource(effect::ChainSource source) { source_ = std::move(source); }
   void renderFrame(double time, double deltaTime) { chain_.renderFrame(time, deltaTime); }
 
-  // ReloadTarget, with the last load()'s chain path and settings. The scene loads again when one
-  // of sceneFiles() changed, when the chain now names another scene, or when none is loaded
-  // yet; otherwise the chain reloads on the running scene (uniforms only when that is all that
-  // changed).
+  // ReloadTarget, with the last load()'s source and settings. The scene loads again when one of
+  // sceneFiles() changed, when the chain now names another scene, or when none is loaded yet;
+  // otherwise the chain reloads on the running scene (uniforms only when that is all that
+  // changed, and no input image changed).
   [[nodiscard]] ChainRenderer& chainRenderer() override { return chain_; }
   [[nodiscard]] Status reload(const ReloadRequest& request, bool* uniformsOnly) override;
+  // The chain's path, the scene's files (those of the last scene tried) and the input image.
   [[nodiscard]] std::vector<std::string> extraFiles() const override;
   [[nodiscard]] ExecutorOptions executorOptions() const override;
 
@@ -58,20 +67,21 @@ class SceneChainRenderer : public ReloadTarget {
   [[nodiscard]] const std::vector<std::string>& sceneFiles() const { return sceneFiles_; }
 
  private:
-  [[nodiscard]] std::string wantedScene() const;  // the scene load() would use; "" none
+  // The scene `chain` renders on under the settings; "" for none (an input image).
+  [[nodiscard]] std::string wantedScene(const effect::Chain& chain) const;
+  [[nodiscard]] Status load(effect::Chain chain);
+  // The glTF at `path` and its renderer; sceneFiles_ are its files, also when it fails.
+  [[nodiscard]] Status loadScene(const std::string& path, std::unique_ptr<scene::Scene>* scene,
+                                 std::unique_ptr<SceneRenderer>* renderer);
 
   ChainRenderer chain_;
   std::unique_ptr<scene::Scene> scene_;
   std::unique_ptr<SceneRenderer> renderer_;
   std::string scenePath_;
-  std::string chainPath_;
+  effect::ChainSource source_;
   SceneRenderSettings settings_;
   RenderSettings chainSettings_;  // what the running chain was loaded with
   std::vector<std::string> sceneFiles_;
 };
-
-// The glTF's own file plus the external (non-data:) buffer and image URIs of a .gltf, decoded
-// and resolved against its folder, normalised. A file that does not parse gives itself alone.
-[[nodiscard]] std::vector<std::string> gltfFiles(const std::string& path);
 
 }  // namespace fx::gl

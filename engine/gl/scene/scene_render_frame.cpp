@@ -82,6 +82,27 @@ void SceneRenderer::drawItem(const Item& item, const scene::FrameTransforms& now
   stats_.triangles += uint64_t(p.indexCount / 3);
 }
 
+void SceneRenderer::sortItems(const scene::FrameTransforms& now, const glm::vec3& eye) {
+  opaque_.clear();
+  blended_.clear();
+  for (size_t k = 0; k < scene_->draws.size(); ++k) {
+    const scene::Draw& d = scene_->draws[k];
+    const glm::mat4& model = now.world[size_t(d.node)];
+    for (const GpuPrimitive& p : gpu_->meshes()[size_t(d.mesh)]) {
+      if (!p.vao) continue;
+      Item item{int(k), &p, 0.0f};
+      if (!gpu_->binding(p.material).blend) {
+        opaque_.push_back(item);
+        continue;
+      }
+      item.distance = glm::length(glm::vec3(model * glm::vec4(p.centre, 1.0f)) - eye);
+      blended_.push_back(item);
+    }
+  }
+  std::stable_sort(blended_.begin(), blended_.end(),
+                   [](const Item& a, const Item& b) { return a.distance > b.distance; });
+}
+
 void SceneRenderer::render(const FrameInputs& in, const SceneTargets& targets) {
   stats_ = {};
   if (!program_) return;
@@ -92,8 +113,8 @@ void SceneRenderer::render(const FrameInputs& in, const SceneTargets& targets) {
   const float aspect = float(targets.width) / float(std::max(targets.height, 1));
   const scene::FrameTransforms& now = transformsAt(in.time);
   const scene::FrameTransforms& before = transformsAt(in.time - in.deltaTime);
-  const SceneView view = viewAt(*camera_, now, aspect);
-  const SceneView prevView = viewAt(*camera_, before, aspect);
+  const SceneView view = scene::viewAt(*camera_, now, aspect);
+  const SceneView prevView = scene::viewAt(*camera_, before, aspect);
   uploadFrame(now, before);
 
   const GLuint prog = program_->id;
@@ -107,25 +128,7 @@ void SceneRenderer::render(const FrameInputs& in, const SceneTargets& targets) {
   glProgramUniform4fv(prog, program_->camera, 1, glm::value_ptr(camera));
   glProgramUniform2f(prog, program_->resolution, float(targets.width), float(targets.height));
 
-  // Sort into opaque (and MASK) items and blended ones, farthest first.
-  opaque_.clear();
-  blended_.clear();
-  for (size_t k = 0; k < scene_->draws.size(); ++k) {
-    const scene::Draw& d = scene_->draws[k];
-    const glm::mat4& model = now.world[size_t(d.node)];
-    for (const GpuPrimitive& p : gpu_->meshes()[size_t(d.mesh)]) {
-      if (!p.vao) continue;
-      Item item{int(k), &p, 0.0f};
-      if (!gpu_->binding(p.material).blend) {
-        opaque_.push_back(item);
-        continue;
-      }
-      item.distance = glm::length(glm::vec3(model * glm::vec4(p.centre, 1.0f)) - view.position);
-      blended_.push_back(item);
-    }
-  }
-  std::stable_sort(blended_.begin(), blended_.end(),
-                   [](const Item& a, const Item& b) { return a.distance > b.distance; });
+  sortItems(now, view.position);
 
   glBindFramebuffer(GL_FRAMEBUFFER, fbo_.id());
   glViewport(0, 0, targets.width, targets.height);

@@ -7,6 +7,7 @@
 #include <glm/gtc/type_ptr.hpp>
 
 #include "engine/gl/executor.h"
+#include "engine/gl/scene/gltf_files.h"
 #include "engine/gl/scene/scene_shaders.h"
 #include "engine/gl/shader.h"
 
@@ -15,7 +16,7 @@ namespace fx::gl {
 Result<std::unique_ptr<SceneRenderer>> SceneRenderer::create(const scene::Scene& scene,
                                                              const SceneRendererOptions& options) {
   auto camera = options.customCamera ? Result<const scene::Camera*>(nullptr)
-                                     : pickCamera(scene, options.camera);
+                                     : scene::pickCamera(scene, options.camera);
   if (!camera) return camera.errors();
   auto gpu = GpuScene::create(scene);
   if (!gpu) return gpu.errors();
@@ -23,6 +24,8 @@ Result<std::unique_ptr<SceneRenderer>> SceneRenderer::create(const scene::Scene&
   r->scene_ = &scene;
   r->options_ = options;
   r->camera_ = options.customCamera ? &*r->options_.customCamera : camera.value();
+  r->aspect_ = scene::preferredAspect(*r->camera_);
+  if (!scene.file.empty()) r->files_ = gltfFiles(scene.file);
   r->gpu_ = std::move(gpu.value());
   // At most one program per buffer combination, kept, so re-preparing compiles nothing; the
   // reserve keeps program_ valid as variants are added.
@@ -104,7 +107,7 @@ const scene::FrameTransforms& SceneRenderer::transformsAt(double t) const {
 }
 
 SceneView SceneRenderer::view(double t, float aspect) const {
-  return viewAt(*camera_, transformsAt(t), aspect);
+  return scene::viewAt(*camera_, transformsAt(t), aspect);
 }
 
 void SceneRenderer::fillCamera(FrameInputs& in, int width, int height) const {

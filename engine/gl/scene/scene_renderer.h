@@ -16,12 +16,14 @@
 
 #include "engine/core/error.h"
 #include "engine/gl/scene/gpu_scene.h"
-#include "engine/gl/scene/scene_camera.h"
 #include "engine/gl/scene/scene_framebuffer.h"
 #include "engine/gl/scene_pass.h"
 #include "engine/scene/scene.h"
+#include "engine/scene/scene_camera.h"
 
 namespace fx::gl {
+
+using SceneView = scene::SceneView;  // the camera math is the scene model's (no GL)
 
 struct SceneRendererOptions {
   int camera = -1;  // index into the file's cameras; -1: the first one, else the default camera
@@ -47,6 +49,14 @@ class SceneRenderer final : public ScenePassRenderer {
   SceneRenderer(const SceneRenderer&) = delete;
   SceneRenderer& operator=(const SceneRenderer&) = delete;
 
+  // 1920 wide at the aspect of the camera it was created with (a custom camera set later, the
+  // viewer's orbit, keeps the size).
+  [[nodiscard]] int defaultWidth() const override { return scene::kDefaultViewportWidth; }
+  [[nodiscard]] int defaultHeight(int width) const override {
+    return scene::viewportHeight(width, aspect_);
+  }
+  // The glTF and its external buffers and images (gltfFiles()).
+  [[nodiscard]] std::vector<std::string> files() const override { return files_; }
   [[nodiscard]] Status prepare(const ScenePassSetup& setup) override;
   void fillCamera(FrameInputs& inputs, int width, int height) const override;
   void render(const FrameInputs& inputs, const SceneTargets& targets) override;
@@ -88,6 +98,9 @@ class SceneRenderer final : public ScenePassRenderer {
   SceneRenderer() = default;
   [[nodiscard]] Result<Program> build(bool velocity, bool normal) const;
   void uploadFrame(const scene::FrameTransforms& now, const scene::FrameTransforms& before);
+  // Sorts this frame's primitives into opaque (and MASK) items and blended ones, the blended
+  // farthest from `eye` first.
+  void sortItems(const scene::FrameTransforms& now, const glm::vec3& eye);
   void drawItem(const Item& item, const scene::FrameTransforms& now,
                 const scene::FrameTransforms& before);
 
@@ -107,6 +120,8 @@ class SceneRenderer final : public ScenePassRenderer {
 
   const scene::Scene* scene_ = nullptr;
   const scene::Camera* camera_ = nullptr;
+  float aspect_ = 16.0f / 9.0f;     // the first camera's preferred aspect
+  std::vector<std::string> files_;  // the scene's files, for hot reload
   SceneRendererOptions options_;
   std::unique_ptr<GpuScene> gpu_;
   std::vector<Program> programs_;

@@ -1,5 +1,6 @@
-// The camera the scene pass renders with: one of the file's cameras (animated with its node) or
-// the scene's default camera, projected at the viewport's aspect.
+// The camera a scene is seen from: one of the file's cameras (animated with its node) or the
+// scene's default camera, projected at the viewport's aspect. Plain math, no GL: the scene pass
+// renders with it and `fxgraph plan` computes the bounds of masked passes with it.
 #pragma once
 
 #include <glm/glm.hpp>
@@ -7,7 +8,7 @@
 #include "engine/core/error.h"
 #include "engine/scene/scene.h"
 
-namespace fx::gl {
+namespace fx::scene {
 
 struct SceneView {
   glm::mat4 view{1.0f}, projection{1.0f}, viewProj{1.0f};
@@ -22,14 +23,21 @@ inline constexpr float kInfiniteFar = 1.0e6f;
 
 // `index` into scene.cameras; -1: the file's first camera, or the default camera when it has
 // none. An index out of range is an error naming the file.
-[[nodiscard]] Result<const scene::Camera*> pickCamera(const scene::Scene& scene, int index);
+[[nodiscard]] Result<const Camera*> pickCamera(const Scene& scene, int index);
 
 // The view at one frame. The file's aspectRatio is ignored so the image is never stretched: the
 // vertical field of view (or ymag) is kept and the viewport's aspect widens or narrows it.
-[[nodiscard]] SceneView viewAt(const scene::Camera& camera, const scene::FrameTransforms& frame,
+[[nodiscard]] SceneView viewAt(const Camera& camera, const FrameTransforms& frame,
                                float viewportAspect);
 
 // The aspect a camera asks for (16:9 when it does not say), for a default render size.
-[[nodiscard]] float preferredAspect(const scene::Camera& camera);
+[[nodiscard]] float preferredAspect(const Camera& camera);
 
-}  // namespace fx::gl
+// The width a scene renders at when the caller gives none.
+inline constexpr int kDefaultViewportWidth = 1920;
+
+// The height of a viewport `width` wide at `aspect` (width / height), rounded, at least 1: a
+// scene's default render height.
+[[nodiscard]] int viewportHeight(int width, float aspect);
+
+}  // namespace fx::scene

@@ -1,10 +1,11 @@
-#include "engine/gl/scene/scene_camera.h"
+#include "engine/scene/scene_camera.h"
 
+#include <algorithm>
 #include <string>
 
-namespace fx::gl {
+namespace fx::scene {
 
-Result<const scene::Camera*> pickCamera(const scene::Scene& scene, int index) {
+Result<const Camera*> pickCamera(const Scene& scene, int index) {
   if (index < 0) return scene.cameras.empty() ? &scene.defaultCamera : &scene.cameras.front();
   if (size_t(index) >= scene.cameras.size())
     return makeError(
@@ -17,30 +18,33 @@ Result<const scene::Camera*> pickCamera(const scene::Scene& scene, int index) {
   return &scene.cameras[size_t(index)];
 }
 
-SceneView viewAt(const scene::Camera& camera, const scene::FrameTransforms& frame,
-                 float viewportAspect) {
-  scene::Camera c = camera;
+SceneView viewAt(const Camera& camera, const FrameTransforms& frame, float viewportAspect) {
+  Camera c = camera;
   c.aspectRatio = 0.0f;
   SceneView v;
-  const glm::mat4 world = scene::cameraWorld(camera, frame);
+  const glm::mat4 world = cameraWorld(camera, frame);
   v.view = glm::inverse(world);
-  v.projection = scene::projection(c, viewportAspect);
+  v.projection = projection(c, viewportAspect);
   v.viewProj = v.projection * v.view;
   v.position = glm::vec3(world[3]);
   const glm::vec3 z(world[2]);
   v.forward = glm::dot(z, z) > 0.0f ? -glm::normalize(z) : glm::vec3(0, 0, -1);
-  v.perspective = camera.type == scene::Camera::Type::perspective;
+  v.perspective = camera.type == Camera::Type::perspective;
   v.znear = camera.znear;
   v.zfar = camera.zfar > 0.0f ? camera.zfar : kInfiniteFar;
   return v;
 }
 
-float preferredAspect(const scene::Camera& camera) {
-  if (camera.type == scene::Camera::Type::perspective && camera.aspectRatio > 0.0f)
+float preferredAspect(const Camera& camera) {
+  if (camera.type == Camera::Type::perspective && camera.aspectRatio > 0.0f)
     return camera.aspectRatio;
-  if (camera.type == scene::Camera::Type::orthographic && camera.xmag > 0.0f && camera.ymag > 0.0f)
+  if (camera.type == Camera::Type::orthographic && camera.xmag > 0.0f && camera.ymag > 0.0f)
     return camera.xmag / camera.ymag;
   return 16.0f / 9.0f;
 }
 
-}  // namespace fx::gl
+int viewportHeight(int width, float aspect) {
+  return std::max(1, int(float(width) / std::max(aspect, 1e-3f) + 0.5f));
+}
+
+}  // namespace fx::scene

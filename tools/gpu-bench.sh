@@ -10,9 +10,10 @@ if [ -f /usr/local/nvidia/share/glvnd/egl_vendor.d/10_nvidia.json ]; then
 fi
 out=${OUT:-out}
 mkdir -p "$out"
-fx=build-gpu/tools/fxgraph
+# FX picks another build, e.g. a baseline measured in the same run.
+fx=${FX:-build-gpu/tools/fxgraph}
 # tinygltf and stb are shared libraries in Debian; the device lacks them (build-gpu/lib).
-export LD_LIBRARY_PATH=$PWD/build-gpu/lib${LD_LIBRARY_PATH:+:$LD_LIBRARY_PATH}
+export LD_LIBRARY_PATH=$PWD/$(dirname "$(dirname "$fx")")/lib${LD_LIBRARY_PATH:+:$LD_LIBRARY_PATH}
 nvidia-smi --query-gpu=name,driver_version,clocks.sm,clocks.mem --format=csv || true
 date -u
 frames=${FRAMES:-100}

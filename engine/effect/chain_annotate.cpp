@@ -1,45 +1,82 @@
 #include "engine/effect/chain_annotate.h"
 
 #include <algorithm>
+#include <unordered_map>
 
 #include "engine/effect/glsl_wrap.h"
 
 namespace fx::effect {
 
+Status linkChain(ExpandedChain& chain) {
+  const graph::Graph& g = chain.graph;
+  // The one place where names become indices: every later step, and the executor, joins by id.
+  std::unordered_map<std::string, int32_t> resources, passes;
+  for (size_t r = 0; r < g.resources.size(); ++r)
+    resources.emplace(g.resources[r].name, int32_t(r));
+  for (size_t p = 0; p < g.passes.size(); ++p) passes.emplace(g.passes[p].name, int32_t(p));
+  auto resource = [&](const std::string& name) {
+    auto it = resources.find(name);
+    return graph::ResourceId{it != resources.end() ? it->second : -1};
+  };
+  Errors errors;
+  chain.passPrograms.assign(g.passes.size(), ProgramId{});
+  for (size_t k = 0; k < chain.programs.size(); ++k) {
+    PassProgram& prog = chain.programs[k];
+    auto pass = passes.find(prog.pass);
+    prog.outputId = resource(prog.output);
+    if (pass == passes.end() || !prog.outputId.valid())
+      errors.push_back(makeError(
+          {g.file, 0, 0}, "program '" + prog.pass + "' has no graph pass or output (internal)"));
+    else
+      chain.passPrograms[size_t(pass->second)] = ProgramId{int32_t(k)};
+    for (SamplerBinding& b : prog.samplers)
+      if (!b.resource.empty()) b.id = resource(b.resource);
+  }
+  if (!errors.empty()) return errors;
+  return Ok{};
+}
+
 void markMipmappedReads(ExpandedChain& chain) {
   graph::Graph& g = chain.graph;
-  for (const PassProgram& prog : chain.programs)
-    for (const SamplerBinding& b : prog.samplers) {
-      if (b.filter != Filter::mipmap || b.resource.empty()) continue;
-      auto r = std::find_if(g.resources.begin(), g.resources.end(),
-                            [&](const graph::ResourceDesc& d) { return d.name == b.resource; });
-      if (r == g.resources.end()) continue;
-      if (!r->imported) {
-        r->mips = true;
+  for (size_t p = 0; p < g.passes.size(); ++p) {
+    const PassProgram* prog = chain.programOf(int(p));
+    if (!prog) continue;
+    for (const SamplerBinding& b : prog->samplers) {
+      if (b.filter != Filter::mipmap || !b.id.valid()) continue;
+      graph::ResourceDesc& r = g.resources[size_t(b.id.index)];
+      if (!r.imported) {
+        r.mips = true;
         continue;
       }
       const std::string w = "'" + b.resource + "' is an import and has no mip levels; '" +
                             b.sampler + "' samples it like 'linear'";
-      if (std::any_of(chain.warnings.begin(), chain.warnings.end(),
-                      [&](const Warning& x) { return x.message == w; }))
-        continue;
-      SourceLoc at;
-      for (const graph::PassDesc& gp : g.passes)
-        if (gp.name == prog.pass) at = gp.loc;
-      chain.warnings.push_back({at, w});
+      if (std::none_of(chain.warnings.begin(), chain.warnings.end(),
+                       [&](const Warning& x) { return x.message == w; }))
+        chain.warnings.push_back({g.passes[p].loc, w});
     }
+  }
 }
 
-void annotateModes(ExpandedChain& chain) {
-  for (graph::PassDesc& gp : chain.graph.passes)
-    for (const PassProgram& prog : chain.programs)
-      if (prog.pass == gp.name) {
-        gp.mode = chooseMode(prog, PassMode::auto_, &gp.modeReason) == ExecMode::compute
-                      ? "compute"
-                      : "fragment";
-        if (gp.kind == graph::PassKind::masked)
-          gp.modeReason = gp.reads.size() == 3 ? "stencil-tested composite" : "scissored composite";
-      }
+void annotateModes(ExpandedChain& chain, PassMode force) {
+  for (size_t p = 0; p < chain.graph.passes.size(); ++p) {
+    const PassProgram* prog = chain.programOf(int(p));
+    if (!prog) continue;
+    graph::PassDesc& gp = chain.graph.passes[p];
+    if (prog->composite) {
+      // A masked composite draws with the stencil test (an area's with the scissor alone), which
+      // only a fragment pass has; --mode does not change that.
+      gp.mode = PassMode::fragment;
+      gp.modeReason = chain.regions[size_t(prog->region.index)].area ? "scissored composite"
+                                                                     : "stencil-tested composite";
+      continue;
+    }
+    gp.mode = chooseMode(*prog, force, &gp.modeReason);
+  }
+}
+
+ExpandedChain withMode(ExpandedChain chain, PassMode force) {
+  annotateModes(chain, force);
+  return chain;
 }
 
 }  // namespace fx::effect

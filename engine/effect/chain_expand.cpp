@@ -67,10 +67,10 @@ class Expander {
       const int n = ++uses[base];
       const std::string instance = n == 1 ? base : base + "#" + std::to_string(n);
       const std::string previous = current;
-      const size_t firstPass = out_.graph.passes.size();
+      const size_t firstProgram = out_.programs.size();
       current = expandEffect(*effect.value(), entry, instance, current);
       if (!entry.mask.empty() || entry.area) {
-        auto masked = addRegionComposite(out_, entry, *effect.value(), instance, firstPass,
+        auto masked = addRegionComposite(out_, entry, *effect.value(), instance, firstProgram,
                                          previous, current, promote(graph::Format::rgba16f));
         if (!masked) append(masked.errors());
         current = masked ? masked.value() : current;
@@ -79,8 +79,9 @@ class Expander {
     if (!errors_.empty()) return errors_;
     finishOutput(current);
     if (options.scenePass) addScenePass();
+    if (Status st = linkChain(out_); !st) return st.errors();
     markMipmappedReads(out_);
-    annotateModes(out_);
+    annotateModes(out_, options.mode);
     return std::move(out_);
   }
 
@@ -120,8 +121,8 @@ class Expander {
   }
 
   // The scene pass writes scene.color and the other scene buffers only where a pass reads them,
-  // so the plan shows what is rendered (docs/architecture.md, "Principles"). First in
-  // declaration order, as the source of the frame.
+  // so the plan shows what is rendered (docs/architecture.md, "Principles": compute only what
+  // the scene needs). First in declaration order, as the source of the frame.
   void addScenePass() {
     graph::PassDesc scene;
     scene.name = "scene";
@@ -364,12 +365,6 @@ class Expander {
 };
 
 }  // namespace
-
-const PassProgram* ExpandedChain::findProgram(const std::string& pass) const {
-  for (const PassProgram& p : programs)
-    if (p.pass == pass) return &p;
-  return nullptr;
-}
 
 Result<ExpandedChain> expandChain(const Chain& chain, EffectLibrary& library,
                                   const ExpandOptions& options) {

@@ -20,6 +20,9 @@ struct ExpandOptions {
   // Promote every 16-bit float intermediate to 32-bit (rgba16f -> rgba32f, ...): accuracy tests
   // and `--precision fp32`. 8-bit formats are kept: they are part of an effect's meaning.
   bool fp32 = false;
+  // --mode: compute or fragment for every pass that can (a composite stays fragment, an
+  // unstorable format too); auto_ keeps each effect's own choice.
+  PassMode mode = PassMode::auto_;
   // The scene's mask names, for entries with "mask" (chain_mask.h); empty: the input has none.
   std::vector<std::string> masks;
 };

@@ -74,7 +74,10 @@ Result<int> useMask(ExpandedChain& out, const ChainEntry& entry) {
     return makeError(entry.maskLoc, "more than " + std::to_string(kMaxStencilMasks) +
                                         " masks in one chain (the stencil has 8 bits)");
   out.stencilMasks.push_back(entry.mask);
-  if (out.maskPass.empty()) {
+  auto maskPass = std::find_if(g.passes.begin(), g.passes.end(), [](const graph::PassDesc& p) {
+    return p.kind == graph::PassKind::mask;
+  });
+  if (maskPass == g.passes.end()) {
     if (std::none_of(g.resources.begin(), g.resources.end(),
                      [](const graph::ResourceDesc& r) { return r.name == graph::kSceneDepth; }))
       for (const graph::ResourceDesc& r : graph::importedDefaults())
@@ -85,14 +88,12 @@ Result<int> useMask(ExpandedChain& out, const ChainEntry& entry) {
     mask.kind = graph::PassKind::mask;
     mask.reads = {graph::kSceneDepth};
     mask.writes = {kMaskStencil};
-    mask.mode = "fragment";
+    mask.mode = PassMode::fragment;
     mask.loc = entry.loc;
     // First in declaration order, so the plan runs it right after the scene (docs/masks.md).
-    g.passes.insert(g.passes.begin(), mask);
-    out.maskPass = mask.name;
+    maskPass = g.passes.insert(g.passes.begin(), mask);
   }
-  for (graph::PassDesc& p : g.passes)
-    if (p.name == out.maskPass) p.modeReason = maskReason(out.stencilMasks);
+  maskPass->modeReason = maskReason(out.stencilMasks);
   return int(out.stencilMasks.size());
 }
 
@@ -111,15 +112,15 @@ Status checkMaskName(const ChainEntry& entry, const std::vector<std::string>& ma
 
 Result<std::string> addRegionComposite(ExpandedChain& out, const ChainEntry& entry,
                                        const EffectDesc& effect, const std::string& instance,
-                                       size_t firstPass, const std::string& previous,
+                                       size_t firstProgram, const std::string& previous,
                                        const std::string& result, graph::Format format) {
   graph::Graph& g = out.graph;
+  const RegionId id{int32_t(out.regions.size())};
   ExpandedChain::Region region;
   region.instance = instance;
   region.footprint = footprintOf(effect, entry);
-  for (size_t k = firstPass; k < g.passes.size(); ++k)
-    if (!g.passes[k].writes.empty() && imageOfScreen(g, g.passes[k].writes[0]))
-      region.passes.push_back(g.passes[k].name);
+  for (size_t k = firstProgram; k < out.programs.size(); ++k)
+    if (imageOfScreen(g, out.programs[k].output)) out.programs[k].region = id;
   if (entry.area) {
     region.area = entry.area;
   } else {
@@ -140,7 +141,6 @@ Result<std::string> addRegionComposite(ExpandedChain& out, const ChainEntry& ent
   comp.writes = {masked};
   comp.loc = entry.loc;
   g.passes.push_back(comp);
-  region.composite = comp.name;
   out.regions.push_back(std::move(region));
 
   PassProgram prog;
@@ -150,6 +150,8 @@ Result<std::string> addRegionComposite(ExpandedChain& out, const ChainEntry& ent
   prog.mode = PassMode::fragment;
   prog.format = format;
   prog.output = masked;
+  prog.region = id;
+  prog.composite = true;
   prog.source.files = {kPreludeName, "<fxgraph masked composite>"};
   prog.source.text = lineDirective(1, 1) + kCompositeSource;
   for (const auto& [sampler, resource] :

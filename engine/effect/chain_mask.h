@@ -37,14 +37,13 @@ inline constexpr const char* kMaskedInside = "fx_masked_inside";
 // suggestion). `masks` are the scene's and the chain's.
 [[nodiscard]] Status checkMaskName(const ChainEntry& entry, const std::vector<std::string>& masks);
 
-// For a masked or area entry whose effect's passes are out.graph.passes[firstPass...]: adds the
-// mask pass (once) and the composite, records the region and returns the composite's result.
-// `previous` is the chain value before the entry, `result` the effect's.
-[[nodiscard]] Result<std::string> addRegionComposite(ExpandedChain& out, const ChainEntry& entry,
-                                                     const EffectDesc& effect,
-                                                     const std::string& instance, size_t firstPass,
-                                                     const std::string& previous,
-                                                     const std::string& result,
-                                                     graph::Format format);
+// For a masked or area entry whose effect's programs are out.programs[firstProgram...]: adds the
+// mask pass (once) and the composite, records the region (and marks the programs it confines)
+// and returns the composite's result. `previous` is the chain value before the entry, `result`
+// the effect's.
+[[nodiscard]] Result<std::string> addRegionComposite(
+    ExpandedChain& out, const ChainEntry& entry, const EffectDesc& effect,
+    const std::string& instance, size_t firstProgram, const std::string& previous,
+    const std::string& result, graph::Format format);
 
 }  // namespace fx::effect

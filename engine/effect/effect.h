@@ -85,7 +85,8 @@ struct OutputSize {
   SourceLoc ofLoc;        // where 'of' is written, for errors about it
 };
 
-enum class PassMode : uint8_t { auto_, compute, fragment };
+// One mode type from effect file to executor (graph.h).
+using graph::PassMode;
 
 // The most instances a repeated pass may have: a backstop against a count parameter without a
 // 'max' set to millions.

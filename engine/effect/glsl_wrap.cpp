@@ -2,6 +2,8 @@
 
 #include <set>
 
+#include "engine/effect/builtins.h"
+
 namespace fx::effect {
 namespace {
 
@@ -21,21 +23,18 @@ const char* glslType(ParamType t) {
   return "";
 }
 
-// Built-ins every pass can use; unused ones are optimised away by the driver.
-const char* kBuiltins = R"(uniform vec2 fx_resolution;   // output size in pixels
-uniform vec2 fx_texel;        // 1 / fx_resolution
-uniform float fx_time;        // seconds since the start
-uniform float fx_delta_time;  // seconds since the previous frame
-uniform int fx_frame;         // frame index, 0 first
-uniform int fx_iteration;     // this instance of a repeated pass, 0-based
-uniform int fx_iterations;    // how many instances the pass has
-uniform bool fx_history_valid;  // false while history textures hold no previous frame yet
-uniform float fx_near;
-uniform float fx_far;
-uniform mat4 fx_view_proj;
-uniform mat4 fx_prev_view_proj;
-uniform mat4 fx_inv_view_proj;
-vec4 fx_sample(sampler2D s, vec2 uv) { return textureLod(s, uv, 0.0); }
+// Built-in uniforms (builtins.h) for `scope`, one declaration a line. Unused ones are optimised
+// away by the driver.
+std::string builtinDeclarations(BuiltinScope scope) {
+  std::string s;
+  for (const BuiltinInfo& b : kBuiltinInfo)
+    if (b.scope == scope)
+      s += std::string("uniform ") + b.type + " " + b.name + ";  // " + b.doc + "\n";
+  return s;
+}
+
+// Helpers every pass can use.
+const char* kHelpers = R"(vec4 fx_sample(sampler2D s, vec2 uv) { return textureLod(s, uv, 0.0); }
 vec4 fx_sample_lod(sampler2D s, vec2 uv, float lod) { return textureLod(s, uv, lod); }
 vec4 fx_sample(sampler3D s, vec3 uvw) { return textureLod(s, uvw, 0.0); }
 // texelFetch with clamp-to-edge addressing: reads outside the image repeat its border.
@@ -63,27 +62,28 @@ const char* imageFormatQualifier(graph::Format f) {
   }
 }
 
-ExecMode chooseMode(const PassProgram& program, PassMode force, std::string* reason) {
+PassMode chooseMode(const PassProgram& program, PassMode force, std::string* reason) {
   if (*imageFormatQualifier(program.format) == '\0') {
     if (reason)
       *reason = std::string(graph::formatName(program.format)) + " cannot be written by imageStore";
-    return ExecMode::fragment;
+    return PassMode::fragment;
   }
   const PassMode want = force != PassMode::auto_ ? force : program.mode;
   if (want == PassMode::fragment) {
     if (reason) *reason = force != PassMode::auto_ ? "forced by --mode" : "the effect asks for it";
-    return ExecMode::fragment;
+    return PassMode::fragment;
   }
   if (reason) reason->clear();
-  return ExecMode::compute;
+  return PassMode::compute;
 }
 
-std::string wrapShader(const PassProgram& program, ExecMode mode) {
+std::string wrapShader(const PassProgram& program, PassMode mode) {
   std::string s = "#version 450 core\n";
-  s += mode == ExecMode::compute ? "#define FX_COMPUTE 1\n" : "#define FX_FRAGMENT 1\n";
+  s += mode == PassMode::compute ? "#define FX_COMPUTE 1\n" : "#define FX_FRAGMENT 1\n";
   for (const auto& [name, value] : program.defines) s += "#define " + name + " " + value + "\n";
   for (const std::string& line : program.enumConstants) s += line + "\n";
-  s += kBuiltins;
+  s += builtinDeclarations(BuiltinScope::all);
+  s += kHelpers;
   for (const UniformValue& u : program.uniforms) {
     if (!u.array.empty())
       s += "uniform float " + u.name + "[" + std::to_string(u.array.size()) + "];\n";
@@ -103,14 +103,13 @@ std::string wrapShader(const PassProgram& program, ExecMode mode) {
   s += program.source.text;
   // Wrapper lines report as the prelude's (source string 0), far from its real lines.
   s += "#line 10000 0\n";
-  if (mode == ExecMode::compute) {
+  if (mode == PassMode::compute) {
     s += "layout(local_size_x = " + std::to_string(kGroupX) +
          ", local_size_y = " + std::to_string(kGroupY) + ") in;\n";
     s += std::string("layout(") + imageFormatQualifier(program.format) +
          ", binding = 0) uniform writeonly image2D fx_out_image;\n";
-    s += R"(uniform ivec2 fx_origin;  // first pixel of the region this dispatch covers
-uniform ivec2 fx_extent;  // size of that region
-void main() {
+    s += builtinDeclarations(BuiltinScope::compute);
+    s += R"(void main() {
   ivec2 local = ivec2(gl_GlobalInvocationID.xy);
   if (local.x >= fx_extent.x || local.y >= fx_extent.y) return;
   ivec2 p = fx_origin + local;

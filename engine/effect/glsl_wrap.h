@@ -11,18 +11,17 @@
 
 namespace fx::effect {
 
-enum class ExecMode : uint8_t { compute, fragment };
-
 // The image format qualifier for imageStore, or "" when the format cannot be stored
 // (srgb8_alpha8): such passes run as fragment passes.
 [[nodiscard]] const char* imageFormatQualifier(graph::Format f);
 
-// Which mode a pass runs in: fragment when forced, masked or unstorable, else compute unless
-// `force` says otherwise. `reason` explains a fragment choice for the plan.
-[[nodiscard]] ExecMode chooseMode(const PassProgram& program, PassMode force, std::string* reason);
+// Which mode a pass runs in (compute or fragment, never auto_): fragment when forced, asked for
+// or unstorable, else compute. `reason` explains a fragment choice for the plan. Chain expansion
+// calls it once per pass (annotateModes); the executor runs the plan's choice.
+[[nodiscard]] PassMode chooseMode(const PassProgram& program, PassMode force, std::string* reason);
 
 // The complete GLSL for `program` in `mode`. Errors in it map back through program.source.files.
-[[nodiscard]] std::string wrapShader(const PassProgram& program, ExecMode mode);
+[[nodiscard]] std::string wrapShader(const PassProgram& program, PassMode mode);
 
 // Compute workgroup size used by the wrapper; dispatch ceil(w / kGroupX) x ceil(h / kGroupY).
 inline constexpr int kGroupX = 8, kGroupY = 8;

@@ -1,7 +1,13 @@
 // What a chain expands into: the graph for the compiler and, for every pass, what the GL
 // executor binds and runs. Plain data, no GL.
+//
+// The hand-off to the executor is by typed index, never by name: a plan pass finds its program
+// through ExpandedChain::programOf(PlanPass::declIndex), a program its region through
+// PassProgram::region, and every binding its plan resource through a graph::ResourceId. Names
+// remain for messages, plans and the UI.
 #pragma once
 
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
@@ -26,9 +32,20 @@ struct UniformValue {
   std::vector<float> array;  // computed arrays (gaussian weights); declared as float NAME[N]
 };
 
+// Indices into ExpandedChain::programs and ExpandedChain::regions.
+struct ProgramId {
+  int32_t index = -1;
+  [[nodiscard]] bool valid() const { return index >= 0; }
+};
+struct RegionId {
+  int32_t index = -1;
+  [[nodiscard]] bool valid() const { return index >= 0; }
+};
+
 struct SamplerBinding {
   std::string sampler;   // GLSL name
   std::string resource;  // graph resource name; empty for textures
+  graph::ResourceId id;  // that resource, set by linkChain(); invalid for textures
   int texture = -1;      // index into ExpandedChain::textures
   bool history = false;  // bind the previous frame's texture of `resource`
   bool is3d = false;     // a 3D LUT: sampler3D
@@ -46,9 +63,15 @@ struct PassProgram {
   std::vector<UniformValue> uniforms;      // parameters and computed uniforms
   std::vector<std::string> enumConstants;  // "#define TONEMAP_OPERATOR_ACES_HILL 3" lines
   int iteration = 0, iterations = 1;
-  PassMode mode = PassMode::auto_;
-  std::string output;  // graph resource written
+  PassMode mode = PassMode::auto_;  // what the effect asks for; the chosen mode is the plan's
+  std::string output;               // graph resource written
+  graph::ResourceId outputId;       // that resource, set by linkChain()
   graph::Format format = graph::Format::rgba16f;
+  // The masked or area entry whose screen region confines this pass: its effect passes that
+  // write images of the screen run inside the region grown by the footprint, its composite
+  // inside the region itself. Invalid: the pass covers its whole output.
+  RegionId region;
+  bool composite = false;
 };
 
 struct TextureAsset {
@@ -72,24 +95,30 @@ struct ExpandedChain {
   std::vector<Warning> warnings;
   std::string inputImage;  // the chain's default input image, "" when none
   std::string scenePath;   // the chain's scene, "" when none
-  // Masked and area entries (chain_mask.h): the screen region each one is confined to.
+  // Masked and area entries (chain_mask.h): the screen region each one is confined to. The
+  // passes it confines say so themselves (PassProgram::region).
   struct Region {
     std::string instance;
-    std::string mask;                 // the mask's name; "" for an area
-    std::optional<ChainArea> area;    // set for an area
-    int stencil = 0;                  // the mask's stencil value; 0 for an area
-    int footprint = -1;               // viewport pixels the effect reads outside; -1 unbounded
-    std::vector<std::string> passes;  // the effect's passes: the region grown by the footprint
-    std::string composite;            // the stencil-tested composite: the region itself
+    std::string mask;               // the mask's name; "" for an area
+    std::optional<ChainArea> area;  // set for an area
+    int stencil = 0;                // the mask's stencil value; 0 for an area
+    int footprint = -1;             // viewport pixels the effect reads outside; -1 unbounded
   };
   std::vector<Region> regions;
-  // The mask pass ("" when no entry is masked) draws stencilMasks[i] with stencil value i + 1
-  // into kMaskStencil.
-  std::string maskPass;
+  // The mask pass (there is one when an entry is masked) draws stencilMasks[i] with stencil
+  // value i + 1 into kMaskStencil.
   std::vector<std::string> stencilMasks;
   std::vector<ChainMask> chainMasks;  // masks the chain declares: the mask pass's geometry
+  // The program of every graph pass, by Graph::passes index (PlanPass::declIndex); invalid for
+  // the scene and mask passes, which run no effect shader. Set by linkChain().
+  std::vector<ProgramId> passPrograms;
 
-  [[nodiscard]] const PassProgram* findProgram(const std::string& pass) const;
+  // The program a plan pass runs, or null.
+  [[nodiscard]] const PassProgram* programOf(int declIndex) const {
+    const ProgramId id =
+        size_t(declIndex) < passPrograms.size() ? passPrograms[size_t(declIndex)] : ProgramId{};
+    return id.valid() ? &programs[size_t(id.index)] : nullptr;
+  }
 };
 
 }  // namespace fx::effect

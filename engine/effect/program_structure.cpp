@@ -1,77 +1,106 @@
 #include "engine/effect/program_structure.h"
 
-#include <algorithm>
+#include <cstdio>
+#include <string>
+#include <type_traits>
+
+#include "engine/effect/glsl_wrap.h"
 
 namespace fx::effect {
 namespace {
 
-bool sameSize(const graph::SizeSpec& a, const graph::SizeSpec& b) {
-  return a.mode == b.mode && a.scaleX == b.scaleX && a.scaleY == b.scaleY && a.width == b.width &&
-         a.height == b.height && a.relativeTo == b.relativeTo;
+// A field added to one of these types must be added to structureKey() below or named as a value
+// there; these sizes make the build say so (x86-64 libstdc++, where CI builds). Update them with
+// the key.
+#if defined(__x86_64__) && defined(__GLIBCXX__)
+static_assert(sizeof(PassProgram) == 312, "PassProgram changed: update structureKey()");
+static_assert(sizeof(SamplerBinding) == 80, "SamplerBinding changed: update structureKey()");
+static_assert(sizeof(UniformValue) == 80, "UniformValue changed: update structureKey()");
+static_assert(sizeof(ExpandedChain::Region) == 104, "Region changed: update structureKey()");
+static_assert(sizeof(ExpandedChain) == 368, "ExpandedChain changed: update structureKey()");
+static_assert(sizeof(graph::PassDesc) == 200, "PassDesc changed: update structureKey()");
+static_assert(sizeof(graph::ResourceDesc) == 152, "ResourceDesc changed: update structureKey()");
+#endif
+
+// Length-prefixed fields, so that no two different structures write the same key.
+class Key {
+ public:
+  Key& operator<<(const std::string& s) {
+    text_ += std::to_string(s.size());
+    text_ += ':';
+    text_ += s;
+    return *this;
+  }
+  Key& operator<<(const char* s) { return *this << std::string(s); }
+  Key& operator<<(double v) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.17g,", v);
+    text_ += buf;
+    return *this;
+  }
+  template <class T, class = std::enable_if_t<std::is_integral_v<T> || std::is_enum_v<T>>>
+  Key& operator<<(T v) {
+    text_ += std::to_string(static_cast<long long>(v));
+    text_ += ',';
+    return *this;
+  }
+  Key& operator<<(const std::vector<std::string>& list) {
+    *this << list.size();
+    for (const std::string& s : list) *this << s;
+    return *this;
+  }
+  [[nodiscard]] std::string take() { return std::move(text_); }
+
+ private:
+  std::string text_;
+};
+
+void writeGraph(Key& k, const graph::Graph& g) {
+  k << g.outputs << g.resources.size();
+  for (const graph::ResourceDesc& r : g.resources)
+    k << r.name << r.format << r.size.mode << r.size.scaleX << r.size.scaleY << r.size.width
+      << r.size.height << r.size.relativeTo << r.history << r.imported << r.mips;
+  k << g.passes.size();
+  for (const graph::PassDesc& p : g.passes)
+    k << p.name << p.kind << p.effect << p.reads << p.writes << p.sideEffect << p.mode
+      << p.modeReason;
 }
 
-bool sameResource(const graph::ResourceDesc& a, const graph::ResourceDesc& b) {
-  return a.name == b.name && a.format == b.format && sameSize(a.size, b.size) &&
-         a.history == b.history && a.imported == b.imported;
-}
-
-bool samePass(const graph::PassDesc& a, const graph::PassDesc& b) {
-  return a.name == b.name && a.kind == b.kind && a.effect == b.effect && a.reads == b.reads &&
-         a.writes == b.writes && a.sideEffect == b.sideEffect && a.mode == b.mode;
-}
-
-bool sameGraph(const graph::Graph& a, const graph::Graph& b) {
-  return a.outputs == b.outputs &&
-         std::equal(a.resources.begin(), a.resources.end(), b.resources.begin(), b.resources.end(),
-                    sameResource) &&
-         std::equal(a.passes.begin(), a.passes.end(), b.passes.begin(), b.passes.end(), samePass);
-}
-
-bool sameSampler(const SamplerBinding& a, const SamplerBinding& b) {
-  return a.sampler == b.sampler && a.resource == b.resource && a.texture == b.texture &&
-         a.history == b.history && a.is3d == b.is3d && a.filter == b.filter && a.wrap == b.wrap;
-}
-
-// The uniform's slot, not its value: a computed array of another length is another program.
-bool sameUniformSlot(const UniformValue& a, const UniformValue& b) {
-  return a.name == b.name && a.type == b.type && a.array.size() == b.array.size();
-}
-
-bool sameProgram(const PassProgram& a, const PassProgram& b) {
-  return a.pass == b.pass && a.instance == b.instance && a.effect == b.effect &&
-         a.source.text == b.source.text && a.source.files == b.source.files &&
-         a.defines == b.defines && a.enumConstants == b.enumConstants &&
-         a.iteration == b.iteration && a.iterations == b.iterations && a.mode == b.mode &&
-         a.output == b.output && a.format == b.format &&
-         std::equal(a.samplers.begin(), a.samplers.end(), b.samplers.begin(), b.samplers.end(),
-                    sameSampler) &&
-         std::equal(a.uniforms.begin(), a.uniforms.end(), b.uniforms.begin(), b.uniforms.end(),
-                    sameUniformSlot);
-}
-
-// Footprints and areas are values (the executor's updateUniforms takes them, and chain masks'
-// geometry); which passes a region bounds and which stencil value it tests are structure.
-bool sameRegion(const ExpandedChain::Region& a, const ExpandedChain::Region& b) {
-  return a.instance == b.instance && a.mask == b.mask && a.area.has_value() == b.area.has_value() &&
-         a.stencil == b.stencil && a.passes == b.passes && a.composite == b.composite;
-}
-
-bool sameMaskNames(const std::vector<ChainMask>& a, const std::vector<ChainMask>& b) {
-  return std::equal(a.begin(), a.end(), b.begin(), b.end(),
-                    [](const ChainMask& x, const ChainMask& y) { return x.name == y.name; });
+// The wrapped source covers defines, enum constants, the uniforms' names, types and array
+// lengths, the samplers' names and kinds, the output format and the user's GLSL: everything the
+// compiled program is made of. Uniform values are not in it.
+void writeProgram(Key& k, const PassProgram& p) {
+  k << p.pass << p.instance << p.effect << p.source.files << wrapShader(p, PassMode::compute)
+    << wrapShader(p, PassMode::fragment) << p.iteration << p.iterations << p.mode << p.output
+    << p.outputId.index << p.format << p.region.index << p.composite << p.samplers.size();
+  for (const SamplerBinding& b : p.samplers)
+    k << b.sampler << b.resource << b.id.index << b.texture << b.history << b.is3d << b.filter
+      << b.wrap;
 }
 
 }  // namespace
 
+// Values, left out: UniformValue::v and ::array contents, Region::footprint and ::area's centre
+// and size, ChainMask geometry, warnings. Everything else is structure.
+std::string structureKey(const ExpandedChain& c) {
+  Key k;
+  writeGraph(k, c.graph);
+  k << c.programs.size();
+  for (const PassProgram& p : c.programs) writeProgram(k, p);
+  k << c.textures.size();
+  for (const TextureAsset& t : c.textures) k << t.path << t.lut3d << t.filter << t.wrap << t.srgb;
+  k << c.files << c.inputImage << c.scenePath << c.regions.size();
+  for (const ExpandedChain::Region& r : c.regions)
+    k << r.instance << r.mask << r.area.has_value() << r.stencil;
+  k << c.stencilMasks << c.chainMasks.size();
+  for (const ChainMask& m : c.chainMasks) k << m.name;
+  k << c.passPrograms.size();
+  for (ProgramId id : c.passPrograms) k << id.index;
+  return k.take();
+}
+
 bool sameStructure(const ExpandedChain& a, const ExpandedChain& b) {
-  return std::equal(a.regions.begin(), a.regions.end(), b.regions.begin(), b.regions.end(),
-                    sameRegion) &&
-         a.maskPass == b.maskPass && a.stencilMasks == b.stencilMasks &&
-         sameMaskNames(a.chainMasks, b.chainMasks) && a.textures == b.textures &&
-         a.files == b.files && a.inputImage == b.inputImage && a.scenePath == b.scenePath &&
-         sameGraph(a.graph, b.graph) &&
-         std::equal(a.programs.begin(), a.programs.end(), b.programs.begin(), b.programs.end(),
-                    sameProgram);
+  return structureKey(a) == structureKey(b);
 }
 
 }  // namespace fx::effect

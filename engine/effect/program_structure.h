@@ -5,6 +5,8 @@
 // no GL.
 #pragma once
 
+#include <string>
+
 #include "engine/effect/program.h"
 
 namespace fx::effect {
@@ -12,6 +14,8 @@ namespace fx::effect {
 // Same graph (passes, resources, outputs), same programs apart from uniform values (names,
 // types and array lengths equal), same textures and files, same masked and area entries apart
 // from their footprints, areas and chain masks' geometry. Conservative: false when unsure.
+// It compares structureKey()s: one string of every field a prepare builds from, values left out.
 [[nodiscard]] bool sameStructure(const ExpandedChain& a, const ExpandedChain& b);
+[[nodiscard]] std::string structureKey(const ExpandedChain& chain);
 
 }  // namespace fx::effect

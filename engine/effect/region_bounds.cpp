@@ -61,19 +61,13 @@ PixelRect passRect(const PixelRect& region, int footprint, bool composite, int v
 
 void annotateBounds(graph::Plan& plan, const ExpandedChain& chain,
                     const std::vector<PixelRect>& rects) {
-  for (size_t i = 0; i < chain.regions.size() && i < rects.size(); ++i) {
-    const ExpandedChain::Region& r = chain.regions[i];
-    auto annotate = [&](const std::string& name, bool composite) {
-      const int p = plan.findPass(name);
-      if (p < 0) return;
-      graph::PlanPass& pass = plan.passes[size_t(p)];
-      if (pass.writes.empty()) return;
-      const graph::PlanResource& out = plan.resources[size_t(pass.writes[0])];
-      pass.bounds = passRect(rects[i], r.footprint, composite, plan.width, plan.height, out.width,
-                             out.height);
-    };
-    for (const std::string& name : r.passes) annotate(name, false);
-    annotate(r.composite, true);
+  for (graph::PlanPass& pass : plan.passes) {
+    const PassProgram* prog = chain.programOf(pass.declIndex);
+    if (!prog || !prog->region.valid() || size_t(prog->region.index) >= rects.size()) continue;
+    const graph::PlanResource& out = plan.resources[size_t(prog->outputId.index)];
+    pass.bounds = passRect(rects[size_t(prog->region.index)],
+                           chain.regions[size_t(prog->region.index)].footprint, prog->composite,
+                           plan.width, plan.height, out.width, out.height);
   }
 }
 

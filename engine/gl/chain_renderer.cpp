@@ -27,6 +27,7 @@ Result<effect::ExpandedChain> ChainRenderer::expand(effect::Chain chain,
                                                     const RenderSettings& settings) {
   effect::ExpandOptions options;
   options.fp32 = settings.fp32;
+  options.mode = settings.mode;
   if (ScenePassRenderer* pass = settings.scene ? settings.scene->scenePass() : nullptr) {
     options.scenePass = true;
     options.masks = pass->maskNames();

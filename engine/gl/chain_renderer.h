@@ -33,10 +33,9 @@ struct RenderSettings {
   SceneSource* scene = nullptr;
 };
 
-// The executor options a chain renders with under `settings` (--mode, timers).
+// The executor options a chain renders with under `settings` (--mode goes to the expansion).
 [[nodiscard]] inline ExecutorOptions executorOptionsFor(const RenderSettings& settings) {
   ExecutorOptions options;
-  options.force = settings.mode;
   options.timers = settings.timers;
   return options;
 }

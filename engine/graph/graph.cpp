@@ -12,6 +12,15 @@ std::string_view passKindName(PassKind k) {
   return "?";
 }
 
+std::string_view passModeName(PassMode m) {
+  switch (m) {
+    case PassMode::auto_: return "auto";
+    case PassMode::compute: return "compute";
+    case PassMode::fragment: return "fragment";
+  }
+  return "?";
+}
+
 const std::vector<ResourceDesc>& importedDefaults() {
   static const std::vector<ResourceDesc> defaults = [] {
     auto make = [](const char* name, Format f) {

@@ -8,6 +8,7 @@
 // and a pass may read and write it (feedback).
 #pragma once
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -19,6 +20,24 @@ namespace fx::graph {
 enum class PassKind : uint8_t { scene, mask, fullscreen, masked };
 
 [[nodiscard]] std::string_view passKindName(PassKind k);
+
+// How the executor runs a pass: the one type for an effect's request ("mode" in effect.json),
+// the --mode override and the choice made at expansion (engine/effect/glsl_wrap.h). A chosen
+// mode is never auto_; raw graphs leave it auto_, and plans then print none.
+enum class PassMode : uint8_t { auto_, compute, fragment };
+
+// "auto", "compute" or "fragment".
+[[nodiscard]] std::string_view passModeName(PassMode m);
+
+// A resource's position in Graph::resources, which is also its index in Plan::resources
+// (compile() keeps declared resources first, in order). Typed so that it cannot be mistaken for
+// a pass or program index.
+struct ResourceId {
+  int32_t index = -1;
+  [[nodiscard]] bool valid() const { return index >= 0; }
+  bool operator==(ResourceId o) const { return index == o.index; }
+  bool operator!=(ResourceId o) const { return index != o.index; }
+};
 
 // Size of a resource. Scales resolve as max(1, floor(base * scale)), the rule GL uses for mip
 // levels, so a pyramid of 0.5-scaled levels matches a mip chain exactly.
@@ -47,9 +66,10 @@ struct PassDesc {
   std::vector<std::string> reads;
   std::vector<std::string> writes;
   bool sideEffect = false;  // kept even when no output depends on it (readback, screenshot, ...)
-  // How the executor will run the pass ("compute" or "fragment"), and why where it is not the
-  // default. Annotations for the plan only: the compiler does not interpret them.
-  std::string mode, modeReason;
+  // How the executor will run the pass, and why where it is not the default: chosen once, at
+  // chain expansion. The compiler does not interpret them; the plan carries them to the executor.
+  PassMode mode = PassMode::auto_;
+  std::string modeReason;
   SourceLoc loc;
 };
 

@@ -24,11 +24,12 @@ struct PlanPass {
   std::vector<int> writes;  // indices into Plan::resources
   bool culled = false;
   bool sideEffect = false;
-  std::string mode, modeReason;  // copied from PassDesc; empty for raw graphs
+  PassMode mode = PassMode::auto_;  // copied from PassDesc; auto_ for raw graphs
+  std::string modeReason;
   // Masked and area passes: the pixels of the pass's output it writes, for the camera the plan
   // was made with (engine/effect/region_bounds.h). Unset: the whole output. Not compiled.
   std::optional<PixelRect> bounds;
-  int declIndex = 0;  // position in Graph::passes
+  int declIndex = 0;  // position in Graph::passes: the key of everything expansion adds to a pass
   SourceLoc loc;
 };
 
@@ -57,8 +58,8 @@ struct PhysicalTexture {
 
 struct Plan {
   int width = 0, height = 0;
-  std::vector<PlanPass> passes;  // execution order; culled passes stay in place, flagged
-  std::vector<PlanResource> resources;
+  std::vector<PlanPass> passes;         // execution order; culled passes stay in place, flagged
+  std::vector<PlanResource> resources;  // Graph::resources first, in order (ResourceId)
   std::vector<PhysicalTexture> physical;
   uint64_t physicalBytes = 0;   // sum over physical
   uint64_t unaliasedBytes = 0;  // what one texture per live non-imported resource would cost

@@ -34,7 +34,8 @@ json::Value planToJson(const Plan& plan) {
     j["writes"] = names(plan, p.writes);
     j["culled"] = p.culled;
     j["side_effect"] = p.sideEffect;
-    if (!p.mode.empty()) j["mode"] = p.mode;  // chains only: raw graphs carry no mode
+    // Chains only: raw graphs carry no mode.
+    if (p.mode != PassMode::auto_) j["mode"] = std::string(passModeName(p.mode));
     if (!p.modeReason.empty()) j["mode_reason"] = p.modeReason;
     if (p.bounds)
       j["bounds"] = {{"x", p.bounds->x0},

@@ -52,8 +52,10 @@ std::string passesTable(const Plan& plan) {
     std::vector<std::string> status;
     if (p.culled) status.push_back("culled");
     if (p.sideEffect) status.push_back("side effect");
-    if (!p.mode.empty())
-      status.push_back(p.modeReason.empty() ? p.mode : p.mode + " (" + p.modeReason + ")");
+    if (p.mode != PassMode::auto_) {
+      const std::string mode(passModeName(p.mode));
+      status.push_back(p.modeReason.empty() ? mode : mode + " (" + p.modeReason + ")");
+    }
     if (p.bounds)
       status.push_back(p.bounds->empty()
                            ? "bounds empty"

@@ -6,6 +6,7 @@
 #include <set>
 
 #include "tests/effect/effect_test_util.h"
+#include "tests/expanded_lookup.h"
 
 using namespace fx;
 using namespace fx::effect;
@@ -367,7 +368,7 @@ TEST_CASE("bad files: values out of range in a chain are warnings, and are clamp
             "minimum 0; clamped to 0",
             "@bad/out_of_range.chain.json:4:48: warning: 'levels' out of range: 9 is above the "
             "maximum 8; clamped to 8"}));
-  const PassProgram* p = r->findProgram("glow/combine");
+  const PassProgram* p = fx::test::findProgram(r.value(), "glow/combine");
   REQUIRE(p);
   for (const UniformValue& u : p->uniforms) {
     if (u.name == "threshold") CHECK(u.v[0] == 16);
@@ -377,9 +378,9 @@ TEST_CASE("bad files: values out of range in a chain are warnings, and are clamp
     if (u.name == "kernel_radius") CHECK(u.v[0] == 0);  // sigma 0: the identity kernel
   }
   // levels clamped to 8: eight down and eight up passes.
-  CHECK(r->findProgram("pyramid/down[7]") != nullptr);
-  CHECK(r->findProgram("pyramid/down[8]") == nullptr);
-  CHECK(r->findProgram("pyramid/up[7]") != nullptr);
+  CHECK(fx::test::findProgram(r.value(), "pyramid/down[7]") != nullptr);
+  CHECK(fx::test::findProgram(r.value(), "pyramid/down[8]") == nullptr);
+  CHECK(fx::test::findProgram(r.value(), "pyramid/up[7]") != nullptr);
 }
 
 TEST_CASE("bad files: every file under bad/ has its expectation here") {

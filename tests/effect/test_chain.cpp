@@ -8,6 +8,7 @@
 #include "engine/graph/plan.h"
 #include "engine/graph/plan_text.h"
 #include "tests/effect/effect_test_util.h"
+#include "tests/expanded_lookup.h"
 
 using namespace fx;
 using namespace fx::effect;
@@ -47,7 +48,7 @@ bool hasResource(const ExpandedChain& c, const std::string& name) {
 }
 
 const PassProgram& program(const ExpandedChain& c, const std::string& pass) {
-  const PassProgram* p = c.findProgram(pass);
+  const PassProgram* p = fx::test::findProgram(c, pass);
   REQUIRE_MESSAGE(p, pass);
   return *p;
 }

@@ -8,6 +8,7 @@
 #include "engine/effect/chain_file.h"
 #include "engine/effect/chain_mask.h"
 #include "tests/effect/effect_test_util.h"
+#include "tests/expanded_lookup.h"
 
 using namespace fx;
 using namespace fx::effect;
@@ -44,7 +45,6 @@ TEST_CASE("chain mask: a masked entry adds the mask pass and a stencil-tested co
   CHECK(mask.reads == Names{"scene.depth"});
   CHECK(mask.writes == Names{"masks/stencil"});
   CHECK(mask.modeReason == "rasterises 'window' = 1 into the stencil");
-  CHECK(c.maskPass == "masks");
   CHECK(c.stencilMasks == Names{"window"});
   // The scene renders depth, which the mask is tested against.
   const Names sceneWrites = find(c, "scene")->writes;
@@ -55,8 +55,8 @@ TEST_CASE("chain mask: a masked entry adds the mask pass and a stencil-tested co
   CHECK(comp.kind == graph::PassKind::masked);
   CHECK(comp.reads == Names{"scene.color", "glow/combine", "masks/stencil"});
   CHECK(comp.writes == Names{"output"});
-  CHECK(comp.mode == "fragment");
-  const PassProgram* prog = c.findProgram("glow/composite");
+  CHECK(comp.mode == graph::PassMode::fragment);
+  const PassProgram* prog = fx::test::findProgram(c, "glow/composite");
   REQUIRE(prog);
   REQUIRE(prog->samplers.size() == 2);
   CHECK(prog->samplers[0].sampler == std::string(kMaskedPrevious));
@@ -67,8 +67,8 @@ TEST_CASE("chain mask: a masked entry adds the mask pass and a stencil-tested co
   CHECK(r.mask == "window");
   CHECK(r.stencil == 1);
   CHECK(r.footprint == 13);
-  CHECK(r.passes == Names{"glow/bright", "glow/combine"});
-  CHECK(r.composite == "glow/composite");
+  CHECK(fx::test::regionPasses(c, 0) == Names{"glow/bright", "glow/combine"});
+  CHECK(fx::test::regionPasses(c, 0, true) == Names{"glow/composite"});
 }
 
 TEST_CASE(
@@ -87,7 +87,7 @@ TEST_CASE(
   CHECK(c.regions[1].stencil == 2);
   CHECK(c.regions[1].footprint == 4);
   CHECK(c.regions[2].stencil == 1);
-  CHECK(c.regions[2].passes == Names{"glow#3/bright", "glow#3/combine"});
+  CHECK(fx::test::regionPasses(c, 2) == Names{"glow#3/bright", "glow#3/combine"});
   int maskPasses = 0;
   for (const graph::PassDesc& p : c.graph.passes) maskPasses += p.kind == graph::PassKind::mask;
   CHECK(maskPasses == 1);
@@ -102,7 +102,6 @@ TEST_CASE("chain mask: an area entry has a composite and no mask pass") {
   REQUIRE(out.ok());
   const ExpandedChain& c = out.value();
   CHECK_FALSE(find(c, "masks"));
-  CHECK(c.maskPass.empty());
   REQUIRE(c.regions.size() == 1);
   const ExpandedChain::Region& r = c.regions[0];
   REQUIRE(r.area);
@@ -150,5 +149,5 @@ TEST_CASE("chain mask: a pass of an absolute size is not bounded") {
   REQUIRE(out.ok());
   REQUIRE(out->regions.size() == 1);
   // feedback/stats is 16x1: a statistic, not an image of the screen.
-  CHECK(out->regions[0].passes == Names{"feedback/accumulate", "feedback/resolve"});
+  CHECK(fx::test::regionPasses(out.value(), 0) == Names{"feedback/accumulate", "feedback/resolve"});
 }

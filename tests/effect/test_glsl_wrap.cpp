@@ -11,6 +11,7 @@
 #include "engine/effect/glsl_source.h"
 #include "engine/effect/glsl_wrap.h"
 #include "tests/effect/effect_test_util.h"
+#include "tests/expanded_lookup.h"
 
 using namespace fx;
 using namespace fx::effect;
@@ -25,7 +26,7 @@ ExpandedChain expand(const std::string& rel) {
 }
 
 const PassProgram& program(const ExpandedChain& c, const std::string& pass) {
-  const PassProgram* p = c.findProgram(pass);
+  const PassProgram* p = fx::test::findProgram(c, pass);
   REQUIRE_MESSAGE(p, pass);
   return *p;
 }
@@ -46,7 +47,7 @@ size_t pos(const std::string& s, const std::string& part) {
 TEST_CASE("glsl_wrap: the prelude declares built-ins, parameters, computed uniforms, samplers") {
   const ExpandedChain c = expand("chains/glow.chain.json");
   const PassProgram& p = program(c, "glow/combine");
-  const std::string s = wrapShader(p, ExecMode::compute);
+  const std::string s = wrapShader(p, PassMode::compute);
   CHECK(s.rfind("#version 450 core\n#define FX_COMPUTE 1\n", 0) == 0);
   for (const char* decl :
        {"uniform vec2 fx_resolution;",
@@ -93,7 +94,7 @@ TEST_CASE("glsl_wrap: the prelude declares built-ins, parameters, computed unifo
 TEST_CASE("glsl_wrap: compute writes the output image and fragment writes fx_out") {
   const ExpandedChain c = expand("chains/glow.chain.json");
   const PassProgram& p = program(c, "glow/bright");
-  const std::string comp = wrapShader(p, ExecMode::compute);
+  const std::string comp = wrapShader(p, PassMode::compute);
   CHECK(contains(comp, "layout(local_size_x = 8, local_size_y = 8) in;\n"));
   CHECK(contains(comp, "layout(rgba16f, binding = 0) uniform writeonly image2D fx_out_image;\n"));
   CHECK(contains(comp, "uniform ivec2 fx_origin;"));
@@ -103,7 +104,7 @@ TEST_CASE("glsl_wrap: compute writes the output image and fragment writes fx_out
   CHECK(kGroupX == 8);
   CHECK(kGroupY == 8);
 
-  const std::string frag = wrapShader(p, ExecMode::fragment);
+  const std::string frag = wrapShader(p, PassMode::fragment);
   CHECK(frag.rfind("#version 450 core\n#define FX_FRAGMENT 1\n", 0) == 0);
   CHECK(contains(frag, "layout(location = 0) out vec4 fx_out;\n"));
   CHECK(contains(frag, "ivec2 p = ivec2(gl_FragCoord.xy);"));
@@ -112,13 +113,13 @@ TEST_CASE("glsl_wrap: compute writes the output image and fragment writes fx_out
   CHECK_FALSE(contains(frag, "local_size_x"));
 
   // The last pass writes `output` in the chain's format: rgba8 in the image qualifier.
-  const std::string last = wrapShader(program(c, "glow#2/combine"), ExecMode::compute);
+  const std::string last = wrapShader(program(c, "glow#2/combine"), PassMode::compute);
   CHECK(contains(last, "layout(rgba8, binding = 0) uniform writeonly image2D fx_out_image;"));
 }
 
 TEST_CASE("glsl_wrap: every parameter type, enum constants, defines, 3D LUTs") {
   const ExpandedChain c = expand("chains/everything.chain.json");
-  const std::string s = wrapShader(program(c, "knobs/show"), ExecMode::compute);
+  const std::string s = wrapShader(program(c, "knobs/show"), PassMode::compute);
   for (const char* decl :
        {"uniform float f;\n", "uniform int n;\n", "uniform bool on;\n", "uniform int look;\n",
         "uniform vec2 offset;\n", "uniform vec3 axis;\n", "uniform vec4 plane;\n",
@@ -130,7 +131,7 @@ TEST_CASE("glsl_wrap: every parameter type, enum constants, defines, 3D LUTs") {
   CHECK_FALSE(contains(s, " image;"));  // a file parameter is no uniform
   CHECK(pos(s, "#define LOOK_COLD_BLUE 2\n") < pos(s, "uniform vec2 fx_resolution;"));
 
-  const std::string acc = wrapShader(program(c, "feedback/accumulate"), ExecMode::compute);
+  const std::string acc = wrapShader(program(c, "feedback/accumulate"), PassMode::compute);
   CHECK(contains(acc, "#define FX_COMPUTE 1\n#define TAPS 4\n#define WEIGHT 0.5\n"));
   CHECK(contains(acc, "uniform sampler3D lut;\n"));
   CHECK(contains(acc, "uniform vec3 lut_domain_min;\n"));
@@ -139,26 +140,26 @@ TEST_CASE("glsl_wrap: every parameter type, enum constants, defines, 3D LUTs") {
   CHECK(contains(acc, "layout(rgba32f, binding = 0)"));
   CHECK_FALSE(contains(acc, "noise_domain_min"));
 
-  const std::string stats = wrapShader(program(c, "feedback/stats"), ExecMode::compute);
+  const std::string stats = wrapShader(program(c, "feedback/stats"), PassMode::compute);
   CHECK(contains(stats, "layout(r32f, binding = 0)"));
 }
 
 TEST_CASE("glsl_wrap: compute unless the effect, the caller or the format says fragment") {
   const ExpandedChain c = expand("chains/everything.chain.json");
   std::string why = "stale";
-  CHECK(chooseMode(program(c, "feedback/accumulate"), PassMode::auto_, &why) == ExecMode::compute);
+  CHECK(chooseMode(program(c, "feedback/accumulate"), PassMode::auto_, &why) == PassMode::compute);
   CHECK(why.empty());
-  CHECK(chooseMode(program(c, "feedback/resolve"), PassMode::auto_, &why) == ExecMode::fragment);
+  CHECK(chooseMode(program(c, "feedback/resolve"), PassMode::auto_, &why) == PassMode::fragment);
   CHECK(why == "the effect asks for it");
   CHECK(chooseMode(program(c, "feedback/accumulate"), PassMode::fragment, &why) ==
-        ExecMode::fragment);
+        PassMode::fragment);
   CHECK(why == "forced by --mode");
-  CHECK(chooseMode(program(c, "feedback/resolve"), PassMode::compute, &why) == ExecMode::compute);
-  CHECK(chooseMode(program(c, "feedback/stats"), PassMode::auto_, nullptr) == ExecMode::compute);
+  CHECK(chooseMode(program(c, "feedback/resolve"), PassMode::compute, &why) == PassMode::compute);
+  CHECK(chooseMode(program(c, "feedback/stats"), PassMode::auto_, nullptr) == PassMode::compute);
 
   PassProgram srgb = program(c, "feedback/accumulate");
   srgb.format = graph::Format::srgb8_alpha8;
-  CHECK(chooseMode(srgb, PassMode::compute, &why) == ExecMode::fragment);
+  CHECK(chooseMode(srgb, PassMode::compute, &why) == PassMode::fragment);
   CHECK(why == "srgb8_alpha8 cannot be written by imageStore");
 }
 
@@ -184,10 +185,10 @@ TEST_CASE("glsl_wrap: every fixture pass compiles in both modes (glslangValidato
        {"chains/glow.chain.json", "chains/everything.chain.json", "chains/thumbnail.chain.json"}) {
     const ExpandedChain c = expand(chain);
     for (const PassProgram& p : c.programs)
-      for (ExecMode mode : {ExecMode::compute, ExecMode::fragment}) {
-        if (mode == ExecMode::compute && chooseMode(p, PassMode::compute, nullptr) != mode)
+      for (PassMode mode : {PassMode::compute, PassMode::fragment}) {
+        if (mode == PassMode::compute && chooseMode(p, PassMode::compute, nullptr) != mode)
           continue;
-        const bool comp = mode == ExecMode::compute;
+        const bool comp = mode == PassMode::compute;
         std::string name = p.pass;
         for (char& ch : name)
           if (ch == '/' || ch == '[' || ch == ']' || ch == '#') ch = '_';

@@ -55,10 +55,10 @@ TEST_CASE("every library effect compiles with glslangValidator in both modes") {
       for (char& c : tag)
         if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
       const std::string compute =
-          glslang(fx::effect::wrapShader(prog, fx::effect::ExecMode::compute), "comp", tag);
+          glslang(fx::effect::wrapShader(prog, fx::effect::PassMode::compute), "comp", tag);
       CHECK_MESSAGE(compute.empty(), prog.pass << " (compute):\n" << compute);
       const std::string fragment =
-          glslang(fx::effect::wrapShader(prog, fx::effect::ExecMode::fragment), "frag", tag);
+          glslang(fx::effect::wrapShader(prog, fx::effect::PassMode::fragment), "frag", tag);
       CHECK_MESSAGE(fragment.empty(), prog.pass << " (fragment):\n" << fragment);
       checked += 2;
     }

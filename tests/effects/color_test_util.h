@@ -20,16 +20,15 @@ namespace fx::test {
 // Renders one frame per entry of `inputs` (all of one size), re-uploading scene.color before
 // each frame, and reads `output` after every frame. Frame f runs at fx_time = f / 60.
 inline Result<std::vector<Image>> renderSequence(
-    const effect::ExpandedChain& chain, const std::vector<Image>& inputs, effect::PassMode mode,
+    const effect::ExpandedChain& expanded, const std::vector<Image>& inputs, effect::PassMode mode,
     graph::Format inputFormat = graph::Format::rgba32f) {
   glContext();
+  const effect::ExpandedChain chain = effect::withMode(expanded, mode);
   auto plan = graph::compile(chain.graph, {inputs[0].width, inputs[0].height});
   if (!plan) return plan.errors();
   gl::Executor ex;
   ex.setImportImage(graph::kSceneColor, inputs[0], inputFormat);
-  gl::ExecutorOptions options;
-  options.force = mode;
-  if (Status st = ex.prepare(plan.value(), chain, options); !st) return st.errors();
+  if (Status st = ex.prepare(plan.value(), chain); !st) return st.errors();
   std::vector<Image> outputs;
   for (size_t f = 0; f < inputs.size(); ++f) {
     ex.setImportImage(graph::kSceneColor, inputs[f], inputFormat);

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "engine/core/image.h"
+#include "engine/effect/chain_annotate.h"
 #include "engine/effect/chain_load.h"
 #include "engine/gl/executor.h"
 #include "engine/graph/plan.h"
@@ -48,17 +49,16 @@ struct RenderResult {
 };
 
 // Renders `frames` frames of the chain over `input` and reads `output` back as floats.
-inline Result<RenderResult> renderChain(const effect::ExpandedChain& chain, const Image& input,
+inline Result<RenderResult> renderChain(const effect::ExpandedChain& expanded, const Image& input,
                                         effect::PassMode mode, int frames = 1,
                                         graph::Format inputFormat = graph::Format::rgba32f) {
   glContext();
+  const effect::ExpandedChain chain = effect::withMode(expanded, mode);
   auto plan = graph::compile(chain.graph, {input.width, input.height});
   if (!plan) return plan.errors();
   gl::Executor ex;
   ex.setImportImage(graph::kSceneColor, input, inputFormat);
-  gl::ExecutorOptions options;
-  options.force = mode;
-  if (Status st = ex.prepare(plan.value(), chain, options); !st) return st.errors();
+  if (Status st = ex.prepare(plan.value(), chain); !st) return st.errors();
   gl::FrameInputs in;
   for (int f = 0; f < frames; ++f) {
     in.time = f / 60.0;

@@ -7,6 +7,7 @@
 #include <limits>
 
 #include "tests/effects/effect_harness.h"
+#include "tests/expanded_lookup.h"
 #include "tests/reference/blur_testing.h"
 
 namespace {
@@ -74,7 +75,7 @@ TEST_CASE("bloom: the pyramid expands as down[i-1] / up[i-1] with fallbacks") {
   auto chain = fx::test::chainFromText(chainFor(p));
   REQUIRE_MESSAGE(chain.ok(), fx::errorText(chain));
   auto src = [&](const std::string& pass, const std::string& sampler) {
-    const fx::effect::PassProgram* prog = chain->findProgram(pass);
+    const fx::effect::PassProgram* prog = fx::test::findProgram(chain.value(), pass);
     REQUIRE_MESSAGE(prog != nullptr, pass);
     for (const auto& b : prog->samplers)
       if (b.sampler == sampler) return b.resource;

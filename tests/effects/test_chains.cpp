@@ -4,6 +4,7 @@
 
 #include "engine/effect/cube_lut.h"
 #include "tests/effects/color_test_util.h"
+#include "tests/expanded_lookup.h"
 #include "tests/reference/color_grade.h"
 #include "tests/reference/tint.h"
 
@@ -139,8 +140,8 @@ void checkTwice(const std::vector<Stage>& stages, const fx::Image& input, const 
                 const char* second) {
   auto chain = fx::test::chainFromText(chainJson(stages), fp32());
   REQUIRE(chain.ok());
-  CHECK(chain->findProgram(first) != nullptr);
-  CHECK(chain->findProgram(second) != nullptr);
+  CHECK(fx::test::findProgram(chain.value(), first) != nullptr);
+  CHECK(fx::test::findProgram(chain.value(), second) != nullptr);
   MESSAGE(first << " and " << second << ": " << checkChain(stages, input, nullptr));
 }
 
@@ -248,7 +249,7 @@ TEST_CASE("chains: the default chain expands, and renders its input image in bot
         std::filesystem::path(fx::test::repoPath("assets/images/input.hdr")).lexically_normal());
   for (const char* pass :
        {"bloom/extract", "color_grade/grade", "tint_gradient/tint", "tonemap/tonemap"})
-    CHECK_MESSAGE(chain->findProgram(pass) != nullptr, pass);
+    CHECK_MESSAGE(fx::test::findProgram(chain.value(), pass) != nullptr, pass);
   auto image = fx::loadImage(chain->inputImage, fx::ColorSpace::srgb_to_linear);
   REQUIRE_MESSAGE(image.ok(), fx::errorText(image));
   const fx::test::RenderOptions twoFrames{2};

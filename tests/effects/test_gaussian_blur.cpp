@@ -2,6 +2,7 @@
 #include "tests/reference/blur.h"
 
 #include "tests/effects/effect_harness.h"
+#include "tests/expanded_lookup.h"
 #include "tests/reference/blur_testing.h"
 
 namespace {
@@ -50,7 +51,7 @@ TEST_CASE("gaussian_blur: the reference's weights are the engine's") {
     const std::vector<double> w = fx::ref::gaussianWeights(sigma);
     auto chain = fx::test::chainFromText(chainFor(sigma));
     REQUIRE(chain.ok());
-    const fx::effect::PassProgram* h = chain->findProgram("gaussian_blur/h");
+    const fx::effect::PassProgram* h = fx::test::findProgram(chain.value(), "gaussian_blur/h");
     REQUIRE(h != nullptr);
     for (const fx::effect::UniformValue& u : h->uniforms) {
       if (u.name == "gauss_radius") CHECK(int(u.v[0]) == int(w.size()) - 1);

@@ -5,6 +5,7 @@
 
 #include <string>
 
+#include "engine/effect/chain_annotate.h"
 #include "engine/effect/chain_expand.h"
 #include "engine/effect/chain_load.h"
 #include "engine/effect/glsl_source.h"
@@ -41,8 +42,8 @@ fx::graph::Plan compiled(const fx::effect::ExpandedChain& chain, int w, int h) {
 // kTwoNegatives compiled at w x h, and an executor (not prepared yet) whose scene.color is
 // flat(w, h, value) in rgba16f.
 struct TwoNegatives {
-  TwoNegatives(int w, int h, float value)
-      : chain(expand(kTwoNegatives)), plan(compiled(chain, w, h)) {
+  TwoNegatives(int w, int h, float value, fx::effect::PassMode mode = fx::effect::PassMode::auto_)
+      : chain(fx::effect::withMode(expand(kTwoNegatives), mode)), plan(compiled(chain, w, h)) {
     ex.setImportImage(fx::graph::kSceneColor, flat(w, h, value), fx::graph::Format::rgba16f);
   }
   fx::gl::HeadlessContext& context = fx::test::glContext();  // first: the executor needs it
@@ -82,11 +83,10 @@ TEST_CASE("steady frames and an unchanged re-prepare allocate and compile nothin
 }
 
 TEST_CASE("timer queries come back through the ring without stalling") {
-  TwoNegatives t(64, 64, 0.5f);
+  // llvmpipe's timers see fragment work.
+  TwoNegatives t(64, 64, 0.5f, fx::effect::PassMode::fragment);
   fx::gl::Executor& ex = t.ex;
-  fx::gl::ExecutorOptions options;
-  options.force = fx::effect::PassMode::fragment;  // llvmpipe's timers see fragment work
-  REQUIRE(ex.prepare(t.plan, t.chain, options).ok());
+  REQUIRE(ex.prepare(t.plan, t.chain).ok());
   for (int f = 0; f < 2 * fx::gl::GpuTimers::kFramesInFlight; ++f) ex.runFrame({});
   ex.timers().collectAll();
   for (int p = 0; p < 2; ++p) {

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "engine/gl/hot_reload.h"
+#include "tests/expanded_lookup.h"
 #include "tests/gl/gl_test_context.h"
 #include "tests/gl/hot_reload_wait.h"
 
@@ -168,7 +169,8 @@ TEST_CASE("hot reload: edits, broken edits and recovery") {
     CHECK(renderer.executor().stats().textureAllocations == before.textureAllocations);
     CHECK(frame(renderer)[1] == near(0.5));
     // The running chain holds the new values too: a later full prepare keeps them.
-    CHECK(renderer.chain().findProgram("b/p")->uniforms.front().v[0] == doctest::Approx(2.0));
+    CHECK(fx::test::findProgram(renderer.chain(), "b/p")->uniforms.front().v[0] ==
+          doctest::Approx(2.0));
     write(f.path("effects/b/effect.json"), R"({"name": "b", "params": {"gain": {"type": "float",
   "default": 3.0}}, "passes": [{"name": "p", "shader": "b.glsl", "inputs": {"src": "input"}}]})");
     r = fx::test::waitReload(hr);  // an effect JSON edit of a default: the override still wins

@@ -103,7 +103,7 @@ RunTiming measure(gl::Executor& ex, const std::function<void(double)>& frame, in
     const gl::PassInfo& p = ex.passes()[k];
     PassTiming t;
     t.name = p.name;
-    t.mode = p.mode == effect::ExecMode::compute ? "compute" : "fragment";
+    t.mode = std::string(graph::passModeName(p.mode));
     t.width = p.width;
     t.height = p.height;
     t.bytes = p.bytesRead + p.bytesWritten;

@@ -8,6 +8,7 @@
 #include <memory>
 
 #include "engine/core/json_doc.h"
+#include "engine/effect/chain_annotate.h"
 #include "engine/effect/chain_load.h"
 #include "engine/effect/effect_file.h"
 #include "engine/effect/library.h"
@@ -28,14 +29,14 @@ struct ValidateArgs {
 };
 
 // Compiles every pass of an expanded chain, as compute and as fragment.
-Errors compileShaders(const effect::ExpandedChain& chain) {
-  auto plan = graph::compile(chain.graph, {64, 64});
-  if (!plan) return plan.errors();
+Errors compileShaders(const effect::ExpandedChain& expanded) {
   Errors errors;
   for (effect::PassMode mode : {effect::PassMode::compute, effect::PassMode::fragment}) {
+    const effect::ExpandedChain chain = effect::withMode(expanded, mode);
+    auto plan = graph::compile(chain.graph, {64, 64});
+    if (!plan) return plan.errors();
     gl::Executor executor;
     gl::ExecutorOptions options;
-    options.force = mode;
     options.timers = false;
     options.shadersOnly = true;
     if (Status st = executor.prepare(plan.value(), chain, options); !st) {

@@ -1,0 +1,179 @@
+// effect::sameStructure compares structureKey()s: every field a prepare builds from is in the
+// key, and only the values updateUniforms refreshes are left out. Each structural field is
+// changed on its own here and must be seen; each value must not.
+#include <doctest/doctest.h>
+
+#include <functional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "engine/effect/program_structure.h"
+#include "tests/effect/effect_test_util.h"
+
+using namespace fx;
+using namespace fx::effect;
+
+namespace {
+
+using Edit = std::pair<const char*, std::function<void(ExpandedChain&)>>;
+
+// everything.chain.json, plus a region, a chain mask and a texture so that every list has an
+// element to change.
+ExpandedChain base() {
+  auto chain =
+      effect::test::expandFixtureChain(effect::test::fixture("chains/everything.chain.json"));
+  REQUIRE_MESSAGE(chain.ok(), errorText(chain));
+  ExpandedChain c = std::move(chain.value());
+  c.regions.push_back({"knobs", "window", ChainArea{}, 1, 4});
+  c.chainMasks.push_back({"window", {}, {0, 0, 0, 1, 0, 0, 0, 1, 0}, {}});
+  c.stencilMasks.push_back("window");
+  if (c.textures.empty()) c.textures.push_back({"a.png"});
+  REQUIRE(!c.programs.empty());
+  REQUIRE(!c.programs[0].samplers.empty());
+  REQUIRE(!c.programs[0].uniforms.empty());
+  REQUIRE(!c.graph.passes.empty());
+  REQUIRE(!c.graph.resources.empty());
+  return c;
+}
+
+// Sets `v` to `a`, or to `b` where it is `a` already: a change either way.
+template <class T>
+void flip(T& v, T a, T b) {
+  v = v == a ? b : a;
+}
+
+PassProgram& prog(ExpandedChain& c) { return c.programs[0]; }
+SamplerBinding& sampler(ExpandedChain& c) { return c.programs[0].samplers[0]; }
+UniformValue& uniform(ExpandedChain& c) { return c.programs[0].uniforms[0]; }
+graph::PassDesc& pass(ExpandedChain& c) { return c.graph.passes.back(); }
+graph::ResourceDesc& resource(ExpandedChain& c) { return c.graph.resources.back(); }
+
+const std::vector<Edit> kStructural = {
+    {"graph outputs", [](ExpandedChain& c) { c.graph.outputs.push_back("x"); }},
+    {"resource name", [](ExpandedChain& c) { resource(c).name += "x"; }},
+    {"resource format",
+     [](ExpandedChain& c) { flip(resource(c).format, graph::Format::r8, graph::Format::rgba8); }},
+    {"resource size mode",
+     [](ExpandedChain& c) {
+       flip(resource(c).size.mode, graph::SizeSpec::Mode::absolute,
+            graph::SizeSpec::Mode::viewport);
+     }},
+    {"resource scale x", [](ExpandedChain& c) { resource(c).size.scaleX += 0.125; }},
+    {"resource scale y", [](ExpandedChain& c) { resource(c).size.scaleY += 0.125; }},
+    {"resource width", [](ExpandedChain& c) { resource(c).size.width += 1; }},
+    {"resource height", [](ExpandedChain& c) { resource(c).size.height += 1; }},
+    {"resource relative to", [](ExpandedChain& c) { resource(c).size.relativeTo += "x"; }},
+    {"resource history", [](ExpandedChain& c) { resource(c).history = !resource(c).history; }},
+    {"resource imported", [](ExpandedChain& c) { resource(c).imported = !resource(c).imported; }},
+    {"resource mips", [](ExpandedChain& c) { resource(c).mips = !resource(c).mips; }},
+    {"pass name", [](ExpandedChain& c) { pass(c).name += "x"; }},
+    {"pass kind",
+     [](ExpandedChain& c) {
+       flip(pass(c).kind, graph::PassKind::mask, graph::PassKind::fullscreen);
+     }},
+    {"pass effect", [](ExpandedChain& c) { pass(c).effect += "x"; }},
+    {"pass reads", [](ExpandedChain& c) { pass(c).reads.push_back("x"); }},
+    {"pass writes", [](ExpandedChain& c) { pass(c).writes.push_back("x"); }},
+    {"pass side effect", [](ExpandedChain& c) { pass(c).sideEffect = !pass(c).sideEffect; }},
+    {"pass mode",
+     [](ExpandedChain& c) {
+       flip(pass(c).mode, graph::PassMode::auto_, graph::PassMode::compute);
+     }},
+    {"pass mode reason", [](ExpandedChain& c) { pass(c).modeReason += "x"; }},
+    {"program pass", [](ExpandedChain& c) { prog(c).pass += "x"; }},
+    {"program instance", [](ExpandedChain& c) { prog(c).instance += "x"; }},
+    {"program effect", [](ExpandedChain& c) { prog(c).effect += "x"; }},
+    {"program source", [](ExpandedChain& c) { prog(c).source.text += "\n"; }},
+    {"program files", [](ExpandedChain& c) { prog(c).source.files.push_back("x"); }},
+    {"program defines",
+     [](ExpandedChain& c) {
+       prog(c).defines.push_back({"X", "1"});
+     }},
+    {"program enum constants",
+     [](ExpandedChain& c) { prog(c).enumConstants.push_back("#define X 1"); }},
+    {"program iteration", [](ExpandedChain& c) { prog(c).iteration += 1; }},
+    {"program iterations", [](ExpandedChain& c) { prog(c).iterations += 1; }},
+    {"program mode",
+     [](ExpandedChain& c) {
+       flip(prog(c).mode, graph::PassMode::fragment, graph::PassMode::compute);
+     }},
+    {"program output", [](ExpandedChain& c) { prog(c).output += "x"; }},
+    {"program output id", [](ExpandedChain& c) { prog(c).outputId.index += 1; }},
+    {"program format",
+     [](ExpandedChain& c) { flip(prog(c).format, graph::Format::r8, graph::Format::rgba8); }},
+    {"program region", [](ExpandedChain& c) { prog(c).region.index += 1; }},
+    {"program composite", [](ExpandedChain& c) { prog(c).composite = !prog(c).composite; }},
+    {"uniform name", [](ExpandedChain& c) { uniform(c).name += "x"; }},
+    {"uniform type",
+     [](ExpandedChain& c) { flip(uniform(c).type, ParamType::vec4, ParamType::float_); }},
+    {"uniform array length", [](ExpandedChain& c) { uniform(c).array.push_back(1); }},
+    {"sampler name", [](ExpandedChain& c) { sampler(c).sampler += "x"; }},
+    {"sampler resource", [](ExpandedChain& c) { sampler(c).resource += "x"; }},
+    {"sampler id", [](ExpandedChain& c) { sampler(c).id.index += 1; }},
+    {"sampler texture", [](ExpandedChain& c) { sampler(c).texture += 1; }},
+    {"sampler history", [](ExpandedChain& c) { sampler(c).history = !sampler(c).history; }},
+    {"sampler 3D", [](ExpandedChain& c) { sampler(c).is3d = !sampler(c).is3d; }},
+    {"sampler filter",
+     [](ExpandedChain& c) { flip(sampler(c).filter, Filter::mipmap, Filter::linear); }},
+    {"sampler wrap", [](ExpandedChain& c) { flip(sampler(c).wrap, Wrap::mirror, Wrap::clamp); }},
+    {"texture path", [](ExpandedChain& c) { c.textures[0].path += "x"; }},
+    {"texture 3D", [](ExpandedChain& c) { c.textures[0].lut3d = !c.textures[0].lut3d; }},
+    {"texture filter",
+     [](ExpandedChain& c) { flip(c.textures[0].filter, Filter::mipmap, Filter::linear); }},
+    {"texture wrap", [](ExpandedChain& c) { flip(c.textures[0].wrap, Wrap::mirror, Wrap::clamp); }},
+    {"texture sRGB", [](ExpandedChain& c) { c.textures[0].srgb = !c.textures[0].srgb; }},
+    {"files", [](ExpandedChain& c) { c.files.push_back("x"); }},
+    {"input image", [](ExpandedChain& c) { c.inputImage += "x"; }},
+    {"scene path", [](ExpandedChain& c) { c.scenePath += "x"; }},
+    {"region instance", [](ExpandedChain& c) { c.regions[0].instance += "x"; }},
+    {"region mask", [](ExpandedChain& c) { c.regions[0].mask += "x"; }},
+    {"region is an area", [](ExpandedChain& c) { c.regions[0].area.reset(); }},
+    {"region stencil", [](ExpandedChain& c) { c.regions[0].stencil += 1; }},
+    {"stencil masks", [](ExpandedChain& c) { c.stencilMasks.push_back("x"); }},
+    {"chain mask name", [](ExpandedChain& c) { c.chainMasks[0].name += "x"; }},
+    {"pass programs", [](ExpandedChain& c) { c.passPrograms.push_back({}); }},
+};
+
+const std::vector<Edit> kValues = {
+    {"uniform value", [](ExpandedChain& c) { uniform(c).v[0] += 1; }},
+    {"region footprint", [](ExpandedChain& c) { c.regions[0].footprint += 3; }},
+    {"area centre", [](ExpandedChain& c) { c.regions[0].area->center[0] += 1; }},
+    {"area size", [](ExpandedChain& c) { c.regions[0].area->size[1] += 1; }},
+    {"chain mask triangles", [](ExpandedChain& c) { c.chainMasks[0].triangles[0] += 1; }},
+    {"warnings",
+     [](ExpandedChain& c) {
+       c.warnings.push_back({{}, "x"});
+     }},
+};
+
+}  // namespace
+
+TEST_CASE("structure: every structural field is seen") {
+  const ExpandedChain a = base();
+  CHECK(sameStructure(a, a));
+  for (const auto& [what, edit] : kStructural) {
+    ExpandedChain b = a;
+    edit(b);
+    CHECK_MESSAGE(!sameStructure(a, b), what);
+  }
+}
+
+TEST_CASE("structure: values are not structure") {
+  const ExpandedChain a = base();
+  for (const auto& [what, edit] : kValues) {
+    ExpandedChain b = a;
+    edit(b);
+    CHECK_MESSAGE(sameStructure(a, b), what);
+  }
+}
+
+TEST_CASE("structure: a uniform array's contents are a value, its length is not") {
+  ExpandedChain a = base();
+  uniform(a).array = {1, 2, 3};
+  ExpandedChain b = a;
+  uniform(b).array = {4, 5, 6};
+  CHECK(sameStructure(a, b));
+  uniform(b).array.push_back(7);
+  CHECK_FALSE(sameStructure(a, b));
+}

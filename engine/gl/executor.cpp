@@ -66,6 +66,7 @@ Status Executor::prepare(const graph::Plan& plan, const effect::ExpandedChain& c
   prepared_ = std::move(prepared);
   passInfo_ = std::move(info);
   planPassOf_ = std::move(planPasses);
+  textures.frame = textures_.frame;  // frames count on across plans (fx_frame)
   textures_ = std::move(textures);
   historyFrames_ = 0;
   keepFramebuffers();

@@ -10,6 +10,8 @@ namespace fx::gl {
 Result<ScenePass> prepareScenePass(PrepareContext& c, const graph::PlanPass& pass, PassInfo& info) {
   const graph::Plan& plan = c.plan;
   ScenePass p;
+  // The plan gives the scene pass no mode (it runs no effect shader); it draws geometry.
+  info.mode = effect::PassMode::fragment;
   info.modeReason = "scene geometry";
   const char* buffers[4] = {graph::kSceneColor, graph::kSceneDepth, graph::kSceneVelocity,
                             graph::kSceneNormal};

@@ -283,10 +283,10 @@ class Expander {
         res.size.height = p.size.height;
         if (p.size.mode == graph::SizeSpec::Mode::relative) {
           for (const SamplerBinding& b : prog.samplers)
-            if (b.sampler == p.size.ofSampler) res.size.relativeTo = b.resource;
+            if (b.sampler == p.size.relativeTo) res.size.relativeTo = b.resource;
           if (res.size.relativeTo.empty())
             errors_.push_back(makeError(p.loc, "pass '" + p.name + "' sizes its output from '" +
-                                                   p.size.ofSampler + "', which is a texture"));
+                                                   p.size.relativeTo + "', which is a texture"));
         }
         addParamUniforms(*inst.effect, *inst.entry, prog);
         out_.graph.resources.push_back(res);

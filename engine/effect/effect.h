@@ -76,15 +76,6 @@ struct PassInput {
   SourceLoc loc;
 };
 
-// Size of a pass output: a scale of the viewport, of an input sampler's texture, or absolute.
-struct OutputSize {
-  graph::SizeSpec::Mode mode = graph::SizeSpec::Mode::viewport;
-  double scaleX = 1.0, scaleY = 1.0;
-  int width = 0, height = 0;
-  std::string ofSampler;  // relative: the pass input whose texture gives the base size
-  SourceLoc ofLoc;        // where 'of' is written, for errors about it
-};
-
 // One mode type from effect file to executor (graph.h).
 using graph::PassMode;
 
@@ -99,8 +90,8 @@ struct PassDesc {
   std::vector<PassInput> inputs;
   std::string output;  // resource name, unique in the effect
   graph::Format format = graph::Format::rgba16f;
-  OutputSize size;
-  std::string repeat;  // empty, or an int parameter (or literal) giving the instance count
+  graph::SizeSpec size;  // relative: relativeTo names one of `inputs`' samplers
+  std::string repeat;    // empty, or an int parameter (or literal) giving the instance count
   PassMode mode = PassMode::auto_;
   std::vector<std::pair<std::string, std::string>> defines;  // injected as #define NAME VALUE
   SourceLoc loc;

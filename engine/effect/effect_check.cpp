@@ -205,17 +205,18 @@ Status checkEffectReferences(const EffectDesc& e) {
     if (p.size.mode == graph::SizeSpec::Mode::relative) {
       const PassInput* of = nullptr;
       for (const PassInput& in : p.inputs)
-        if (in.sampler == p.size.ofSampler) of = &in;
+        if (in.sampler == p.size.relativeTo) of = &in;
       if (!of)
-        errors.push_back(makeError(
-            p.size.ofLoc, "pass '" + p.name + "' sizes its output from '" + p.size.ofSampler +
-                              "', which is not one of its inputs" +
-                              didYouMean(p.size.ofSampler, std::vector<std::string>(
-                                                               samplers.begin(), samplers.end()))));
+        errors.push_back(
+            makeError(p.size.relativeLoc,
+                      "pass '" + p.name + "' sizes its output from '" + p.size.relativeTo +
+                          "', which is not one of its inputs" +
+                          didYouMean(p.size.relativeTo,
+                                     std::vector<std::string>(samplers.begin(), samplers.end()))));
       else if (of->ref.kind == SourceKind::texture)
-        errors.push_back(makeError(p.size.ofLoc, "pass '" + p.name + "' sizes its output from '" +
-                                                     p.size.ofSampler +
-                                                     "', which is a texture, not a resource"));
+        errors.push_back(makeError(
+            p.size.relativeLoc, "pass '" + p.name + "' sizes its output from '" +
+                                    p.size.relativeTo + "', which is a texture, not a resource"));
     }
   }
   if (!errors.empty()) return errors;

@@ -11,6 +11,7 @@
 #include "engine/effect/index_expr.h"
 #include "engine/effect/params.h"
 #include "engine/graph/plan.h"
+#include "engine/graph/size_read.h"
 
 namespace fx::effect {
 namespace {
@@ -25,7 +26,6 @@ const std::vector<std::string_view> kInputKeys = {"from", "fallback", "filter", 
 const std::vector<std::string_view> kTextureKeys = {"file", "param", "srgb"};
 const std::vector<std::string_view> kComputedKeys = {"function", "sigma"};
 const std::vector<std::string_view> kFootprintKeys = {"pixels", "param", "scale"};
-const std::vector<std::string_view> kSizeKeys = {"scale", "of", "width", "height"};
 const std::vector<std::string_view> kFilters = {"nearest", "linear", "mipmap"};
 const std::vector<std::string_view> kWraps = {"clamp", "repeat", "mirror"};
 const std::vector<std::string_view> kModes = {"auto", "compute", "fragment"};
@@ -101,42 +101,6 @@ Result<PassInput> parseInput(const json::Node& node) {
   return in;
 }
 
-Result<OutputSize> parseSize(const json::Node& node) {
-  OutputSize size;
-  json::Collector c;
-  if (!c.check(json::expectObject(node))) return c.release();
-  c.check(json::checkKeys(node, kSizeKeys, "size"));
-  const auto w = node.find("width"), h = node.find("height"), scale = node.find("scale");
-  if (w || h) {
-    if (scale) c.add(scale->keyError("a size is either 'scale' or 'width' and 'height'"));
-    if (!w || !h) c.add(node.error("an absolute size needs both 'width' and 'height'"));
-    if (!c.ok()) return c.release();
-    size.mode = graph::SizeSpec::Mode::absolute;
-    size.width = c.take(json::getInt(*w, 1, graph::kMaxTextureSide)).value_or(1);
-    size.height = c.take(json::getInt(*h, 1, graph::kMaxTextureSide)).value_or(1);
-  } else if (scale) {
-    if (scale->isArray() && scale->size() == 2) {
-      size.scaleX = c.take(json::get<double>(scale->at(0))).value_or(1);
-      size.scaleY = c.take(json::get<double>(scale->at(1))).value_or(1);
-    } else if (auto s = c.take(json::get<double>(*scale))) {
-      size.scaleX = size.scaleY = *s;
-    }
-    if (!(size.scaleX > 0 && size.scaleY > 0 && size.scaleX <= 16 && size.scaleY <= 16))
-      c.add(scale->error("scale must be in (0, 16]"));
-  }
-  if (auto of = node.find("of")) {
-    if (size.mode == graph::SizeSpec::Mode::absolute)
-      c.add(of->keyError("'of' goes with 'scale', not with an absolute size"));
-    if (auto s = c.take(json::get<std::string>(*of))) {
-      size.mode = graph::SizeSpec::Mode::relative;
-      size.ofSampler = *s;
-      size.ofLoc = of->loc();
-    }
-  }
-  if (!c.ok()) return c.release();
-  return size;
-}
-
 Result<PassDesc> parsePass(const json::Node& node, const std::string& dir) {
   PassDesc p;
   p.loc = node.loc();
@@ -157,7 +121,7 @@ Result<PassDesc> parsePass(const json::Node& node, const std::string& dir) {
     if (auto v = c.take(json::getChoice(*f, kPassFormats, "output format")))
       p.format = *graph::parseFormat(kPassFormats[size_t(*v)]);
   if (auto s = node.find("size"))
-    if (auto v = c.take(parseSize(*s))) p.size = *v;
+    if (auto v = c.take(graph::readSize(*s, "size of " + what))) p.size = *v;
   if (auto r = node.find("repeat")) {
     if (r->value().is_number_integer())
       p.repeat = std::to_string(r->value().get<long>());

@@ -19,7 +19,7 @@ static_assert(sizeof(UniformValue) == 80, "UniformValue changed: update structur
 static_assert(sizeof(ExpandedChain::Region) == 104, "Region changed: update structureKey()");
 static_assert(sizeof(ExpandedChain) == 368, "ExpandedChain changed: update structureKey()");
 static_assert(sizeof(graph::PassDesc) == 200, "PassDesc changed: update structureKey()");
-static_assert(sizeof(graph::ResourceDesc) == 152, "ResourceDesc changed: update structureKey()");
+static_assert(sizeof(graph::ResourceDesc) == 192, "ResourceDesc changed: update structureKey()");
 #endif
 
 // Length-prefixed fields, so that no two different structures write the same key.

@@ -39,14 +39,19 @@ struct ResourceId {
   bool operator!=(ResourceId o) const { return index != o.index; }
 };
 
-// Size of a resource. Scales resolve as max(1, floor(base * scale)), the rule GL uses for mip
-// levels, so a pyramid of 0.5-scaled levels matches a mip chain exactly.
+// Size of a resource or of an effect pass's output (size_read.h reads both from JSON). Scales
+// resolve as max(1, floor(base * scale)), the rule GL uses for mip levels, so a pyramid of
+// 0.5-scaled levels matches a mip chain exactly.
 struct SizeSpec {
   enum class Mode : uint8_t { viewport, absolute, relative };
   Mode mode = Mode::viewport;
   double scaleX = 1.0, scaleY = 1.0;  // viewport and relative
   int width = 0, height = 0;          // absolute
-  std::string relativeTo;             // relative: the resource whose resolved size is the base
+  // relative: the name whose size is the base ("of"). In a graph it is a resource. In an effect's
+  // pass it is one of the pass's input samplers, and expansion replaces it with the resource that
+  // sampler reads, so a compiled graph always names a resource here.
+  std::string relativeTo;
+  SourceLoc relativeLoc;  // where "of" is written, for errors about it
 };
 
 struct ResourceDesc {

@@ -167,11 +167,13 @@ const std::vector<Bad> kBadEffects = {
     {"self_read",
      {"@bad/self_read/effect.json:4:74: error: pass 'a' reads its own output 'a'; read 'history:a' "
       "for the previous frame's value"}},
-    // sizes: 'scale' with 'width', 'width' alone, scale 0, sides out of range
+    // sizes (the graph file's size reader): 'scale' with 'width', 'width' alone, scale 0, sides
+    // out of range
     {"size_both",
-     {"@bad/size_both/effect.json:4:48: error: a size is either 'scale' or 'width' and 'height'",
-      "@bad/size_both/effect.json:6:47: error: an absolute size needs both 'width' and 'height'",
-      "@bad/size_both/effect.json:8:57: error: scale must be in (0, 16]",
+     {"@bad/size_both/effect.json:4:47: error: size of pass 'a' mixes 'scale'/'of' with "
+      "'width'/'height'; use one or the other",
+      "@bad/size_both/effect.json:6:47: error: size of pass 'b' is missing required key 'height'",
+      "@bad/size_both/effect.json:8:57: error: 'scale' must be greater than 0, got 0",
       "@bad/size_both/effect.json:10:57: error: 'width' must be between 1 and 16384, got 0",
       "@bad/size_both/effect.json:10:70: error: 'height' must be between 1 and 16384, got 99999"}},
     // a relative size naming a sampler the pass does not have

@@ -1,5 +1,7 @@
 #include "engine/core/error.h"
 
+#include "engine/core/error_ids.h"
+
 namespace fx {
 
 std::string Error::str() const {
@@ -18,6 +20,33 @@ std::string Error::str() const {
 
 Error makeError(SourceLoc loc, std::string message) {
   return Error{std::move(loc), std::move(message)};
+}
+
+Error makeError(ErrorId id, SourceLoc loc, std::string message) {
+  return Error{std::move(loc), std::move(message), id};
+}
+
+namespace {
+
+struct ErrorIdInfo {
+  std::string_view name, summary;
+};
+
+constexpr ErrorIdInfo kErrorIds[] = {
+#define FX_ERROR_ID_INFO(name, summary) {#name, summary},
+    FX_ERROR_IDS(FX_ERROR_ID_INFO)
+#undef FX_ERROR_ID_INFO
+};
+static_assert(sizeof(kErrorIds) / sizeof(kErrorIds[0]) == size_t(kErrorIdCount));
+
+}  // namespace
+
+std::string_view errorIdName(ErrorId id) {
+  return size_t(id) < size_t(kErrorIdCount) ? kErrorIds[size_t(id)].name : std::string_view();
+}
+
+std::string_view errorIdSummary(ErrorId id) {
+  return size_t(id) < size_t(kErrorIdCount) ? kErrorIds[size_t(id)].summary : std::string_view();
 }
 
 std::string formatErrors(const Errors& errors) {

@@ -2,12 +2,19 @@
 // CLI, the tests and the viewer can all print `file:line:col: error: message` and carry on.
 #pragma once
 
+#include <cstdint>
 #include <string>
 #include <utility>
 #include <variant>
 #include <vector>
 
 namespace fx {
+
+// Which kind of error this is: an id from the catalogue in engine/core/error_ids.h, which lists
+// the enumerators (docs/errors.md). It is declared here without them so that a new id rebuilds
+// only the files that name ids. ErrorId{} is ErrorId::generic, the id of an error raised
+// without one.
+enum class ErrorId : uint16_t;
 
 // A position in a user's file. line and col are 1-based; 0 means "unknown".
 struct SourceLoc {
@@ -18,13 +25,15 @@ struct SourceLoc {
 
 struct Error {
   SourceLoc loc;
-  std::string message;
+  std::string message;  // for people; its wording may change, the id does not
+  ErrorId id{};         // for tests and tools
 
   // "file:line:col: error: message", dropping the parts of the location that are unknown.
   [[nodiscard]] std::string str() const;
 };
 
 [[nodiscard]] Error makeError(SourceLoc loc, std::string message);
+[[nodiscard]] Error makeError(ErrorId id, SourceLoc loc, std::string message);
 
 // Several errors at once, for commands that report every problem (validate, graph checks).
 using Errors = std::vector<Error>;

@@ -7,6 +7,7 @@
 #include <optional>
 #include <sstream>
 
+#include "engine/core/error_ids.h"
 #include "engine/core/json_scan.h"
 
 namespace fx::json {
@@ -69,7 +70,7 @@ Error numberOverflow(std::string_view text, const std::string& file, const std::
       open != std::string::npos && close > open ? what.substr(open + 1, close - open - 1) : "";
   size_t offset = number.empty() ? std::string::npos : text.find(number);
   if (offset == std::string::npos) offset = 0;
-  return makeError(LineIndex(text).at(offset, file),
+  return makeError(ErrorId::json_number_range, LineIndex(text).at(offset, file),
                    "number " + number + " is out of range for a double");
 }
 
@@ -107,13 +108,15 @@ SourceLoc Document::locAt(size_t offset) const { return data_->lines->at(offset,
 Result<std::string> readTextFile(const std::string& path) {
   std::error_code ec;
   if (std::filesystem::is_directory(path, ec))
-    return makeError(SourceLoc{path}, "cannot read file: it is a directory");
+    return makeError(ErrorId::file_unreadable, SourceLoc{path},
+                     "cannot read file: it is a directory");
   std::ifstream in(path, std::ios::binary);
   if (!in)
-    return makeError(SourceLoc{path}, std::string("cannot open file: ") + std::strerror(errno));
+    return makeError(ErrorId::file_unreadable, SourceLoc{path},
+                     std::string("cannot open file: ") + std::strerror(errno));
   std::ostringstream buffer;
   buffer << in.rdbuf();
-  if (in.bad()) return makeError(SourceLoc{path}, "cannot read file");
+  if (in.bad()) return makeError(ErrorId::file_unreadable, SourceLoc{path}, "cannot read file");
   return buffer.str();
 }
 

@@ -53,6 +53,13 @@ class Node {
   // Array elements, or an object's members in file order (with key() set); empty otherwise.
   [[nodiscard]] std::vector<Node> children() const;
 
+  // An error at the value, or at the member's key; the id comes from engine/core/error_ids.h.
+  [[nodiscard]] Error error(ErrorId id, std::string message) const {
+    return makeError(id, loc(), std::move(message));
+  }
+  [[nodiscard]] Error keyError(ErrorId id, std::string message) const {
+    return makeError(id, keyLoc(), std::move(message));
+  }
   [[nodiscard]] Error error(std::string message) const {
     return makeError(loc(), std::move(message));
   }

@@ -7,6 +7,7 @@
 #include <string>
 #include <string_view>
 
+#include "engine/core/error_ids.h"
 #include "engine/core/json_doc.h"
 #include "engine/core/json_scan.h"
 
@@ -101,7 +102,7 @@ Error parseErrorAt(std::string_view text, const std::string& file, size_t offset
   } else if (message.find("control character U+000A") != std::string::npos) {
     message += " (is a closing quote missing?)";
   }
-  return makeError(LineIndex(text).at(at, file), message);
+  return makeError(ErrorId::json_syntax, LineIndex(text).at(at, file), message);
 }
 
 }  // namespace fx::json

@@ -5,6 +5,7 @@
 #include <limits>
 #include <tuple>
 
+#include "engine/core/error_ids.h"
 #include "engine/core/names.h"
 
 namespace fx::json {
@@ -57,7 +58,7 @@ Error typeError(const Node& node, std::string_view expected) {
   std::string message = "expected " + std::string(expected);
   if (!node.label().empty()) message += " for " + inQuotes(node.label());
   message += ", got " + typeName(node.value()) + preview(node.value());
-  return node.error(std::move(message));
+  return node.error(ErrorId::json_type, std::move(message));
 }
 
 Status expectObject(const Node& node) {
@@ -118,8 +119,9 @@ Result<int> getInt(const Node& node, int lo, int hi) {
   if (!v) return v.errors();
   if (v.value() < lo || v.value() > hi) {
     const std::string name = node.label().empty() ? "value" : inQuotes(node.label());
-    return node.error(name + " must be between " + std::to_string(lo) + " and " +
-                      std::to_string(hi) + ", got " + std::to_string(v.value()));
+    return node.error(ErrorId::json_out_of_range, name + " must be between " + std::to_string(lo) +
+                                                      " and " + std::to_string(hi) + ", got " +
+                                                      std::to_string(v.value()));
   }
   return int(v.value());
 }
@@ -133,7 +135,7 @@ Result<int> getChoice(const Node& node, const std::vector<std::string_view>& cho
   std::string message = "unknown " + std::string(what) + " " + inQuotes(s.value());
   const std::string hint = didYouMean(s.value(), choices);
   message += hint.empty() ? "; expected one of " + quotedList(choices) : hint;
-  return node.error(std::move(message));
+  return node.error(ErrorId::json_unknown_choice, std::move(message));
 }
 
 Status checkKeys(const Node& object, const std::vector<std::string_view>& allowed,
@@ -146,7 +148,7 @@ Status checkKeys(const Node& object, const std::vector<std::string_view>& allowe
     if (!what.empty()) message += " in " + std::string(what);
     const std::string hint = didYouMean(member.key(), allowed);
     message += hint.empty() ? "; expected one of " + quotedList(allowed) : hint;
-    c.add(member.keyError(std::move(message)));
+    c.add(member.keyError(ErrorId::json_unknown_key, std::move(message)));
   }
   if (!c.ok()) return c.release();
   return Ok{};
@@ -154,7 +156,8 @@ Status checkKeys(const Node& object, const std::vector<std::string_view>& allowe
 
 Result<Node> require(const Node& object, std::string_view key, std::string_view what) {
   if (auto member = object.find(key)) return *member;
-  return object.error(std::string(what) + " is missing required key " + inQuotes(key));
+  return object.error(ErrorId::json_missing_key,
+                      std::string(what) + " is missing required key " + inQuotes(key));
 }
 
 bool Collector::check(const Status& status) {

@@ -4,6 +4,8 @@
 #include <map>
 #include <nlohmann/json.hpp>
 
+#include "engine/core/error_ids.h"
+
 namespace fx::json {
 namespace {
 
@@ -48,7 +50,7 @@ class Scanner {
     (*out_)[pointer] = {start, keyOffset == std::string::npos ? start : keyOffset};
     if (depth > kMaxDepth) {
       errors_.push_back(
-          makeError(lines_.at(start, file_),
+          makeError(ErrorId::json_too_deep, lines_.at(start, file_),
                     "JSON nesting is deeper than " + std::to_string(kMaxDepth) + " levels"));
       stopped_ = true;
       return;
@@ -77,7 +79,7 @@ class Scanner {
       const auto [it, fresh] = seen.emplace(key, keyStart);
       if (!fresh) {
         const SourceLoc first = lines_.at(it->second, file_);
-        errors_.push_back(makeError(lines_.at(keyStart, file_),
+        errors_.push_back(makeError(ErrorId::json_duplicate_key, lines_.at(keyStart, file_),
                                     "duplicate key '" + key + "' (first defined at line " +
                                         std::to_string(first.line) + ", column " +
                                         std::to_string(first.col) + ")"));

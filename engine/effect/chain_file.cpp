@@ -3,6 +3,7 @@
 #include <cmath>
 #include <filesystem>
 
+#include "engine/core/error_ids.h"
 #include "engine/core/json_read.h"
 #include "engine/core/names.h"
 #include "engine/core/polygon.h"
@@ -29,13 +30,15 @@ std::string resolve(const std::string& dir, const std::string& rel) {
 Result<std::array<float, 3>> getVec3(const json::Node& node) {
   if (!node.isArray()) return json::typeError(node, "an array of 3 numbers");
   if (node.size() != 3)
-    return node.error("'" + node.label() + "' must be 3 numbers [x, y, z], got " +
-                      std::to_string(node.size()));
+    return node.error(
+        ErrorId::chain_bad_vector,
+        "'" + node.label() + "' must be 3 numbers [x, y, z], got " + std::to_string(node.size()));
   std::array<float, 3> v{};
   for (size_t i = 0; i < 3; ++i) {
     Result<double> d = json::get<double>(node.at(i));
     if (!d) return d.errors();
-    if (!std::isfinite(float(d.value()))) return node.at(i).error("coordinates must be finite");
+    if (!std::isfinite(float(d.value())))
+      return node.at(i).error(ErrorId::chain_bad_vector, "coordinates must be finite");
     v[i] = float(d.value());
   }
   return v;
@@ -56,7 +59,7 @@ Result<ChainArea> parseArea(const json::Node& node) {
       if (auto v = c.take(getVec3(*size))) a.size = *v;
     for (float e : a.size)
       if (!(e > 0) || !std::isfinite(e)) {
-        c.add(size->error("area 'size' must be positive and finite"));
+        c.add(size->error(ErrorId::chain_area_size, "area 'size' must be positive and finite"));
         break;
       }
   }
@@ -72,10 +75,11 @@ Result<ChainMask> parseMask(const json::Node& node) {
   json::Collector c;
   if (!c.check(json::expectObject(node))) return c.release();
   c.check(json::checkKeys(node, kMaskKeys, "mask '" + m.name + "'"));
-  if (m.name.empty()) c.add(node.keyError("a mask needs a name"));
+  if (m.name.empty()) c.add(node.keyError(ErrorId::mask_unnamed, "a mask needs a name"));
   auto polygons = c.take(json::require(node, "polygons", "mask '" + m.name + "'"));
   if (polygons && c.check(json::expectArray(*polygons))) {
-    if (polygons->size() == 0) c.add(polygons->error("mask '" + m.name + "' has no polygons"));
+    if (polygons->size() == 0)
+      c.add(polygons->error(ErrorId::mask_no_polygons, "mask '" + m.name + "' has no polygons"));
     size_t index = 0;
     for (const json::Node& poly : polygons->children()) {
       const std::string which = "mask '" + m.name + "': polygon " + std::to_string(index++);
@@ -85,9 +89,10 @@ Result<ChainMask> parseMask(const json::Node& node) {
         if (auto v = c.take(getVec3(p))) points.push_back(*v);
       if (points.size() != poly.size()) continue;
       if (!triangulatePolygon(points, &m.triangles))
-        c.add(poly.error(which +
-                         " is not a simple polygon with area: it needs 3 or more points in "
-                         "order around its edge, not all on a line and not crossing itself"));
+        c.add(poly.error(ErrorId::mask_bad_polygon,
+                         which +
+                             " is not a simple polygon with area: it needs 3 or more points in "
+                             "order around its edge, not all on a line and not crossing itself"));
       m.polygons.push_back(std::move(points));
     }
   }
@@ -105,9 +110,10 @@ Result<ChainEntry> parseEntry(const json::Node& node) {
   // A folder name, not a path: "../x" would load from outside the search path and put '/' into
   // pass names.
   if (e.effect == "." || e.effect == ".." || e.effect.find_first_of("/\\") != std::string::npos)
-    c.add(node.find("effect")->error("effect '" + e.effect +
-                                     "' is a path; name the effect's folder and add its parent "
-                                     "to 'effect_path'"));
+    c.add(node.find("effect")->error(ErrorId::chain_effect_path,
+                                     "effect '" + e.effect +
+                                         "' is a path; name the effect's folder and add its parent "
+                                         "to 'effect_path'"));
   e.name = c.take(json::getOr<std::string>(node, "name", "")).value_or("");
   e.enabled = c.take(json::getOr<bool>(node, "enabled", true)).value_or(true);
   e.mask = c.take(json::getOr<std::string>(node, "mask", "")).value_or("");
@@ -115,13 +121,16 @@ Result<ChainEntry> parseEntry(const json::Node& node) {
   if (auto area = node.find("area")) {
     e.maskLoc = area->loc();
     e.area = c.take(parseArea(*area));
-    if (node.find("mask")) c.add(area->error("an entry has either 'mask' or 'area', not both"));
+    if (node.find("mask"))
+      c.add(area->error(ErrorId::chain_mask_and_area,
+                        "an entry has either 'mask' or 'area', not both"));
   }
   if (auto params = node.find("params"); params && c.check(json::expectObject(*params)))
     e.paramNodes = params->children();
   if (e.name.find_first_of("/[]#") != std::string::npos)
-    c.add(node.find("name")->error("instance name '" + e.name +
-                                   "' may not contain '/', '[', ']' or '#'"));
+    c.add(node.find("name")->error(
+        ErrorId::chain_instance_name,
+        "instance name '" + e.name + "' may not contain '/', '[', ']' or '#'"));
   if (!c.ok()) return c.release();
   return e;
 }
@@ -188,8 +197,9 @@ Status resolveChain(Chain& chain, EffectLibrary& library, std::vector<Warning>* 
     for (const json::Node& node : entry.paramNodes) {
       const ParamDesc* p = desc.findParam(node.key());
       if (!p) {
-        c.add(node.keyError("effect '" + desc.name + "' has no parameter '" + node.key() + "'" +
-                            didYouMean(node.key(), names)));
+        c.add(node.keyError(ErrorId::param_unknown, "effect '" + desc.name +
+                                                        "' has no parameter '" + node.key() + "'" +
+                                                        didYouMean(node.key(), names)));
         continue;
       }
       auto value = c.take(parseParamValue(node, *p, chain.dir));

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "engine/core/error_ids.h"
 #include "engine/core/names.h"
 #include "engine/effect/glsl_source.h"
 #include "engine/effect/pass_uniforms.h"
@@ -71,8 +72,9 @@ Result<int> useMask(ExpandedChain& out, const ChainEntry& entry) {
   auto it = std::find(out.stencilMasks.begin(), out.stencilMasks.end(), entry.mask);
   if (it != out.stencilMasks.end()) return int(it - out.stencilMasks.begin()) + 1;
   if (out.stencilMasks.size() == size_t(kMaxStencilMasks))
-    return makeError(entry.maskLoc, "more than " + std::to_string(kMaxStencilMasks) +
-                                        " masks in one chain (the stencil has 8 bits)");
+    return makeError(ErrorId::mask_too_many, entry.maskLoc,
+                     "more than " + std::to_string(kMaxStencilMasks) +
+                         " masks in one chain (the stencil has 8 bits)");
   out.stencilMasks.push_back(entry.mask);
   auto maskPass = std::find_if(g.passes.begin(), g.passes.end(), [](const graph::PassDesc& p) {
     return p.kind == graph::PassKind::mask;
@@ -101,13 +103,14 @@ Result<int> useMask(ExpandedChain& out, const ChainEntry& entry) {
 
 Status checkMaskName(const ChainEntry& entry, const std::vector<std::string>& masks) {
   if (masks.empty())
-    return makeError(entry.maskLoc, "unknown mask '" + entry.mask +
-                                        "': neither the chain nor the scene declares masks");
+    return makeError(
+        ErrorId::mask_unknown, entry.maskLoc,
+        "unknown mask '" + entry.mask + "': neither the chain nor the scene declares masks");
   if (std::find(masks.begin(), masks.end(), entry.mask) != masks.end()) return Ok{};
   std::vector<std::string_view> names(masks.begin(), masks.end());
-  return makeError(entry.maskLoc, "unknown mask '" + entry.mask + "'" +
-                                      didYouMean(entry.mask, names) +
-                                      " (the masks: " + quotedList(names) + ")");
+  return makeError(ErrorId::mask_unknown, entry.maskLoc,
+                   "unknown mask '" + entry.mask + "'" + didYouMean(entry.mask, names) +
+                       " (the masks: " + quotedList(names) + ")");
 }
 
 Result<std::string> addRegionComposite(ExpandedChain& out, const ChainEntry& entry,

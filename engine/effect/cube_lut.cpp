@@ -6,6 +6,8 @@
 #include <limits>
 #include <string_view>
 
+#include "engine/core/error_ids.h"
+
 namespace fx::effect {
 
 namespace {
@@ -96,11 +98,8 @@ class Parser {
   Result<CubeLut> run();
 
  private:
-  Error error(int col, std::string message) const {
-    return makeError(SourceLoc{file_, line_, col}, std::move(message));
-  }
-  Error errorAt(const SourceLoc& loc, std::string message) const {
-    return makeError(loc, std::move(message));
+  Error error(ErrorId id, int col, std::string message) const {
+    return makeError(id, SourceLoc{file_, line_, col}, std::move(message));
   }
   // Parses tokens [1, 1+n) as n numbers into out; the keyword is tokens[0].
   Status numbers(const std::vector<Token>& t, int n, float* out, std::string_view what);
@@ -122,12 +121,13 @@ class Parser {
 Status Parser::numbers(const std::vector<Token>& t, int n, float* out, std::string_view what) {
   const std::string kw(t[0].text);
   if (int(t.size()) - 1 != n)
-    return error(int(t.size()) - 1 > n ? t[size_t(n) + 1].col : t[0].col,
+    return error(ErrorId::lut_bad_value, int(t.size()) - 1 > n ? t[size_t(n) + 1].col : t[0].col,
                  kw + " needs " + std::to_string(n) + " " + std::string(what) + ", found " +
                      std::to_string(t.size() - 1));
   for (int i = 0; i < n; ++i) {
     std::string why;
-    if (!toNumber(t[size_t(i) + 1].text, out[i], why)) return error(t[size_t(i) + 1].col, why);
+    if (!toNumber(t[size_t(i) + 1].text, out[i], why))
+      return error(ErrorId::lut_bad_value, t[size_t(i) + 1].col, why);
   }
   return Ok{};
 }
@@ -136,18 +136,22 @@ Status Parser::keyword(const std::vector<Token>& t) {
   const std::string_view kw = t[0].text;
   const SourceLoc here{file_, line_, t[0].col};
   if (inData_)
-    return error(t[0].col, "keyword " + quoted(kw) + " after the table data: keywords come first");
+    return error(ErrorId::lut_keyword_order, t[0].col,
+                 "keyword " + quoted(kw) + " after the table data: keywords come first");
   auto duplicate = [&](const SourceLoc& first) -> Status {
     if (first.line == 0) return Ok{};
-    return error(t[0].col, "duplicate " + std::string(kw) + " (first on line " +
-                               std::to_string(first.line) + ")");
+    return error(
+        ErrorId::lut_duplicate_keyword, t[0].col,
+        "duplicate " + std::string(kw) + " (first on line " + std::to_string(first.line) + ")");
   };
   if (kw == "TITLE") {
     if (Status s = duplicate(titleLoc_); !s) return s;
     titleLoc_ = here;
-    if (t.size() < 2) return error(t[0].col, "TITLE needs a quoted string");
+    if (t.size() < 2) return error(ErrorId::lut_bad_value, t[0].col, "TITLE needs a quoted string");
     if (t[1].text.front() == '"') {
-      if (t.size() > 2) return error(t[2].col, "unexpected " + quoted(t[2].text) + " after TITLE");
+      if (t.size() > 2)
+        return error(ErrorId::lut_bad_value, t[2].col,
+                     "unexpected " + quoted(t[2].text) + " after TITLE");
       lut_.title = std::string(t[1].text.substr(1, t[1].text.size() - 2));
     } else {  // unquoted: the rest of the line, as some tools write it
       lut_.title = std::string(
@@ -159,21 +163,24 @@ Status Parser::keyword(const std::vector<Token>& t) {
     if (Status s = duplicate(sizeLoc_); !s) return s;
     sizeLoc_ = here;
     const std::string want = "an integer from 2 to 256";
-    if (t.size() < 2) return error(t[0].col, "LUT_3D_SIZE needs a value: " + want);
+    if (t.size() < 2)
+      return error(ErrorId::lut_bad_value, t[0].col, "LUT_3D_SIZE needs a value: " + want);
     if (t.size() > 2)
-      return error(t[2].col, "unexpected " + quoted(t[2].text) + " after LUT_3D_SIZE");
+      return error(ErrorId::lut_bad_value, t[2].col,
+                   "unexpected " + quoted(t[2].text) + " after LUT_3D_SIZE");
     int n = 0;
     const auto [end, ec] =
         std::from_chars(t[1].text.data(), t[1].text.data() + t[1].text.size(), n);
     if (ec != std::errc() || end != t[1].text.data() + t[1].text.size() || n < kMinSize ||
         n > kMaxSize)
-      return error(t[1].col, "LUT_3D_SIZE must be " + want + ", found " + quoted(t[1].text));
+      return error(ErrorId::lut_bad_value, t[1].col,
+                   "LUT_3D_SIZE must be " + want + ", found " + quoted(t[1].text));
     lut_.size = n;
     expected_ = size_t(n) * size_t(n) * size_t(n);
     return Ok{};
   }
   if (kw == "LUT_1D_SIZE" || kw == "LUT_1D_INPUT_RANGE")
-    return error(t[0].col,
+    return error(ErrorId::lut_unsupported, t[0].col,
                  "1D LUTs (" + std::string(kw) + ") are not supported: only 3D LUTs (LUT_3D_SIZE)");
   if (kw == "DOMAIN_MIN" || kw == "DOMAIN_MAX") {
     const bool isMin = kw == "DOMAIN_MIN";
@@ -197,7 +204,7 @@ Status Parser::keyword(const std::vector<Token>& t) {
     }
     return Ok{};
   }
-  return error(t[0].col, "unknown keyword " + quoted(kw));
+  return error(ErrorId::lut_unknown_keyword, t[0].col, "unknown keyword " + quoted(kw));
 }
 
 // The keywords are over (first table line or end of file): check what they set.
@@ -205,26 +212,28 @@ Status Parser::finishHeader() {
   for (int c = 0; c < 3; ++c) {
     if (lut_.domainMin[c] < lut_.domainMax[c]) continue;
     const SourceLoc& at = minLoc_.line > maxLoc_.line ? minLoc_ : maxLoc_;
-    return errorAt(at, std::string("DOMAIN_MIN must be less than DOMAIN_MAX in every channel (") +
-                           kChannel[c] + ": " + minText_[c] + " >= " + maxText_[c] + ")");
+    return makeError(ErrorId::lut_domain, at,
+                     std::string("DOMAIN_MIN must be less than DOMAIN_MAX in every channel (") +
+                         kChannel[c] + ": " + minText_[c] + " >= " + maxText_[c] + ")");
   }
   return Ok{};
 }
 
 Status Parser::dataLine(const std::vector<Token>& t) {
-  if (lut_.size == 0) return error(t[0].col, "table data before LUT_3D_SIZE");
+  if (lut_.size == 0)
+    return error(ErrorId::lut_keyword_order, t[0].col, "table data before LUT_3D_SIZE");
   if (!inData_) {
     inData_ = true;
     if (Status s = finishHeader(); !s) return s;
     lut_.rgb.reserve(expected_ * 3);
   }
   if (t.size() != 3)
-    return error(t.size() > 3 ? t[3].col : t[0].col,
+    return error(ErrorId::lut_table_size, t.size() > 3 ? t[3].col : t[0].col,
                  "expected 3 numbers on a table line, found " + std::to_string(t.size()));
   float v[3];
   for (size_t i = 0; i < 3; ++i) {
     std::string why;
-    if (!toNumber(t[i].text, v[i], why)) return error(t[i].col, why);
+    if (!toNumber(t[i].text, v[i], why)) return error(ErrorId::lut_bad_value, t[i].col, why);
   }
   if (++found_ > expected_) {
     if (surplusLoc_.line == 0) surplusLoc_ = SourceLoc{file_, line_, t[0].col};
@@ -244,7 +253,7 @@ Result<CubeLut> Parser::run() {
     ++line_;
     bool unterminated = false;
     const std::vector<Token> t = tokenize(line, unterminated);
-    if (unterminated) return error(t.back().col, "unterminated string");
+    if (unterminated) return error(ErrorId::lut_syntax, t.back().col, "unterminated string");
     if (t.empty()) continue;
     Status s = Ok{};
     if (looksLikeNumber(t[0].text))
@@ -252,17 +261,19 @@ Result<CubeLut> Parser::run() {
     else if (isKeyword(t[0].text))
       s = keyword(t);
     else
-      s = error(t[0].col, "expected a keyword or 3 numbers, found " + quoted(t[0].text));
+      s = error(ErrorId::lut_syntax, t[0].col,
+                "expected a keyword or 3 numbers, found " + quoted(t[0].text));
     if (!s) return s.errors();
   }
-  if (lut_.size == 0) return errorAt(SourceLoc{file_, 0, 0}, "missing LUT_3D_SIZE");
+  if (lut_.size == 0)
+    return makeError(ErrorId::lut_missing_size, SourceLoc{file_, 0, 0}, "missing LUT_3D_SIZE");
   if (!inData_) {
     if (Status s = finishHeader(); !s) return s.errors();
   }
   if (found_ != expected_) {
     const std::string msg = "expected " + std::to_string(expected_) + " entries for LUT_3D_SIZE " +
                             std::to_string(lut_.size) + ", found " + std::to_string(found_);
-    return errorAt(found_ > expected_ ? surplusLoc_ : sizeLoc_, msg);
+    return makeError(ErrorId::lut_table_size, found_ > expected_ ? surplusLoc_ : sizeLoc_, msg);
   }
   return std::move(lut_);
 }

@@ -1,10 +1,12 @@
 // Cross-reference checks of one effect, after its JSON parsed. Each error points at the
 // reference that is wrong, so an author sees the line to fix.
+#include <algorithm>
 #include <cctype>
 #include <map>
 #include <set>
 #include <string>
 
+#include "engine/core/error_ids.h"
 #include "engine/core/names.h"
 #include "engine/effect/effect_file.h"
 
@@ -63,163 +65,190 @@ bool isPlainName(const std::string& name) {
                               "UVWXYZ0123456789_-") == std::string::npos;
 }
 
-}  // namespace
-
-Status checkEffectReferences(const EffectDesc& e) {
+// The state of one effect's checks: what the passes write and what the wrapper declares.
+struct Check {
+  const EffectDesc& e;
   Errors errors;
   std::map<std::string, OutputInfo> outputs;
   std::vector<std::string> outputNames;
-  for (size_t k = 0; k < e.passes.size(); ++k) {
-    const PassDesc& p = e.passes[k];
-    if (!outputs.emplace(p.output, OutputInfo{k, !p.repeat.empty()}).second)
-      errors.push_back(makeError(p.loc, "two passes write '" + p.output + "'"));
-    outputNames.push_back(p.output);
-  }
-  // Every name the wrapper declares (glsl_wrap.cpp) must be a GLSL name, and unique; derived
-  // names ("src_size") are checked for clashes only.
   std::map<std::string, std::string> declared;  // GLSL name -> what declares it
-  auto declare = [&](const std::string& name, const SourceLoc& loc, const std::string& what,
-                     bool derived) {
+
+  void add(ErrorId id, const SourceLoc& loc, std::string message) {
+    errors.push_back(makeError(id, loc, std::move(message)));
+  }
+  [[nodiscard]] bool paramOfType(const std::string& name, ParamType want) const {
+    const ParamDesc* p = e.findParam(name);
+    return p && p->type == want;
+  }
+
+  // A name the wrapper (glsl_wrap.cpp) declares: it must be a GLSL name, and unique. Derived
+  // names ("src_size") are checked for clashes only.
+  void declare(const std::string& name, const SourceLoc& loc, const std::string& what,
+               bool derived) {
     if (const std::string why = derived ? "" : glslNameProblem(name); !why.empty()) {
-      errors.push_back(makeError(loc, what + " " + why));
+      add(ErrorId::effect_glsl_name, loc, what + " " + why);
       return;
     }
     auto [it, fresh] = declared.emplace(name, what);
     if (!fresh && it->second != what)
-      errors.push_back(makeError(loc, what + " has the same GLSL name as " + it->second));
-  };
-  for (const ParamDesc& p : e.params)  // file parameters are no uniform
-    if (p.type != ParamType::file) declare(p.name, p.loc, "parameter '" + p.name + "'", false);
-  for (const ComputedUniform& cu : e.computed) {
+      add(ErrorId::effect_glsl_clash, loc, what + " has the same GLSL name as " + it->second);
+  }
+};
+
+void collectOutputs(Check& c) {
+  for (size_t k = 0; k < c.e.passes.size(); ++k) {
+    const PassDesc& p = c.e.passes[k];
+    if (!c.outputs.emplace(p.output, OutputInfo{k, !p.repeat.empty()}).second)
+      c.add(ErrorId::effect_duplicate_output, p.loc, "two passes write '" + p.output + "'");
+    c.outputNames.push_back(p.output);
+  }
+}
+
+// Parameters, computed uniforms, pass and output names, samplers and what derives from them.
+void checkNames(Check& c) {
+  for (const ParamDesc& p : c.e.params)  // file parameters are no uniform
+    if (p.type != ParamType::file) c.declare(p.name, p.loc, "parameter '" + p.name + "'", false);
+  for (const ComputedUniform& cu : c.e.computed) {
     if (const std::string why = glslNameProblem(cu.name); !why.empty()) {
-      errors.push_back(makeError(cu.loc, "computed uniform '" + cu.name + "' " + why));
+      c.add(ErrorId::effect_glsl_name, cu.loc, "computed uniform '" + cu.name + "' " + why);
       continue;
     }
     for (const char* suffix : {"_weights", "_radius"})
-      declare(cu.name + suffix, cu.loc,
-              "'" + cu.name + suffix + "' of computed uniform '" + cu.name + "'", true);
+      c.declare(cu.name + suffix, cu.loc,
+                "'" + cu.name + suffix + "' of computed uniform '" + cu.name + "'", true);
   }
-  for (const PassDesc& p : e.passes) {
+  for (const PassDesc& p : c.e.passes) {
     if (!isPlainName(p.name))
-      errors.push_back(makeError(
-          p.loc, "pass name '" + p.name + "' may contain only letters, digits, '_' and '-'"));
+      c.add(ErrorId::effect_plain_name, p.loc,
+            "pass name '" + p.name + "' may contain only letters, digits, '_' and '-'");
     else if (!isPlainName(p.output))
-      errors.push_back(makeError(
-          p.loc, "output name '" + p.output + "' may contain only letters, digits, '_' and '-'"));
+      c.add(ErrorId::effect_plain_name, p.loc,
+            "output name '" + p.output + "' may contain only letters, digits, '_' and '-'");
     for (const PassInput& in : p.inputs) {
       const std::string what = "sampler '" + in.sampler + "'";
       if (const std::string why = glslNameProblem(in.sampler); !why.empty()) {
-        errors.push_back(makeError(in.loc, what + " " + why));
+        c.add(ErrorId::effect_glsl_name, in.loc, what + " " + why);
         continue;
       }
-      declare(in.sampler, in.loc, what, true);
-      declare(in.sampler + "_size", in.loc, "'" + in.sampler + "_size' of " + what, true);
+      c.declare(in.sampler, in.loc, what, true);
+      c.declare(in.sampler + "_size", in.loc, "'" + in.sampler + "_size' of " + what, true);
       if (in.ref.kind == SourceKind::texture)  // a 3D LUT also gets its domain
         for (const char* suffix : {"_domain_min", "_domain_max"})
-          declare(in.sampler + suffix, in.loc, "'" + in.sampler + suffix + "' of " + what, true);
+          c.declare(in.sampler + suffix, in.loc, "'" + in.sampler + suffix + "' of " + what, true);
     }
   }
+}
 
+// Textures, computed uniforms and the footprint name parameters of the right type.
+void checkParamRefs(Check& c) {
+  for (const TextureDesc& t : c.e.textures)
+    if (!t.param.empty() && !c.paramOfType(t.param, ParamType::file))
+      c.add(ErrorId::effect_texture_param, t.loc,
+            "texture '" + t.name + "' names '" + t.param + "', which is not a file parameter");
+  for (const ComputedUniform& cu : c.e.computed)
+    if (!c.paramOfType(cu.sigmaParam, ParamType::float_))
+      c.add(ErrorId::effect_computed_param, cu.loc,
+            "computed uniform '" + cu.name + "': '" + cu.sigmaParam + "' is not a float parameter");
+  const std::string& fp = c.e.footprintParam;
+  if (!fp.empty() && !c.paramOfType(fp, ParamType::float_) && !c.paramOfType(fp, ParamType::int_))
+    c.add(ErrorId::effect_footprint_param, c.e.footprintLoc,
+          "footprint parameter '" + fp + "' is not a float or int parameter");
+}
+
+void checkRepeat(Check& c, const PassDesc& p) {
+  if (!p.repeat.empty() && !isIntLiteral(p.repeat) && !c.paramOfType(p.repeat, ParamType::int_))
+    c.add(ErrorId::effect_repeat_param, p.loc,
+          "pass '" + p.name + "' repeats '" + p.repeat +
+              "', which is neither a count nor an int parameter");
+  if (isIntLiteral(p.repeat) && (p.repeat.size() > 6 || std::stol(p.repeat) > kMaxRepeat))
+    c.add(ErrorId::effect_repeat_too_many, p.loc,
+          "pass '" + p.name + "' repeats " + p.repeat + " times; at most " +
+              std::to_string(kMaxRepeat) + " are allowed");
+}
+
+// One reference of the input of pass `k` (its source or its fallback).
+void checkRef(Check& c, const PassDesc& p, size_t k, const InputRef& ref) {
+  if (ref.kind == SourceKind::texture) {
+    std::vector<std::string> textureNames;
+    for (const TextureDesc& t : c.e.textures) textureNames.push_back(t.name);
+    if (std::find(textureNames.begin(), textureNames.end(), ref.name) == textureNames.end())
+      c.add(ErrorId::effect_unknown_texture, ref.loc,
+            "unknown texture '" + ref.name + "'" + didYouMean(ref.name, textureNames));
+    return;
+  }
+  if (ref.kind != SourceKind::intermediate && ref.kind != SourceKind::history) return;
+  auto it = c.outputs.find(ref.name);
+  if (it == c.outputs.end()) {
+    c.add(ErrorId::effect_unknown_input, ref.loc,
+          "unknown input '" + ref.name + "'" + didYouMean(ref.name, c.outputNames) +
+              " (inputs are 'input', scene buffers, outputs of earlier passes, 'history:NAME' or "
+              "'texture:NAME')");
+    return;
+  }
+  const OutputInfo& out = it->second;
+  if (ref.kind == SourceKind::intermediate && out.pass > k)
+    c.add(ErrorId::effect_later_pass, ref.loc,
+          "'" + ref.name + "' is written by a later pass; read 'history:" + ref.name +
+              "' for the previous frame's value");
+  if (ref.kind == SourceKind::intermediate && out.pass == k && ref.indexExpr.empty())
+    c.add(ErrorId::effect_self_read, ref.loc,
+          "pass '" + p.name + "' reads its own output '" + ref.name +
+              "'; read 'history:" + ref.name + "' for the previous frame's value");
+  // History too: a repeated output has one resource per instance and none without [].
+  if (out.repeated && ref.indexExpr.empty())
+    c.add(ErrorId::effect_repeated_no_index, ref.loc,
+          "'" + ref.name + "' is repeated; pick an instance: '" +
+              (ref.kind == SourceKind::history ? "history:" : "") + ref.name + "[N-1]'");
+  if (!out.repeated && !ref.indexExpr.empty())
+    c.add(ErrorId::effect_not_repeated_index, ref.loc,
+          "'" + ref.name + "' is not repeated; drop the index");
+}
+
+// A relative size names one of the pass's input samplers, and not a texture's.
+void checkRelativeSize(Check& c, const PassDesc& p) {
+  if (p.size.mode != graph::SizeSpec::Mode::relative) return;
+  const std::string& of = p.size.relativeTo;
+  std::set<std::string> samplers;
+  const PassInput* input = nullptr;
+  for (const PassInput& in : p.inputs) {
+    samplers.insert(in.sampler);
+    if (in.sampler == of) input = &in;
+  }
+  if (!input)
+    c.add(ErrorId::effect_size_of_unknown, p.size.relativeLoc,
+          "pass '" + p.name + "' sizes its output from '" + of +
+              "', which is not one of its inputs" +
+              didYouMean(of, std::vector<std::string>(samplers.begin(), samplers.end())));
+  else if (input->ref.kind == SourceKind::texture)
+    c.add(ErrorId::effect_size_of_texture, p.size.relativeLoc,
+          "pass '" + p.name + "' sizes its output from '" + of +
+              "', which is a texture, not a resource");
+}
+
+void checkPasses(Check& c) {
   std::set<std::string> passNames;
-  std::vector<std::string> textureNames;
-  for (const TextureDesc& t : e.textures) {
-    textureNames.push_back(t.name);
-    if (!t.param.empty()) {
-      const ParamDesc* p = e.findParam(t.param);
-      if (!p || p->type != ParamType::file)
-        errors.push_back(makeError(t.loc, "texture '" + t.name + "' names '" + t.param +
-                                              "', which is not a file parameter"));
-    }
-  }
-  auto numericParam = [&](const std::string& name, ParamType want) {
-    const ParamDesc* p = e.findParam(name);
-    return p && p->type == want;
-  };
-  for (const ComputedUniform& cu : e.computed)
-    if (!numericParam(cu.sigmaParam, ParamType::float_))
-      errors.push_back(makeError(cu.loc, "computed uniform '" + cu.name + "': '" + cu.sigmaParam +
-                                             "' is not a float parameter"));
-  if (!e.footprintParam.empty() && !numericParam(e.footprintParam, ParamType::float_) &&
-      !numericParam(e.footprintParam, ParamType::int_))
-    errors.push_back(makeError(e.footprintLoc, "footprint parameter '" + e.footprintParam +
-                                                   "' is not a float or int parameter"));
-
-  for (size_t k = 0; k < e.passes.size(); ++k) {
-    const PassDesc& p = e.passes[k];
+  for (size_t k = 0; k < c.e.passes.size(); ++k) {
+    const PassDesc& p = c.e.passes[k];
     if (!passNames.insert(p.name).second)
-      errors.push_back(makeError(p.loc, "duplicate pass name '" + p.name + "'"));
-    if (!p.repeat.empty() && !isIntLiteral(p.repeat) && !numericParam(p.repeat, ParamType::int_))
-      errors.push_back(makeError(p.loc, "pass '" + p.name + "' repeats '" + p.repeat +
-                                            "', which is neither a count nor an int parameter"));
-    if (isIntLiteral(p.repeat) && (p.repeat.size() > 6 || std::stol(p.repeat) > kMaxRepeat))
-      errors.push_back(makeError(p.loc, "pass '" + p.name + "' repeats " + p.repeat +
-                                            " times; at most " + std::to_string(kMaxRepeat) +
-                                            " are allowed"));
-    std::set<std::string> samplers;
+      c.add(ErrorId::effect_duplicate_pass, p.loc, "duplicate pass name '" + p.name + "'");
+    checkRepeat(c, p);
     for (const PassInput& in : p.inputs) {
-      samplers.insert(in.sampler);
-      std::vector<const InputRef*> refs = {&in.ref};
-      for (const InputRef& fb : in.ref.fallback) refs.push_back(&fb);
-      for (const InputRef* ref : refs) {
-        if (ref->kind == SourceKind::texture) {
-          bool found = false;
-          for (const TextureDesc& t : e.textures) found |= t.name == ref->name;
-          if (!found)
-            errors.push_back(makeError(ref->loc, "unknown texture '" + ref->name + "'" +
-                                                     didYouMean(ref->name, textureNames)));
-          continue;
-        }
-        if (ref->kind != SourceKind::intermediate && ref->kind != SourceKind::history) continue;
-        auto it = outputs.find(ref->name);
-        if (it == outputs.end()) {
-          errors.push_back(makeError(ref->loc, "unknown input '" + ref->name + "'" +
-                                                   didYouMean(ref->name, outputNames) +
-                                                   " (inputs are 'input', scene buffers, outputs "
-                                                   "of earlier passes, 'history:NAME' or "
-                                                   "'texture:NAME')"));
-          continue;
-        }
-        const OutputInfo& out = it->second;
-        if (ref->kind == SourceKind::intermediate && out.pass > k)
-          errors.push_back(makeError(ref->loc, "'" + ref->name +
-                                                   "' is written by a later pass; "
-                                                   "read 'history:" +
-                                                   ref->name +
-                                                   "' for the previous "
-                                                   "frame's value"));
-        if (ref->kind == SourceKind::intermediate && out.pass == k && ref->indexExpr.empty())
-          errors.push_back(makeError(ref->loc, "pass '" + p.name + "' reads its own output '" +
-                                                   ref->name + "'; read 'history:" + ref->name +
-                                                   "' for the previous frame's value"));
-        // History too: a repeated output has one resource per instance and none without [].
-        if (out.repeated && ref->indexExpr.empty())
-          errors.push_back(
-              makeError(ref->loc, "'" + ref->name + "' is repeated; pick an instance: '" +
-                                      (ref->kind == SourceKind::history ? "history:" : "") +
-                                      ref->name + "[N-1]'"));
-        if (!out.repeated && !ref->indexExpr.empty())
-          errors.push_back(
-              makeError(ref->loc, "'" + ref->name + "' is not repeated; drop the index"));
-      }
+      checkRef(c, p, k, in.ref);
+      for (const InputRef& fb : in.ref.fallback) checkRef(c, p, k, fb);
     }
-    if (p.size.mode == graph::SizeSpec::Mode::relative) {
-      const PassInput* of = nullptr;
-      for (const PassInput& in : p.inputs)
-        if (in.sampler == p.size.relativeTo) of = &in;
-      if (!of)
-        errors.push_back(
-            makeError(p.size.relativeLoc,
-                      "pass '" + p.name + "' sizes its output from '" + p.size.relativeTo +
-                          "', which is not one of its inputs" +
-                          didYouMean(p.size.relativeTo,
-                                     std::vector<std::string>(samplers.begin(), samplers.end()))));
-      else if (of->ref.kind == SourceKind::texture)
-        errors.push_back(makeError(
-            p.size.relativeLoc, "pass '" + p.name + "' sizes its output from '" +
-                                    p.size.relativeTo + "', which is a texture, not a resource"));
-    }
+    checkRelativeSize(c, p);
   }
-  if (!errors.empty()) return errors;
+}
+
+}  // namespace
+
+Status checkEffectReferences(const EffectDesc& e) {
+  Check c{e, {}, {}, {}, {}};
+  collectOutputs(c);
+  checkNames(c);
+  checkParamRefs(c);
+  checkPasses(c);
+  if (!c.errors.empty()) return c.errors;
   return Ok{};
 }
 

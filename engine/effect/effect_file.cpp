@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <set>
 
+#include "engine/core/error_ids.h"
 #include "engine/core/json_read.h"
 #include "engine/core/names.h"
 #include "engine/effect/index_expr.h"
@@ -51,9 +52,10 @@ Result<InputRef> parseRefText(const json::Node& node) {
   }
   if (s.rfind("scene.", 0) == 0)
     return node.error(
+        ErrorId::effect_unknown_scene_buffer,
         "unknown scene buffer '" + s + "'" +
-        didYouMean(s, std::vector<std::string_view>{"scene.color", "scene.depth", "scene.velocity",
-                                                    "scene.normal"}));
+            didYouMean(s, std::vector<std::string_view>{"scene.color", "scene.depth",
+                                                        "scene.velocity", "scene.normal"}));
   ref.kind = SourceKind::intermediate;
   if (s.rfind("history:", 0) == 0) {
     ref.kind = SourceKind::history;
@@ -64,14 +66,16 @@ Result<InputRef> parseRefText(const json::Node& node) {
   }
   if (const size_t open = s.find('['); open != std::string::npos) {
     if (s.back() != ']' || ref.kind == SourceKind::texture)
-      return node.error("malformed reference '" + text.value() + "'; expected NAME or NAME[EXPR]");
+      return node.error(ErrorId::effect_malformed_ref,
+                        "malformed reference '" + text.value() + "'; expected NAME or NAME[EXPR]");
     ref.indexExpr = s.substr(open + 1, s.size() - open - 2);
     s = s.substr(0, open);
     std::string why;
     if (!evalIndexExpr(ref.indexExpr, 0, 1, &why))
-      return node.error("bad index in '" + text.value() + "': " + why);
+      return node.error(ErrorId::effect_bad_index, "bad index in '" + text.value() + "': " + why);
   }
-  if (s.empty()) return node.error("empty reference '" + text.value() + "'");
+  if (s.empty())
+    return node.error(ErrorId::effect_malformed_ref, "empty reference '" + text.value() + "'");
   ref.name = s;
   return ref;
 }
@@ -114,7 +118,8 @@ Result<PassDesc> parsePass(const json::Node& node, const std::string& dir) {
       p.shader = resolve(dir, *shader);
       p.shaderLoc = shaderNode->loc();
       if (!fs::is_regular_file(p.shader))
-        c.add(shaderNode->error("shader file '" + p.shader + "' not found"));
+        c.add(
+            shaderNode->error(ErrorId::file_not_found, "shader file '" + p.shader + "' not found"));
     }
   p.output = c.take(json::getOr<std::string>(node, "output", p.name)).value_or(p.name);
   if (auto f = node.find("format"))
@@ -154,6 +159,74 @@ Result<PassDesc> parsePass(const json::Node& node, const std::string& dir) {
   return p;
 }
 
+TextureDesc readTexture(json::Collector& c, const json::Node& t, const std::string& dir) {
+  TextureDesc td;
+  td.name = t.key();
+  td.loc = t.keyLoc();
+  c.check(json::checkKeys(t, kTextureKeys, "texture '" + td.name + "'"));
+  const auto f = t.find("file"), p = t.find("param");
+  if (f && p) {
+    c.add(p->keyError(ErrorId::effect_texture_source,
+                      "texture '" + td.name + "' needs exactly one of 'file' or 'param'"));
+  } else if (!f && !p) {
+    c.add(t.error(ErrorId::effect_texture_source,
+                  "texture '" + td.name + "' needs exactly one of 'file' or 'param'"));
+  }
+  if (f)
+    if (auto file = c.take(json::get<std::string>(*f))) {
+      td.file = resolve(dir, *file);
+      // Found now, at its line, rather than by the executor with no location.
+      if (!fs::is_regular_file(td.file))
+        c.add(f->error(ErrorId::file_not_found, "texture file '" + td.file + "' not found"));
+    }
+  if (p) td.param = c.take(json::get<std::string>(*p)).value_or("");
+  td.srgb = c.take(json::getOr<bool>(t, "srgb", false)).value_or(false);
+  td.lut3d = fs::path(td.file).extension() == ".cube";
+  return td;
+}
+
+ComputedUniform readComputed(json::Collector& c, const json::Node& u) {
+  ComputedUniform cu;
+  cu.name = u.key();
+  cu.loc = u.keyLoc();
+  const std::string what = "computed uniform '" + cu.name + "'";
+  c.check(json::checkKeys(u, kComputedKeys, what));
+  if (auto f = c.take(json::require(u, "function", what)))
+    c.take(json::getChoice(*f, {"gaussian"}, "function"));
+  cu.sigmaParam = c.take(json::getRequired<std::string>(u, "sigma", what)).value_or("");
+  return cu;
+}
+
+// "footprint": "unbounded" (the default) or {"pixels": n, "param": name, "scale": s}.
+void readFootprint(json::Collector& c, const json::Node& fp, EffectDesc& e) {
+  if (fp.isString()) {
+    if (auto v = c.take(json::get<std::string>(fp)); v && *v != "unbounded")
+      c.add(fp.error(ErrorId::effect_footprint,
+                     "footprint '" + *v + "' is not 'unbounded' or an object"));
+    return;
+  }
+  if (!c.check(json::expectObject(fp))) return;
+  e.footprintBounded = true;
+  c.check(json::checkKeys(fp, kFootprintKeys, "footprint"));
+  if (auto px = fp.find("pixels"))
+    e.footprint = c.take(json::getInt(*px, 0, graph::kMaxTextureSide)).value_or(0);
+  if (auto p = fp.find("param")) {
+    e.footprintParam = c.take(json::get<std::string>(*p)).value_or("");
+    e.footprintLoc = p->loc();
+  }
+  e.footprintScale = c.take(json::getOr<double>(fp, "scale", 1.0)).value_or(1.0);
+  if (e.footprintScale < 0)
+    c.add(
+        fp.find("scale")->error(ErrorId::effect_footprint, "footprint 'scale' must be at least 0"));
+}
+
+// The members of an optional object `key` of the root, each read by `read`.
+template <class Read>
+void forEachMember(json::Collector& c, const json::Node& root, const char* key, Read read) {
+  if (auto object = root.find(key); object && c.check(json::expectObject(*object)))
+    for (const json::Node& member : object->children()) read(member);
+}
+
 }  // namespace
 
 const ParamDesc* EffectDesc::findParam(const std::string& n) const {
@@ -174,75 +247,28 @@ Result<EffectDesc> parseEffect(const json::Document& doc, const std::string& exp
   if (auto n = root.find("name"))
     if (auto name = c.take(json::get<std::string>(*n))) {
       if (!expectedName.empty() && *name != expectedName)
-        c.add(n->error("effect name '" + *name + "' does not match its folder '" + expectedName +
-                       "'"));
+        c.add(n->error(
+            ErrorId::effect_name_mismatch,
+            "effect name '" + *name + "' does not match its folder '" + expectedName + "'"));
       e.name = *name;
     }
   e.description = c.take(json::getOr<std::string>(root, "description", "")).value_or("");
-  if (auto params = root.find("params"); params && c.check(json::expectObject(*params)))
-    for (const json::Node& p : params->children())
-      if (auto v = c.take(parseParamDesc(p, e.dir))) e.params.push_back(*v);
-  if (auto texs = root.find("textures"); texs && c.check(json::expectObject(*texs)))
-    for (const json::Node& t : texs->children()) {
-      TextureDesc td;
-      td.name = t.key();
-      td.loc = t.keyLoc();
-      if (!c.check(json::expectObject(t))) continue;
-      c.check(json::checkKeys(t, kTextureKeys, "texture '" + td.name + "'"));
-      const auto f = t.find("file"), p = t.find("param");
-      if (f && p) {
-        c.add(p->keyError("texture '" + td.name + "' needs exactly one of 'file' or 'param'"));
-      } else if (!f && !p) {
-        c.add(t.error("texture '" + td.name + "' needs exactly one of 'file' or 'param'"));
-      }
-      if (f)
-        if (auto file = c.take(json::get<std::string>(*f))) {
-          td.file = resolve(e.dir, *file);
-          // Found now, at its line, rather than by the executor with no location.
-          if (!fs::is_regular_file(td.file))
-            c.add(f->error("texture file '" + td.file + "' not found"));
-        }
-      if (p) td.param = c.take(json::get<std::string>(*p)).value_or("");
-      td.srgb = c.take(json::getOr<bool>(t, "srgb", false)).value_or(false);
-      td.lut3d = fs::path(td.file).extension() == ".cube";
-      e.textures.push_back(td);
-    }
-  if (auto comp = root.find("computed"); comp && c.check(json::expectObject(*comp)))
-    for (const json::Node& u : comp->children()) {
-      ComputedUniform cu;
-      cu.name = u.key();
-      cu.loc = u.keyLoc();
-      if (!c.check(json::expectObject(u))) continue;
-      c.check(json::checkKeys(u, kComputedKeys, "computed uniform '" + cu.name + "'"));
-      if (auto f = c.take(json::require(u, "function", "computed uniform '" + cu.name + "'")))
-        c.take(json::getChoice(*f, {"gaussian"}, "function"));
-      cu.sigmaParam =
-          c.take(json::getRequired<std::string>(u, "sigma", "computed uniform '" + cu.name + "'"))
-              .value_or("");
-      e.computed.push_back(cu);
-    }
-  auto fp = root.find("footprint");
-  if (fp && fp->isString()) {
-    if (auto v = c.take(json::get<std::string>(*fp)); v && *v != "unbounded")
-      c.add(fp->error("footprint '" + *v + "' is not 'unbounded' or an object"));
-  } else if (fp && c.check(json::expectObject(*fp))) {
-    e.footprintBounded = true;
-    c.check(json::checkKeys(*fp, kFootprintKeys, "footprint"));
-    if (auto px = fp->find("pixels"))
-      e.footprint = c.take(json::getInt(*px, 0, graph::kMaxTextureSide)).value_or(0);
-    if (auto p = fp->find("param")) {
-      e.footprintParam = c.take(json::get<std::string>(*p)).value_or("");
-      e.footprintLoc = p->loc();
-    }
-    e.footprintScale = c.take(json::getOr<double>(*fp, "scale", 1.0)).value_or(1.0);
-    if (e.footprintScale < 0)
-      c.add(fp->find("scale")->error("footprint 'scale' must be at least 0"));
-  }
+  forEachMember(c, root, "params", [&](const json::Node& p) {
+    if (auto v = c.take(parseParamDesc(p, e.dir))) e.params.push_back(*v);
+  });
+  forEachMember(c, root, "textures", [&](const json::Node& t) {
+    if (c.check(json::expectObject(t))) e.textures.push_back(readTexture(c, t, e.dir));
+  });
+  forEachMember(c, root, "computed", [&](const json::Node& u) {
+    if (c.check(json::expectObject(u))) e.computed.push_back(readComputed(c, u));
+  });
+  if (auto fp = root.find("footprint")) readFootprint(c, *fp, e);
   if (auto passes = c.take(json::require(root, "passes", "effect"))) {
     if (c.check(json::expectArray(*passes))) {
       for (const json::Node& p : passes->children())
         if (auto v = c.take(parsePass(p, e.dir))) e.passes.push_back(*v);
-      if (passes->size() == 0) c.add(passes->error("an effect needs at least one pass"));
+      if (passes->size() == 0)
+        c.add(passes->error(ErrorId::effect_no_passes, "an effect needs at least one pass"));
     }
   }
   if (!c.ok()) return c.release();

@@ -4,6 +4,7 @@
 #include <regex>
 #include <vector>
 
+#include "engine/core/error_ids.h"
 #include "engine/core/json_doc.h"
 
 namespace fx::effect {
@@ -31,12 +32,13 @@ struct Loader {
         for (size_t j = k; j < stack.size(); ++j)
           loop += fs::path(stack[j]).lexically_relative(base).generic_string() + " -> ";
         loop += fs::path(path).filename().generic_string();
-        return makeError(includedAt, "#include cycle: " + loop);
+        return makeError(ErrorId::glsl_include_cycle, includedAt, "#include cycle: " + loop);
       }
     auto text = json::readTextFile(path);
     if (!text) {
       if (includedAt.file.empty()) return text.errors();
-      return makeError(includedAt, "cannot open included file '" + path + "'");
+      return makeError(ErrorId::glsl_include_missing, includedAt,
+                       "cannot open included file '" + path + "'");
     }
     const int index = fileIndex(path);
     stack.push_back(path);
@@ -54,14 +56,15 @@ struct Loader {
         const SourceLoc at{path, line, int(first) + 1};
         const size_t q1 = l.find('"', first + 8);
         const size_t q2 = q1 == std::string::npos ? q1 : l.find('"', q1 + 1);
-        if (q2 == std::string::npos) return makeError(at, "expected #include \"file.glsl\"");
+        if (q2 == std::string::npos)
+          return makeError(ErrorId::glsl_include_syntax, at, "expected #include \"file.glsl\"");
         const std::string rel = l.substr(q1 + 1, q2 - q1 - 1);
         const std::string target =
             (fs::path(path).parent_path() / rel).lexically_normal().generic_string();
         if (Status st = load(target, at); !st) return st;
         out.text += lineDirective(line + 1, index);
       } else if (first != std::string::npos && l.compare(first, 8, "#version") == 0) {
-        return makeError({path, line, int(first) + 1},
+        return makeError(ErrorId::glsl_version_line, {path, line, int(first) + 1},
                          "remove the #version line: the engine injects '#version 450 core'");
       } else {
         out.text += l;
@@ -121,7 +124,7 @@ Errors mapCompileLog(const std::string& log, const ShaderSource& source,
       if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
       // Keep unparsed lines (warnings/errors in other formats) so nothing is lost.
       if (line.find("error") == std::string::npos) continue;
-      errors.push_back(makeError(fallback, line));
+      errors.push_back(makeError(ErrorId::glsl_compile, fallback, line));
       continue;
     }
     if (severity == "warning") continue;
@@ -132,9 +135,10 @@ Errors mapCompileLog(const std::string& log, const ShaderSource& source,
     SourceLoc loc = fallback;
     if (file >= 0 && size_t(file) < source.files.size())
       loc = {source.files[size_t(file)], ln, col};
-    errors.push_back(makeError(loc, message));
+    errors.push_back(makeError(ErrorId::glsl_compile, loc, message));
   }
-  if (errors.empty() && !log.empty()) errors.push_back(makeError(fallback, log));
+  if (errors.empty() && !log.empty())
+    errors.push_back(makeError(ErrorId::glsl_compile, fallback, log));
   return errors;
 }
 

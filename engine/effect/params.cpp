@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <sstream>
 
+#include "engine/core/error_ids.h"
 #include "engine/core/json_read.h"
 #include "engine/core/names.h"
 
@@ -93,13 +94,15 @@ Result<ParamValue> parseParamValue(const json::Node& node, const ParamDesc& desc
       // Not getChoice(): its "unknown WHAT 'x'" cannot say which parameter the choice is for.
       std::vector<std::string_view> choices(desc.choices.begin(), desc.choices.end());
       const std::string hint = didYouMean(v.value(), choices);
-      return node.error("unknown choice '" + v.value() + "' for '" + desc.name + "'" +
-                        (hint.empty() ? "; expected one of " + quotedList(choices) : hint));
+      return node.error(ErrorId::json_unknown_choice,
+                        "unknown choice '" + v.value() + "' for '" + desc.name + "'" +
+                            (hint.empty() ? "; expected one of " + quotedList(choices) : hint));
     }
     case ParamType::file: {
       auto v = json::get<std::string>(node);
       if (!v) return v.errors();
-      if (v.value().empty()) return node.error("empty path for '" + desc.name + "'");
+      if (v.value().empty())
+        return node.error(ErrorId::param_empty_path, "empty path for '" + desc.name + "'");
       out.path = (std::filesystem::path(baseDir) / v.value()).lexically_normal().generic_string();
       return out;
     }
@@ -135,19 +138,23 @@ Result<ParamDesc> parseParamDesc(const json::Node& node, const std::string& base
 
   if (auto choices = node.find("choices")) {
     if (d.type != ParamType::enum_) {
-      c.add(choices->keyError("'choices' is only for enum parameters"));
+      c.add(
+          choices->keyError(ErrorId::param_enum_choices, "'choices' is only for enum parameters"));
     } else if (auto list = c.take(json::get<std::vector<std::string>>(*choices))) {
       d.choices = *list;
-      if (d.choices.empty()) c.add(choices->error("an enum needs at least one choice"));
+      if (d.choices.empty())
+        c.add(choices->error(ErrorId::param_enum_choices, "an enum needs at least one choice"));
     }
   } else if (d.type == ParamType::enum_) {
-    c.add(node.error("enum parameter '" + d.name + "' is missing required key 'choices'"));
+    c.add(node.error(ErrorId::json_missing_key,
+                     "enum parameter '" + d.name + "' is missing required key 'choices'"));
   }
   for (const char* key : {"min", "max"}) {
     auto bound = node.find(key);
     if (!bound) continue;
     if (!isNumeric(d.type)) {
-      c.add(bound->keyError(std::string("'") + key + "' is only for numeric parameters"));
+      c.add(bound->keyError(ErrorId::param_bound_not_numeric,
+                            std::string("'") + key + "' is only for numeric parameters"));
       continue;
     }
     if (auto v = c.take(parseBound(*bound, d.type))) {
@@ -157,7 +164,9 @@ Result<ParamDesc> parseParamDesc(const json::Node& node, const std::string& base
   }
   if (d.hasMin && d.hasMax)
     for (int k = 0; k < paramComponents(d.type); ++k)
-      if (d.min.v[k] > d.max.v[k]) c.add(node.error("'min' is above 'max' for '" + d.name + "'"));
+      if (d.min.v[k] > d.max.v[k])
+        c.add(
+            node.error(ErrorId::param_min_above_max, "'min' is above 'max' for '" + d.name + "'"));
   if (!c.ok()) return c.release();
 
   auto def = c.take(json::require(node, "default", "parameter '" + d.name + "'"));
@@ -169,7 +178,8 @@ Result<ParamDesc> parseParamDesc(const json::Node& node, const std::string& base
   if (std::string change = clampParam(clamped, d); !change.empty()) {
     // An error, so nothing is clamped: drop the "; clamped to X" that warnings carry.
     change = change.substr(0, change.find("; clamped"));
-    c.add(def->error("default of '" + d.name + "' is out of range: " + change));
+    c.add(def->error(ErrorId::param_default_out_of_range,
+                     "default of '" + d.name + "' is out of range: " + change));
   }
   if (!c.ok()) return c.release();
   return d;

@@ -132,7 +132,7 @@ void reportCycles(CompileState& s, const Edges& e, const std::vector<char>& left
     std::string text = "cycle: ";
     for (size_t i = 0; i < cycle.size(); ++i)
       text += (i ? " -> " : "") + s.graph->passes[cycle[i]].name;
-    s.error(s.graph->passes[cycle.front()].loc, text);
+    s.error(ErrorId::graph_cycle, s.graph->passes[cycle.front()].loc, text);
   }
 }
 

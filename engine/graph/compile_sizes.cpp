@@ -43,19 +43,22 @@ struct Resolver {
     const SizeSpec& size = res.size;
     if (size.mode == SizeSpec::Mode::absolute) {
       if (size.width >= 1 && size.height >= 1) return true;
-      s.error(res.loc, "resource " + quoted(res.name) + " has size " + std::to_string(size.width) +
-                           "x" + std::to_string(size.height) + "; each side must be at least 1");
+      s.error(ErrorId::size_side_zero, res.loc,
+              "resource " + quoted(res.name) + " has size " + std::to_string(size.width) + "x" +
+                  std::to_string(size.height) + "; each side must be at least 1");
       return false;
     }
     bool ok = true;
     if (!validScale(size.scaleX) || !validScale(size.scaleY)) {
-      s.error(res.loc, "resource " + quoted(res.name) + " has scale " + number(size.scaleX) + "x" +
-                           number(size.scaleY) + "; a scale must be greater than 0");
+      s.error(ErrorId::size_scale_not_positive, res.loc,
+              "resource " + quoted(res.name) + " has scale " + number(size.scaleX) + "x" +
+                  number(size.scaleY) + "; a scale must be greater than 0");
       ok = false;
     }
     if (size.mode == SizeSpec::Mode::relative && !s.resourceIndex.count(size.relativeTo)) {
-      s.error(res.loc, "resource " + quoted(res.name) + " is sized relative to unknown resource " +
-                           quoted(size.relativeTo));
+      s.error(ErrorId::size_relative_unknown, res.loc,
+              "resource " + quoted(res.name) + " is sized relative to unknown resource " +
+                  quoted(size.relativeTo));
       ok = false;
     }
     return ok;
@@ -71,8 +74,9 @@ struct Resolver {
       h = std::max(1.0, std::floor(baseH * size.scaleY + 1e-9));
     }
     if (w > kMaxTextureSide || h > kMaxTextureSide) {
-      s.error(res.loc, "resource " + quoted(res.name) + " resolves to " + side(w) + "x" + side(h) +
-                           ", over the limit of " + std::to_string(kMaxTextureSide) + " per side");
+      s.error(ErrorId::size_too_large, res.loc,
+              "resource " + quoted(res.name) + " resolves to " + side(w) + "x" + side(h) +
+                  ", over the limit of " + std::to_string(kMaxTextureSide) + " per side");
       return false;
     }
     s.width[r] = int(w);
@@ -91,7 +95,7 @@ struct Resolver {
       size_t i = from + (start - from + k) % n;
       text += (k ? " -> " : "") + s.resources[stack[i]]->name;
     }
-    s.error(s.resources[stack[start]]->loc, text);
+    s.error(ErrorId::size_cycle, s.resources[stack[start]]->loc, text);
   }
 
   // Walks the relative chain starting at r with an explicit stack.

@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "engine/core/error.h"
+#include "engine/core/error_ids.h"
 #include "engine/graph/graph.h"
 #include "engine/graph/plan.h"
 
@@ -53,8 +54,8 @@ struct CompileState {
 
   [[nodiscard]] int passCount() const { return int(graph->passes.size()); }
   [[nodiscard]] int resourceCount() const { return int(resources.size()); }
-  void error(const SourceLoc& loc, std::string message) {
-    errors.push_back(makeError(loc, std::move(message)));
+  void error(ErrorId id, const SourceLoc& loc, std::string message) {
+    errors.push_back(makeError(id, loc, std::move(message)));
   }
 };
 

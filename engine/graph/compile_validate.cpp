@@ -22,9 +22,9 @@ SourceLoc graphLoc(const Graph& g) { return SourceLoc{g.file, 0, 0}; }
 void checkViewport(CompileState& s) {
   auto inRange = [](int v) { return v >= 1 && v <= kMaxTextureSide; };
   if (!inRange(s.viewportWidth) || !inRange(s.viewportHeight))
-    s.error(graphLoc(*s.graph), "viewport " + std::to_string(s.viewportWidth) + "x" +
-                                    std::to_string(s.viewportHeight) + " is out of range (1 to " +
-                                    std::to_string(kMaxTextureSide) + " per side)");
+    s.error(ErrorId::graph_viewport_range, graphLoc(*s.graph),
+            "viewport " + std::to_string(s.viewportWidth) + "x" + std::to_string(s.viewportHeight) +
+                " is out of range (1 to " + std::to_string(kMaxTextureSide) + " per side)");
 }
 
 void declareResources(CompileState& s) {
@@ -34,7 +34,7 @@ void declareResources(CompileState& s) {
     int index = int(s.resources.size());
     s.resources.push_back(&r);
     if (r.name.empty()) {
-      s.error(r.loc, "resource with an empty name");
+      s.error(ErrorId::graph_empty_name, r.loc, "resource with an empty name");
       continue;
     }
     auto [it, added] = s.resourceIndex.emplace(r.name, index);
@@ -42,15 +42,18 @@ void declareResources(CompileState& s) {
       const SourceLoc& first = s.resources[it->second]->loc;
       std::string where =
           first.line > 0 ? " (first declared at line " + std::to_string(first.line) + ")" : "";
-      s.error(r.loc, "resource " + quoted(r.name) + " is declared twice" + where);
+      s.error(ErrorId::graph_duplicate_resource, r.loc,
+              "resource " + quoted(r.name) + " is declared twice" + where);
     }
     if (!formatKnown(r.format))
-      s.error(r.loc, "resource " + quoted(r.name) + " has an unknown format (" +
-                         std::to_string(int(r.format)) + ")");
+      s.error(ErrorId::graph_unknown_format, r.loc,
+              "resource " + quoted(r.name) + " has an unknown format (" +
+                  std::to_string(int(r.format)) + ")");
     if (r.imported && r.history)
-      s.error(r.loc, "resource " + quoted(r.name) +
-                         " cannot be both imported and history: history textures are owned "
-                         "by the plan");
+      s.error(ErrorId::graph_history_imported, r.loc,
+              "resource " + quoted(r.name) +
+                  " cannot be both imported and history: history textures are owned "
+                  "by the plan");
   }
 
   // Standard imports may be used without a declaration; they join the table in
@@ -84,12 +87,13 @@ std::vector<int> resolveList(CompileState& s, const PassDesc& p,
   for (const std::string& name : names) {
     auto it = s.resourceIndex.find(name);
     if (it == s.resourceIndex.end()) {
-      s.error(p.loc,
+      s.error(ErrorId::graph_undeclared_resource, p.loc,
               "pass " + quoted(p.name) + " " + verb + " undeclared resource " + quoted(name));
       continue;
     }
     if (std::find(out.begin(), out.end(), it->second) != out.end()) {
-      s.error(p.loc, "pass " + quoted(p.name) + " " + verb + " " + quoted(name) + " twice");
+      s.error(ErrorId::graph_listed_twice, p.loc,
+              "pass " + quoted(p.name) + " " + verb + " " + quoted(name) + " twice");
       continue;
     }
     out.push_back(it->second);
@@ -109,29 +113,33 @@ void declarePasses(CompileState& s) {
   for (int p = 0; p < n; ++p) {
     const PassDesc& pass = g.passes[p];
     if (pass.name.empty())
-      s.error(pass.loc, "pass with an empty name");
+      s.error(ErrorId::graph_empty_name, pass.loc, "pass with an empty name");
     else if (!passIndex.emplace(pass.name, p).second)
-      s.error(pass.loc, "pass " + quoted(pass.name) + " is declared twice");
+      s.error(ErrorId::graph_duplicate_pass, pass.loc,
+              "pass " + quoted(pass.name) + " is declared twice");
 
     s.passReads[p] = resolveList(s, pass, pass.reads, "reads");
     s.passWrites[p] = resolveList(s, pass, pass.writes, "writes");
     if (pass.writes.empty() && !pass.sideEffect)
-      s.error(pass.loc, "pass " + quoted(pass.name) +
-                            " writes nothing and has no side effect, so it can never run; "
-                            "give it a write or mark it side_effect");
+      s.error(ErrorId::graph_no_writes, pass.loc,
+              "pass " + quoted(pass.name) +
+                  " writes nothing and has no side effect, so it can never run; "
+                  "give it a write or mark it side_effect");
 
     for (int r : s.passWrites[p]) {
       const ResourceDesc& res = *s.resources[r];
       if (s.writer[r] >= 0) {
-        s.error(pass.loc, "resource " + quoted(res.name) + " is written by both " +
-                              quoted(g.passes[s.writer[r]].name) + " and " + quoted(pass.name));
+        s.error(ErrorId::graph_two_writers, pass.loc,
+                "resource " + quoted(res.name) + " is written by both " +
+                    quoted(g.passes[s.writer[r]].name) + " and " + quoted(pass.name));
         continue;
       }
       s.writer[r] = p;
       const std::vector<int>& reads = s.passReads[p];
       if (!res.history && std::find(reads.begin(), reads.end(), r) != reads.end())
-        s.error(pass.loc, "pass " + quoted(pass.name) + " reads and writes " + quoted(res.name) +
-                              "; mark it history or write a new resource");
+        s.error(ErrorId::graph_self_dependency, pass.loc,
+                "pass " + quoted(pass.name) + " reads and writes " + quoted(res.name) +
+                    "; mark it history or write a new resource");
     }
   }
 }
@@ -143,13 +151,15 @@ void checkReadsHaveWriters(CompileState& s) {
     for (int r : s.passReads[p]) {
       const ResourceDesc& res = *s.resources[r];
       if (s.writer[r] < 0 && !res.imported && !res.history)
-        s.error(g.passes[p].loc, "pass " + quoted(g.passes[p].name) + " reads " + quoted(res.name) +
-                                     ", which no pass writes and which is not imported");
+        s.error(ErrorId::graph_unwritten_read, g.passes[p].loc,
+                "pass " + quoted(g.passes[p].name) + " reads " + quoted(res.name) +
+                    ", which no pass writes and which is not imported");
     }
   for (int r = 0; r < s.resourceCount(); ++r)
     if (s.resources[r]->history && s.writer[r] < 0)
-      s.error(s.resources[r]->loc, "history resource " + quoted(s.resources[r]->name) +
-                                       " has no writer; a history resource needs exactly one");
+      s.error(ErrorId::graph_history_no_writer, s.resources[r]->loc,
+              "history resource " + quoted(s.resources[r]->name) +
+                  " has no writer; a history resource needs exactly one");
 }
 
 void checkOutputs(CompileState& s) {
@@ -157,14 +167,16 @@ void checkOutputs(CompileState& s) {
   for (const std::string& name : g.outputs) {
     auto it = s.resourceIndex.find(name);
     if (it == s.resourceIndex.end()) {
-      s.error(graphLoc(g), "output " + quoted(name) + " is not a declared resource");
+      s.error(ErrorId::graph_unknown_output, graphLoc(g),
+              "output " + quoted(name) + " is not a declared resource");
       continue;
     }
     int r = it->second;
     if (std::find(s.outputs.begin(), s.outputs.end(), r) != s.outputs.end()) continue;
     s.outputs.push_back(r);
     if (s.writer[r] < 0 && !s.resources[r]->imported)
-      s.error(s.resources[r]->loc, "output " + quoted(name) + " is never written");
+      s.error(ErrorId::graph_output_never_written, s.resources[r]->loc,
+              "output " + quoted(name) + " is never written");
   }
 }
 

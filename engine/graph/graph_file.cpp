@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <set>
 
+#include "engine/core/error_ids.h"
 #include "engine/core/names.h"
 #include "engine/graph/graph_file_internal.h"
 #include "engine/graph/plan.h"
@@ -69,7 +70,8 @@ std::optional<PassDesc> readPass(const Node& node, Collector& c, std::vector<Nam
   const size_t before = c.errors().size();
   if (auto name = c.take(json::getRequired<std::string>(node, "name", "pass"))) {
     p.name = *name;
-    if (p.name.empty()) c.add(node.find("name")->error("pass name must not be empty"));
+    if (p.name.empty())
+      c.add(node.find("name")->error(ErrorId::graph_empty_name, "pass name must not be empty"));
   }
   const std::string what = p.name.empty() ? "pass" : "pass '" + p.name + "'";
   c.check(json::checkKeys(node, kPassKeys, what));
@@ -96,8 +98,9 @@ std::optional<PassDesc> readPass(const Node& node, Collector& c, std::vector<Nam
 void checkRef(const NameRef& ref, const std::set<std::string>& known, Collector& c) {
   if (known.count(ref.name)) return;
   const std::vector<std::string> candidates(known.begin(), known.end());
-  c.add(ref.node.error(ref.role + " unknown resource '" + ref.name + "'" +
-                       didYouMean(ref.name, candidates)));
+  c.add(ref.node.error(
+      ErrorId::graph_unknown_resource,
+      ref.role + " unknown resource '" + ref.name + "'" + didYouMean(ref.name, candidates)));
 }
 
 }  // namespace
@@ -133,7 +136,7 @@ Result<Graph> graphFromDocument(const json::Document& doc) {
   if (auto imports = root.find("imports")) {
     for (auto& [name, element] : readNames(*imports, c)) {
       if (!imported.insert(name).second) {
-        c.add(element.error("duplicate import '" + name + "'"));
+        c.add(element.error(ErrorId::graph_duplicate_import, "duplicate import '" + name + "'"));
         continue;
       }
       auto decl = std::find_if(declared.begin(), declared.end(),
@@ -149,9 +152,10 @@ Result<Graph> graphFromDocument(const json::Document& doc) {
       } else if (!known.count(name)) {  // declared but invalid: already reported
         std::vector<std::string> standards;
         for (const ResourceDesc& r : importedDefaults()) standards.push_back(r.name);
-        c.add(element.error("import '" + name + "' is neither a standard import (" +
-                            standardImportList() + ") nor declared in 'resources'" +
-                            didYouMean(name, standards)));
+        c.add(element.error(ErrorId::graph_unknown_import,
+                            "import '" + name + "' is neither a standard import (" +
+                                standardImportList() + ") nor declared in 'resources'" +
+                                didYouMean(name, standards)));
       }
     }
   }
@@ -168,7 +172,7 @@ Result<Graph> graphFromDocument(const json::Document& doc) {
     std::set<std::string> seen;
     for (auto& [name, element] : readNames(*outputs, c)) {
       if (!seen.insert(name).second) {
-        c.add(element.error("duplicate output '" + name + "'"));
+        c.add(element.error(ErrorId::graph_duplicate_output, "duplicate output '" + name + "'"));
         continue;
       }
       refs.push_back({name, element, "'outputs' names"});

@@ -2,6 +2,7 @@
 //   "bright": {"format": "rgba16f", "size": {"scale": 0.5}, "history": false}
 #include <string_view>
 
+#include "engine/core/error_ids.h"
 #include "engine/graph/graph_file_internal.h"
 #include "engine/graph/plan.h"
 #include "engine/graph/size_read.h"
@@ -28,7 +29,7 @@ std::optional<ResourceDesc> readResource(const Node& member, Collector& c,
   r.name = member.key();
   r.loc = member.keyLoc();
   if (r.name.empty()) {
-    c.add(member.keyError("resource name must not be empty"));
+    c.add(member.keyError(ErrorId::graph_empty_name, "resource name must not be empty"));
     return std::nullopt;
   }
   if (!member.isObject()) {

@@ -6,6 +6,7 @@
 #include <string_view>
 #include <vector>
 
+#include "engine/core/error_ids.h"
 #include "engine/graph/plan.h"
 
 namespace fx::graph {
@@ -20,7 +21,8 @@ Result<double> positiveScale(const Node& node) {
   Result<double> v = json::get<double>(node);
   if (!v) return v.errors();
   if (!(v.value() > 0.0))
-    return node.error("'" + node.label() + "' must be greater than 0, got " + node.value().dump());
+    return node.error(ErrorId::size_scale_not_positive,
+                      "'" + node.label() + "' must be greater than 0, got " + node.value().dump());
   return v;
 }
 
@@ -28,7 +30,8 @@ Result<double> positiveScale(const Node& node) {
 Result<SizeSpec> readAbsolute(const Node& node, const std::string& what) {
   Collector c;
   if (node.find("scale") || node.find("of"))
-    return node.error(what + " mixes 'scale'/'of' with 'width'/'height'; use one or the other");
+    return node.error(ErrorId::size_mixed,
+                      what + " mixes 'scale'/'of' with 'width'/'height'; use one or the other");
   const auto w = c.take(json::require(node, "width", what));
   const auto h = c.take(json::require(node, "height", what));
   if (!w || !h) return c.release();
@@ -47,8 +50,9 @@ Status readScale(const Node& scale, SizeSpec& size) {
   Collector c;
   if (scale.isArray()) {
     if (scale.size() != 2)
-      return scale.error("expected [sx, sy] for 'scale', got an array of " +
-                         std::to_string(scale.size()) + " values");
+      return scale.error(ErrorId::size_scale_arity,
+                         "expected [sx, sy] for 'scale', got an array of " +
+                             std::to_string(scale.size()) + " values");
     const auto sx = c.take(positiveScale(scale.at(0)));
     const auto sy = c.take(positiveScale(scale.at(1)));
     if (!sx || !sy) return c.release();
@@ -74,7 +78,8 @@ Result<SizeSpec> readSize(const Node& node, const std::string& what) {
   if (node.find("width") || node.find("height")) return readAbsolute(node, what);
   const auto scale = node.find("scale"), of = node.find("of");
   if (!scale && !of)
-    return node.error(what + " needs 'scale' (with an optional 'of') or 'width' and 'height'");
+    return node.error(ErrorId::size_missing,
+                      what + " needs 'scale' (with an optional 'of') or 'width' and 'height'");
   SizeSpec size;
   size.mode = of ? SizeSpec::Mode::relative : SizeSpec::Mode::viewport;
   if (scale)

@@ -83,18 +83,20 @@ Result<const unsigned char*> span(const Context& ctx, int view, size_t offset, s
                                   const std::string& what) {
   const tinygltf::Model& m = *ctx.model;
   if (view < 0 || size_t(view) >= m.bufferViews.size())
-    return ctx.error(pointer, what + ": bufferView " + std::to_string(view) + " does not exist");
+    return ctx.error(ErrorId::gltf_missing_object, pointer,
+                     what + ": bufferView " + std::to_string(view) + " does not exist");
   const tinygltf::BufferView& bv = m.bufferViews[size_t(view)];
   if (bv.buffer < 0 || size_t(bv.buffer) >= m.buffers.size())
-    return ctx.error(pointer, what + ": bufferView " + std::to_string(view) + " has no buffer");
+    return ctx.error(ErrorId::gltf_missing_object, pointer,
+                     what + ": bufferView " + std::to_string(view) + " has no buffer");
   const size_t have = m.buffers[size_t(bv.buffer)].data.size();
   // count <= 2^26 and stride <= 252, so only a huge offset could overflow; it is checked first.
   const size_t need =
       offset > kMaxBufferBytes ? ~size_t(0) : offset + stride * (count - 1) + elemSize;
   if (bv.byteOffset > have || bv.byteLength > have - bv.byteOffset || need > bv.byteLength)
-    return ctx.error(pointer, what + " needs " + std::to_string(need) + " bytes of bufferView " +
-                                  std::to_string(view) + ", which has " +
-                                  std::to_string(bv.byteLength));
+    return ctx.error(ErrorId::gltf_accessor_bounds, pointer,
+                     what + " needs " + std::to_string(need) + " bytes of bufferView " +
+                         std::to_string(view) + ", which has " + std::to_string(bv.byteLength));
   return m.buffers[size_t(bv.buffer)].data.data() + bv.byteOffset + offset;
 }
 
@@ -109,15 +111,18 @@ size_t byteStride(const Context& ctx, int view, size_t elem) {
 Result<const tinygltf::Accessor*> lookup(const Context& ctx, int index, const std::string& where,
                                          const std::string& what) {
   if (index < 0 || size_t(index) >= ctx.model->accessors.size())
-    return ctx.error(where, what + ": accessor " + std::to_string(index) + " does not exist");
+    return ctx.error(ErrorId::gltf_missing_object, where,
+                     what + ": accessor " + std::to_string(index) + " does not exist");
   const tinygltf::Accessor& a = ctx.model->accessors[size_t(index)];
   if (a.count < 1 || a.count > kMaxAccessorCount)
-    return ctx.error(ptr("accessors", size_t(index)), "accessor count out of range");
+    return ctx.error(ErrorId::gltf_accessor_invalid, ptr("accessors", size_t(index)),
+                     "accessor count out of range");
   // The total over every read, so many references to one big accessor can't multiply it.
   ctx.componentsRead += a.count * size_t(std::max(typeComponents(a.type), 1));
   if (ctx.componentsRead > kMaxTotalComponents)
-    return ctx.error(where, what + ": the file's accessors add up to more than " +
-                                std::to_string(kMaxTotalComponents) + " numbers");
+    return ctx.error(ErrorId::gltf_limit, where,
+                     what + ": the file's accessors add up to more than " +
+                         std::to_string(kMaxTotalComponents) + " numbers");
   return &a;
 }
 
@@ -133,7 +138,8 @@ Result<Floats> readFloats(const Context& ctx, int index, std::initializer_list<i
   const int csize = componentSize(a.componentType);
   if (std::find(allowed.begin(), allowed.end(), comps) == allowed.end() || csize == 0)
     return ctx.error(
-        at, what + ": accessor " + std::to_string(index) + " has the wrong type or component type");
+        ErrorId::gltf_accessor_invalid, at,
+        what + ": accessor " + std::to_string(index) + " has the wrong type or component type");
   Floats out;
   out.components = comps;
   out.count = a.count;
@@ -147,8 +153,9 @@ Result<Floats> readFloats(const Context& ctx, int index, std::initializer_list<i
   if (a.bufferView >= 0) {
     const size_t stride = byteStride(ctx, a.bufferView, elem);
     if (stride < elem)
-      return ctx.error(at, what + ": byteStride " + std::to_string(stride) +
-                               " is smaller than an element (" + std::to_string(elem) + ")");
+      return ctx.error(ErrorId::gltf_accessor_invalid, at,
+                       what + ": byteStride " + std::to_string(stride) +
+                           " is smaller than an element (" + std::to_string(elem) + ")");
     auto base = span(ctx, a.bufferView, a.byteOffset, a.count, elem, stride, at, what);
     if (!base) return base.errors();
     for (size_t i = 0; i < a.count; ++i) readInto(base.value() + i * stride, i);
@@ -158,7 +165,8 @@ Result<Floats> readFloats(const Context& ctx, int index, std::initializer_list<i
     const int isize = componentSize(s.indices.componentType);
     if (s.count < 1 || size_t(s.count) > a.count || isize == 0 ||
         s.indices.componentType == TINYGLTF_COMPONENT_TYPE_FLOAT)
-      return ctx.error(at, what + ": bad sparse count or index type");
+      return ctx.error(ErrorId::gltf_accessor_invalid, at,
+                       what + ": bad sparse count or index type");
     auto idx = span(ctx, s.indices.bufferView, size_t(std::max(s.indices.byteOffset, 0)),
                     size_t(s.count), size_t(isize), size_t(isize), at, what + " (sparse indices)");
     if (!idx) return idx.errors();
@@ -168,12 +176,15 @@ Result<Floats> readFloats(const Context& ctx, int index, std::initializer_list<i
     for (size_t k = 0; k < size_t(s.count); ++k) {
       const uint32_t i = decodeUint(idx.value() + k * size_t(isize), s.indices.componentType);
       if (i >= a.count)
-        return ctx.error(at, what + ": sparse index " + std::to_string(i) + " is out of range");
+        return ctx.error(ErrorId::gltf_accessor_invalid, at,
+                         what + ": sparse index " + std::to_string(i) + " is out of range");
       readInto(val.value() + k * elem, i);
     }
   }
   for (float f : out.v)
-    if (!std::isfinite(f)) return ctx.error(at, what + ": accessor holds NaN or infinity");
+    if (!std::isfinite(f))
+      return ctx.error(ErrorId::gltf_accessor_invalid, at,
+                       what + ": accessor holds NaN or infinity");
   return out;
 }
 
@@ -188,7 +199,7 @@ Result<std::vector<uint32_t>> readUints(const Context& ctx, int index, int compo
       a.componentType == TINYGLTF_COMPONENT_TYPE_FLOAT ||
       a.componentType == TINYGLTF_COMPONENT_TYPE_BYTE ||
       a.componentType == TINYGLTF_COMPONENT_TYPE_SHORT)
-    return ctx.error(at,
+    return ctx.error(ErrorId::gltf_accessor_invalid, at,
                      what + ": accessor " + std::to_string(index) + " must hold unsigned integers");
   // Sparse integer accessors go through the float path: exact below 2^24, far above any count.
   if (a.sparse.isSparse || a.bufferView < 0) {
@@ -198,7 +209,9 @@ Result<std::vector<uint32_t>> readUints(const Context& ctx, int index, int compo
   }
   const size_t elem = size_t(csize) * size_t(components);
   const size_t stride = byteStride(ctx, a.bufferView, elem);
-  if (stride < elem) return ctx.error(at, what + ": byteStride is smaller than an element");
+  if (stride < elem)
+    return ctx.error(ErrorId::gltf_accessor_invalid, at,
+                     what + ": byteStride is smaller than an element");
   auto base = span(ctx, a.bufferView, a.byteOffset, a.count, elem, stride, at, what);
   if (!base) return base.errors();
   std::vector<uint32_t> out(a.count * size_t(components));

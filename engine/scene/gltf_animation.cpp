@@ -18,23 +18,25 @@ Result<AnimSampler> readSampler(const Context& ctx, const tinygltf::AnimationSam
   else if (in.interpolation == "CUBICSPLINE")
     s.interpolation = Interpolation::cubicspline;
   else
-    return ctx.error(at + "/interpolation", what + ": unknown interpolation '" + in.interpolation +
-                                                "'; expected 'LINEAR', 'STEP' or 'CUBICSPLINE'");
+    return ctx.error(ErrorId::gltf_animation_invalid, at + "/interpolation",
+                     what + ": unknown interpolation '" + in.interpolation +
+                         "'; expected 'LINEAR', 'STEP' or 'CUBICSPLINE'");
   auto times = readFloats(ctx, in.input, {1}, at + "/input", what + " input");
   if (!times) return times.errors();
   s.times = std::move(times->v);
   for (size_t k = 1; k < s.times.size(); ++k)
     if (!(s.times[k] > s.times[k - 1]))
-      return ctx.error(at + "/input", what + ": key times must increase (key " + std::to_string(k) +
-                                          " is at " + std::to_string(s.times[k]) + ")");
+      return ctx.error(ErrorId::gltf_animation_invalid, at + "/input",
+                       what + ": key times must increase (key " + std::to_string(k) + " is at " +
+                           std::to_string(s.times[k]) + ")");
   auto values = readFloats(ctx, in.output, {components}, at + "/output", what + " output");
   if (!values) return values.errors();
   const size_t perKey = s.interpolation == Interpolation::cubicspline ? 3 : 1;
   if (values->count != s.times.size() * perKey)
-    return ctx.error(at + "/output", what + " has " + std::to_string(s.times.size()) +
-                                         " key times but " + std::to_string(values->count) +
-                                         " values (expected " +
-                                         std::to_string(s.times.size() * perKey) + ")");
+    return ctx.error(ErrorId::gltf_animation_invalid, at + "/output",
+                     what + " has " + std::to_string(s.times.size()) + " key times but " +
+                         std::to_string(values->count) + " values (expected " +
+                         std::to_string(s.times.size() * perKey) + ")");
   s.values.resize(values->count, glm::vec4(0.0f));
   for (size_t k = 0; k < values->count; ++k)
     for (int c = 0; c < components; ++c)
@@ -73,14 +75,18 @@ Status convertAnimations(const Context& ctx, Scene& scene) {
       else if (ch.target_path == "scale")
         out_ch.path = AnimPath::scale;
       else
-        return ctx.error(cat + "/target/path", what + ": unknown path '" + ch.target_path + "'");
+        return ctx.error(ErrorId::gltf_animation_invalid, cat + "/target/path",
+                         what + ": unknown path '" + ch.target_path + "'");
       if (ch.target_node < 0 || size_t(ch.target_node) >= scene.nodes.size())
-        return ctx.error(cat + "/target", what + " targets no existing node");
+        return ctx.error(ErrorId::gltf_missing_object, cat + "/target",
+                         what + " targets no existing node");
       if (scene.nodes[size_t(ch.target_node)].hasMatrix)
-        return ctx.error(cat + "/target", what + " targets node " + std::to_string(ch.target_node) +
-                                              ", which has a matrix (only TRS can be animated)");
+        return ctx.error(ErrorId::gltf_animation_invalid, cat + "/target",
+                         what + " targets node " + std::to_string(ch.target_node) +
+                             ", which has a matrix (only TRS can be animated)");
       if (ch.sampler < 0 || size_t(ch.sampler) >= in.samplers.size())
-        return ctx.error(cat + "/sampler", what + ": sampler does not exist");
+        return ctx.error(ErrorId::gltf_missing_object, cat + "/sampler",
+                         what + ": sampler does not exist");
       out_ch.node = ch.target_node;
       int& index = samplerOf[size_t(ch.sampler)];
       if (index < 0) {
@@ -94,7 +100,8 @@ Status convertAnimations(const Context& ctx, Scene& scene) {
         out.samplers.push_back(std::move(s).value());
       }
       if (widthOf[size_t(ch.sampler)] != 0 && widthOf[size_t(ch.sampler)] != components)
-        return ctx.error(cat + "/sampler", what + ": its sampler also drives another kind of path");
+        return ctx.error(ErrorId::gltf_animation_invalid, cat + "/sampler",
+                         what + ": its sampler also drives another kind of path");
       widthOf[size_t(ch.sampler)] = components;
       out_ch.sampler = index;
       out.channels.push_back(out_ch);

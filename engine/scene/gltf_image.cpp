@@ -85,7 +85,7 @@ Status convertImages(const Context& ctx, Scene& scene) {
     out.uri = imageName(in, i);
     // tinygltf only warns when an external image is missing; for us it is an error.
     if (in.width <= 0 || in.height <= 0)
-      return ctx.error(ptr("images", i),
+      return ctx.error(ErrorId::gltf_image_invalid, ptr("images", i),
                        "image " + std::to_string(i) + " ('" + out.uri + "') could not be loaded");
     out.bits = in.bits == 16 ? 16 : 8;
     out.pixels.width = in.width;
@@ -94,7 +94,7 @@ Status convertImages(const Context& ctx, Scene& scene) {
     const size_t count = size_t(in.width) * size_t(in.height) * 4;
     const size_t bytesPer = out.bits == 16 ? 2 : 1;
     if (in.image.size() != count * bytesPer)
-      return ctx.error(ptr("images", i),
+      return ctx.error(ErrorId::gltf_image_invalid, ptr("images", i),
                        "image " + std::to_string(i) + " ('" + out.uri + "') has no decoded pixels");
     out.pixels.rgba.resize(count);
     if (out.bits == 16) {

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "engine/core/error.h"
+#include "engine/core/error_ids.h"
 #include "engine/core/json_doc.h"
 #include "engine/scene/scene.h"
 
@@ -46,7 +47,8 @@ struct Context {
   mutable size_t componentsRead = 0;  // against kMaxTotalComponents
   std::vector<std::string>* warnings = nullptr;
 
-  [[nodiscard]] Error error(const std::string& pointer, std::string message) const;
+  // An error at the JSON value at `pointer` (the file itself when there is no JSON document).
+  [[nodiscard]] Error error(ErrorId id, const std::string& pointer, std::string message) const;
   void warn(std::string message) const;
   // The JSON value at `pointer`, if present.
   [[nodiscard]] std::optional<json::Node> node(const std::string& pointer) const;

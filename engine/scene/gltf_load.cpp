@@ -43,7 +43,9 @@ Result<Scene> load(const std::string& path, const LoadOptions& options) {
   std::error_code ec;
   const auto folder = std::filesystem::absolute(path, ec).parent_path();
   ctx.root = std::filesystem::weakly_canonical(folder, ec).string();
-  if (ec) return makeError(SourceLoc{path}, "cannot resolve the asset's folder: " + ec.message());
+  if (ec)
+    return makeError(ErrorId::gltf_load_failed, SourceLoc{path},
+                     "cannot resolve the asset's folder: " + ec.message());
   ctx.doc = &doc.value();
   ctx.options = options;
   ctx.binary = src->binary;
@@ -69,14 +71,17 @@ Result<Scene> load(const std::string& path, const LoadOptions& options) {
     Errors errors;
     for (const detail::ImageDecoding::Failure& f : decoding.failures)
       errors.push_back(
-          ctx.error(detail::ptr("images", size_t(f.image)),
+          ctx.error(ErrorId::gltf_image_invalid, detail::ptr("images", size_t(f.image)),
                     "image " + std::to_string(f.image) + imageFile(ctx, f.image) + " " + f.why));
     return errors;
   }
   if (!ok) {
     Errors errors;
-    for (const std::string& e : lines(err)) errors.push_back(makeError(SourceLoc{path}, e));
-    if (errors.empty()) errors.push_back(makeError(SourceLoc{path}, "tinygltf failed to load"));
+    for (const std::string& e : lines(err))
+      errors.push_back(makeError(ErrorId::gltf_load_failed, SourceLoc{path}, e));
+    if (errors.empty())
+      errors.push_back(
+          makeError(ErrorId::gltf_load_failed, SourceLoc{path}, "tinygltf failed to load"));
     return errors;
   }
   ctx.model = &model;
@@ -98,11 +103,14 @@ Result<Scene> loadGltf(const std::string& path, const LoadOptions& options) {
   try {
     return load(path, options);
   } catch (const std::bad_alloc&) {
-    return makeError(SourceLoc{path}, "out of memory while loading the scene");
+    return makeError(ErrorId::gltf_load_failed, SourceLoc{path},
+                     "out of memory while loading the scene");
   } catch (const std::exception& e) {
-    return makeError(SourceLoc{path}, std::string("cannot load the scene: ") + e.what());
+    return makeError(ErrorId::gltf_load_failed, SourceLoc{path},
+                     std::string("cannot load the scene: ") + e.what());
   } catch (...) {
-    return makeError(SourceLoc{path}, "cannot load the scene: unknown failure");
+    return makeError(ErrorId::gltf_load_failed, SourceLoc{path},
+                     "cannot load the scene: unknown failure");
   }
 }
 

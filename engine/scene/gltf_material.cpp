@@ -21,7 +21,7 @@ Result<float> number(const Context& ctx, const std::string& pointer, float fallb
   std::optional<json::Node> n = ctx.node(pointer);
   if (!n) return fallback;
   if (!n->value().is_number() || !std::isfinite(n->value().get<double>()))
-    return n->error("expected a number");
+    return n->error(ErrorId::json_type, "expected a number");
   return float(n->value().get<double>());
 }
 
@@ -41,7 +41,8 @@ Status readTransform(const Context& ctx, const std::string& info, TextureRef& re
   const glm::mat3 S(glm::vec3(sx.value(), 0, 0), glm::vec3(0, sy.value(), 0), glm::vec3(0, 0, 1));
   ref.uvTransform = T * R * S;
   if (std::optional<json::Node> tc = ctx.node(at + "/texCoord")) {
-    if (!tc->value().is_number_integer()) return tc->error("expected an integer texCoord");
+    if (!tc->value().is_number_integer())
+      return tc->error(ErrorId::json_type, "expected an integer texCoord");
     ref.texCoord = tc->value().get<int>();
   }
   return Ok{};
@@ -52,7 +53,8 @@ Result<TextureRef> textureRef(const Context& ctx, Scene& scene, int index, int t
   TextureRef ref;
   if (index < 0) return ref;
   if (size_t(index) >= scene.textures.size())
-    return ctx.error(info, "texture " + std::to_string(index) + " does not exist");
+    return ctx.error(ErrorId::gltf_missing_object, info,
+                     "texture " + std::to_string(index) + " does not exist");
   ref.texture = index;
   ref.texCoord = texCoord;
   if (Status s = readTransform(ctx, info, ref); !s) return s.errors();
@@ -72,92 +74,122 @@ glm::vec4 vec(const std::vector<double>& v, glm::vec4 fallback) {
   return fallback;
 }
 
-}  // namespace
-
-Status convertMaterials(const Context& ctx, Scene& scene) {
+Result<std::vector<Sampler>> convertSamplers(const Context& ctx) {
   const tinygltf::Model& m = *ctx.model;
   std::vector<Sampler> samplers(m.samplers.size());
   for (size_t i = 0; i < m.samplers.size(); ++i) {
     const tinygltf::Sampler& s = m.samplers[i];
     const std::string at = ptr("samplers", i);
     if (s.magFilter != -1 && !validFilter(s.magFilter, false))
-      return ctx.error(at, "sampler " + std::to_string(i) + ": unknown magFilter");
+      return ctx.error(ErrorId::gltf_material_invalid, at,
+                       "sampler " + std::to_string(i) + ": unknown magFilter");
     if (s.minFilter != -1 && !validFilter(s.minFilter, true))
-      return ctx.error(at, "sampler " + std::to_string(i) + ": unknown minFilter");
+      return ctx.error(ErrorId::gltf_material_invalid, at,
+                       "sampler " + std::to_string(i) + ": unknown minFilter");
     if (!validWrap(s.wrapS) || !validWrap(s.wrapT))
-      return ctx.error(at, "sampler " + std::to_string(i) + ": unknown wrap mode");
+      return ctx.error(ErrorId::gltf_material_invalid, at,
+                       "sampler " + std::to_string(i) + ": unknown wrap mode");
     if (s.magFilter != -1) samplers[i].magFilter = Filter(s.magFilter);
     if (s.minFilter != -1) samplers[i].minFilter = Filter(s.minFilter);
     samplers[i].wrapS = Wrap(s.wrapS);
     samplers[i].wrapT = Wrap(s.wrapT);
   }
+  return samplers;
+}
+
+Status convertTextures(const Context& ctx, const std::vector<Sampler>& samplers, Scene& scene) {
+  const tinygltf::Model& m = *ctx.model;
   scene.textures.resize(m.textures.size());
   for (size_t i = 0; i < m.textures.size(); ++i) {
     const tinygltf::Texture& t = m.textures[i];
     const std::string at = ptr("textures", i);
     if (t.source >= int(scene.images.size()) || t.sampler >= int(samplers.size()))
-      return ctx.error(at, "texture " + std::to_string(i) + " names a missing image or sampler");
+      return ctx.error(ErrorId::gltf_missing_object, at,
+                       "texture " + std::to_string(i) + " names a missing image or sampler");
     if (t.source < 0) ctx.warn("texture " + std::to_string(i) + " has no image");
     scene.textures[i].image = t.source;
     if (t.sampler >= 0) scene.textures[i].sampler = samplers[size_t(t.sampler)];
   }
+  return Ok{};
+}
 
-  scene.materials.resize(m.materials.size());
-  for (size_t i = 0; i < m.materials.size(); ++i) {
-    const tinygltf::Material& in = m.materials[i];
-    const std::string at = ptr("materials", i);
-    const std::string pbr = at + "/pbrMetallicRoughness";
-    Material& out = scene.materials[i];
-    out.name = in.name;
-    const tinygltf::PbrMetallicRoughness& mr = in.pbrMetallicRoughness;
-    out.baseColorFactor = vec(mr.baseColorFactor, glm::vec4(1.0f));
-    out.metallicFactor = float(mr.metallicFactor);
-    out.roughnessFactor = float(mr.roughnessFactor);
-    out.emissiveFactor = glm::vec3(vec(in.emissiveFactor, glm::vec4(0.0f)));
-    out.normalScale = float(in.normalTexture.scale);
-    out.occlusionStrength = float(in.occlusionTexture.strength);
-    out.alphaCutoff = float(in.alphaCutoff);
-    out.doubleSided = in.doubleSided;
-    if (in.alphaMode == "OPAQUE")
-      out.alphaMode = AlphaMode::opaque;
-    else if (in.alphaMode == "MASK")
-      out.alphaMode = AlphaMode::mask;
-    else if (in.alphaMode == "BLEND")
-      out.alphaMode = AlphaMode::blend;
-    else
-      return ctx.error(at + "/alphaMode", "unknown alphaMode '" + in.alphaMode +
-                                              "'; expected 'OPAQUE', 'MASK' or 'BLEND'");
-    auto strength =
-        number(ctx, at + "/extensions/KHR_materials_emissive_strength/emissiveStrength", 1.0f);
-    if (!strength) return strength.errors();
-    if (strength.value() < 0.0f)
-      return ctx.error(at + "/extensions/KHR_materials_emissive_strength",
-                       "emissiveStrength must not be negative");
-    out.emissiveStrength = strength.value();
+// The factors, alpha mode and emissive strength of material `i`.
+Status readFactors(const Context& ctx, size_t i, Material& out) {
+  const tinygltf::Material& in = ctx.model->materials[i];
+  const std::string at = ptr("materials", i);
+  const tinygltf::PbrMetallicRoughness& mr = in.pbrMetallicRoughness;
+  out.name = in.name;
+  out.baseColorFactor = vec(mr.baseColorFactor, glm::vec4(1.0f));
+  out.metallicFactor = float(mr.metallicFactor);
+  out.roughnessFactor = float(mr.roughnessFactor);
+  out.emissiveFactor = glm::vec3(vec(in.emissiveFactor, glm::vec4(0.0f)));
+  out.normalScale = float(in.normalTexture.scale);
+  out.occlusionStrength = float(in.occlusionTexture.strength);
+  out.alphaCutoff = float(in.alphaCutoff);
+  out.doubleSided = in.doubleSided;
+  if (in.alphaMode == "OPAQUE")
+    out.alphaMode = AlphaMode::opaque;
+  else if (in.alphaMode == "MASK")
+    out.alphaMode = AlphaMode::mask;
+  else if (in.alphaMode == "BLEND")
+    out.alphaMode = AlphaMode::blend;
+  else
+    return ctx.error(
+        ErrorId::gltf_material_invalid, at + "/alphaMode",
+        "unknown alphaMode '" + in.alphaMode + "'; expected 'OPAQUE', 'MASK' or 'BLEND'");
+  auto strength =
+      number(ctx, at + "/extensions/KHR_materials_emissive_strength/emissiveStrength", 1.0f);
+  if (!strength) return strength.errors();
+  if (strength.value() < 0.0f)
+    return ctx.error(ErrorId::gltf_material_invalid,
+                     at + "/extensions/KHR_materials_emissive_strength",
+                     "emissiveStrength must not be negative");
+  out.emissiveStrength = strength.value();
+  return Ok{};
+}
 
-    struct Slot {
-      TextureRef* ref;
-      int index, texCoord;
-      std::string info;
-      bool color;
-    };
-    const Slot slots[] = {
-        {&out.baseColorTexture, mr.baseColorTexture.index, mr.baseColorTexture.texCoord,
-         pbr + "/baseColorTexture", true},
-        {&out.metallicRoughnessTexture, mr.metallicRoughnessTexture.index,
-         mr.metallicRoughnessTexture.texCoord, pbr + "/metallicRoughnessTexture", false},
-        {&out.normalTexture, in.normalTexture.index, in.normalTexture.texCoord,
-         at + "/normalTexture", false},
-        {&out.occlusionTexture, in.occlusionTexture.index, in.occlusionTexture.texCoord,
-         at + "/occlusionTexture", false},
-        {&out.emissiveTexture, in.emissiveTexture.index, in.emissiveTexture.texCoord,
-         at + "/emissiveTexture", true},
-    };
-    for (const Slot& s : slots) {
-      auto ref = textureRef(ctx, scene, s.index, s.texCoord, s.info, s.color);
-      if (!ref) return ref.errors();
-      *s.ref = ref.value();
-    }
+// The five texture slots of material `i`.
+Status readTextureSlots(const Context& ctx, Scene& scene, size_t i, Material& out) {
+  const tinygltf::Material& in = ctx.model->materials[i];
+  const std::string at = ptr("materials", i);
+  const std::string pbr = at + "/pbrMetallicRoughness";
+  const tinygltf::PbrMetallicRoughness& mr = in.pbrMetallicRoughness;
+  struct Slot {
+    TextureRef* ref;
+    int index, texCoord;
+    std::string info;
+    bool color;
+  };
+  const Slot slots[] = {
+      {&out.baseColorTexture, mr.baseColorTexture.index, mr.baseColorTexture.texCoord,
+       pbr + "/baseColorTexture", true},
+      {&out.metallicRoughnessTexture, mr.metallicRoughnessTexture.index,
+       mr.metallicRoughnessTexture.texCoord, pbr + "/metallicRoughnessTexture", false},
+      {&out.normalTexture, in.normalTexture.index, in.normalTexture.texCoord, at + "/normalTexture",
+       false},
+      {&out.occlusionTexture, in.occlusionTexture.index, in.occlusionTexture.texCoord,
+       at + "/occlusionTexture", false},
+      {&out.emissiveTexture, in.emissiveTexture.index, in.emissiveTexture.texCoord,
+       at + "/emissiveTexture", true},
+  };
+  for (const Slot& s : slots) {
+    auto ref = textureRef(ctx, scene, s.index, s.texCoord, s.info, s.color);
+    if (!ref) return ref.errors();
+    *s.ref = ref.value();
+  }
+  return Ok{};
+}
+
+}  // namespace
+
+Status convertMaterials(const Context& ctx, Scene& scene) {
+  auto samplers = convertSamplers(ctx);
+  if (!samplers) return samplers.errors();
+  if (Status s = convertTextures(ctx, samplers.value(), scene); !s) return s;
+  scene.materials.resize(ctx.model->materials.size());
+  for (size_t i = 0; i < scene.materials.size(); ++i) {
+    if (Status s = readFactors(ctx, i, scene.materials[i]); !s) return s;
+    if (Status s = readTextureSlots(ctx, scene, i, scene.materials[i]); !s) return s;
   }
   return Ok{};
 }

@@ -34,63 +34,90 @@ std::vector<uint32_t> triangulate(const std::vector<uint32_t>& v, int mode) {
   return out;
 }
 
-Status readPrimitive(const Context& ctx, const Scene& scene, const tinygltf::Primitive& in,
-                     const std::string& at, const std::string& what, Primitive& p) {
-  auto attr = [&](const char* name) {
+// Reads one primitive's attributes and indices into a Primitive, step by step; every step
+// returns the first problem it finds, at the attribute or index list at fault.
+struct PrimitiveReader {
+  PrimitiveReader(const Context& c, const tinygltf::Primitive& i, const std::string& a,
+                  const std::string& w)
+      : ctx(c), in(i), at(a), what(w), attrs(a + "/attributes/") {}
+
+  const Context& ctx;
+  const tinygltf::Primitive& in;
+  const std::string& at;    // the primitive's JSON pointer
+  const std::string& what;  // "mesh 0 primitive 1", for messages
+  const std::string attrs;
+  size_t n = 0;  // vertices, from POSITION
+
+  [[nodiscard]] int attr(const char* name) const {
     auto it = in.attributes.find(name);
     return it == in.attributes.end() ? -1 : it->second;
-  };
-  const std::string attrs = at + "/attributes/";
-  if (attr("POSITION") < 0) return ctx.error(at, what + " has no POSITION attribute");
-  auto pos = readFloats(ctx, attr("POSITION"), {3}, attrs + "POSITION", what + " POSITION");
-  if (!pos) return pos.errors();
-  p.positions = toVectors<glm::vec3, 3>(pos.value());
-  const size_t n = p.positions.size();
+  }
 
-  // Optional attributes must match POSITION's count.
-  auto optional = [&](const char* name, std::initializer_list<int> comps) -> Result<Floats> {
+  // An attribute other than POSITION: it must match POSITION's count.
+  [[nodiscard]] Result<Floats> optional(const char* name, std::initializer_list<int> comps) const {
     auto f = readFloats(ctx, attr(name), comps, attrs + name, what + " " + name);
     if (f && f->count != n)
-      return ctx.error(attrs + name, what + " " + name + " has " + std::to_string(f->count) +
-                                         " elements but POSITION has " + std::to_string(n));
+      return ctx.error(ErrorId::gltf_mesh_invalid, attrs + name,
+                       what + " " + name + " has " + std::to_string(f->count) +
+                           " elements but POSITION has " + std::to_string(n));
     return f;
-  };
-  if (attr("NORMAL") >= 0) {
-    auto f = optional("NORMAL", {3});
-    if (!f) return f.errors();
-    p.normals = toVectors<glm::vec3, 3>(f.value());
-    for (glm::vec3& v : p.normals)
-      if (glm::dot(v, v) > 0.0f) v = glm::normalize(v);
   }
-  if (attr("TANGENT") >= 0 && !p.normals.empty()) {  // without normals, tangents are ignored
-    auto f = optional("TANGENT", {4});
-    if (!f) return f.errors();
-    p.tangents = toVectors<glm::vec4, 4>(f.value());
+
+  Status positions(Primitive& p) {
+    if (attr("POSITION") < 0)
+      return ctx.error(ErrorId::gltf_mesh_invalid, at, what + " has no POSITION attribute");
+    auto pos = readFloats(ctx, attr("POSITION"), {3}, attrs + "POSITION", what + " POSITION");
+    if (!pos) return pos.errors();
+    p.positions = toVectors<glm::vec3, 3>(pos.value());
+    n = p.positions.size();
+    return Ok{};
   }
-  for (const char* uv : {"TEXCOORD_0", "TEXCOORD_1"}) {
-    if (attr(uv) < 0) continue;
-    auto f = optional(uv, {2});
-    if (!f) return f.errors();
-    (uv[9] == '0' ? p.uv0 : p.uv1) = toVectors<glm::vec2, 2>(f.value());
+
+  // NORMAL, TANGENT, TEXCOORD_0/1 and COLOR_0, each where present.
+  Status surface(Primitive& p) const {
+    if (attr("NORMAL") >= 0) {
+      auto f = optional("NORMAL", {3});
+      if (!f) return f.errors();
+      p.normals = toVectors<glm::vec3, 3>(f.value());
+      for (glm::vec3& v : p.normals)
+        if (glm::dot(v, v) > 0.0f) v = glm::normalize(v);
+    }
+    if (attr("TANGENT") >= 0 && !p.normals.empty()) {  // without normals, tangents are ignored
+      auto f = optional("TANGENT", {4});
+      if (!f) return f.errors();
+      p.tangents = toVectors<glm::vec4, 4>(f.value());
+    }
+    for (const char* uv : {"TEXCOORD_0", "TEXCOORD_1"}) {
+      if (attr(uv) < 0) continue;
+      auto f = optional(uv, {2});
+      if (!f) return f.errors();
+      (uv[9] == '0' ? p.uv0 : p.uv1) = toVectors<glm::vec2, 2>(f.value());
+    }
+    if (attr("COLOR_0") >= 0) {
+      auto f = optional("COLOR_0", {3, 4});
+      if (!f) return f.errors();
+      p.colors = toVectors<glm::vec4, 4>(f.value());
+      if (f->components == 3)
+        for (glm::vec4& c : p.colors) c.a = 1.0f;
+    }
+    return Ok{};
   }
-  if (attr("COLOR_0") >= 0) {
-    auto f = optional("COLOR_0", {3, 4});
-    if (!f) return f.errors();
-    p.colors = toVectors<glm::vec4, 4>(f.value());
-    if (f->components == 3)
-      for (glm::vec4& c : p.colors) c.a = 1.0f;
-  }
-  if (attr("JOINTS_0") >= 0 && attr("WEIGHTS_0") >= 0) {
+
+  // JOINTS_0 and WEIGHTS_0, only as a pair; weights are normalised to sum to 1.
+  Status skinning(Primitive& p) const {
+    if (attr("JOINTS_0") < 0 || attr("WEIGHTS_0") < 0) return Ok{};
     auto j = readUints(ctx, attr("JOINTS_0"), 4, attrs + "JOINTS_0", what + " JOINTS_0");
     if (!j) return j.errors();
     auto w = optional("WEIGHTS_0", {4});
     if (!w) return w.errors();
     if (j->size() != n * 4)
-      return ctx.error(attrs + "JOINTS_0", what + " JOINTS_0 does not match POSITION's count");
+      return ctx.error(ErrorId::gltf_mesh_invalid, attrs + "JOINTS_0",
+                       what + " JOINTS_0 does not match POSITION's count");
     p.joints.resize(n);
     for (size_t i = 0; i < n * 4; ++i) {
       if (j.value()[i] > 65535)
-        return ctx.error(attrs + "JOINTS_0", what + " JOINTS_0 holds a joint above 65535");
+        return ctx.error(ErrorId::gltf_mesh_invalid, attrs + "JOINTS_0",
+                         what + " JOINTS_0 holds a joint above 65535");
       p.joints[i / 4][int(i % 4)] = uint16_t(j.value()[i]);
     }
     p.weights = toVectors<glm::vec4, 4>(w.value());
@@ -98,31 +125,50 @@ Status readPrimitive(const Context& ctx, const Scene& scene, const tinygltf::Pri
       const float sum = wt.x + wt.y + wt.z + wt.w;
       wt = sum > 0.0f ? wt / sum : glm::vec4(1, 0, 0, 0);
     }
+    return Ok{};
   }
 
-  std::vector<uint32_t> order;
-  if (in.indices >= 0) {
-    auto idx = readUints(ctx, in.indices, 1, at + "/indices", what + " indices");
-    if (!idx) return idx.errors();
-    order = std::move(idx).value();
-    for (uint32_t i : order)
-      if (i >= n)
-        return ctx.error(at + "/indices", what + " has index " + std::to_string(i) + " but only " +
-                                              std::to_string(n) + " vertices");
-  } else {
-    order.resize(n);
-    for (size_t i = 0; i < n; ++i) order[i] = uint32_t(i);
+  // The index list (0..n-1 without one), as triangles.
+  Status indices(Primitive& p) const {
+    std::vector<uint32_t> order;
+    if (in.indices >= 0) {
+      auto idx = readUints(ctx, in.indices, 1, at + "/indices", what + " indices");
+      if (!idx) return idx.errors();
+      order = std::move(idx).value();
+      for (uint32_t i : order)
+        if (i >= n)
+          return ctx.error(ErrorId::gltf_mesh_invalid, at + "/indices",
+                           what + " has index " + std::to_string(i) + " but only " +
+                               std::to_string(n) + " vertices");
+    } else {
+      order.resize(n);
+      for (size_t i = 0; i < n; ++i) order[i] = uint32_t(i);
+    }
+    const int mode = in.mode < 0 ? TINYGLTF_MODE_TRIANGLES : in.mode;
+    if (mode == TINYGLTF_MODE_TRIANGLES && order.size() % 3 != 0)
+      ctx.warn(what + ": " + std::to_string(order.size() % 3) + " trailing indices dropped");
+    p.indices = triangulate(order, mode);
+    return Ok{};
   }
-  const int mode = in.mode < 0 ? TINYGLTF_MODE_TRIANGLES : in.mode;
-  if (mode == TINYGLTF_MODE_TRIANGLES && order.size() % 3 != 0)
-    ctx.warn(what + ": " + std::to_string(order.size() % 3) + " trailing indices dropped");
-  p.indices = triangulate(order, mode);
 
-  if (in.material >= 0 && size_t(in.material) >= scene.materials.size())
-    return ctx.error(at + "/material",
-                     what + ": material " + std::to_string(in.material) + " does not exist");
-  p.material = in.material;
-  p.boundsMin = p.boundsMax = n ? p.positions[0] : glm::vec3(0.0f);
+  Status material(const Scene& scene, Primitive& p) const {
+    if (in.material >= 0 && size_t(in.material) >= scene.materials.size())
+      return ctx.error(ErrorId::gltf_missing_object, at + "/material",
+                       what + ": material " + std::to_string(in.material) + " does not exist");
+    p.material = in.material;
+    return Ok{};
+  }
+};
+
+Status readPrimitive(const Context& ctx, const Scene& scene, const tinygltf::Primitive& in,
+                     const std::string& at, const std::string& what, Primitive& p) {
+  PrimitiveReader r(ctx, in, at, what);
+  if (Status s = r.positions(p); !s) return s;
+  if (Status s = r.surface(p); !s) return s;
+  if (Status s = r.skinning(p); !s) return s;
+  if (Status s = r.indices(p); !s) return s;
+  if (Status s = r.material(scene, p); !s) return s;
+  p.boundsMin = p.boundsMax = r.n ? p.positions[0] : glm::vec3(0.0f);
   for (const glm::vec3& v : p.positions) {
     p.boundsMin = glm::min(p.boundsMin, v);
     p.boundsMax = glm::max(p.boundsMax, v);
@@ -155,7 +201,8 @@ Result<std::string> readMaskName(const Context& ctx, const std::string& pointer)
   std::optional<json::Node> n = ctx.node(pointer + "/extras/fx_mask");
   if (!n) return std::string();
   if (!n->isString() || n->value().get<std::string>().empty())
-    return n->error("extras.fx_mask must be a non-empty string (the mask's name)");
+    return n->error(ErrorId::gltf_mesh_invalid,
+                    "extras.fx_mask must be a non-empty string (the mask's name)");
   return n->value().get<std::string>();
 }
 
@@ -175,7 +222,8 @@ Status convertMeshes(const Context& ctx, Scene& scene) {
       const int mode = in.mode < 0 ? TINYGLTF_MODE_TRIANGLES : in.mode;
       if (mode < TINYGLTF_MODE_TRIANGLES || mode > TINYGLTF_MODE_TRIANGLE_FAN) {
         if (mode < 0 || mode > TINYGLTF_MODE_TRIANGLE_FAN)
-          return ctx.error(at + "/mode", what + ": unknown mode " + std::to_string(mode));
+          return ctx.error(ErrorId::gltf_mesh_invalid, at + "/mode",
+                           what + ": unknown mode " + std::to_string(mode));
         ctx.warn(what + " draws points or lines; skipped (only triangles are rendered)");
         continue;
       }

@@ -21,7 +21,7 @@ Status readTransform(const Context& ctx, const tinygltf::Node& in, size_t i, Nod
   const std::string what = "node " + std::to_string(i);
   auto sized = [&](const std::vector<double>& v, size_t n, const char* key) -> Status {
     if (v.empty() || (v.size() == n && finite(v))) return Ok{};
-    return ctx.error(at + "/" + key,
+    return ctx.error(ErrorId::gltf_node_invalid, at + "/" + key,
                      what + "'s " + key + " must be " + std::to_string(n) + " finite numbers");
   };
   for (Status s : {sized(in.matrix, 16, "matrix"), sized(in.translation, 3, "translation"),
@@ -39,7 +39,8 @@ Status readTransform(const Context& ctx, const tinygltf::Node& in, size_t i, Nod
     const glm::quat q(float(in.rotation[3]), float(in.rotation[0]), float(in.rotation[1]),
                       float(in.rotation[2]));
     const float len = glm::length(q);
-    if (!(len > 1e-6f)) return ctx.error(at + "/rotation", what + "'s rotation is zero");
+    if (!(len > 1e-6f))
+      return ctx.error(ErrorId::gltf_node_invalid, at + "/rotation", what + "'s rotation is zero");
     out.rotation = q / len;
   }
   return Ok{};
@@ -51,7 +52,7 @@ Status readLinks(const Context& ctx, const tinygltf::Node& in, size_t i, Node& o
   const std::string what = "node " + std::to_string(i);
   auto check = [&](int index, size_t size, const char* key, const char* kind) -> Status {
     if (index < -1 || (index >= 0 && size_t(index) >= size))
-      return ctx.error(at + "/" + key,
+      return ctx.error(ErrorId::gltf_missing_object, at + "/" + key,
                        what + "'s " + kind + " " + std::to_string(index) + " does not exist");
     return Ok{};
   };
@@ -66,7 +67,7 @@ Status readLinks(const Context& ctx, const tinygltf::Node& in, size_t i, Node& o
   if (std::optional<json::Node> l = ctx.node(lightAt)) {
     if (!l->value().is_number_integer() || l->value().get<int64_t>() < 0 ||
         size_t(l->value().get<int64_t>()) >= m.lights.size())
-      return l->error(what + "'s light does not exist");
+      return l->error(ErrorId::gltf_missing_object, what + "'s light does not exist");
     out.light = l->value().get<int>();
   }
   auto mask = readMaskName(ctx, at);
@@ -92,11 +93,13 @@ Status convertNodes(const Context& ctx, Scene& scene) {
       const std::string at = ptr("nodes", i) + "/children/" + std::to_string(k);
       if (c < 0 || size_t(c) >= count)
         return ctx.error(
-            at, "node " + std::to_string(i) + "'s child " + std::to_string(c) + " does not exist");
+            ErrorId::gltf_missing_object, at,
+            "node " + std::to_string(i) + "'s child " + std::to_string(c) + " does not exist");
       if (scene.nodes[size_t(c)].parent >= 0 || size_t(c) == i)
-        return ctx.error(at, "node " + std::to_string(c) + " has more than one parent (" +
-                                 std::to_string(i) + " and " +
-                                 std::to_string(scene.nodes[size_t(c)].parent) + ")");
+        return ctx.error(ErrorId::gltf_node_invalid, at,
+                         "node " + std::to_string(c) + " has more than one parent (" +
+                             std::to_string(i) + " and " +
+                             std::to_string(scene.nodes[size_t(c)].parent) + ")");
       scene.nodes[size_t(c)].parent = int(i);
       out.children.push_back(c);
     }
@@ -120,7 +123,7 @@ Status convertNodes(const Context& ctx, Scene& scene) {
     for (int n : scene.nodeOrder) seen[size_t(n)] = true;
     size_t first = 0;
     while (seen[first]) ++first;
-    return ctx.error(ptr("nodes", first),
+    return ctx.error(ErrorId::gltf_node_invalid, ptr("nodes", first),
                      "the node hierarchy has a cycle through node " + std::to_string(first));
   }
 
@@ -128,16 +131,19 @@ Status convertNodes(const Context& ctx, Scene& scene) {
   if (!m.scenes.empty()) {
     const int which = m.defaultScene >= 0 ? m.defaultScene : 0;
     if (size_t(which) >= m.scenes.size())
-      return ctx.error("/scene", "scene " + std::to_string(which) + " does not exist");
+      return ctx.error(ErrorId::gltf_missing_object, "/scene",
+                       "scene " + std::to_string(which) + " does not exist");
     const std::vector<int>& roots = m.scenes[size_t(which)].nodes;
     for (size_t k = 0; k < roots.size(); ++k) {
       const int r = roots[k];
       const std::string at = ptr("scenes", size_t(which)) + "/nodes/" + std::to_string(k);
       if (r < 0 || size_t(r) >= count)
-        return ctx.error(at, "scene root " + std::to_string(r) + " does not exist");
+        return ctx.error(ErrorId::gltf_missing_object, at,
+                         "scene root " + std::to_string(r) + " does not exist");
       if (scene.nodes[size_t(r)].parent >= 0)
-        return ctx.error(at, "scene root " + std::to_string(r) + " is a child of node " +
-                                 std::to_string(scene.nodes[size_t(r)].parent));
+        return ctx.error(ErrorId::gltf_node_invalid, at,
+                         "scene root " + std::to_string(r) + " is a child of node " +
+                             std::to_string(scene.nodes[size_t(r)].parent));
       scene.roots.push_back(r);
     }
   } else {

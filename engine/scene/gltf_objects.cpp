@@ -42,7 +42,7 @@ Status convertCamerasAndLights(const Context& ctx, Scene& scene) {
       const tinygltf::PerspectiveCamera& p = in.perspective;
       if (!positive(p.yfov) || p.yfov >= M_PI || !positive(p.znear) ||
           (p.zfar != 0.0 && !(p.zfar > p.znear)) || p.aspectRatio < 0.0)
-        return ctx.error(at + "/perspective",
+        return ctx.error(ErrorId::gltf_camera_invalid, at + "/perspective",
                          what +
                              ": needs 0 < yfov < pi, znear > 0, zfar > znear (or none), "
                              "aspectRatio > 0 (or none)");
@@ -55,7 +55,7 @@ Status convertCamerasAndLights(const Context& ctx, Scene& scene) {
       const tinygltf::OrthographicCamera& o = in.orthographic;
       if (!std::isfinite(o.xmag) || !std::isfinite(o.ymag) || o.xmag == 0.0 || o.ymag == 0.0 ||
           !(o.znear >= 0.0) || !(o.zfar > o.znear) || !std::isfinite(o.zfar))
-        return ctx.error(at + "/orthographic",
+        return ctx.error(ErrorId::gltf_camera_invalid, at + "/orthographic",
                          what + ": needs non-zero xmag and ymag, znear >= 0 and zfar > znear");
       c.type = Camera::Type::orthographic;
       c.xmag = float(o.xmag);
@@ -63,8 +63,9 @@ Status convertCamerasAndLights(const Context& ctx, Scene& scene) {
       c.znear = float(o.znear);
       c.zfar = float(o.zfar);
     } else {
-      return ctx.error(at + "/type", what + ": unknown type '" + in.type +
-                                         "'; expected 'perspective' or 'orthographic'");
+      return ctx.error(
+          ErrorId::gltf_camera_invalid, at + "/type",
+          what + ": unknown type '" + in.type + "'; expected 'perspective' or 'orthographic'");
     }
     c.node = placement(
         ctx, scene, int(i), [](const Node& n) { return n.camera; }, "camera");
@@ -85,7 +86,8 @@ Status convertCamerasAndLights(const Context& ctx, Scene& scene) {
       l.type = Light::Type::spot;
     else
       return ctx.error(
-          at, what + ": unknown type '" + in.type + "'; expected 'directional', 'point' or 'spot'");
+          ErrorId::gltf_light_invalid, at,
+          what + ": unknown type '" + in.type + "'; expected 'directional', 'point' or 'spot'");
     for (size_t k = 0; k < in.color.size() && k < 3; ++k) l.color[int(k)] = float(in.color[k]);
     l.intensity = float(in.intensity);
     l.range = float(in.range);
@@ -93,11 +95,13 @@ Status convertCamerasAndLights(const Context& ctx, Scene& scene) {
     l.outerConeAngle = float(in.spot.outerConeAngle);
     if (!(l.intensity >= 0.0f) || !std::isfinite(l.intensity) || !(l.range >= 0.0f) ||
         !std::isfinite(glm::dot(l.color, l.color)))
-      return ctx.error(at, what + ": intensity and range must be finite and not negative");
+      return ctx.error(ErrorId::gltf_light_invalid, at,
+                       what + ": intensity and range must be finite and not negative");
     if (l.type == Light::Type::spot &&
         !(l.innerConeAngle >= 0.0f && l.innerConeAngle < l.outerConeAngle &&
           l.outerConeAngle <= float(M_PI / 2)))
-      return ctx.error(at, what + ": needs 0 <= innerConeAngle < outerConeAngle <= pi/2");
+      return ctx.error(ErrorId::gltf_light_invalid, at,
+                       what + ": needs 0 <= innerConeAngle < outerConeAngle <= pi/2");
     l.node = placement(
         ctx, scene, int(i), [](const Node& n) { return n.light; }, "light");
     scene.lights.push_back(l);
@@ -113,15 +117,17 @@ Status convertSkins(const Context& ctx, Scene& scene) {
     const std::string what = "skin " + std::to_string(i);
     Skin s;
     s.name = in.name;
-    if (in.joints.empty()) return ctx.error(at, what + " has no joints");
+    if (in.joints.empty())
+      return ctx.error(ErrorId::gltf_skin_invalid, at, what + " has no joints");
     for (int j : in.joints) {
       if (j < 0 || size_t(j) >= scene.nodes.size())
-        return ctx.error(at + "/joints",
+        return ctx.error(ErrorId::gltf_missing_object, at + "/joints",
                          what + ": joint node " + std::to_string(j) + " does not exist");
       s.joints.push_back(j);
     }
     if (in.skeleton < -1 || (in.skeleton >= 0 && size_t(in.skeleton) >= scene.nodes.size()))
-      return ctx.error(at + "/skeleton", what + ": skeleton node does not exist");
+      return ctx.error(ErrorId::gltf_missing_object, at + "/skeleton",
+                       what + ": skeleton node does not exist");
     s.skeleton = in.skeleton;
     s.inverseBindMatrices.assign(s.joints.size(), glm::mat4(1.0f));
     if (in.inverseBindMatrices >= 0) {
@@ -129,7 +135,7 @@ Status convertSkins(const Context& ctx, Scene& scene) {
                           what + " inverseBindMatrices");
       if (!f) return f.errors();
       if (f->count < s.joints.size())
-        return ctx.error(at + "/inverseBindMatrices",
+        return ctx.error(ErrorId::gltf_skin_invalid, at + "/inverseBindMatrices",
                          what + " has " + std::to_string(s.joints.size()) + " joints but " +
                              std::to_string(f->count) + " inverse bind matrices");
       for (size_t j = 0; j < s.joints.size(); ++j)

@@ -36,14 +36,16 @@ std::optional<int64_t> intMember(Collector& c, const Node& obj, const char* key,
                                  const std::string& what) {
   std::optional<Node> n = obj.find(key);
   if (!n) {
-    if (!fallback) c.add(obj.error(what + " is missing required key '" + key + "'"));
+    if (!fallback)
+      c.add(obj.error(ErrorId::json_missing_key, what + " is missing required key '" + key + "'"));
     return fallback;
   }
   std::optional<int64_t> v = c.take(json::get<int64_t>(*n));
   if (v && (*v < lo || *v > hi)) {
-    c.add(n->error("'" + std::string(key) + "' of " + what + " must be between " +
-                   std::to_string(lo) + " and " + std::to_string(hi) + ", got " +
-                   std::to_string(*v)));
+    c.add(n->error(ErrorId::json_out_of_range, "'" + std::string(key) + "' of " + what +
+                                                   " must be between " + std::to_string(lo) +
+                                                   " and " + std::to_string(hi) + ", got " +
+                                                   std::to_string(*v)));
     return std::nullopt;
   }
   return v;
@@ -58,11 +60,12 @@ void checkUri(Collector& c, const Context& ctx, const Node& obj, const std::stri
   const UriTarget t = resolveUri(ctx.root, *uri);
   const std::string shown = uri->size() > 80 ? uri->substr(0, 77) + "..." : *uri;
   if (!t.problem.empty()) {
-    c.add(n->error(what + "'s uri '" + shown + "' " + t.problem));
+    c.add(n->error(ErrorId::gltf_uri_invalid, what + "'s uri '" + shown + "' " + t.problem));
   } else if (!t.path.empty()) {
     std::error_code ec;
     if (!std::filesystem::is_regular_file(t.path, ec))
-      c.add(n->error(what + "'s file '" + shown + "' does not exist in " + ctx.root));
+      c.add(n->error(ErrorId::file_not_found,
+                     what + "'s file '" + shown + "' does not exist in " + ctx.root));
   }
 }
 
@@ -77,7 +80,8 @@ void checkDataUri(Collector& c, const Node& obj, const std::string& what, int64_
   if (comma == std::string::npos || comma < 7 || uri.compare(comma - 7, 7, ";base64") != 0 ||
       (uri.rfind("data:application/octet-stream;", 0) != 0 &&
        uri.rfind("data:application/gltf-buffer;", 0) != 0)) {
-    c.add(n->error(what + "'s data URI must be 'data:application/octet-stream;base64,' or "
+    c.add(n->error(ErrorId::gltf_data_uri_invalid,
+                   what + "'s data URI must be 'data:application/octet-stream;base64,' or "
                           "'data:application/gltf-buffer;base64,'"));
     return;
   }
@@ -86,10 +90,12 @@ void checkDataUri(Collector& c, const Node& obj, const std::string& what, int64_
   while (pad < 2 && pad < payload && uri[uri.size() - 1 - pad] == '=') ++pad;
   const size_t bytes = payload / 4 * 3 - pad;
   if (payload % 4 != 0)
-    c.add(n->error(what + "'s data URI is not valid base64 (its length is not a multiple of 4)"));
+    c.add(n->error(ErrorId::gltf_data_uri_invalid,
+                   what + "'s data URI is not valid base64 (its length is not a multiple of 4)"));
   else if (byteLength > 0 && int64_t(bytes) != byteLength)
-    c.add(n->error(what + "'s data URI holds " + std::to_string(bytes) +
-                   " bytes but its byteLength is " + std::to_string(byteLength)));
+    c.add(n->error(ErrorId::gltf_data_uri_invalid,
+                   what + "'s data URI holds " + std::to_string(bytes) +
+                       " bytes but its byteLength is " + std::to_string(byteLength)));
 }
 
 void checkExtensions(Collector& c, const Context& ctx, const Node& root) {
@@ -105,8 +111,9 @@ void checkExtensions(Collector& c, const Context& ctx, const Node& root) {
         if (!name) continue;
         required.push_back(*name);
         if (std::find(supported.begin(), supported.end(), *name) == supported.end())
-          c.add(e.error("required extension '" + *name +
-                        "' is not supported (supported: " + quotedList(names) + ")"));
+          c.add(e.error(ErrorId::gltf_extension_unsupported,
+                        "required extension '" + *name +
+                            "' is not supported (supported: " + quotedList(names) + ")"));
       }
     }
   }
@@ -121,48 +128,47 @@ void checkExtensions(Collector& c, const Context& ctx, const Node& root) {
   }
 }
 
-}  // namespace
-
-Status precheck(const Context& ctx) {
-  const Node root = ctx.doc->root();
-  if (!root.isObject()) return json::typeError(root, "an object (the glTF root)");
-  Collector c;
-
+void checkAsset(Collector& c, const Node& root) {
   std::optional<Node> asset = root.find("asset");
   if (!asset) {
-    c.add(root.error("glTF is missing required key 'asset'"));
+    c.add(root.error(ErrorId::json_missing_key, "glTF is missing required key 'asset'"));
   } else if (std::optional<Node> v = asset->find("version")) {
     std::optional<std::string> version = c.take(json::get<std::string>(*v));
     if (version && version->rfind("2.", 0) != 0)
-      c.add(v->error("glTF version '" + *version + "' is not supported; expected 2.x"));
+      c.add(v->error(ErrorId::gltf_version,
+                     "glTF version '" + *version + "' is not supported; expected 2.x"));
   } else {
-    c.add(asset->error("asset is missing required key 'version'"));
+    c.add(asset->error(ErrorId::json_missing_key, "asset is missing required key 'version'"));
   }
-  checkExtensions(c, ctx, root);
+}
 
+// The top-level arrays the loader reads: arrays of objects, not too long.
+void checkArrays(Collector& c, const Node& root) {
   for (const char* key : kArrays) {
     std::optional<Node> a = root.find(key);
     if (!a) continue;
     if (!a->isArray()) {
       c.add(json::typeError(*a, "an array"));
     } else if (a->size() > kMaxArrayEntries) {
-      c.add(a->error("'" + std::string(key) + "' has " + std::to_string(a->size()) +
-                     " entries, above the limit of " + std::to_string(kMaxArrayEntries)));
+      c.add(a->error(ErrorId::gltf_too_many_entries,
+                     "'" + std::string(key) + "' has " + std::to_string(a->size()) +
+                         " entries, above the limit of " + std::to_string(kMaxArrayEntries)));
     } else {
       for (const Node& e : a->children())
         if (!e.isObject()) c.add(json::typeError(e, "an object"));
     }
   }
-  if (!c.ok()) return c.release();
+}
 
-  auto array = [&](const char* key) {
-    std::optional<Node> a = root.find(key);
-    return a ? a->children() : std::vector<Node>{};
-  };
+std::vector<Node> entries(const Node& root, const char* key) {
+  std::optional<Node> a = root.find(key);
+  return a ? a->children() : std::vector<Node>{};
+}
 
-  // Buffers: sizes and files.
+// Buffers: sizes and files. Returns each buffer's byteLength (0 where it is invalid).
+std::vector<int64_t> checkBuffers(Collector& c, const Context& ctx, const Node& root) {
   std::vector<int64_t> bufferBytes;
-  const std::vector<Node> buffers = array("buffers");
+  const std::vector<Node> buffers = entries(root, "buffers");
   for (size_t i = 0; i < buffers.size(); ++i) {
     const std::string what = "buffer " + std::to_string(i);
     bufferBytes.push_back(
@@ -170,46 +176,72 @@ Status precheck(const Context& ctx) {
     checkUri(c, ctx, buffers[i], what);
     checkDataUri(c, buffers[i], what, bufferBytes.back());
     if (!buffers[i].find("uri") && !(ctx.binary && i == 0))
-      c.add(buffers[i].error(what + " has no uri (only a GLB's first buffer may omit it)"));
+      c.add(buffers[i].error(ErrorId::gltf_buffer_no_uri,
+                             what + " has no uri (only a GLB's first buffer may omit it)"));
   }
+  return bufferBytes;
+}
 
-  // Buffer views must lie inside their buffers.
-  const std::vector<Node> views = array("bufferViews");
+// Buffer views must lie inside their buffers. Returns how many there are.
+size_t checkViews(Collector& c, const Node& root, const std::vector<int64_t>& bufferBytes) {
+  const std::vector<Node> views = entries(root, "bufferViews");
   for (size_t i = 0; i < views.size(); ++i) {
     const std::string what = "bufferView " + std::to_string(i);
     const auto buffer =
-        intMember(c, views[i], "buffer", 0, int64_t(buffers.size()) - 1, std::nullopt, what);
+        intMember(c, views[i], "buffer", 0, int64_t(bufferBytes.size()) - 1, std::nullopt, what);
     const auto offset = intMember(c, views[i], "byteOffset", 0, kMaxBufferBytes, 0, what);
     const auto length =
         intMember(c, views[i], "byteLength", 1, kMaxBufferBytes, std::nullopt, what);
     (void)intMember(c, views[i], "byteStride", 4, 252, 4, what);
     if (buffer && offset && length && bufferBytes[size_t(*buffer)] > 0 &&
         *offset + *length > bufferBytes[size_t(*buffer)])
-      c.add(views[i].error(what + " ends at byte " + std::to_string(*offset + *length) +
-                           ", past the end of buffer " + std::to_string(*buffer) + " (" +
-                           std::to_string(bufferBytes[size_t(*buffer)]) + " bytes)"));
+      c.add(views[i].error(ErrorId::gltf_view_past_buffer,
+                           what + " ends at byte " + std::to_string(*offset + *length) +
+                               ", past the end of buffer " + std::to_string(*buffer) + " (" +
+                               std::to_string(bufferBytes[size_t(*buffer)]) + " bytes)"));
   }
+  return views.size();
+}
 
-  // Images: a file inside the folder, a data URI, or a valid bufferView.
-  const std::vector<Node> images = array("images");
+// Images: a file inside the folder, a data URI, or a valid bufferView.
+void checkImages(Collector& c, const Context& ctx, const Node& root, size_t viewCount) {
+  const std::vector<Node> images = entries(root, "images");
   for (size_t i = 0; i < images.size(); ++i) {
     const std::string what = "image " + std::to_string(i);
     checkUri(c, ctx, images[i], what);
     if (images[i].find("bufferView"))
-      (void)intMember(c, images[i], "bufferView", 0, int64_t(views.size()) - 1, std::nullopt, what);
+      (void)intMember(c, images[i], "bufferView", 0, int64_t(viewCount) - 1, std::nullopt, what);
     else if (!images[i].find("uri"))
-      c.add(images[i].error(what + " has neither a uri nor a bufferView"));
+      c.add(images[i].error(ErrorId::gltf_image_no_source,
+                            what + " has neither a uri nor a bufferView"));
   }
+}
 
-  // Accessors: bounded counts (ranges are checked when read).
-  const std::vector<Node> accessors = array("accessors");
+// Accessors: bounded counts (ranges are checked when read).
+void checkAccessors(Collector& c, const Node& root, size_t viewCount) {
+  const std::vector<Node> accessors = entries(root, "accessors");
   for (size_t i = 0; i < accessors.size(); ++i) {
     const std::string what = "accessor " + std::to_string(i);
     (void)intMember(c, accessors[i], "count", 1, kMaxAccessorCount, std::nullopt, what);
     if (accessors[i].find("bufferView"))
-      (void)intMember(c, accessors[i], "bufferView", 0, int64_t(views.size()) - 1, std::nullopt,
-                      what);
+      (void)intMember(c, accessors[i], "bufferView", 0, int64_t(viewCount) - 1, std::nullopt, what);
   }
+}
+
+}  // namespace
+
+Status precheck(const Context& ctx) {
+  const Node root = ctx.doc->root();
+  if (!root.isObject()) return json::typeError(root, "an object (the glTF root)");
+  Collector c;
+  checkAsset(c, root);
+  checkExtensions(c, ctx, root);
+  checkArrays(c, root);
+  if (!c.ok()) return c.release();
+  const std::vector<int64_t> bufferBytes = checkBuffers(c, ctx, root);
+  const size_t viewCount = checkViews(c, root, bufferBytes);
+  checkImages(c, ctx, root, viewCount);
+  checkAccessors(c, root, viewCount);
   if (!c.ok()) return c.release();
   return Ok{};
 }

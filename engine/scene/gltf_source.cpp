@@ -16,8 +16,8 @@ uint32_t readU32(const std::vector<unsigned char>& b, size_t at) {
          uint32_t(b[at + 3]) << 24;
 }
 
-Error fileError(const std::string& path, std::string message) {
-  return makeError(SourceLoc{path}, std::move(message));
+Error fileError(ErrorId id, const std::string& path, std::string message) {
+  return makeError(id, SourceLoc{path}, std::move(message));
 }
 
 constexpr uint32_t kChunkJson = 0x4E4F534A;  // "JSON"
@@ -28,30 +28,34 @@ Status checkGlb(const std::string& path, Source& src) {
   const size_t size = b.size();
   if (size < 12)
     return fileError(
-        path, "truncated GLB: " + std::to_string(size) + " bytes, less than the 12-byte header");
+        ErrorId::gltf_glb_invalid, path,
+        "truncated GLB: " + std::to_string(size) + " bytes, less than the 12-byte header");
   const uint32_t version = readU32(b, 4);
   if (version != 2)
-    return fileError(path,
+    return fileError(ErrorId::gltf_glb_invalid, path,
                      "GLB version " + std::to_string(version) + " is not supported; expected 2");
   const uint32_t length = readU32(b, 8);
   if (length > size)
-    return fileError(path, "truncated GLB: the header says " + std::to_string(length) +
-                               " bytes but the file has " + std::to_string(size));
-  if (length < 20) return fileError(path, "GLB has no JSON chunk");
+    return fileError(ErrorId::gltf_glb_invalid, path,
+                     "truncated GLB: the header says " + std::to_string(length) +
+                         " bytes but the file has " + std::to_string(size));
+  if (length < 20) return fileError(ErrorId::gltf_glb_invalid, path, "GLB has no JSON chunk");
   const uint64_t jsonLength = readU32(b, 12);
-  if (readU32(b, 16) != kChunkJson) return fileError(path, "GLB's first chunk is not JSON");
+  if (readU32(b, 16) != kChunkJson)
+    return fileError(ErrorId::gltf_glb_invalid, path, "GLB's first chunk is not JSON");
   if (20 + jsonLength > length)
-    return fileError(path, "truncated GLB: the JSON chunk says " + std::to_string(jsonLength) +
-                               " bytes but only " + std::to_string(length - 20) + " follow");
+    return fileError(ErrorId::gltf_glb_invalid, path,
+                     "truncated GLB: the JSON chunk says " + std::to_string(jsonLength) +
+                         " bytes but only " + std::to_string(length - 20) + " follow");
   const uint64_t binAt = 20 + ((jsonLength + 3) & ~uint64_t(3));
   if (binAt + 8 <= length) {
     const uint64_t binLength = readU32(b, size_t(binAt));
     if (readU32(b, size_t(binAt) + 4) != kChunkBin)
-      return fileError(path, "GLB's second chunk is not BIN");
+      return fileError(ErrorId::gltf_glb_invalid, path, "GLB's second chunk is not BIN");
     if (binAt + 8 + binLength > length)
-      return fileError(path, "truncated GLB: the BIN chunk says " + std::to_string(binLength) +
-                                 " bytes but only " + std::to_string(length - binAt - 8) +
-                                 " follow");
+      return fileError(ErrorId::gltf_glb_invalid, path,
+                       "truncated GLB: the BIN chunk says " + std::to_string(binLength) +
+                           " bytes but only " + std::to_string(length - binAt - 8) + " follow");
   }
   src.jsonText.assign(reinterpret_cast<const char*>(b.data()) + 20, size_t(jsonLength));
   src.bytes.resize(length);  // bytes after `length` are not part of the asset
@@ -65,25 +69,30 @@ Status checkGlb(const std::string& path, Source& src) {
 Result<Source> readSource(const std::string& path) {
   std::error_code ec;
   if (std::filesystem::is_directory(path, ec))
-    return fileError(path, "cannot read file: it is a directory");
+    return fileError(ErrorId::file_unreadable, path, "cannot read file: it is a directory");
   const auto size = std::filesystem::file_size(path, ec);
   if (!ec && size > kMaxBufferBytes)
-    return fileError(path, "file is " + std::to_string(size) + " bytes, above the limit of " +
-                               std::to_string(kMaxBufferBytes));
+    return fileError(ErrorId::file_too_large, path,
+                     "file is " + std::to_string(size) + " bytes, above the limit of " +
+                         std::to_string(kMaxBufferBytes));
   std::ifstream in(path, std::ios::binary);
-  if (!in) return fileError(path, std::string("cannot open file: ") + std::strerror(errno));
+  if (!in)
+    return fileError(ErrorId::file_unreadable, path,
+                     std::string("cannot open file: ") + std::strerror(errno));
   Source src;
   src.bytes.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-  if (in.bad()) return fileError(path, "cannot read file");
+  if (in.bad()) return fileError(ErrorId::file_unreadable, path, "cannot read file");
 
   const bool glbMagic = src.bytes.size() >= 4 && std::memcmp(src.bytes.data(), "glTF", 4) == 0;
   const std::string ext = std::filesystem::path(path).extension().string();
   const bool glbName = ext == ".glb" || ext == ".GLB";
   if (glbName && !glbMagic) {
     if (src.bytes.size() < 4)
-      return fileError(path, "truncated GLB: " + std::to_string(src.bytes.size()) +
-                                 " bytes, less than the 12-byte header");
-    return fileError(path, "not a GLB file: it does not start with 'glTF'");
+      return fileError(ErrorId::gltf_glb_invalid, path,
+                       "truncated GLB: " + std::to_string(src.bytes.size()) +
+                           " bytes, less than the 12-byte header");
+    return fileError(ErrorId::gltf_glb_invalid, path,
+                     "not a GLB file: it does not start with 'glTF'");
   }
   if (glbMagic) {
     src.binary = true;
@@ -94,9 +103,9 @@ Result<Source> readSource(const std::string& path) {
   return src;
 }
 
-Error Context::error(const std::string& pointer, std::string message) const {
-  if (!doc) return makeError(SourceLoc{path}, std::move(message));
-  return makeError(doc->loc(pointer), std::move(message));
+Error Context::error(ErrorId id, const std::string& pointer, std::string message) const {
+  if (!doc) return makeError(id, SourceLoc{path}, std::move(message));
+  return makeError(id, doc->loc(pointer), std::move(message));
 }
 
 void Context::warn(std::string message) const {

@@ -22,7 +22,7 @@ Status buildInstances(const Context& ctx, Scene& scene) {
       for (const Primitive& p : mesh.primitives)
         for (const glm::u16vec4& j : p.joints)
           if (std::max({j.x, j.y, j.z, j.w}) >= joints)
-            return ctx.error(ptr("nodes", size_t(n)),
+            return ctx.error(ErrorId::gltf_skin_invalid, ptr("nodes", size_t(n)),
                              "mesh " + std::to_string(node.mesh) + " uses joint " +
                                  std::to_string(std::max({j.x, j.y, j.z, j.w})) + " but skin " +
                                  std::to_string(skin) + " has " + std::to_string(joints));

@@ -1,0 +1,183 @@
+// The catalogue of error ids (docs/errors.md). Every kind of error the engine raises has one
+// stable id here, so tests and tools can tell errors apart by id and location while the wording of
+// the message stays free to improve. The list is an X-macro, the way sokol_gfx lists its log
+// items (_SG_LOG_ITEMS): one line per id gives the enumerator, its name and its summary.
+//
+// Ids are named MODULE_WHAT in snake_case. An id names a rule, not a sentence: several messages
+// may share one (every "X does not exist" of a glTF file is gltf_missing_object). Add new ids at
+// the end of their group; the names are the stable part, the numeric values are not.
+#pragma once
+
+#include <string_view>
+
+#include "engine/core/error.h"
+
+// clang-format off
+#define FX_ERROR_IDS(X) \
+  X(generic, "an error raised without an id") \
+  /* Files (engine/core, and every reader that opens one). */ \
+  X(file_unreadable, "a file cannot be opened or read") \
+  X(file_not_found, "a file named in a document does not exist") \
+  X(file_too_large, "a file is above the size its reader accepts") \
+  X(file_write_failed, "a file cannot be written or renamed into place") \
+  /* JSON syntax and typed reads (engine/core/json*). */ \
+  X(json_syntax, "the text is not valid JSON") \
+  X(json_number_range, "a number does not fit in a double") \
+  X(json_too_deep, "objects and arrays are nested too deeply") \
+  X(json_duplicate_key, "an object has the same key twice") \
+  X(json_type, "a value has the wrong JSON type or shape") \
+  X(json_unknown_key, "an object has a key its reader does not know") \
+  X(json_missing_key, "an object lacks a required key") \
+  X(json_unknown_choice, "a string is not one of the allowed choices") \
+  X(json_out_of_range, "a number is outside its allowed range") \
+  /* Sizes, as read from graph and effect files (engine/graph/size_read.cpp) and resolved. */ \
+  X(size_mixed, "a size mixes a scale with width and height") \
+  X(size_missing, "a size gives neither a scale nor width and height") \
+  X(size_scale_arity, "a size's scale array does not have two values") \
+  X(size_scale_not_positive, "a scale is 0 or negative") \
+  X(size_side_zero, "an absolute size has a side below 1") \
+  X(size_relative_unknown, "a size is relative to a resource that does not exist") \
+  X(size_too_large, "a size resolves above the texture limit") \
+  X(size_cycle, "relative sizes form a cycle") \
+  /* Graph files (engine/graph/graph_file*.cpp). */ \
+  X(graph_empty_name, "a pass or resource has an empty name") \
+  X(graph_unknown_resource, "a graph file names a resource that is neither declared nor imported") \
+  X(graph_duplicate_import, "a graph file imports a resource twice") \
+  X(graph_unknown_import, "an import is neither a standard import nor declared") \
+  X(graph_duplicate_output, "a graph file lists an output twice") \
+  /* Graph checks of the compiler (engine/graph/compile_*.cpp). */ \
+  X(graph_viewport_range, "the viewport is outside the texture limits") \
+  X(graph_duplicate_resource, "a resource is declared twice") \
+  X(graph_unknown_format, "a resource has a format the compiler does not know") \
+  X(graph_history_imported, "a resource is both imported and history") \
+  X(graph_undeclared_resource, "a pass reads or writes a resource that is not declared") \
+  X(graph_listed_twice, "a pass lists one resource twice in its reads or writes") \
+  X(graph_duplicate_pass, "two passes have the same name") \
+  X(graph_no_writes, "a pass writes nothing and has no side effect") \
+  X(graph_two_writers, "a resource is written by two passes") \
+  X(graph_self_dependency, "a pass reads and writes one resource that is not history") \
+  X(graph_unwritten_read, "a pass reads a resource that no pass writes") \
+  X(graph_history_no_writer, "a history resource has no writer") \
+  X(graph_unknown_output, "an output is not a declared resource") \
+  X(graph_output_never_written, "an output is never written") \
+  X(graph_cycle, "passes depend on each other in a cycle") \
+  /* Effect files (engine/effect/effect_file.cpp, effect_check.cpp). */ \
+  X(effect_unknown, "a chain names an effect the library does not have") \
+  X(effect_name_mismatch, "an effect's name differs from its folder") \
+  X(effect_no_passes, "an effect has no passes") \
+  X(effect_texture_source, "a texture has not exactly one of 'file' and 'param'") \
+  X(effect_texture_param, "a texture names a parameter that is not a file parameter") \
+  X(effect_footprint, "an effect's footprint is malformed") \
+  X(effect_footprint_param, "a footprint names a parameter that is not a float or int") \
+  X(effect_computed_param, "a computed uniform names a parameter that is not a float") \
+  X(effect_unknown_scene_buffer, "an input names a scene buffer that does not exist") \
+  X(effect_malformed_ref, "an input reference is malformed or empty") \
+  X(effect_bad_index, "an input's index expression does not parse") \
+  X(effect_duplicate_output, "two passes of an effect write one output") \
+  X(effect_duplicate_pass, "two passes of an effect have one name") \
+  X(effect_plain_name, "a pass or output name has a character other than [A-Za-z0-9_-]") \
+  X(effect_glsl_name, "a name cannot be declared in GLSL") \
+  X(effect_glsl_clash, "two names of an effect have the same GLSL name") \
+  X(effect_repeat_param, "a pass repeat is neither a count nor an int parameter") \
+  X(effect_repeat_too_many, "a pass repeats more times than allowed") \
+  X(effect_repeat_zero, "an effect's last pass repeats zero times") \
+  X(effect_unknown_texture, "an input names a texture the effect does not declare") \
+  X(effect_unknown_input, "an input names an output no pass of the effect writes") \
+  X(effect_later_pass, "an input reads the output of a later pass") \
+  X(effect_self_read, "a pass reads its own output") \
+  X(effect_repeated_no_index, "an input reads a repeated output without an index") \
+  X(effect_not_repeated_index, "an input indexes an output that is not repeated") \
+  X(effect_index_out_of_range, "an index evaluates outside its repeated pass and has no fallback") \
+  X(effect_index_forward, "a repeated pass reads a later instance of itself") \
+  X(effect_size_of_unknown, "a relative size names a sampler that is not an input of the pass") \
+  X(effect_size_of_texture, "a relative size names a texture sampler") \
+  /* Parameters (engine/effect/params.cpp). */ \
+  X(param_unknown, "a chain sets a parameter its effect does not have") \
+  X(param_empty_path, "a file parameter is an empty path") \
+  X(param_enum_choices, "an enum has no choices, or a parameter that is not an enum has some") \
+  X(param_bound_not_numeric, "a non-numeric parameter has 'min' or 'max'") \
+  X(param_min_above_max, "a parameter's 'min' is above its 'max'") \
+  X(param_default_out_of_range, "a parameter's default is outside [min, max]") \
+  /* Chain files (engine/effect/chain_file.cpp, chain_mask.cpp). */ \
+  X(chain_bad_vector, "a position is not three finite numbers") \
+  X(chain_area_size, "an area's size is not positive and finite") \
+  X(chain_effect_path, "an entry names an effect by path instead of by name") \
+  X(chain_mask_and_area, "an entry has both a mask and an area") \
+  X(chain_instance_name, "an instance name has a reserved character") \
+  X(mask_unnamed, "a mask has no name") \
+  X(mask_no_polygons, "a mask has no polygons") \
+  X(mask_bad_polygon, "a mask polygon is not simple or has no area") \
+  X(mask_too_many, "a chain uses more masks than the stencil holds") \
+  X(mask_unknown, "an entry names a mask neither the chain nor the scene declares") \
+  /* .cube LUT files (engine/effect/cube_lut*.cpp). */ \
+  X(lut_syntax, "a .cube line is neither a keyword nor table data, or a string is unterminated") \
+  X(lut_bad_value, "a .cube keyword has a wrong or malformed value") \
+  X(lut_keyword_order, "a .cube keyword comes after the table, or the table before LUT_3D_SIZE") \
+  X(lut_duplicate_keyword, "a .cube keyword appears twice") \
+  X(lut_unknown_keyword, "a .cube keyword is unknown") \
+  X(lut_unsupported, "a .cube file is a 1D LUT") \
+  X(lut_missing_size, "a .cube file has no LUT_3D_SIZE") \
+  X(lut_domain, "a .cube domain is empty or inverted") \
+  X(lut_table_size, "a .cube table has the wrong number of lines or values on a line") \
+  /* GLSL sources and programs (engine/effect/glsl_source.cpp, engine/gl/shader.cpp). */ \
+  X(glsl_include_cycle, "#include files include each other in a cycle") \
+  X(glsl_include_missing, "an #include names a file that cannot be read") \
+  X(glsl_include_syntax, "an #include line is malformed") \
+  X(glsl_version_line, "a shader has its own #version line") \
+  X(glsl_compile, "the GLSL compiler rejects a shader") \
+  X(glsl_link, "the GLSL linker rejects a program") \
+  /* Running a plan on the GPU (engine/gl). */ \
+  X(exec_pass_no_program, "a pass of the plan has no program") \
+  X(exec_scene_pass_no_color, "a scene pass does not write scene.color") \
+  X(exec_mask_pass_no_mask, "a mask pass draws no mask") \
+  X(exec_mask_pass_shape, "a mask pass does not read scene.depth and write one stencil") \
+  X(exec_masks_need_scene, "the masks of a chain need a scene and there is none") \
+  X(exec_area_needs_scene, "an area needs a scene and there is none") \
+  X(exec_no_input, "a chain has neither a scene nor an input image") \
+  X(exec_unknown_resource, "a read-back names a resource the plan lacks or did not allocate") \
+  X(texture_load_failed, "an effect's texture cannot be loaded") \
+  X(image_decode_failed, "an image file cannot be decoded") \
+  X(gpu_upload_failed, "uploading data to the GPU failed") \
+  /* glTF files (engine/scene/gltf*.cpp). */ \
+  X(gltf_glb_invalid, "a GLB container is truncated or malformed") \
+  X(gltf_version, "a glTF asset's version is not 2.x") \
+  X(gltf_extension_unsupported, "a glTF file requires an extension the loader does not support") \
+  X(gltf_uri_invalid, "a glTF uri is malformed or points outside the asset's folder") \
+  X(gltf_data_uri_invalid, "a glTF data URI is malformed or its length is wrong") \
+  X(gltf_too_many_entries, "a glTF array has more entries than the loader accepts") \
+  X(gltf_buffer_no_uri, "a buffer other than a GLB's first has no uri") \
+  X(gltf_view_past_buffer, "a bufferView ends past the end of its buffer") \
+  X(gltf_image_no_source, "an image has neither a uri nor a bufferView") \
+  X(gltf_missing_object, "a glTF index names an object that does not exist") \
+  X(gltf_accessor_invalid, "an accessor's type, count, stride, sparse data or values are invalid") \
+  X(gltf_accessor_bounds, "an accessor reads past the end of its bufferView") \
+  X(gltf_limit, "a glTF file is above one of the loader's limits") \
+  X(gltf_image_invalid, "an image cannot be decoded or loaded") \
+  X(gltf_material_invalid, "a material, texture or sampler has an invalid value") \
+  X(gltf_mesh_invalid, "a mesh primitive is invalid") \
+  X(gltf_node_invalid, "a node's transform or hierarchy is invalid") \
+  X(gltf_camera_invalid, "a camera's projection is invalid") \
+  X(gltf_light_invalid, "a light's type or values are invalid") \
+  X(gltf_skin_invalid, "a skin's joints or matrices are invalid") \
+  X(gltf_animation_invalid, "an animation's samplers or channels are invalid") \
+  X(gltf_load_failed, "the glTF loader failed for another reason")
+// clang-format on
+
+namespace fx {
+
+enum class ErrorId : uint16_t {
+#define FX_ERROR_ID_ENUM(name, summary) name,
+  FX_ERROR_IDS(FX_ERROR_ID_ENUM)
+#undef FX_ERROR_ID_ENUM
+};
+
+#define FX_ERROR_ID_COUNT(name, summary) +1
+inline constexpr int kErrorIdCount = 0 FX_ERROR_IDS(FX_ERROR_ID_COUNT);
+#undef FX_ERROR_ID_COUNT
+
+// The id's name as written in the catalogue ("json_syntax"); "" for a value outside it.
+[[nodiscard]] std::string_view errorIdName(ErrorId id);
+// The catalogue's one-line summary of the id; "" for a value outside it.
+[[nodiscard]] std::string_view errorIdSummary(ErrorId id);
+
+}  // namespace fx

@@ -1,16 +1,22 @@
 // nlohmann's parse errors, turned into `file:line:col: error: message` at the offending token.
+// The wording is what this file tests, so its checks are full messages; each error's catalogue id
+// is checked too (json_syntax, or json_number_range for numbers beyond a double).
 #include <doctest/doctest.h>
 
 #include <string>
 
+#include "engine/core/error_ids.h"
 #include "engine/core/json_doc.h"
+
+using fx::ErrorId;
 
 namespace {
 
-std::string parseError(const std::string& text) {
+std::string parseError(const std::string& text, ErrorId id = ErrorId::json_syntax) {
   auto doc = fx::json::Document::parse(text, "f.json");
   if (doc.ok()) return "parsed";
   REQUIRE(doc.errors().size() == 1);
+  CHECK(doc.error().id == id);
   return doc.error().str();
 }
 
@@ -80,7 +86,7 @@ TEST_CASE("json errors: columns count code points, lines count CRLF") {
 }
 
 TEST_CASE("json errors: numbers beyond a double") {
-  CHECK(parseError("{\"a\":\n 1e999}") ==
+  CHECK(parseError("{\"a\":\n 1e999}", ErrorId::json_number_range) ==
         "f.json:2:2: error: number 1e999 is out of range for a double");
 }
 
@@ -89,9 +95,11 @@ TEST_CASE("json errors: missing files and directories") {
   REQUIRE_FALSE(missing.ok());
   CHECK(missing.error().str() ==
         "/nonexistent/dir/x.json: error: cannot open file: No such file or directory");
+  CHECK(missing.error().id == ErrorId::file_unreadable);
   auto dir = fx::json::Document::load(FXGRAPH_SOURCE_DIR);
   REQUIRE_FALSE(dir.ok());
   CHECK(dir.error().message == "cannot read file: it is a directory");
+  CHECK(dir.error().id == ErrorId::file_unreadable);
 }
 
 TEST_CASE("json errors: parseErrorAt strips nlohmann's prefix") {
@@ -102,6 +110,7 @@ TEST_CASE("json errors: parseErrorAt strips nlohmann's prefix") {
   CHECK(e.str() ==
         "p.json:1:4: error: unexpected ']'; expected a value (JSON does not allow a "
         "trailing comma)");
+  CHECK(e.id == ErrorId::json_syntax);
 }
 
 TEST_CASE("json errors: a broken string or number in a key position says only what is broken") {

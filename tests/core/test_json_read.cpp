@@ -8,6 +8,7 @@
 #include "engine/core/json_read.h"
 #include "engine/core/json_write.h"
 #include "engine/core/names.h"
+#include "tests/error_id_lists.h"
 
 using namespace fx::json;
 
@@ -31,7 +32,28 @@ std::string err(const fx::Result<T>& r) {
   return fx::formatErrors(r.errors());
 }
 
+template <class T>
+std::vector<std::string> ids(const fx::Result<T>& r) {
+  REQUIRE_FALSE(r.ok());
+  return fx::test::errorIds(r);
+}
+
 }  // namespace
+
+TEST_CASE("json read: each reader's errors carry its catalogue id") {
+  using Lines = std::vector<std::string>;
+  CHECK(ids(get<std::string>(member("{\"name\": 3}", "name"))) == Lines{"r.json:1:10: json_type"});
+  CHECK(ids(expectObject(root("[1]"))) == Lines{"r.json:1:1: json_type"});
+  CHECK(ids(getInt(member("{\"w\": 0}", "w"), 1, 16384)) == Lines{"r.json:1:7: json_out_of_range"});
+  CHECK(ids(getInt(member("{\"w\": 1.5}", "w"), 1, 16384)) == Lines{"r.json:1:7: json_type"});
+  const std::vector<std::string_view> allowed = {"name"};
+  CHECK(ids(checkKeys(root("{\"name\": 1,\n \"nmae\": 2}"), allowed, "pass")) ==
+        Lines{"r.json:2:2: json_unknown_key"});
+  CHECK(ids(require(root("{}"), "name", "pass")) == Lines{"r.json:1:1: json_missing_key"});
+  const std::vector<std::string_view> kinds = {"scene", "mask"};
+  CHECK(ids(getChoice(member("{\"k\": \"mesh\"}", "k"), kinds, "kind")) ==
+        Lines{"r.json:1:7: json_unknown_choice"});
+}
 
 TEST_CASE("json read: typed getters accept their type") {
   const Node obj = root(

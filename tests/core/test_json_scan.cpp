@@ -4,6 +4,7 @@
 
 #include <string>
 
+#include "engine/core/error_ids.h"
 #include "engine/core/json_doc.h"
 #include "engine/core/json_scan.h"
 
@@ -123,6 +124,8 @@ TEST_CASE("json scan: duplicate keys are errors at the second key") {
         "d.json:3:17: error: duplicate key 'x' (first defined at line 3, column 9)");
   CHECK(doc.errors()[1].str() ==
         "d.json:4:3: error: duplicate key 'a' (first defined at line 2, column 3)");
+  CHECK(doc.errors()[0].id == fx::ErrorId::json_duplicate_key);
+  CHECK(doc.errors()[1].id == fx::ErrorId::json_duplicate_key);
 }
 
 TEST_CASE("json scan: equal keys in different objects are fine") {
@@ -135,6 +138,7 @@ TEST_CASE("json scan: nesting deeper than the limit is an error, not a stack ove
   auto doc = Document::parse(text, "deep.json");
   REQUIRE_FALSE(doc.ok());
   CHECK(doc.error().message == "JSON nesting is deeper than 256 levels");
+  CHECK(doc.error().id == fx::ErrorId::json_too_deep);
   CHECK(doc.error().loc.col == fx::json::kMaxDepth + 2);
   CHECK(Document::parse(std::string(100, '[') + std::string(100, ']'), "ok.json").ok());
 }

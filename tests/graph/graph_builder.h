@@ -102,8 +102,10 @@ class GraphBuilder {
   }
   // The line of the *last* element declared with this name.
   [[nodiscard]] int lineOf(const std::string& name) const { return lines_.at(name); }
-  [[nodiscard]] std::string where(const std::string& name) const {
-    return std::string(kTestFile) + ":" + std::to_string(lineOf(name)) + ":1: error: ";
+  [[nodiscard]] std::string where(const std::string& name) const { return at(name) + "error: "; }
+  // "test.graph:LINE:1: ", the location prefix of the lines of tests/error_id_lists.h.
+  [[nodiscard]] std::string at(const std::string& name) const {
+    return std::string(kTestFile) + ":" + std::to_string(lineOf(name)) + ":1: ";
   }
 
  private:

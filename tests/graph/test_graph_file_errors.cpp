@@ -1,19 +1,31 @@
-// The raw graph file loader's errors: each with its exact message and file:line:col.
+// The raw graph file loader's errors: each with its catalogue id and file:line:col, and with the
+// exact message for files, JSON syntax and sizes (the size reader is shared with effect files).
 #include <doctest/doctest.h>
 
 #include <string>
+#include <vector>
 
 #include "engine/graph/graph_file.h"
+#include "tests/error_id_lists.h"
 
 using namespace fx::graph;
 
 namespace {
+
+using Lines = std::vector<std::string>;
 
 // All errors of a bad file, one per line.
 std::string errors(const std::string& text) {
   auto g = parseGraph(text, "g.json");
   REQUIRE_MESSAGE(!g.ok(), "expected errors");
   return fx::formatErrors(g.errors());
+}
+
+// The same errors as "file:line:col: id".
+Lines ids(const std::string& text) {
+  auto g = parseGraph(text, "g.json");
+  REQUIRE_MESSAGE(!g.ok(), "expected errors");
+  return fx::test::errorIds(g);
 }
 
 }  // namespace
@@ -30,57 +42,38 @@ TEST_CASE("graph file: missing files and JSON errors") {
 }
 
 TEST_CASE("graph file: top level") {
-  CHECK(errors("[]") == "g.json:1:1: error: expected a graph object, got an array\n");
-  CHECK(errors("{}") ==
-        "g.json:1:1: error: graph is missing required key 'passes'\n"
-        "g.json:1:1: error: graph is missing required key 'outputs'\n");
-  CHECK(errors(R"({"passes": [], "outputs": [],
+  CHECK(ids("[]") == Lines{"g.json:1:1: json_type"});
+  CHECK(ids("{}") == Lines{"g.json:1:1: json_missing_key", "g.json:1:1: json_missing_key"});
+  CHECK(ids(R"({"passes": [], "outputs": [],
   "pases": 1, "colour": 2})") ==
-        "g.json:2:3: error: unknown key 'pases' in graph; did you mean 'passes'?\n"
-        "g.json:2:15: error: unknown key 'colour' in graph; expected one of '$schema', "
-        "'description', 'viewport', 'resources', 'imports', 'passes', 'outputs'\n");
-  CHECK(errors(R"({"passes": {}, "outputs": "output", "description": 5})") ==
-        "g.json:1:12: error: expected an array for 'passes', got an object\n"
-        "g.json:1:27: error: expected an array of resource names for 'outputs', got a string "
-        "(\"output\")\n"
-        "g.json:1:52: error: expected a string for 'description', got a number (5)\n");
+        Lines{"g.json:2:3: json_unknown_key", "g.json:2:15: json_unknown_key"});
+  CHECK(ids(R"({"passes": {}, "outputs": "output", "description": 5})") ==
+        Lines{"g.json:1:12: json_type", "g.json:1:27: json_type", "g.json:1:52: json_type"});
 }
 
 TEST_CASE("graph file: viewport") {
   const std::string head = "{\"passes\": [], \"outputs\": [],\n \"viewport\": ";
-  CHECK(errors(head + "1920}") ==
-        "g.json:2:14: error: expected [width, height] for 'viewport', got a number (1920)\n");
-  CHECK(errors(head + "[1920]}") ==
-        "g.json:2:14: error: expected [width, height] for 'viewport', got an array\n");
-  CHECK(errors(head + "[0, 20000]}") ==
-        "g.json:2:15: error: 'viewport[0]' must be between 1 and 16384, got 0\n"
-        "g.json:2:18: error: 'viewport[1]' must be between 1 and 16384, got 20000\n");
-  CHECK(errors(head + "[64.5, 64]}") ==
-        "g.json:2:15: error: expected an integer for 'viewport[0]', got a number (64.5)\n");
+  CHECK(ids(head + "1920}") == Lines{"g.json:2:14: json_type"});
+  CHECK(ids(head + "[1920]}") == Lines{"g.json:2:14: json_type"});
+  CHECK(ids(head + "[0, 20000]}") ==
+        Lines{"g.json:2:15: json_out_of_range", "g.json:2:18: json_out_of_range"});
+  CHECK(ids(head + "[64.5, 64]}") == Lines{"g.json:2:15: json_type"});
 }
 
 TEST_CASE("graph file: resources") {
-  CHECK(errors(R"({"passes": [], "outputs": [], "resources": []})") ==
-        "g.json:1:44: error: expected an object for 'resources', got an array\n");
-  CHECK(
-      errors(R"({"passes": [], "outputs": [], "resources": {
+  CHECK(ids(R"({"passes": [], "outputs": [], "resources": []})") ==
+        Lines{"g.json:1:44: json_type"});
+  CHECK(ids(R"({"passes": [], "outputs": [], "resources": {
   "a": "rgba8",
   "": {"format": "rgba8"},
   "b": {},
   "c": {"format": "rgba16", "history": "yes"},
   "d": {"format": "bgra", "fromat": 1},
   "e": {"format": 3}
-}})") ==
-      "g.json:2:8: error: expected a resource descriptor object for 'a', got a string (\"rgba8\")\n"
-      "g.json:3:3: error: resource name must not be empty\n"
-      "g.json:4:8: error: resource 'b' is missing required key 'format'\n"
-      "g.json:5:19: error: unknown format 'rgba16'; did you mean 'rgba16f'?\n"
-      "g.json:5:40: error: expected a boolean for 'history', got a string (\"yes\")\n"
-      "g.json:6:19: error: unknown format 'bgra'; expected one of 'rgba8', 'srgb8_alpha8', "
-      "'rgba16f', 'rgba32f', 'r8', 'rg8', 'r16f', 'rg16f', 'r32f', 'rg32f', 'r11g11b10f', "
-      "'rgb10a2', 'depth32f', 'depth24_stencil8', 'stencil8'\n"
-      "g.json:6:27: error: unknown key 'fromat' in resource 'd'; did you mean 'format'?\n"
-      "g.json:7:19: error: expected a string for 'format', got a number (3)\n");
+}})") == Lines{"g.json:2:8: json_type", "g.json:3:3: graph_empty_name",
+               "g.json:4:8: json_missing_key", "g.json:5:19: json_unknown_choice",
+               "g.json:5:40: json_type", "g.json:6:19: json_unknown_choice",
+               "g.json:6:27: json_unknown_key", "g.json:7:19: json_type"});
 }
 
 TEST_CASE("graph file: sizes") {
@@ -119,22 +112,16 @@ TEST_CASE("graph file: sizes") {
 }
 
 TEST_CASE("graph file: imports") {
-  CHECK(errors(R"({"passes": [], "outputs": [], "imports": "scene.color"})") ==
-        "g.json:1:42: error: expected an array of resource names for 'imports', got a string "
-        "(\"scene.color\")\n");
-  CHECK(errors(R"({"passes": [], "outputs": [],
+  CHECK(ids(R"({"passes": [], "outputs": [], "imports": "scene.color"})") ==
+        Lines{"g.json:1:42: json_type"});
+  CHECK(ids(R"({"passes": [], "outputs": [],
   "imports": ["scene.color", 4, "scene.color", "scene.colour", "mine"]})") ==
-        "g.json:2:30: error: expected a string for 'imports[1]', got a number (4)\n"
-        "g.json:2:33: error: duplicate import 'scene.color'\n"
-        "g.json:2:48: error: import 'scene.colour' is neither a standard import (scene.color, "
-        "scene.depth, scene.velocity, scene.normal, output) nor declared in 'resources'; did you "
-        "mean 'scene.color'?\n"
-        "g.json:2:64: error: import 'mine' is neither a standard import (scene.color, "
-        "scene.depth, scene.velocity, scene.normal, output) nor declared in 'resources'\n");
+        Lines{"g.json:2:30: json_type", "g.json:2:33: graph_duplicate_import",
+              "g.json:2:48: graph_unknown_import", "g.json:2:64: graph_unknown_import"});
 }
 
 TEST_CASE("graph file: passes") {
-  CHECK(errors(R"({"outputs": [], "resources": {"bright": {"format": "rgba8"}}, "passes": [
+  CHECK(ids(R"({"outputs": [], "resources": {"bright": {"format": "rgba8"}}, "passes": [
   "blur",
   {"kind": "scene"},
   {"name": ""},
@@ -142,35 +129,23 @@ TEST_CASE("graph file: passes") {
   {"name": "a", "raeds": [], "kind": "fulscreen", "effect": 1, "side_effect": "no"},
   {"name": "b", "reads": "bright", "writes": [1]},
   {"name": "c", "reads": ["brigth", "scene.color", "scene.depht"], "writes": ["nothing"]}
-]})") == "g.json:2:3: error: expected a pass object for 'passes[0]', got a string (\"blur\")\n"
-         "g.json:3:3: error: pass is missing required key 'name'\n"
-         "g.json:4:12: error: pass name must not be empty\n"
-         "g.json:5:12: error: expected a string for 'name', got a number (7)\n"
-         "g.json:6:17: error: unknown key 'raeds' in pass 'a'; did you mean 'reads'?\n"
-         "g.json:6:38: error: unknown pass kind 'fulscreen'; did you mean 'fullscreen'?\n"
-         "g.json:6:61: error: expected a string for 'effect', got a number (1)\n"
-         "g.json:6:79: error: expected a boolean for 'side_effect', got a string (\"no\")\n"
-         "g.json:7:26: error: expected an array of resource names for 'reads', got a string "
-         "(\"bright\")\n"
-         "g.json:7:47: error: expected a string for 'writes[0]', got a number (1)\n"
-         "g.json:8:27: error: pass 'c' reads unknown resource 'brigth'; did you mean 'bright'?\n"
-         "g.json:8:52: error: pass 'c' reads unknown resource 'scene.depht'; did you mean "
-         "'scene.depth'?\n"
-         "g.json:8:79: error: pass 'c' writes unknown resource 'nothing'\n");
+]})") == Lines{"g.json:2:3: json_type", "g.json:3:3: json_missing_key",
+               "g.json:4:12: graph_empty_name", "g.json:5:12: json_type",
+               "g.json:6:17: json_unknown_key", "g.json:6:38: json_unknown_choice",
+               "g.json:6:61: json_type", "g.json:6:79: json_type", "g.json:7:26: json_type",
+               "g.json:7:47: json_type", "g.json:8:27: graph_unknown_resource",
+               "g.json:8:52: graph_unknown_resource", "g.json:8:79: graph_unknown_resource"});
 }
 
 TEST_CASE("graph file: outputs") {
-  CHECK(errors(R"({"passes": [], "resources": {"final": {"format": "rgba8"}},
+  CHECK(ids(R"({"passes": [], "resources": {"final": {"format": "rgba8"}},
   "outputs": ["final", "output", "final", "fnal", 2]})") ==
-        "g.json:2:34: error: duplicate output 'final'\n"
-        "g.json:2:43: error: 'outputs' names unknown resource 'fnal'; did you mean 'final'?\n"
-        "g.json:2:51: error: expected a string for 'outputs[4]', got a number (2)\n");
+        Lines{"g.json:2:34: graph_duplicate_output", "g.json:2:43: graph_unknown_resource",
+              "g.json:2:51: json_type"});
 }
 
 TEST_CASE("graph file: a bad descriptor causes no follow-up errors where its name is used") {
-  CHECK(errors(R"({"resources": {"a": {"format": "nope"}},
+  CHECK(ids(R"({"resources": {"a": {"format": "nope"}},
   "passes": [{"name": "p", "writes": ["a"]}], "outputs": ["a"]})") ==
-        "g.json:1:32: error: unknown format 'nope'; expected one of 'rgba8', 'srgb8_alpha8', "
-        "'rgba16f', 'rgba32f', 'r8', 'rg8', 'r16f', 'rg16f', 'r32f', 'rg32f', 'r11g11b10f', "
-        "'rgb10a2', 'depth32f', 'depth24_stencil8', 'stencil8'\n");
+        Lines{"g.json:1:32: json_unknown_choice"});
 }

@@ -1,10 +1,21 @@
 // Bad data inside well-formed files: absurd counts, references out of range, indices, key times
-// and joints that don't fit, undecodable or huge images. One clear error each, at the JSON value.
+// and joints that don't fit, undecodable or huge images. One clear error each, at the JSON value,
+// asserted by its catalogue id; a few keep their full message.
+#include "tests/error_id_lists.h"
 #include "tests/scene/scene_test_util.h"
 
 using namespace fx;
 using namespace fx::scene;
 using namespace fx::scene::test;
+
+namespace {
+
+using Lines = std::vector<std::string>;
+
+// The errors of loading `path` as "file:line:col: id" (tests/error_id_lists.h).
+Lines idsOf(const std::string& path) { return fx::test::errorIds(loadGltf(path)); }
+
+}  // namespace
 
 TEST_CASE("bad input: absurd counts and out-of-range references") {
   BufferBuilder b;
@@ -13,61 +24,55 @@ TEST_CASE("bad input: absurd counts and out-of-range references") {
     const char* name;
     void (*edit)(nlohmann::json&);
     const char* pointer;  // where the error points
-    const char* message;
+    const char* id;
   };
   const Case cases[] = {
       {"count_huge", [](nlohmann::json& g) { g["accessors"][0]["count"] = 4000000000u; },
-       "/accessors/0/count",
-       "'count' of accessor 0 must be between 1 and 67108864, got 4000000000"},
+       "/accessors/0/count", "json_out_of_range"},
       {"count_past_view", [](nlohmann::json& g) { g["accessors"][0]["count"] = 1000; },
-       "/accessors/0",
-       "mesh 0 primitive 0 POSITION needs 12000 bytes of bufferView 0, which has 36"},
+       "/accessors/0", "gltf_accessor_bounds"},
       {"offset_past_view", [](nlohmann::json& g) { g["accessors"][0]["byteOffset"] = 1u << 31; },
-       "/accessors/0",
-       "mesh 0 primitive 0 POSITION needs 18446744073709551615 bytes of bufferView 0, which has "
-       "36"},
+       "/accessors/0", "gltf_accessor_bounds"},
       {"buffer_huge", [](nlohmann::json& g) { g["buffers"][0]["byteLength"] = 1000000000000; },
-       "/buffers/0/byteLength",
-       "'byteLength' of buffer 0 must be between 1 and 1073741824, got 1000000000000"},
+       "/buffers/0/byteLength", "json_out_of_range"},
       {"view_past_buffer", [](nlohmann::json& g) { g["bufferViews"][0]["byteLength"] = 4000; },
-       "/bufferViews/0", "bufferView 0 ends at byte 4000, past the end of buffer 0 (36 bytes)"},
+       "/bufferViews/0", "gltf_view_past_buffer"},
       {"view_no_buffer", [](nlohmann::json& g) { g["bufferViews"][0]["buffer"] = 2; },
-       "/bufferViews/0/buffer", "'buffer' of bufferView 0 must be between 0 and 0, got 2"},
+       "/bufferViews/0/buffer", "json_out_of_range"},
       {"node_cycle",
        [](nlohmann::json& g) {
          g["nodes"] = {{{"children", {1}}}, {{"children", {0}}}};
          g["scenes"][0]["nodes"] = nlohmann::json::array();
        },
-       "/nodes/0", "the node hierarchy has a cycle through node 0"},
+       "/nodes/0", "gltf_node_invalid"},
       {"two_parents",
        [](nlohmann::json& g) {
          g["nodes"] = {{{"children", {2}}}, {{"children", {2}}}, {{"mesh", 0}}};
        },
-       "/nodes/1/children/0", "node 2 has more than one parent (1 and 0)"},
+       "/nodes/1/children/0", "gltf_node_invalid"},
       {"child_missing", [](nlohmann::json& g) { g["nodes"][0]["children"] = {7}; },
-       "/nodes/0/children/0", "node 0's child 7 does not exist"},
+       "/nodes/0/children/0", "gltf_missing_object"},
       {"mesh_missing", [](nlohmann::json& g) { g["nodes"][0]["mesh"] = 3; }, "/nodes/0/mesh",
-       "node 0's mesh 3 does not exist"},
-      {"scene_missing", [](nlohmann::json& g) { g["scene"] = 4; }, "/scene",
-       "scene 4 does not exist"},
+       "gltf_missing_object"},
+      {"scene_missing", [](nlohmann::json& g) { g["scene"] = 4; }, "/scene", "gltf_missing_object"},
       {"indices_float", [](nlohmann::json& g) { g["meshes"][0]["primitives"][0]["indices"] = 0; },
-       "/accessors/0", "mesh 0 primitive 0 indices: accessor 0 must hold unsigned integers"},
+       "/accessors/0", "gltf_accessor_invalid"},
       {"material_missing",
        [](nlohmann::json& g) { g["meshes"][0]["primitives"][0]["material"] = 0; },
-       "/meshes/0/primitives/0/material", "mesh 0 primitive 0: material 0 does not exist"},
+       "/meshes/0/primitives/0/material", "gltf_missing_object"},
       {"bad_mask",
        [](nlohmann::json& g) {
          g["nodes"][0]["extras"] = {{"fx_mask", 3}};
        },
-       "/nodes/0/extras/fx_mask", "extras.fx_mask must be a non-empty string (the mask's name)"},
+       "/nodes/0/extras/fx_mask", "gltf_mesh_invalid"},
       {"version_1", [](nlohmann::json& g) { g["asset"]["version"] = "1.0"; }, "/asset/version",
-       "glTF version '1.0' is not supported; expected 2.x"},
+       "gltf_version"},
       {"too_many_nodes",
        [](nlohmann::json& g) {
          g["nodes"] = nlohmann::json::array();
          for (int i = 0; i < 1100000; ++i) g["nodes"].push_back(nlohmann::json::object());
        },
-       "/nodes", "'nodes' has 1100000 entries, above the limit of 1048576"},
+       "/nodes", "gltf_too_many_entries"},
   };
   for (const Case& c : cases) {
     CAPTURE(c.name);
@@ -76,8 +81,7 @@ TEST_CASE("bad input: absurd counts and out-of-range references") {
     copy.finish(g);
     c.edit(g);
     const std::string path = writeFile(assetDir() + "/" + c.name + ".gltf", g.dump(1));
-    CHECK(errorsOf(path) ==
-          std::vector<std::string>{loc(path, c.pointer) + ": error: " + c.message});
+    CHECK(idsOf(path) == Lines{loc(path, c.pointer) + ": " + c.id});
   }
 }
 
@@ -89,9 +93,7 @@ TEST_CASE("bad input: indices, key times and joints that do not fit the data") {
       {{"bufferView", idx}, {"componentType", 5123}, {"count", 3}, {"type", "SCALAR"}});
   g["meshes"][0]["primitives"][0]["indices"] = 1;
   std::string path = writeGltf(assetDir(), "index_past.gltf", g, b);
-  CHECK(errorsOf(path) ==
-        std::vector<std::string>{loc(path, "/meshes/0/primitives/0/indices") +
-                                 ": error: mesh 0 primitive 0 has index 5 but only 3 vertices"});
+  CHECK(idsOf(path) == Lines{loc(path, "/meshes/0/primitives/0/indices") + ": gltf_mesh_invalid"});
 
   b = BufferBuilder{};
   g = triangleGltf(b);
@@ -105,10 +107,8 @@ TEST_CASE("bad input: indices, key times and joints that do not fit the data") {
       {{"samplers", {{{"input", 1}, {"output", 2}}}},
        {"channels", {{{"sampler", 0}, {"target", {{"node", 0}, {"path", "scale"}}}}}}}};
   path = writeGltf(assetDir(), "times.gltf", g, b);
-  CHECK(errorsOf(path) ==
-        std::vector<std::string>{loc(path, "/animations/0/samplers/0/input") +
-                                 ": error: animation 0 sampler 0: key times must increase (key 2 "
-                                 "is at 1.000000)"});
+  CHECK(idsOf(path) ==
+        Lines{loc(path, "/animations/0/samplers/0/input") + ": gltf_animation_invalid"});
 
   // JOINTS_0 naming joint 3 of a two-joint skin.
   b = BufferBuilder{};
@@ -125,9 +125,7 @@ TEST_CASE("bad input: indices, key times and joints that do not fit the data") {
   g["scenes"][0]["nodes"] = {0, 1, 2};
   g["skins"] = {{{"joints", {1, 2}}}};
   path = writeGltf(assetDir(), "joints.gltf", g, b);
-  CHECK(errorsOf(path) ==
-        std::vector<std::string>{loc(path, "/nodes/0") +
-                                 ": error: mesh 0 uses joint 3 but skin 0 has 2"});
+  CHECK(idsOf(path) == Lines{loc(path, "/nodes/0") + ": gltf_skin_invalid"});
 }
 
 TEST_CASE("bad input: an undecodable image") {
@@ -154,10 +152,7 @@ TEST_CASE("bad input: an image above the size limit is refused before decoding")
                                           std::string("\x08\x06\0\0\0", 5) + be32(0));
   g["images"] = {{{"uri", "wide.png"}}};
   const std::string path = writeGltf(assetDir(), "wide_image.gltf", g, b);
-  CHECK(errorsOf(path) ==
-        std::vector<std::string>{loc(path, "/images/0") +
-                                 ": error: image 0 ('wide.png') is 20000x10, above the limit of "
-                                 "16384 per side or 67108864 pixels"});
+  CHECK(idsOf(path) == Lines{loc(path, "/images/0") + ": gltf_image_invalid"});
 }
 
 TEST_CASE("bad input: a data URI shorter than its byteLength") {
@@ -172,8 +167,5 @@ TEST_CASE("bad input: a data URI shorter than its byteLength") {
                                  "is 40"});
   g["buffers"][0]["uri"] = "data:text/plain,hello";
   writeFile(path, g.dump(1));
-  CHECK(errorsOf(path) == std::vector<std::string>{loc(path, "/buffers/0/uri") +
-                                                   ": error: buffer 0's data URI must be "
-                                                   "'data:application/octet-stream;base64,' or "
-                                                   "'data:application/gltf-buffer;base64,'"});
+  CHECK(idsOf(path) == Lines{loc(path, "/buffers/0/uri") + ": gltf_data_uri_invalid"});
 }

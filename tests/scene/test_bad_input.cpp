@@ -1,8 +1,10 @@
 // Bad and hostile files: each gives one clear error naming the file (with line:col where a JSON
-// value is at fault), never a crash, and no URI reaches outside the asset's folder.
+// value is at fault), never a crash, and no URI reaches outside the asset's folder. Errors are
+// asserted by catalogue id and location; a few keep their full message.
 #include <filesystem>
 
 #include "engine/scene/gltf_internal.h"
+#include "tests/error_id_lists.h"
 #include "tests/scene/scene_test_util.h"
 
 using namespace fx;
@@ -10,6 +12,11 @@ using namespace fx::scene;
 using namespace fx::scene::test;
 
 namespace {
+
+using Lines = std::vector<std::string>;
+
+// The errors of loading `path` as "file:line:col: id" (tests/error_id_lists.h).
+Lines idsOf(const std::string& path) { return fx::test::errorIds(loadGltf(path)); }
 
 // The triangle file with buffer 0 replaced by an external one at `uri`.
 std::string withBufferUri(const std::string& name, const std::string& uri) {
@@ -40,32 +47,25 @@ TEST_CASE("bad input: a truncated .glb") {
         std::vector<std::string>{path + ": error: truncated GLB: the header says 162852 bytes but "
                                         "the file has 1000"});
   writeFile(path, "glTF\x02");
-  CHECK(errorsOf(path) ==
-        std::vector<std::string>{path + ": error: truncated GLB: 5 bytes, less than the 12-byte "
-                                        "header"});
+  CHECK(idsOf(path) == Lines{path + ": gltf_glb_invalid"});
 }
 
 TEST_CASE("bad input: a truncated .gltf and malformed JSON") {
   if (!haveSamples()) return;
   const std::string box = readFile(samplesDir() + "/Box/Box.gltf");
   const std::string path = writeFile(assetDir() + "/truncated.gltf", box.substr(0, 300));
-  CHECK(errorsOf(path) ==
-        std::vector<std::string>{path + ":19:17: error: invalid string: missing closing quote"});
+  CHECK(idsOf(path) == Lines{path + ":19:17: json_syntax"});
   const std::string bad =
       writeFile(assetDir() + "/malformed.gltf", "{\n  \"asset\": {\"version\": \"2.0\"},\n}\n");
   CHECK(errorsOf(bad) == std::vector<std::string>{
                              bad + ":3:1: error: unexpected '}'; expected a key in double quotes "
                                    "(JSON does not allow a trailing comma)"});
   const std::string empty = writeFile(assetDir() + "/empty.gltf", "");
-  CHECK(errorsOf(empty) ==
-        std::vector<std::string>{empty + ":1:1: error: unexpected end of input; expected a value"});
+  CHECK(idsOf(empty) == Lines{empty + ":1:1: json_syntax"});
   const std::string text = writeFile(assetDir() + "/text.glb", "{\"asset\": {}}");
-  CHECK(errorsOf(text) ==
-        std::vector<std::string>{text + ": error: not a GLB file: it does not start with 'glTF'"});
-  CHECK(errorsOf(assetDir() + "/nothing.gltf") ==
-        std::vector<std::string>{assetDir() +
-                                 "/nothing.gltf: error: cannot open file: No such file or "
-                                 "directory"});
+  CHECK(idsOf(text) == Lines{text + ": gltf_glb_invalid"});
+  CHECK(idsOf(assetDir() + "/nothing.gltf") ==
+        Lines{assetDir() + "/nothing.gltf: file_unreadable"});
 }
 
 TEST_CASE("bad input: a missing buffer or image file") {
@@ -75,10 +75,7 @@ TEST_CASE("bad input: a missing buffer or image file") {
                                  ": error: buffer 0's file 'missing.bin' does not exist in " +
                                  assetDir()});
   const std::string image = withImageUri("missing_image.gltf", "missing.png");
-  CHECK(errorsOf(image) ==
-        std::vector<std::string>{loc(image, "/images/0/uri") +
-                                 ": error: image 0's file 'missing.png' does not exist in " +
-                                 assetDir()});
+  CHECK(idsOf(image) == Lines{loc(image, "/images/0/uri") + ": file_not_found"});
 }
 
 TEST_CASE("bad input: URIs that escape the asset's folder are refused") {
@@ -104,9 +101,7 @@ TEST_CASE("bad input: URIs that escape the asset's folder are refused") {
           std::vector<std::string>{loc(buffer, "/buffers/0/uri") + ": error: buffer 0's uri '" +
                                    c.uri + "' " + c.problem});
     const std::string image = withImageUri("escape_image.gltf", c.uri);
-    CHECK(errorsOf(image) ==
-          std::vector<std::string>{loc(image, "/images/0/uri") + ": error: image 0's uri '" +
-                                   c.uri + "' " + c.problem});
+    CHECK(idsOf(image) == Lines{loc(image, "/images/0/uri") + ": gltf_uri_invalid"});
   }
 }
 
@@ -120,9 +115,7 @@ TEST_CASE("bad input: a symlink inside the folder that points out of it") {
     return;
   }
   const std::string path = withBufferUri("symlink.gltf", "link.bin");
-  CHECK(errorsOf(path) ==
-        std::vector<std::string>{loc(path, "/buffers/0/uri") +
-                                 ": error: buffer 0's uri 'link.bin' leaves the asset's folder"});
+  CHECK(idsOf(path) == Lines{loc(path, "/buffers/0/uri") + ": gltf_uri_invalid"});
 }
 
 TEST_CASE("bad input: tinygltf's file callbacks open nothing outside the folder") {
@@ -150,6 +143,7 @@ TEST_CASE("bad input: an unsupported required extension") {
   g["extensionsUsed"] = {"KHR_lights_punctual", "KHR_draco_mesh_compression"};
   g["extensionsRequired"] = {"KHR_lights_punctual", "KHR_draco_mesh_compression"};
   const std::string path = writeGltf(assetDir(), "draco.gltf", g, b);
+  CHECK(idsOf(path) == Lines{loc(path, "/extensionsRequired/1") + ": gltf_extension_unsupported"});
   CHECK(errorsOf(path) ==
         std::vector<std::string>{
             loc(path, "/extensionsRequired/1") +

@@ -11,6 +11,7 @@
 #include <string_view>
 
 #include "engine/core/error.h"
+#include "engine/core/error_ids.h"
 
 // clang-format off
 #define FX_ERROR_IDS(X) \
@@ -138,6 +139,10 @@
   X(texture_load_failed, "an effect's texture cannot be loaded") \
   X(image_decode_failed, "an image file cannot be decoded") \
   X(gpu_upload_failed, "uploading data to the GPU failed") \
+  X(gpu_framebuffer_incomplete, "a framebuffer the scene pass needs is incomplete or has no target") \
+  X(gl_context_unavailable, "no OpenGL 4.5 core context or window can be created") \
+  X(scene_camera_missing, "a camera index names no camera of the scene") \
+  X(expand_link_internal, "expansion made a program without its graph pass or output (a bug)") \
   /* glTF files (engine/scene/gltf*.cpp). */ \
   X(gltf_glb_invalid, "a GLB container is truncated or malformed") \
   X(gltf_version, "a glTF asset's version is not 2.x") \

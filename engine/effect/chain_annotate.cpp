@@ -1,4 +1,5 @@
 #include "engine/effect/chain_annotate.h"
+#include "engine/core/error_ids.h"
 
 #include <algorithm>
 #include <unordered_map>
@@ -25,8 +26,9 @@ Status linkChain(ExpandedChain& chain) {
     auto pass = passes.find(prog.pass);
     prog.outputId = resource(prog.output);
     if (pass == passes.end() || !prog.outputId.valid())
-      errors.push_back(makeError(
-          {g.file, 0, 0}, "program '" + prog.pass + "' has no graph pass or output (internal)"));
+      errors.push_back(
+          makeError(ErrorId::expand_link_internal, {g.file, 0, 0},
+                    "program '" + prog.pass + "' has no graph pass or output (internal)"));
     else
       chain.passPrograms[size_t(pass->second)] = ProgramId{int32_t(k)};
     for (SamplerBinding& b : prog.samplers)

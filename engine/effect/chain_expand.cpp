@@ -1,4 +1,5 @@
 #include "engine/effect/chain_expand.h"
+#include "engine/core/error_ids.h"
 
 #include <algorithm>
 #include <map>
@@ -167,20 +168,21 @@ class Expander {
     if (!ref.indexExpr.empty()) index = *evalIndexExpr(ref.indexExpr, i, count, nullptr);
     if (index < 0 || index >= std::max(count, 1L) || count == 0) {
       if (!ref.fallback.empty()) return resolveRef(inst, ref.fallback[0], i, out);
-      errors_.push_back(makeError(
-          ref.loc, "'" + ref.name + "[" + ref.indexExpr + "]' is " + std::to_string(index) +
-                       " at i=" + std::to_string(i) + ", outside 0.." + std::to_string(count - 1) +
-                       ", and the input has no 'fallback'"));
+      errors_.push_back(makeError(ErrorId::effect_index_out_of_range, ref.loc,
+                                  "'" + ref.name + "[" + ref.indexExpr + "]' is " +
+                                      std::to_string(index) + " at i=" + std::to_string(i) +
+                                      ", outside 0.." + std::to_string(count - 1) +
+                                      ", and the input has no 'fallback'"));
       return false;
     }
     if (ref.kind == SourceKind::intermediate && ref.name == currentOutput_ && index >= i) {
       // Iteration i itself or a later one: a self-read or a cycle the compiler would report
       // without saying which index is wrong.
-      errors_.push_back(makeError(ref.loc, "'" + ref.name + "[" + ref.indexExpr + "]' is " +
-                                               std::to_string(index) +
-                                               " at i=" + std::to_string(i) +
-                                               "; a repeated pass reads only its own earlier "
-                                               "iterations (an index below i)"));
+      errors_.push_back(makeError(ErrorId::effect_index_forward, ref.loc,
+                                  "'" + ref.name + "[" + ref.indexExpr + "]' is " +
+                                      std::to_string(index) + " at i=" + std::to_string(i) +
+                                      "; a repeated pass reads only its own earlier "
+                                      "iterations (an index below i)"));
       return false;
     }
     out->resource = indexed(inst.name + "/" + ref.name, !ref.indexExpr.empty(), index);
@@ -234,11 +236,11 @@ class Expander {
     for (const PassDesc& p : effect.passes) {
       const long n = inst.counts[p.output];
       if (n > kMaxRepeat) {
-        errors_.push_back(makeError(entry.params.count(p.repeat) ? entry.loc : p.loc,
-                                    "pass '" + p.name + "' of '" + instance + "' repeats " +
-                                        std::to_string(n) + " times ('" + p.repeat +
-                                        "'); at most " + std::to_string(kMaxRepeat) +
-                                        " are allowed"));
+        errors_.push_back(makeError(
+            ErrorId::effect_repeat_too_many, entry.params.count(p.repeat) ? entry.loc : p.loc,
+            "pass '" + p.name + "' of '" + instance + "' repeats " + std::to_string(n) +
+                " times ('" + p.repeat + "'); at most " + std::to_string(kMaxRepeat) +
+                " are allowed"));
         continue;
       }
       currentOutput_ = p.output;
@@ -285,8 +287,9 @@ class Expander {
           for (const SamplerBinding& b : prog.samplers)
             if (b.sampler == p.size.relativeTo) res.size.relativeTo = b.resource;
           if (res.size.relativeTo.empty())
-            errors_.push_back(makeError(p.loc, "pass '" + p.name + "' sizes its output from '" +
-                                                   p.size.relativeTo + "', which is a texture"));
+            errors_.push_back(makeError(ErrorId::effect_size_of_texture, p.loc,
+                                        "pass '" + p.name + "' sizes its output from '" +
+                                            p.size.relativeTo + "', which is a texture"));
         }
         addParamUniforms(*inst.effect, *inst.entry, prog);
         out_.graph.resources.push_back(res);
@@ -295,9 +298,9 @@ class Expander {
         result = out_.programs.back().output;
       }
       if (n <= 0 && &p == &effect.passes.back())
-        errors_.push_back(makeError(p.loc, "the last pass of '" + effect.name + "' repeats " +
-                                               std::to_string(n) +
-                                               " times; it must run at least once"));
+        errors_.push_back(makeError(ErrorId::effect_repeat_zero, p.loc,
+                                    "the last pass of '" + effect.name + "' repeats " +
+                                        std::to_string(n) + " times; it must run at least once"));
     }
     // History reads may name resources declared after the reading pass.
     for (const std::string& name : pendingHistory_)

@@ -1,4 +1,5 @@
 #include "engine/effect/chain_write.h"
+#include "engine/core/error_ids.h"
 
 #include <cmath>
 #include <cstdio>
@@ -130,13 +131,16 @@ Status writeChainFile(const Chain& chain, const std::string& path, EffectLibrary
   const std::string temp = path + ".tmp";
   {
     std::ofstream out(temp, std::ios::binary | std::ios::trunc);
-    if (!out) return makeError({path, 0, 0}, "cannot write " + temp);
+    if (!out) return makeError(ErrorId::file_write_failed, {path, 0, 0}, "cannot write " + temp);
     out << text;
-    if (!out.flush()) return makeError({path, 0, 0}, "cannot write " + temp);
+    if (!out.flush())
+      return makeError(ErrorId::file_write_failed, {path, 0, 0}, "cannot write " + temp);
   }
   std::error_code ec;
   fs::rename(temp, path, ec);
-  if (ec) return makeError({path, 0, 0}, "cannot rename " + temp + ": " + ec.message());
+  if (ec)
+    return makeError(ErrorId::file_write_failed, {path, 0, 0},
+                     "cannot rename " + temp + ": " + ec.message());
   return Ok{};
 }
 

@@ -6,6 +6,7 @@
 #include <cstring>
 #include <memory>
 
+#include "engine/core/error_ids.h"
 #include "engine/effect/cube_lut.h"
 
 namespace fx::effect {
@@ -21,15 +22,18 @@ struct FileCloser {
 Result<CubeLut> loadCube(const std::string& path) {
   std::unique_ptr<std::FILE, FileCloser> f(std::fopen(path.c_str(), "rb"));
   const SourceLoc loc{path, 0, 0};
-  if (!f) return makeError(loc, std::string("cannot open LUT file: ") + std::strerror(errno));
+  if (!f)
+    return makeError(ErrorId::file_unreadable, loc,
+                     std::string("cannot open LUT file: ") + std::strerror(errno));
   std::string text;
   char buf[1 << 16];
   for (size_t n; (n = std::fread(buf, 1, sizeof buf, f.get())) > 0;) {
     text.append(buf, n);
     // A 256^3 table is about 0.5 GB of text; anything far past that is not a LUT.
-    if (text.size() > (size_t(1) << 30)) return makeError(loc, "file is too large for a .cube LUT");
+    if (text.size() > (size_t(1) << 30))
+      return makeError(ErrorId::file_too_large, loc, "file is too large for a .cube LUT");
   }
-  if (std::ferror(f.get())) return makeError(loc, "cannot read LUT file");
+  if (std::ferror(f.get())) return makeError(ErrorId::file_unreadable, loc, "cannot read LUT file");
   return parseCube(text, path);
 }
 

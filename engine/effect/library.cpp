@@ -1,4 +1,5 @@
 #include "engine/effect/library.h"
+#include "engine/core/error_ids.h"
 
 #include <algorithm>
 #include <cstdlib>
@@ -23,8 +24,9 @@ Result<const EffectDesc*> EffectLibrary::find(const std::string& name,
   }
   std::string where;
   for (const std::string& dir : searchPath_) where += (where.empty() ? "" : ", ") + dir;
-  return makeError(requestedAt, "unknown effect '" + name + "'" + didYouMean(name, available()) +
-                                    " (search path: " + where + ")");
+  return makeError(ErrorId::effect_unknown, requestedAt,
+                   "unknown effect '" + name + "'" + didYouMean(name, available()) +
+                       " (search path: " + where + ")");
 }
 
 std::vector<std::string> EffectLibrary::available() const {

@@ -1,4 +1,5 @@
 #include "engine/gl/chain_renderer.h"
+#include "engine/core/error_ids.h"
 
 #include "engine/effect/library.h"
 
@@ -15,7 +16,7 @@ Result<std::unique_ptr<ImageSource>> inputImage(const RenderSettings& settings,
     return std::make_unique<ImageSource>(settings.inputImage, "", format);
   const std::string path = !settings.input.empty() ? settings.input : chain.inputImage;
   if (path.empty())
-    return makeError({chainPath, 0, 0},
+    return makeError(ErrorId::exec_no_input, {chainPath, 0, 0},
                      "no scene and no input image: pass --scene or --input, or set "
                      "\"scene\" or \"input\" in the chain");
   return ImageSource::load(path, format);

@@ -4,6 +4,7 @@
 
 #include <string>
 
+#include "engine/core/error_ids.h"
 #include "engine/core/log.h"
 #include "engine/gl/context.h"
 
@@ -66,8 +67,9 @@ Result<ContextInfo> queryCurrentContext(std::string platform) {
   glGetIntegerv(GL_MAJOR_VERSION, &info.major);
   glGetIntegerv(GL_MINOR_VERSION, &info.minor);
   if (info.major * 10 + info.minor < 45)
-    return makeError({}, "OpenGL 4.5 core is required, the context gives " + info.version + " (" +
-                             info.renderer + ")");
+    return makeError(ErrorId::gl_context_unavailable, {},
+                     "OpenGL 4.5 core is required, the context gives " + info.version + " (" +
+                         info.renderer + ")");
   return info;
 }
 

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "engine/core/error_ids.h"
 #include "engine/core/log.h"
 #include "engine/gl/context.h"
 
@@ -132,11 +133,12 @@ Result<std::unique_ptr<HeadlessContext>> HeadlessContext::create(const HeadlessO
   std::string want = options.platform;
   if (const char* env = std::getenv("FXGRAPH_EGL_PLATFORM")) want = env;
   if (want != "auto" && want != "device" && want != "surfaceless" && want != "default")
-    return makeError({},
+    return makeError(ErrorId::gl_context_unavailable, {},
                      "unknown EGL platform '" + want + "' (auto, device, surfaceless, default)");
 
   if (!gladLoaderLoadEGL(EGL_NO_DISPLAY))
-    return makeError({}, "cannot load libEGL.so.1 (install libegl1 and a driver: Mesa or NVIDIA)");
+    return makeError(ErrorId::gl_context_unavailable, {},
+                     "cannot load libEGL.so.1 (install libegl1 and a driver: Mesa or NVIDIA)");
   const char* exts = eglQueryString(EGL_NO_DISPLAY, EGL_EXTENSIONS);
   const std::string clientExts = exts ? exts : "";  // kept: glad's reload resets its flags
 
@@ -180,7 +182,8 @@ Result<std::unique_ptr<HeadlessContext>> HeadlessContext::create(const HeadlessO
     return result;
   }
   if (failures.empty()) failures = "\n  no EGL display could be opened (platform: " + want + ")";
-  return makeError({}, "no headless OpenGL 4.5 context:" + failures);
+  return makeError(ErrorId::gl_context_unavailable, {},
+                   "no headless OpenGL 4.5 context:" + failures);
 }
 
 HeadlessContext::~HeadlessContext() {

@@ -1,6 +1,7 @@
 // CompositePass: a masked or area entry's result put back into the chain (chain_mask.h).
 #include <glad/gl.h>
 
+#include "engine/core/error_ids.h"
 #include "engine/effect/chain_mask.h"
 #include "engine/gl/exec_compile.h"
 #include "engine/gl/exec_pass.h"
@@ -18,8 +19,9 @@ Result<CompositePass> prepareCompositePass(PrepareContext& c, const graph::PlanP
   const effect::ExpandedChain::Region& region = c.chain.regions[size_t(prog.region.index)];
   // Without a scene there is no camera to project the area's box with.
   if (region.area && !c.scene && !c.shadersOnly)
-    return makeError(pass.loc, "the area of '" + region.instance +
-                                   "' needs a scene: pass --scene or set \"scene\" in the chain");
+    return makeError(ErrorId::exec_area_needs_scene, pass.loc,
+                     "the area of '" + region.instance +
+                         "' needs a scene: pass --scene or set \"scene\" in the chain");
   p.stencilValue = region.stencil;
   p.insideLocation = p.draw.program->location(effect::kMaskedInside);
   for (int r : pass.reads)

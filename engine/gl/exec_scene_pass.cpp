@@ -3,6 +3,7 @@
 
 #include <algorithm>
 
+#include "engine/core/error_ids.h"
 #include "engine/gl/exec_pass.h"
 #include "engine/gl/executor.h"
 
@@ -27,7 +28,8 @@ Result<ScenePass> prepareScenePass(PrepareContext& c, const graph::PlanPass& pas
         info.bytesWritten += texelBytes(plan.resources[size_t(r)]);
       }
   if (!p.buffers[0].valid())
-    return makeError(pass.loc, "scene pass '" + pass.name + "' does not write scene.color");
+    return makeError(ErrorId::exec_scene_pass_no_color, pass.loc,
+                     "scene pass '" + pass.name + "' does not write scene.color");
   const graph::PlanResource& color = plan.resources[size_t(p.buffers[0].index)];
   p.width = info.width = color.width;
   p.height = info.height = color.height;
@@ -55,9 +57,10 @@ void ScenePass::run(const FrameContext& f) const {
 
 Result<MaskPass> prepareMaskPass(PrepareContext& c, const graph::PlanPass& pass, PassInfo& info) {
   if (c.chain.stencilMasks.empty())
-    return makeError(pass.loc, "mask pass '" + pass.name + "' draws no mask");
+    return makeError(ErrorId::exec_mask_pass_no_mask, pass.loc,
+                     "mask pass '" + pass.name + "' draws no mask");
   if (!c.scene)
-    return makeError(pass.loc,
+    return makeError(ErrorId::exec_masks_need_scene, pass.loc,
                      "the masks of this chain need a scene: pass --scene or set "
                      "\"scene\" in the chain");
   // The mask pass reads scene.depth (a depth format) and writes the depth-stencil texture.
@@ -65,9 +68,10 @@ Result<MaskPass> prepareMaskPass(PrepareContext& c, const graph::PlanPass& pass,
   if (pass.reads.size() != 1 || pass.writes.size() != 1 ||
       format(pass.reads[0]) != graph::Format::depth32f ||
       format(pass.writes[0]) != graph::Format::depth24_stencil8)
-    return makeError(pass.loc, "mask pass '" + pass.name +
-                                   "' must read scene.depth and write one "
-                                   "stencil");
+    return makeError(ErrorId::exec_mask_pass_shape, pass.loc,
+                     "mask pass '" + pass.name +
+                         "' must read scene.depth and write one "
+                         "stencil");
   MaskPass p;
   p.sceneDepth = graph::ResourceId{pass.reads[0]};
   p.stencil = graph::ResourceId{pass.writes[0]};

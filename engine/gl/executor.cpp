@@ -1,6 +1,7 @@
 // Executor::prepare and the object caches it fills. Everything that may allocate, compile or
 // look up a uniform happens here, never in runFrame().
 #include "engine/gl/executor.h"
+#include "engine/core/error_ids.h"
 
 #include <glad/gl.h>
 
@@ -110,7 +111,8 @@ Status Executor::preparePasses(const graph::Plan& plan, const effect::ExpandedCh
     else if (pp.kind == graph::PassKind::mask)
       add(prepareMaskPass(c, pp, pi));
     else if (!prog || pp.mode == effect::PassMode::auto_)
-      errors.push_back(makeError(pp.loc, "pass '" + pp.name + "' has no program"));
+      errors.push_back(makeError(ErrorId::exec_pass_no_program, pp.loc,
+                                 "pass '" + pp.name + "' has no program"));
     else if (pp.kind == graph::PassKind::masked)
       add(prepareCompositePass(c, pp, *prog, pi));
     else

@@ -3,6 +3,7 @@
 
 #include <chrono>
 
+#include "engine/core/error_ids.h"
 #include "engine/effect/region_bounds.h"
 #include "engine/gl/executor.h"
 #include "engine/gl/texture_upload.h"
@@ -88,19 +89,27 @@ uint32_t Executor::texture(const std::string& resource) const {
 
 Result<Image> Executor::readImage(const std::string& resource) const {
   const int r = plan_.findResource(resource);
-  if (r < 0) return makeError({}, "the plan has no resource '" + resource + "'");
+  if (r < 0)
+    return makeError(ErrorId::exec_unknown_resource, {},
+                     "the plan has no resource '" + resource + "'");
   const graph::PlanResource& res = plan_.resources[size_t(r)];
   const uint32_t tex = texture(resource);
-  if (!tex) return makeError({}, "resource '" + resource + "' has no texture (culled?)");
+  if (!tex)
+    return makeError(ErrorId::exec_unknown_resource, {},
+                     "resource '" + resource + "' has no texture (culled?)");
   return readTexture(tex, res.format, res.width, res.height);
 }
 
 Result<std::vector<uint8_t>> Executor::readRgba8(const std::string& resource) const {
   const int r = plan_.findResource(resource);
-  if (r < 0) return makeError({}, "the plan has no resource '" + resource + "'");
+  if (r < 0)
+    return makeError(ErrorId::exec_unknown_resource, {},
+                     "the plan has no resource '" + resource + "'");
   const graph::PlanResource& res = plan_.resources[size_t(r)];
   const uint32_t tex = texture(resource);
-  if (!tex) return makeError({}, "resource '" + resource + "' has no texture (culled?)");
+  if (!tex)
+    return makeError(ErrorId::exec_unknown_resource, {},
+                     "resource '" + resource + "' has no texture (culled?)");
   return readTextureRgba8(tex, res.width, res.height);
 }
 

@@ -1,4 +1,5 @@
 #include "engine/gl/shader.h"
+#include "engine/core/error_ids.h"
 
 #include <glad/gl.h>
 
@@ -54,7 +55,7 @@ Result<ProgramId> buildProgram(const ShaderStage* stages, int count, std::string
       std::string message = std::string(stageName(stages[i].type)) + " shader '" + stages[i].name +
                             "' failed to compile:\n" + log;
       cleanup();
-      return makeError({}, message);
+      return makeError(ErrorId::glsl_compile, {}, message);
     }
   }
   GLuint program = glCreateProgram();
@@ -69,7 +70,7 @@ Result<ProgramId> buildProgram(const ShaderStage* stages, int count, std::string
     std::string message = "program '" + (count ? stages[0].name : std::string()) +
                           "' failed to link:\n" + infoLog(program, true);
     glDeleteProgram(program);
-    return makeError({}, message);
+    return makeError(ErrorId::glsl_link, {}, message);
   }
   return ProgramId(program);
 }

@@ -1,4 +1,5 @@
 #include "engine/scene/scene_camera.h"
+#include "engine/core/error_ids.h"
 
 #include <algorithm>
 #include <string>
@@ -9,7 +10,7 @@ Result<const Camera*> pickCamera(const Scene& scene, int index) {
   if (index < 0) return scene.cameras.empty() ? &scene.defaultCamera : &scene.cameras.front();
   if (size_t(index) >= scene.cameras.size())
     return makeError(
-        {scene.file, 0, 0},
+        ErrorId::scene_camera_missing, {scene.file, 0, 0},
         "camera " + std::to_string(index) + " does not exist: the scene has " +
             std::to_string(scene.cameras.size()) + " camera" +
             (scene.cameras.size() == 1 ? "" : "s") +

@@ -173,6 +173,17 @@ const std::vector<Bad> kBadChains = {
       "@bad/instance_name.chain.json:4:32: chain_instance_name"}},
     // malformed JSON: a missing comma
     {"malformed.chain.json", {"@bad/malformed.chain.json:4:23: json_syntax"}},
+    // an index out of range without a fallback
+    {"no_fallback.chain.json", {"@bad/no_fallback/effect.json:4:73: effect_index_out_of_range"}},
+    // a repeated pass reading its own later iteration, once per iteration
+    {"self_forward.chain.json",
+     {"@bad/self_forward/effect.json:5:33: effect_index_forward",
+      "@bad/self_forward/effect.json:5:33: effect_index_forward"}},
+    // a count parameter set above kMaxRepeat
+    {"too_many_repeats.chain.json",
+     {"@bad/too_many_repeats.chain.json:3:5: effect_repeat_too_many"}},
+    // an unknown effect
+    {"unknown_effect.chain.json", {"@bad/unknown_effect.chain.json:4:5: effect_unknown"}},
     // a mask when the input has no scene masks
     {"mask.chain.json", {"@bad/mask.chain.json:3:32: mask_unknown"}},
     // areas: a centre of 2 numbers, a zero edge and an unknown key, both a mask and an area, no

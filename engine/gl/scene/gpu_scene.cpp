@@ -1,6 +1,7 @@
 // GpuScene: creation, mesh upload and teardown. Textures are in gpu_textures.cpp, materials in
 // gpu_materials.cpp.
 #include "engine/gl/scene/gpu_scene.h"
+#include "engine/core/error_ids.h"
 
 #include <glad/gl.h>
 
@@ -83,7 +84,7 @@ Result<std::unique_ptr<GpuScene>> GpuScene::create(const scene::Scene& scene) {
   if (const GLenum err = glGetError(); err != GL_NO_ERROR) {
     char hex[16];
     std::snprintf(hex, sizeof hex, "0x%04x", err);
-    return makeError({scene.file, 0, 0},
+    return makeError(ErrorId::gpu_upload_failed, {scene.file, 0, 0},
                      std::string("uploading the scene to the GPU failed (GL error ") + hex + ")");
   }
   return g;

@@ -1,4 +1,5 @@
 #include "engine/gl/scene/scene_framebuffer.h"
+#include "engine/core/error_ids.h"
 
 #include <glad/gl.h>
 
@@ -32,7 +33,8 @@ Status SceneFramebuffer::use(const SceneTargets& t) {
   if (fbo_ && t == targets_) return Ok{};
   release();
   if (!t.color || t.width <= 0 || t.height <= 0)
-    return makeError({}, "the scene pass has no scene.color target");
+    return makeError(ErrorId::gpu_framebuffer_incomplete, {},
+                     "the scene pass has no scene.color target");
   glCreateFramebuffers(1, &fbo_);
   GLenum draw[3] = {GL_COLOR_ATTACHMENT0, GL_NONE, GL_NONE};
   int n = 0;
@@ -68,7 +70,8 @@ Status SceneFramebuffer::use(const SceneTargets& t) {
   const GLenum status = glCheckNamedFramebufferStatus(fbo_, GL_FRAMEBUFFER);
   if (status != GL_FRAMEBUFFER_COMPLETE) {
     release();
-    return makeError({}, "the scene framebuffer is incomplete (status " + hex(status) + ")");
+    return makeError(ErrorId::gpu_framebuffer_incomplete, {},
+                     "the scene framebuffer is incomplete (status " + hex(status) + ")");
   }
   targets_ = t;
   return Ok{};

@@ -1,4 +1,5 @@
 #include "engine/gl/window/window_context.h"
+#include "engine/core/error_ids.h"
 
 #include <glad/gl.h>
 // GLFW after glad, and without its own GL header.
@@ -21,7 +22,8 @@ std::string lastGlfwError() {
 }  // namespace
 
 Result<std::unique_ptr<WindowContext>> WindowContext::create(const WindowOptions& options) {
-  if (!glfwInit()) return makeError({}, "glfwInit failed: " + lastGlfwError());
+  if (!glfwInit())
+    return makeError(ErrorId::gl_context_unavailable, {}, "glfwInit failed: " + lastGlfwError());
   glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 4);
   glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 5);
   glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
@@ -33,14 +35,15 @@ Result<std::unique_ptr<WindowContext>> WindowContext::create(const WindowOptions
   if (!window) {
     std::string why = lastGlfwError();
     glfwTerminate();
-    return makeError({}, "cannot open a GL 4.5 core window: " + why);
+    return makeError(ErrorId::gl_context_unavailable, {},
+                     "cannot open a GL 4.5 core window: " + why);
   }
   glfwMakeContextCurrent(window);
   glfwSwapInterval(options.vsync ? 1 : 0);
   if (!gladLoadGL(reinterpret_cast<GLADloadfunc>(glfwGetProcAddress))) {
     glfwDestroyWindow(window);
     glfwTerminate();
-    return makeError({}, "glad could not load GL through GLFW");
+    return makeError(ErrorId::gl_context_unavailable, {}, "glad could not load GL through GLFW");
   }
   auto info = queryCurrentContext("glfw");
   if (!info) {

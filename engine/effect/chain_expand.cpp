@@ -227,6 +227,26 @@ class Expander {
     return &shaders_.emplace(p.shader, std::move(src.value())).first->second;
   }
 
+  // The resource a pass instance writes, sized as the pass says; a relative size names one of
+  // the pass's samplers, and the resource is sized from what that sampler reads.
+  graph::ResourceDesc outputResource(const PassDesc& p, const PassProgram& prog) {
+    graph::ResourceDesc res;
+    res.name = prog.output;
+    res.format = prog.format;
+    res.loc = p.loc;
+    res.size = p.size;
+    res.size.relativeLoc = {};
+    if (p.size.mode != graph::SizeSpec::Mode::relative) return res;
+    res.size.relativeTo.clear();
+    for (const SamplerBinding& b : prog.samplers)
+      if (b.sampler == p.size.relativeTo) res.size.relativeTo = b.resource;
+    if (res.size.relativeTo.empty())
+      errors_.push_back(makeError(ErrorId::effect_size_of_texture, p.loc,
+                                  "pass '" + p.name + "' sizes its output from '" +
+                                      p.size.relativeTo + "', which is a texture"));
+    return res;
+  }
+
   std::string expandEffect(const EffectDesc& effect, const ChainEntry& entry,
                            const std::string& instance, const std::string& input) {
     addFile(effect.file);
@@ -274,23 +294,7 @@ class Expander {
           prog.samplers.push_back(b);
         }
         gp.writes.push_back(prog.output);
-        graph::ResourceDesc res;
-        res.name = prog.output;
-        res.format = promote(p.format);
-        res.loc = p.loc;
-        res.size.mode = p.size.mode;
-        res.size.scaleX = p.size.scaleX;
-        res.size.scaleY = p.size.scaleY;
-        res.size.width = p.size.width;
-        res.size.height = p.size.height;
-        if (p.size.mode == graph::SizeSpec::Mode::relative) {
-          for (const SamplerBinding& b : prog.samplers)
-            if (b.sampler == p.size.relativeTo) res.size.relativeTo = b.resource;
-          if (res.size.relativeTo.empty())
-            errors_.push_back(makeError(ErrorId::effect_size_of_texture, p.loc,
-                                        "pass '" + p.name + "' sizes its output from '" +
-                                            p.size.relativeTo + "', which is a texture"));
-        }
+        graph::ResourceDesc res = outputResource(p, prog);
         addParamUniforms(*inst.effect, *inst.entry, prog);
         out_.graph.resources.push_back(res);
         out_.graph.passes.push_back(gp);

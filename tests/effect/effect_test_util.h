@@ -47,4 +47,11 @@ inline Result<ExpandedChain> expandFixtureChain(const std::string& path) {
   return loadAndExpandChain(path, fixtureSearchPath());
 }
 
+// A fixture chain (fixtures/REL) expanded, or the test stops with its errors.
+inline ExpandedChain expandFixture(const std::string& rel) {
+  auto r = expandFixtureChain(fixture(rel));
+  REQUIRE_MESSAGE(r.ok(), errorText(r));
+  return std::move(r).value();
+}
+
 }  // namespace fx::effect::test

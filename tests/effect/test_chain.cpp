@@ -16,12 +16,6 @@ using namespace fx::effect::test;
 
 namespace {
 
-ExpandedChain expand(const std::string& rel) {
-  auto r = expandFixtureChain(fixture(rel));
-  REQUIRE_MESSAGE(r.ok(), errorText(r));
-  return std::move(r).value();
-}
-
 std::vector<std::string> passNames(const ExpandedChain& c) {
   std::vector<std::string> out;
   for (const graph::PassDesc& p : c.graph.passes) out.push_back(p.name);
@@ -119,7 +113,7 @@ TEST_CASE("chain: an empty chain presents scene.color") {
 }
 
 TEST_CASE("chain: instances are named after the effect, then #2, #3, and passes INSTANCE/PASS") {
-  const ExpandedChain c = expand("chains/glow.chain.json");
+  const ExpandedChain c = expandFixture("chains/glow.chain.json");
   CHECK(passNames(c) == Names{"glow/bright", "glow/combine", "glow#2/bright", "glow#2/combine"});
   CHECK(pass(c, "glow/bright").effect == "glow");
   CHECK(pass(c, "glow#2/bright").effect == "glow#2");
@@ -147,7 +141,7 @@ TEST_CASE("chain: instances are named after the effect, then #2, #3, and passes 
 }
 
 TEST_CASE("chain: overrides reach the uniforms and the rest keep their defaults") {
-  const ExpandedChain c = expand("chains/glow.chain.json");
+  const ExpandedChain c = expandFixture("chains/glow.chain.json");
   const PassProgram& a = program(c, "glow/combine");
   const PassProgram& b = program(c, "glow#2/combine");
   CHECK(uniform(a, "threshold").v[0] == doctest::Approx(0.8));
@@ -171,7 +165,7 @@ TEST_CASE("chain: overrides reach the uniforms and the rest keep their defaults"
 }
 
 TEST_CASE("chain: every file read is listed once, for the file watcher") {
-  const ExpandedChain c = expand("chains/glow.chain.json");
+  const ExpandedChain c = expandFixture("chains/glow.chain.json");
   const std::string fx = fixture("effects");
   CHECK(c.files == Names{fixture("chains/glow.chain.json"), fx + "/glow/effect.json",
                          fx + "/glow/bright.glsl", fx + "/common/luma.glsl",
@@ -179,7 +173,7 @@ TEST_CASE("chain: every file read is listed once, for the file watcher") {
 }
 
 TEST_CASE("chain: repeated passes, index expressions and fallbacks") {
-  const ExpandedChain c = expand("chains/everything.chain.json");
+  const ExpandedChain c = expandFixture("chains/everything.chain.json");
   // pyramid with levels 2: down[0..1], up[0..1], combine writing `result`.
   CHECK(pass(c, "pyramid/down[0]").reads == Names{"scene.color"});  // fallback: input
   CHECK(pass(c, "pyramid/down[1]").reads == Names{"pyramid/down[0]"});
@@ -212,7 +206,7 @@ TEST_CASE("chain: repeated passes, index expressions and fallbacks") {
 }
 
 TEST_CASE("chain: names, disabled entries and every parameter type") {
-  const ExpandedChain c = expand("chains/everything.chain.json");
+  const ExpandedChain c = expandFixture("chains/everything.chain.json");
   // The disabled glow leaves no trace; the allparams entry is named "knobs".
   for (const std::string& n : passNames(c)) CHECK(n.rfind("glow", 0) != 0);
   CHECK(pass(c, "knobs/show").reads == Names{"pyramid/result"});
@@ -241,7 +235,7 @@ TEST_CASE("chain: names, disabled entries and every parameter type") {
 }
 
 TEST_CASE("chain: history, scene buffers, textures, absolute sizes, defines and modes") {
-  const ExpandedChain c = expand("chains/everything.chain.json");
+  const ExpandedChain c = expandFixture("chains/everything.chain.json");
   CHECK(pass(c, "feedback/stats").reads == Names{"scene.depth"});
   CHECK(pass(c, "feedback/accumulate").reads ==
         Names{"knobs/show", "feedback/accum", "feedback/stats"});
@@ -293,7 +287,7 @@ TEST_CASE("chain: history, scene buffers, textures, absolute sizes, defines and 
 }
 
 TEST_CASE("chain: a result that is a history resource is copied to output by `present`") {
-  const ExpandedChain c = expand("chains/everything.chain.json");
+  const ExpandedChain c = expandFixture("chains/everything.chain.json");
   CHECK(passNames(c).back() == "present");
   CHECK(pass(c, "present").reads == Names{"trail/trail"});
   CHECK(pass(c, "present").writes == Names{"output"});
@@ -306,7 +300,7 @@ TEST_CASE("chain: a result that is a history resource is copied to output by `pr
 }
 
 TEST_CASE("chain: the glow example compiles to the plan docs/effect-format.md shows") {
-  const ExpandedChain c = expand("chains/glow.chain.json");
+  const ExpandedChain c = expandFixture("chains/glow.chain.json");
   auto plan = graph::compile(c.graph);
   REQUIRE_MESSAGE(plan.ok(), errorText(plan));
   CHECK(plan->width == 1920);
@@ -326,7 +320,7 @@ TEST_CASE("chain: the glow example compiles to the plan docs/effect-format.md sh
 }
 
 TEST_CASE("chain: a last result that is not viewport-sized is copied to output, not resized") {
-  const ExpandedChain c = expand("chains/thumbnail.chain.json");
+  const ExpandedChain c = expandFixture("chains/thumbnail.chain.json");
   CHECK(passNames(c) == Names{"glow/bright", "glow/combine", "thumbnail/small", "present"});
   const graph::ResourceDesc& small = resource(c, "thumbnail/small");
   CHECK(small.size.mode == graph::SizeSpec::Mode::absolute);
@@ -359,7 +353,7 @@ TEST_CASE("chain: docs/effect-format.md shows the glow example's plan as fxgraph
   REQUIRE(start != std::string::npos);
   const size_t body = start + intro.size();
   const std::string shown = md->substr(body, md->find("```\n", body) - body);
-  auto plan = graph::compile(expand("chains/glow.chain.json").graph);
+  auto plan = graph::compile(expandFixture("chains/glow.chain.json").graph);
   REQUIRE_MESSAGE(plan.ok(), errorText(plan));
   CHECK(shown == graph::planToText(plan.value()));
 }

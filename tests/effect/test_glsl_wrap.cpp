@@ -19,12 +19,6 @@ using namespace fx::effect::test;
 
 namespace {
 
-ExpandedChain expand(const std::string& rel) {
-  auto r = expandFixtureChain(fixture(rel));
-  REQUIRE_MESSAGE(r.ok(), errorText(r));
-  return std::move(r).value();
-}
-
 const PassProgram& program(const ExpandedChain& c, const std::string& pass) {
   const PassProgram* p = fx::test::findProgram(c, pass);
   REQUIRE_MESSAGE(p, pass);
@@ -45,7 +39,7 @@ size_t pos(const std::string& s, const std::string& part) {
 }  // namespace
 
 TEST_CASE("glsl_wrap: the prelude declares built-ins, parameters, computed uniforms, samplers") {
-  const ExpandedChain c = expand("chains/glow.chain.json");
+  const ExpandedChain c = expandFixture("chains/glow.chain.json");
   const PassProgram& p = program(c, "glow/combine");
   const std::string s = wrapShader(p, PassMode::compute);
   CHECK(s.rfind("#version 450 core\n#define FX_COMPUTE 1\n", 0) == 0);
@@ -92,7 +86,7 @@ TEST_CASE("glsl_wrap: the prelude declares built-ins, parameters, computed unifo
 }
 
 TEST_CASE("glsl_wrap: compute writes the output image and fragment writes fx_out") {
-  const ExpandedChain c = expand("chains/glow.chain.json");
+  const ExpandedChain c = expandFixture("chains/glow.chain.json");
   const PassProgram& p = program(c, "glow/bright");
   const std::string comp = wrapShader(p, PassMode::compute);
   CHECK(contains(comp, "layout(local_size_x = 8, local_size_y = 8) in;\n"));
@@ -118,7 +112,7 @@ TEST_CASE("glsl_wrap: compute writes the output image and fragment writes fx_out
 }
 
 TEST_CASE("glsl_wrap: every parameter type, enum constants, defines, 3D LUTs") {
-  const ExpandedChain c = expand("chains/everything.chain.json");
+  const ExpandedChain c = expandFixture("chains/everything.chain.json");
   const std::string s = wrapShader(program(c, "knobs/show"), PassMode::compute);
   for (const char* decl :
        {"uniform float f;\n", "uniform int n;\n", "uniform bool on;\n", "uniform int look;\n",
@@ -145,7 +139,7 @@ TEST_CASE("glsl_wrap: every parameter type, enum constants, defines, 3D LUTs") {
 }
 
 TEST_CASE("glsl_wrap: compute unless the effect, the caller or the format says fragment") {
-  const ExpandedChain c = expand("chains/everything.chain.json");
+  const ExpandedChain c = expandFixture("chains/everything.chain.json");
   std::string why = "stale";
   CHECK(chooseMode(program(c, "feedback/accumulate"), PassMode::auto_, &why) == PassMode::compute);
   CHECK(why.empty());
@@ -183,7 +177,7 @@ TEST_CASE("glsl_wrap: every fixture pass compiles in both modes (glslangValidato
   std::filesystem::create_directories(dir);
   for (const char* chain :
        {"chains/glow.chain.json", "chains/everything.chain.json", "chains/thumbnail.chain.json"}) {
-    const ExpandedChain c = expand(chain);
+    const ExpandedChain c = expandFixture(chain);
     for (const PassProgram& p : c.programs)
       for (PassMode mode : {PassMode::compute, PassMode::fragment}) {
         if (mode == PassMode::compute && chooseMode(p, PassMode::compute, nullptr) != mode)

@@ -21,10 +21,7 @@ using Edit = std::pair<const char*, std::function<void(ExpandedChain&)>>;
 // everything.chain.json, plus a region, a chain mask and a texture so that every list has an
 // element to change.
 ExpandedChain base() {
-  auto chain =
-      effect::test::expandFixtureChain(effect::test::fixture("chains/everything.chain.json"));
-  REQUIRE_MESSAGE(chain.ok(), errorText(chain));
-  ExpandedChain c = std::move(chain.value());
+  ExpandedChain c = effect::test::expandFixture("chains/everything.chain.json");
   c.regions.push_back({"knobs", "window", ChainArea{}, 1, 4});
   c.chainMasks.push_back({"window", {}, {0, 0, 0, 1, 0, 0, 0, 1, 0}, {}});
   c.stencilMasks.push_back("window");

@@ -17,6 +17,7 @@
 #include "engine/scene/scene.h"
 
 #include "tests/doctest_string_lists.h"
+#include "tests/error_id_lists.h"
 #include "tests/gltf_samples.h"
 
 namespace fx::scene::test {
@@ -150,6 +151,11 @@ inline std::string assetDir() {
   const std::string dir = scratchDir("bad/asset");
   writeFile(scratchDir("bad") + "/outside.bin", std::string(36, '\0'));
   return std::filesystem::weakly_canonical(dir).string();
+}
+
+// The errors of loading `path` as "file:line:col: id" (tests/error_id_lists.h).
+inline std::vector<std::string> idsOf(const std::string& path) {
+  return fx::test::errorIds(loadGltf(path));
 }
 
 inline std::vector<std::string> errorsOf(const std::string& path) {

@@ -12,9 +12,6 @@ namespace {
 
 using Lines = std::vector<std::string>;
 
-// The errors of loading `path` as "file:line:col: id" (tests/error_id_lists.h).
-Lines idsOf(const std::string& path) { return fx::test::errorIds(loadGltf(path)); }
-
 }  // namespace
 
 TEST_CASE("bad input: absurd counts and out-of-range references") {

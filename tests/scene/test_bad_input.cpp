@@ -15,9 +15,6 @@ namespace {
 
 using Lines = std::vector<std::string>;
 
-// The errors of loading `path` as "file:line:col: id" (tests/error_id_lists.h).
-Lines idsOf(const std::string& path) { return fx::test::errorIds(loadGltf(path)); }
-
 // The triangle file with buffer 0 replaced by an external one at `uri`.
 std::string withBufferUri(const std::string& name, const std::string& uri) {
   BufferBuilder b;

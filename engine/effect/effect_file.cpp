@@ -117,9 +117,19 @@ Result<PassDesc> parsePass(const json::Node& node, const std::string& dir) {
     if (auto shader = c.take(json::get<std::string>(*shaderNode))) {
       p.shader = resolve(dir, *shader);
       p.shaderLoc = shaderNode->loc();
-      if (!fs::is_regular_file(p.shader))
-        c.add(
-            shaderNode->error(ErrorId::file_not_found, "shader file '" + p.shader + "' not found"));
+      if (!fs::is_regular_file(p.shader)) {
+        // "../gaussian_blur/gaussian.glsl" borrows another effect's shader (docs/effect-format.md,
+        // "Borrowing another effect's shader"): say where such a path was looked for.
+        const bool borrowed = shader->rfind("../", 0) == 0;
+        c.add(shaderNode->error(ErrorId::file_not_found,
+                                "shader file '" + p.shader + "' not found" +
+                                    (borrowed ? " (a path leaving the effect's folder is resolved "
+                                                "from '" +
+                                                    dir +
+                                                    "': the effect it borrows from "
+                                                    "must sit next to this one)"
+                                              : "")));
+      }
     }
   p.output = c.take(json::getOr<std::string>(node, "output", p.name)).value_or(p.name);
   if (auto f = node.find("format"))

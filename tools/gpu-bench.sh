@@ -33,7 +33,7 @@ for size in 1920x1080 3840x2160; do
   $fx bench assets/chains/default.json --size $size --frames "$frames" --baselines \
     --json > "$out/default_$size.json" && echo "default $size ok"
 done
-for c in gaussian_sigma4 bloom pointwise5; do
+for c in gaussian_sigma4 bloom bloom_exact pointwise5; do
   $fx bench assets/chains/bench/$c.json --size 3840x2160 --frames "$frames" --baselines \
     --json > "$out/${c}_3840x2160.json" && echo "$c ok"
 done

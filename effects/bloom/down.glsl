@@ -2,35 +2,49 @@
 
 // The 13-tap downsample of Jimenez, "Next Generation Post Processing in Call of Duty: Advanced
 // Warfare" (SIGGRAPH 2014). Output texel q covers the 2x2 block at 2q of the finer level, so
-// every one of the 13 bilinear taps lands exactly between four texels and is the mean of a 2x2
-// block: done here with texelFetch, exact and identical on every GPU. Odd sizes drop the last
-// row/column (like GL mipmaps); reads past the border clamp.
-vec4 box(ivec2 p) {
+// every one of the 13 taps lands exactly between four texels and is the mean of a 2x2 block.
+// Odd sizes drop the last row/column (like GL mipmaps); reads past the border clamp to edge.
+
+// quality exact: the mean as texel math, 4 texelFetches per tap (52 per texel), exact and
+// identical on every GPU.
+vec4 boxExact(ivec2 p) {
   return 0.25 * (fx_fetch(src, p) + fx_fetch(src, p + ivec2(1, 0)) + fx_fetch(src, p + ivec2(0, 1)) +
                  fx_fetch(src, p + ivec2(1, 1)));
 }
 
+// quality fast: one bilinear tap at the corner the four texels share, texel coordinate p + 1 of
+// the input's own size (not the output's uv, which misses the corner when the input is odd).
+// The weights there are 1/2 per axis, on the grid of every filter (8 fractional bits on NVIDIA),
+// and clamp-to-edge repeats the border texel just as fx_fetch does.
+vec4 boxFast(ivec2 p) { return fx_sample(src, vec2(p + 1) * src_size.zw); }
+
+// The block offsets from 2q of the 13 taps: a 3x3 grid two texels apart, then 4 inner ones.
+const ivec2 kTaps[13] = ivec2[13](ivec2(-2, -2), ivec2(0, -2), ivec2(2, -2), ivec2(-2, 0),
+                                  ivec2(0, 0), ivec2(2, 0), ivec2(-2, 2), ivec2(0, 2), ivec2(2, 2),
+                                  ivec2(-1, -1), ivec2(1, -1), ivec2(-1, 1), ivec2(1, 1));
+
 vec4 effect(vec2 uv, ivec2 pixel) {
   ivec2 c = 2 * pixel;
-  vec4 a = box(c + ivec2(-2, -2)), b = box(c + ivec2(0, -2)), d = box(c + ivec2(2, -2));
-  vec4 e = box(c + ivec2(-2, 0)), f = box(c), g = box(c + ivec2(2, 0));
-  vec4 h = box(c + ivec2(-2, 2)), i = box(c + ivec2(0, 2)), j = box(c + ivec2(2, 2));
-  vec4 k = box(c + ivec2(-1, -1)), l = box(c + ivec2(1, -1));
-  vec4 m = box(c + ivec2(-1, 1)), n = box(c + ivec2(1, 1));
+  vec4 t[13];
+  if (quality == QUALITY_FAST)
+    for (int k = 0; k < 13; ++k) t[k] = boxFast(c + kTaps[k]);
+  else
+    for (int k = 0; k < 13; ++k) t[k] = boxExact(c + kTaps[k]);
   // Five overlapping 4x4 groups: the centre one weighs 0.5, the four corner ones 0.125 each.
-  vec4 groups[5] = vec4[5](0.25 * (k + l + m + n), 0.25 * (a + b + e + f), 0.25 * (b + d + f + g),
-                           0.25 * (e + f + h + i), 0.25 * (f + g + i + j));
+  vec4 groups[5] = vec4[5](0.25 * (t[9] + t[10] + t[11] + t[12]), 0.25 * (t[0] + t[1] + t[3] + t[4]),
+                           0.25 * (t[1] + t[2] + t[4] + t[5]), 0.25 * (t[3] + t[4] + t[6] + t[7]),
+                           0.25 * (t[4] + t[5] + t[7] + t[8]));
   float weights[5] = float[5](0.5, 0.125, 0.125, 0.125, 0.125);
   // Karis average on the first step only (Karis, "Real Shading in Unreal Engine 4", 2013, as
   // Jimenez applies it per group): weighting each group by 1 / (1 + luma) stops a single very
   // bright pixel (a firefly) from flickering as a big blob in the coarse levels.
   if (fx_iteration == 0)
-    for (int t = 0; t < 5; ++t) weights[t] /= 1.0 + bloom_luma(groups[t].rgb);
+    for (int g = 0; g < 5; ++g) weights[g] /= 1.0 + bloom_luma(groups[g].rgb);
   vec4 sum = vec4(0.0);
   float wsum = 0.0;
-  for (int t = 0; t < 5; ++t) {
-    sum += weights[t] * groups[t];
-    wsum += weights[t];
+  for (int g = 0; g < 5; ++g) {
+    sum += weights[g] * groups[g];
+    wsum += weights[g];
   }
   return sum / wsum;
 }

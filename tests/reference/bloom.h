@@ -43,11 +43,38 @@ inline void bloomExtract(const double* in, double threshold, double knee, double
   out[3] = 0.0;
 }
 
+// How a GPU's bilinear filter turns a tap's fraction (in [0, 1)) into its weight. nullptr: the
+// exact path's texel math. bloomExactFilter: exact weights (fp32 filtering, llvmpipe), which in
+// exact arithmetic is the exact path again, so it checks the fast path's tap placement.
+// bloomTruncatedFilter8: a pessimistic model of 8 fractional weight bits (NVIDIA, the Direct3D
+// minimum): the tap lands a hair low and the fraction truncates, one full 1/256 step off even
+// where the exact fraction (1/2) is on the grid. Which one NVIDIA does is not known
+// (docs/gl-notes.md, "Bilinear filtering drifts").
+using BloomFilter = double (*)(double);
+inline double bloomExactFilter(double f) { return f; }
+inline double bloomTruncatedFilter8(double f) {
+  return std::max(0.0, std::ceil(f * 256.0) - 1.0) / 256.0;
+}
+// The optimistic model: the tap lands where the shader puts it and the fraction rounds to the
+// nearest 1/256, so 1/2 is exact and the tent's fractions are off by at most 1/512.
+inline double bloomRoundedFilter8(double f) { return std::round(f * 256.0) / 256.0; }
+
+// A clamp-to-edge bilinear tap of `in` at texel coordinate (x, y), texel j's centre at j + 0.5.
+inline double bloomBilinear(const ImageD& in, double x, double y, int c, BloomFilter filter) {
+  const double fx = x - 0.5, fy = y - 0.5;
+  const int ix = int(std::floor(fx)), iy = int(std::floor(fy));
+  const double tx = filter(fx - ix), ty = filter(fy - iy);
+  auto t = [&](int dx, int dy) { return in.clamped(ix + dx, iy + dy, c); };
+  return (1 - ty) * ((1 - tx) * t(0, 0) + tx * t(1, 0)) + ty * ((1 - tx) * t(0, 1) + tx * t(1, 1));
+}
+
 // Jimenez 2014 13-tap downsample; texel q covers the 2x2 block at 2q of `in`. Sizes halve with
-// floor, at least 1 (the compiler's size rule).
-inline ImageD bloomDown(const ImageD& in, bool karis) {
+// floor, at least 1 (the compiler's size rule). With a filter, each 2x2 mean is the fast path's
+// bilinear tap at the block's shared corner instead.
+inline ImageD bloomDown(const ImageD& in, bool karis, BloomFilter filter = nullptr) {
   ImageD out(std::max(1, in.width / 2), std::max(1, in.height / 2));
   auto box = [&](int x, int y, int c) {
+    if (filter) return bloomBilinear(in, x + 1, y + 1, c, filter);
     return 0.25 * (in.clamped(x, y, c) + in.clamped(x + 1, y, c) + in.clamped(x, y + 1, c) +
                    in.clamped(x + 1, y + 1, c));
   };
@@ -76,9 +103,31 @@ inline ImageD bloomDown(const ImageD& in, bool karis) {
   return out;
 }
 
+// The fast path's tent along one axis: 2 bilinear taps at coarse texel coordinates pos[] with
+// weights w[] (derivation in effects/bloom/up.glsl).
+inline void bloomTentAxis(int p, double* pos, double* w) {
+  const double k = p / 2;
+  if (p % 2 == 0) {
+    pos[0] = k - 2.0 / 3.0, pos[1] = k + 0.8, w[0] = 0.375, w[1] = 0.625;
+  } else {
+    pos[0] = k + 0.2, pos[1] = k + 5.0 / 3.0, w[0] = 0.625, w[1] = 0.375;
+  }
+}
+
+inline double bloomTentFast(const ImageD& coarse, int px, int py, int c, BloomFilter filter) {
+  double x[2], wx[2], y[2], wy[2];
+  bloomTentAxis(px, x, wx);
+  bloomTentAxis(py, y, wy);
+  double s = 0.0;
+  for (int j = 0; j < 2; ++j)
+    for (int i = 0; i < 2; ++i) s += wx[i] * wy[j] * bloomBilinear(coarse, x[i], y[j], c, filter);
+  return s;
+}
+
 // Tent upsample of `coarse` to `fine`'s size, plus `fine` unless addFine is false; clamped to
-// 65504 like the shader.
-inline ImageD bloomUp(const ImageD& coarse, const ImageD& fine, bool addFine) {
+// 65504 like the shader. With a filter, the tent is the fast path's 4 bilinear taps.
+inline ImageD bloomUp(const ImageD& coarse, const ImageD& fine, bool addFine,
+                      BloomFilter filter = nullptr) {
   ImageD out(fine.width, fine.height);
   // Fine pixel p is at coarse coordinate (p - 0.5) / 2: i0 = floor((p - 1) / 2), fraction 0.75
   // for even p and 0.25 for odd p; the tent (L(x-1) + 2 L(x) + L(x+1)) / 4 of the bilinear L.
@@ -94,9 +143,12 @@ inline ImageD bloomUp(const ImageD& coarse, const ImageD& fine, bool addFine) {
       weights(py, wy);
       for (int c = 0; c < 4; ++c) {
         double s = 0.0;
-        for (int j = 0; j < 4; ++j)
-          for (int i = 0; i < 4; ++i)
-            s += wx[i] * wy[j] * coarse.clamped(x0 + i - 1, y0 + j - 1, c);
+        if (filter)
+          s = bloomTentFast(coarse, px, py, c, filter);
+        else
+          for (int j = 0; j < 4; ++j)
+            for (int i = 0; i < 4; ++i)
+              s += wx[i] * wy[j] * coarse.clamped(x0 + i - 1, y0 + j - 1, c);
         if (addFine) s += fine.at(px, py, c);
         out.at(px, py, c) = std::min(s, 65504.0);
       }
@@ -106,8 +158,9 @@ inline ImageD bloomUp(const ImageD& coarse, const ImageD& fine, bool addFine) {
 
 // The whole effect. fp16: every intermediate (bright, down[], up[]) truncates to rgba16f; the
 // combine writes the chain output, whose format the caller applies. Parameters go through float
-// like the GPU's uniforms.
-inline BloomResult bloom(const ImageD& input, BloomParams p, bool fp16 = false) {
+// like the GPU's uniforms. `filter` models the fast path (see BloomFilter); nullptr is exact.
+inline BloomResult bloom(const ImageD& input, BloomParams p, bool fp16 = false,
+                         BloomFilter filter = nullptr) {
   const double threshold = float(p.threshold), knee = float(p.knee);
   const double intensity = float(p.intensity);
   BloomResult r;
@@ -125,12 +178,12 @@ inline BloomResult bloom(const ImageD& input, BloomParams p, bool fp16 = false) 
   r.bright = keep(r.bright);
   const int n = p.levels;
   for (int i = 0; i < n; ++i)
-    r.down.push_back(keep(bloomDown(i == 0 ? r.bright : r.down.back(), i == 0)));
+    r.down.push_back(keep(bloomDown(i == 0 ? r.bright : r.down.back(), i == 0, filter)));
   for (int i = 0; i < n; ++i) {
     const ImageD& coarse = i == 0 ? r.down[size_t(n - 1)] : r.up.back();
     const int f = n - 2 - i;
     const ImageD& fine = f >= 0 ? r.down[size_t(f)] : r.bright;
-    r.up.push_back(keep(bloomUp(coarse, fine, i < n - 1)));
+    r.up.push_back(keep(bloomUp(coarse, fine, i < n - 1, filter)));
   }
   const ImageD& b = r.up.back();
   ImageD out(in.width, in.height);

@@ -75,7 +75,7 @@ TEST_CASE("chromatic_aberration: sample counts, amounts and distortion match the
 }
 
 TEST_CASE(
-    "chromatic_aberration: white stays white at every sample count; amount 0 is the identity") {
+    "chromatic_aberration: white stays white at every sample count, amount 0 is the identity") {
   // Every channel's weights sum to 1, so a constant image is that constant wherever the taps go
   // (clamp-to-edge included), to the rounding of N weights.
   fx::Image white = fx::test::blankImage(80, 45);
@@ -153,7 +153,7 @@ TEST_CASE("chromatic_aberration: NaN, +-Inf, 1e6, negatives and alpha 0 stay fin
       });
 }
 
-TEST_CASE("chromatic_aberration: 1x1 and odd sizes; footprint unbounded") {
+TEST_CASE("chromatic_aberration: 1x1 and odd sizes, footprint unbounded") {
   for (auto [w, h] : {std::pair{1, 1}, std::pair{37, 19}, std::pair{2, 129}}) {
     CAPTURE(w);
     CAPTURE(h);

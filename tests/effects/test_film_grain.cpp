@@ -221,7 +221,7 @@ TEST_CASE("film_grain: the size sets the correlation length") {
   CHECK(lag1[1] > 0.8);  // 4-pixel grain: neighbours nearly equal
 }
 
-TEST_CASE("film_grain: NaN, +-Inf, 1e6, negatives and alpha 0; amount 0 is the identity") {
+TEST_CASE("film_grain: NaN, +-Inf, 1e6, negatives and alpha 0, and amount 0 is the identity") {
   const float inf = std::numeric_limits<float>::infinity(), nan = std::nanf("");
   fx::Image input = fx::test::blankImage(16, 8);
   const float rows[8][3] = {{nan, 0.5f, 0.5f},  {inf, 0.5f, 0.5f},   {-inf, 0.5f, 0.5f},
@@ -269,7 +269,7 @@ TEST_CASE("film_grain: NaN, +-Inf, 1e6, negatives and alpha 0; amount 0 is the i
   }
 }
 
-TEST_CASE("film_grain: 1x1 and odd sizes; footprint 0") {
+TEST_CASE("film_grain: 1x1 and odd sizes, footprint 0") {
   for (auto [w, h] : {std::pair{1, 1}, std::pair{37, 19}, std::pair{2, 129}}) {
     CAPTURE(w);
     CAPTURE(h);

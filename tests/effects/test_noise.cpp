@@ -96,7 +96,7 @@ TEST_CASE("noise: pcg, pcg3d and pcg4d match the reference bit for bit, on every
   CHECK(fx::ref::pcg(1u) == 2831084092u);
 }
 
-TEST_CASE("noise: white noise is uniform on [0, 1), exact, and uncorrelated across channels") {
+TEST_CASE("noise: white noise is uniform below 1, exact, and uncorrelated across channels") {
   const int w = 256, h = 256;
   const std::vector<fx::Image> frames(1, fx::test::blankImage(w, h));
   fx::test::sequenceEachMode(

@@ -125,7 +125,7 @@ TEST_CASE("posterize: levels = 1 is one level and levels = 256 keeps 8-bit value
                            });
 }
 
-TEST_CASE("posterize: dithering keeps a flat region's mean; greys stay grey") {
+TEST_CASE("posterize: dithering keeps a flat region's mean, greys stay grey") {
   // Ordered: the 64 thresholds (k + 0.5) / 64 of every 8x8 tile turn v into floor and floor + 1
   // in the right proportion to 1/64, so each tile's mean is v within 0.5 / 64 of a step.
   // Noise: each pixel is one of two neighbouring levels, Bernoulli with p = frac(v (n - 1)), so
@@ -201,7 +201,7 @@ TEST_CASE("posterize: NaN, +-Inf, 1e6, negatives and alpha 0") {
     }
 }
 
-TEST_CASE("posterize: 1x1 and odd sizes; the Bayer matrix and Oklab (CPU); footprint 0") {
+TEST_CASE("posterize: 1x1 and odd sizes, the Bayer matrix and Oklab (CPU), footprint 0") {
   for (auto [w, h] : {std::pair{1, 1}, std::pair{37, 19}, std::pair{3, 101}}) {
     CAPTURE(w);
     CAPTURE(h);

@@ -149,7 +149,7 @@ TEST_CASE("vignette: NaN, +-Inf, 1e6, negatives and alpha 0") {
         });
 }
 
-TEST_CASE("vignette: 1x1 and odd sizes; strength 0 is the identity; footprint 0") {
+TEST_CASE("vignette: 1x1 and odd sizes, strength 0 is the identity, footprint 0") {
   for (auto [w, h] : {std::pair{1, 1}, std::pair{37, 19}, std::pair{2, 129}, std::pair{129, 2}}) {
     CAPTURE(w);
     CAPTURE(h);

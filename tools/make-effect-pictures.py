@@ -30,12 +30,14 @@ ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 SCENE = os.path.join(ROOT, "assets", "scenes", "default.gltf")
 
 # Effects that read display-referred (tone-mapped, sRGB-encoded) values.
-AFTER_TONEMAP = {"posterize"}
+AFTER_TONEMAP = {"posterize", "fxaa"}
 
 # Parameter values for the picture where the defaults would show nothing on the default scene.
 PARAMS = {
     # 0.006 moves the corners of a 1920x1080 frame by 6.6 pixels but of 480x270 by 1.6.
     "chromatic_aberration": {"amount": 0.025},
+    "edge": {"geometry": 1},  # silhouettes and creases as well as luma lines
+    "sharpen": {"amount": 1.5},  # the default 0.6 is hard to see at 480x270
 }
 
 # Extra `fxgraph render` options: feedback effects need frames (and motion) to show anything.

@@ -21,14 +21,20 @@ vec4 surfaceNormal(ivec2 p) {
 
 vec4 effect(vec2 uv, ivec2 pixel) {
   const ivec2 nb[4] = ivec2[4](ivec2(1, 0), ivec2(-1, 0), ivec2(0, 1), ivec2(0, -1));
-  float z = viewDepth(pixel);
+  // Silhouette: inverse depth 1/z is linear across a plane in screen space, so its second
+  // difference is 0 on any plane, however slanted, and large where a nearer surface ends. Only
+  // the nearer side counts (2/z above the neighbours' sum), so the line is one pixel wide. The
+  // jump is relative to this pixel's 1/z.
+  float wc = 1.0 / viewDepth(pixel);
+  float jump = 0.0;
+  for (int axis = 0; axis < 2; ++axis) {
+    float wm = 1.0 / viewDepth(pixel - nb[2 * axis]), wp = 1.0 / viewDepth(pixel + nb[2 * axis]);
+    jump = max(jump, (2.0 * wc - wm - wp) / wc);
+  }
+  // Crease: the angle to a neighbour's normal, as 1 - cos, on both sides of the fold.
   vec4 n = surfaceNormal(pixel);
-  // Silhouette: some neighbour is farther by more than depth_threshold of this pixel's depth,
-  // so the line lies on the nearer surface, one pixel wide. Crease: the angle to a neighbour's
-  // normal, as 1 - cos, on both sides of the fold.
-  float jump = 0.0, turn = 0.0;
+  float turn = 0.0;
   for (int k = 0; k < 4; ++k) {
-    jump = max(jump, (viewDepth(pixel + nb[k]) - z) / z);
     vec4 m = surfaceNormal(pixel + nb[k]);
     if (n.w > 0.0 && m.w > 0.0) turn = max(turn, 1.0 - dot(n.xyz, m.xyz));
   }

@@ -69,10 +69,15 @@ inline double geometryEdge(const ImageD& depth, const ImageD& normal, int x, int
     return ok;
   };
   const int nb[4][2] = {{1, 0}, {-1, 0}, {0, 1}, {0, -1}};
-  const double zc = z(x, y);
+  // Silhouette: the nearer-side second difference of 1/z, relative to this pixel's 1/z.
+  const double wc = 1.0 / z(x, y);
   double jump = 0.0, turn = 0.0;
+  for (int axis = 0; axis < 2; ++axis) {
+    const int* o = nb[2 * axis];
+    const double wm = 1.0 / z(x - o[0], y - o[1]), wp = 1.0 / z(x + o[0], y + o[1]);
+    jump = std::max(jump, (2.0 * wc - wm - wp) / wc);
+  }
   for (const auto& o : nb) {
-    jump = std::max(jump, (z(x + o[0], y + o[1]) - zc) / zc);
     if (covered(x, y) && covered(x + o[0], y + o[1])) {
       double dot = 0.0;
       for (int c = 0; c < 3; ++c)

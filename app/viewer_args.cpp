@@ -7,7 +7,7 @@ namespace fx::viewer {
 
 const char* viewerUsage() {
   return "usage: fxgraph-viewer [CHAIN] [--scene FILE] [--frames N] [--screenshot OUT.png] "
-         "[--size WxH] [--inspect RESOURCE]\n"
+         "[--size WxH] [--inspect RESOURCE] [--no-fuse]\n"
          "  CHAIN defaults to assets/chains/default.json\n"
          "  keys: F12 screenshot, Space play/pause, F5 reload, Ctrl+S save, Tab hide the UI, Esc "
          "quit\n";
@@ -21,6 +21,8 @@ Result<ViewerArgs> parseViewerArgs(int argc, const char* const* argv) {
     auto value = [&](const char* what) -> const char* { return i + 1 < argc ? argv[++i] : what; };
     if (arg == "--help" || arg == "-h") {
       a.help = true;
+    } else if (arg == "--no-fuse") {
+      a.fuse = false;
     } else if (arg == "--scene" || arg == "--frames" || arg == "--screenshot" || arg == "--size" ||
                arg == "--inspect") {
       const char* v = value(nullptr);

@@ -14,6 +14,7 @@ struct ViewerArgs {
   std::string screenshot;  // written after the last frame (with --frames) or on exit
   std::string inspect;     // a plan resource to show in the texture view from the start
   int width = 1600, height = 900;
+  bool fuse = true;  // --no-fuse runs every pass on its own
   bool help = false;
 };
 

@@ -9,11 +9,14 @@
 
 namespace fx::test {
 
-// The program of the pass named `pass`, or null.
+// The program of the pass named `pass`, or null. A pass fused into another (chain_fuse.h) is
+// found as the fused program, whose name joins its members' with '+'.
 inline const effect::PassProgram* findProgram(const effect::ExpandedChain& c,
                                               const std::string& pass) {
-  for (const effect::PassProgram& p : c.programs)
-    if (p.pass == pass) return &p;
+  for (const effect::PassProgram& p : c.programs) {
+    const std::string name = "+" + p.pass + "+";
+    if (p.pass == pass || name.find("+" + pass + "+") != std::string::npos) return &p;
+  }
   return nullptr;
 }
 

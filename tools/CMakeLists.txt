@@ -13,6 +13,10 @@ if(FXGRAPH_CLI_SRCS)
   target_link_libraries(fxgraph PRIVATE fxgraph_plan fx_gl_scene fx_gl fx_effect fx_graph fx_core CLI11::CLI11 fx_warnings)
 endif()
 
+# The copy probe needs only a GL context, so the light GPU build (tools/build-gpu.sh) has it too.
+add_executable(gpu_copy_probe ${CMAKE_CURRENT_SOURCE_DIR}/bench/gpu_copy_probe/gpu_copy_probe.cpp)
+target_link_libraries(gpu_copy_probe PRIVATE fx_gl fx_core fx_warnings)
+
 if(FXGRAPH_BENCH)
   file(GLOB FXGRAPH_BENCH_SRCS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench/*.cpp)
   foreach(src ${FXGRAPH_BENCH_SRCS})

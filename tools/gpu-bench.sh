@@ -1,7 +1,12 @@
 #!/usr/bin/env bash
 # GPU benchmarks on the device machine (docs/benchmarks.md). Run from the repo root there, with
-# the headless GL user-space libraries in .gl/ (see the device notes) and the light binary in
-# build-gpu/ (Release, -static-libstdc++ -static-libgcc, so it needs only libc and libEGL).
+# the headless GL user-space libraries in .gl/ (see the device notes) and the light binaries in
+# build-gpu/ (tools/build-gpu.sh: Release, -static-libstdc++ -static-libgcc, so they need only
+# libc and libEGL). Everything lands as JSON in $OUT (default out/); the human-readable tables
+# are printed last.
+#   FRAMES=60 bash tools/gpu-bench.sh                 the whole suite
+#   FX=other/tools/fxgraph bash tools/gpu-bench.sh    the same with another build (a baseline)
+#   ONLY=probe|sweep|fusion|suite bash tools/gpu-bench.sh   one part
 set -uo pipefail
 for f in .gl/*.deb; do dpkg -x "$f" /; done
 ldconfig
@@ -10,32 +15,71 @@ if [ -f /usr/local/nvidia/share/glvnd/egl_vendor.d/10_nvidia.json ]; then
 fi
 out=${OUT:-out}
 mkdir -p "$out"
-# FX picks another build, e.g. a baseline measured in the same run.
 fx=${FX:-build-gpu/tools/fxgraph}
 # tinygltf and stb are shared libraries in Debian; the device lacks them (build-gpu/lib).
 export LD_LIBRARY_PATH=$PWD/$(dirname "$(dirname "$fx")")/lib${LD_LIBRARY_PATH:+:$LD_LIBRARY_PATH}
 nvidia-smi --query-gpu=name,driver_version,clocks.sm,clocks.mem --format=csv || true
 date -u
 frames=${FRAMES:-100}
-# Masks and areas on the default scene (docs/masks.md) against the same effects full screen.
-for c in openings bench/openings_fullscreen; do
-  for size in 1920x1080 3840x2160; do
-    $fx bench assets/chains/$c.json --scene assets/scenes/default.gltf --size $size \
-      --frames "$frames" --json > "$out/$(basename $c)_$size.json" && echo "$c $size ok"
-  done
-done
-if [ "${ONLY:-}" = openings ]; then
-  $fx bench assets/chains/openings.json --scene assets/scenes/default.gltf --size 3840x2160 \
-    --frames "$frames"
-  exit 0
+only=${ONLY:-}
+part() { [ -z "$only" ] || [ "$only" = "$1" ]; }
+bench() {  # bench NAME CHAIN ARGS...: one JSON file per run
+  local name=$1 chain=$2
+  shift 2
+  $fx bench "$chain" --frames "$frames" --json "$@" > "$out/$name.json" && echo "$name ok"
+}
+
+# 1. The copy probe: the fastest copy this card does, and what each part of the wrapper costs.
+probe=$(dirname "$fx")/gpu_copy_probe
+if part probe && [ -x "$probe" ]; then
+  "$probe" --size 3840x2160 --size 1920x1080 --reps 50 --json > "$out/copy_probe.json" &&
+    echo "copy probe ok"
 fi
-for size in 1920x1080 3840x2160; do
-  $fx bench assets/chains/default.json --size $size --frames "$frames" --baselines \
-    --json > "$out/default_$size.json" && echo "default $size ok"
-done
-for c in gaussian_sigma4 bloom bloom_exact pointwise5; do
-  $fx bench assets/chains/bench/$c.json --size 3840x2160 --frames "$frames" --baselines \
-    --json > "$out/${c}_3840x2160.json" && echo "$c ok"
-done
+
+# 2. Compute shapes on real passes: pointwise passes unfused, the Gaussian, bloom.
+if part sweep; then
+  for shape in ${SHAPES:-8x8 16x16 32x8 16x8 64x4 32x8x2 16x16x2 32x4x4}; do
+    for size in 3840x2160 1920x1080; do
+      bench "sweep_pointwise5_${shape}_$size" assets/chains/bench/pointwise5.json --no-fuse \
+        --size $size --compute-shape "$shape"
+    done
+    bench "sweep_gaussian_${shape}" assets/chains/bench/gaussian_sigma4.json --size 3840x2160 \
+      --compute-shape "$shape"
+    bench "sweep_bloom_${shape}" assets/chains/bench/bloom.json --size 3840x2160 \
+      --compute-shape "$shape"
+  done
+fi
+
+# 3. Fusion: the same chains fused (the default) and with --no-fuse.
+if part fusion; then
+  for size in 3840x2160 1920x1080; do
+    for c in pointwise5 default; do
+      path=assets/chains/bench/$c.json
+      [ "$c" = default ] && path=assets/chains/default.json
+      bench "fusion_${c}_fused_$size" $path --size $size
+      bench "fusion_${c}_unfused_$size" $path --size $size --no-fuse
+    done
+  done
+fi
+
+# 4. The suite of earlier runs: masks and areas on the default scene against the same effects
+# full screen (docs/masks.md), the default chain with its all-compute and all-fragment
+# baselines, and the single-effect workloads.
+if part suite; then
+  for c in openings bench/openings_fullscreen; do
+    for size in 1920x1080 3840x2160; do
+      bench "$(basename $c)_$size" assets/chains/$c.json --scene assets/scenes/default.gltf \
+        --size $size
+    done
+  done
+  for size in 1920x1080 3840x2160; do
+    bench "default_$size" assets/chains/default.json --size $size --baselines
+  done
+  for c in gaussian_sigma4 bloom bloom_exact pointwise5; do
+    bench "${c}_3840x2160" assets/chains/bench/$c.json --size 3840x2160 --baselines
+  done
+fi
+
 # The human-readable tables last, so they end up in the reply's tail.
-$fx bench assets/chains/default.json --size 3840x2160 --frames "$frames" --baselines
+if part probe && [ -x "$probe" ]; then "$probe" --size 3840x2160 --size 1920x1080 --reps 50; fi
+$fx bench assets/chains/default.json --size 3840x2160 --frames "$frames"

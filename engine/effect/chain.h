@@ -50,6 +50,7 @@ struct Chain {
   std::vector<std::string> effectPath;  // extra search folders, resolved, searched first
   std::vector<ChainMask> masks;         // "masks": declared in the chain, by name
   std::vector<ChainEntry> entries;
+  bool fuse = true;  // "fuse": false turns pointwise fusion off for this chain
 };
 
 // A problem that is not an error: a parameter clamped into its range, for example.

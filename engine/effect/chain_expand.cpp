@@ -6,6 +6,7 @@
 
 #include "engine/effect/chain_annotate.h"
 #include "engine/effect/chain_file.h"
+#include "engine/effect/chain_fuse.h"
 #include "engine/effect/chain_mask.h"
 #include "engine/effect/glsl_source.h"
 #include "engine/effect/glsl_wrap.h"
@@ -79,7 +80,15 @@ class Expander {
     }
     if (!errors_.empty()) return errors_;
     finishOutput(current);
+    fusePointwise(
+        out_,
+        [this](const PassProgram& p) {
+          auto it = pointwise_.find(p.effect);
+          return it != pointwise_.end() && it->second;
+        },
+        options.fuse && chain_.fuse);
     if (options.scenePass) addScenePass();
+    for (PassProgram& p : out_.programs) p.shape = options.shape;
     if (Status st = linkChain(out_); !st) return st.errors();
     markMipmappedReads(out_);
     annotateModes(out_, options.mode);
@@ -250,6 +259,9 @@ class Expander {
   std::string expandEffect(const EffectDesc& effect, const ChainEntry& entry,
                            const std::string& instance, const std::string& input) {
     addFile(effect.file);
+    pointwise_[effect.name] = effect.footprintBounded && effect.footprint == 0 &&
+                              effect.footprintParam.empty() && effect.passes.size() == 1 &&
+                              effect.passes[0].repeat.empty();
     Instance inst{&effect, &entry, instance, input, {}};
     std::string result = input;
     for (const PassDesc& p : effect.passes) inst.counts[p.output] = repeatCount(inst, p);
@@ -368,7 +380,8 @@ class Expander {
   Errors errors_;
   std::map<std::string, ShaderSource> shaders_;
   std::vector<std::string> pendingHistory_;
-  std::string currentOutput_;  // the output of the pass being expanded, for self-reads
+  std::string currentOutput_;              // the output of the pass being expanded, for self-reads
+  std::map<std::string, bool> pointwise_;  // effect name -> only pass reads at its own pixel
 };
 
 }  // namespace

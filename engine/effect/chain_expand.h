@@ -23,6 +23,11 @@ struct ExpandOptions {
   // --mode: compute or fragment for every pass that can (a composite stays fragment, an
   // unstorable format too); auto_ keeps each effect's own choice.
   PassMode mode = PassMode::auto_;
+  // Fuse runs of pointwise passes into one program (chain_fuse.h); --no-fuse turns it off, as
+  // does the chain's "fuse": false.
+  bool fuse = true;
+  // --compute-shape: how every compute pass maps threads to pixels.
+  ComputeShape shape = kDefaultComputeShape;
   // The scene's mask names, for entries with "mask" (chain_mask.h); empty: the input has none.
   std::vector<std::string> masks;
 };

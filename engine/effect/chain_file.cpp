@@ -14,8 +14,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
-const std::vector<std::string_view> kChainKeys = {
-    "$schema", "description", "scene", "input", "output_format", "effect_path", "masks", "effects"};
+const std::vector<std::string_view> kChainKeys = {"$schema", "description",   "scene",
+                                                  "input",   "output_format", "effect_path",
+                                                  "masks",   "effects",       "fuse"};
 const std::vector<std::string_view> kEntryKeys = {"effect",  "name", "params",
                                                   "enabled", "mask", "area"};
 const std::vector<std::string_view> kAreaKeys = {"center", "size"};
@@ -163,6 +164,7 @@ Result<Chain> parseChain(const json::Document& doc) {
   if (auto f = root.find("output_format"))
     if (auto v = c.take(json::getChoice(*f, kOutputFormats, "output format")))
       chain.outputFormat = *graph::parseFormat(kOutputFormats[size_t(*v)]);
+  chain.fuse = c.take(json::getOr<bool>(root, "fuse", true)).value_or(true);
   if (auto p = root.find("effect_path"))
     if (auto dirs = c.take(json::get<std::vector<std::string>>(*p)))
       for (const std::string& d : *dirs) chain.effectPath.push_back(resolve(chain.dir, d));

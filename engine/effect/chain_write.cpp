@@ -98,6 +98,7 @@ Result<json::Value> chainToJson(const Chain& chain, const std::string& path, Eff
     for (const std::string& d : chain.effectPath) dirs.push_back(relativePath(d, dir));
     root["effect_path"] = dirs;
   }
+  if (!chain.fuse) root["fuse"] = false;
   if (!chain.masks.empty()) root["masks"] = masksJson(chain.masks);
   json::Value effects = json::Value::array();
   for (const ChainEntry& entry : chain.entries) {

@@ -43,6 +43,38 @@ vec4 fx_fetch(sampler2D s, ivec2 p) {
 }
 )";
 
+// The compute entry point for the program's shape: each thread writes `pixelsX` pixels of one
+// row, a workgroup width apart, clipped to the dispatch rectangle (fx_origin, fx_extent).
+std::string computeMain(const PassProgram& program) {
+  const ComputeShape& shape = program.shape;
+  std::string s = "layout(local_size_x = " + std::to_string(shape.groupX) +
+                  ", local_size_y = " + std::to_string(shape.groupY) + ") in;\n";
+  s += std::string("layout(") + imageFormatQualifier(program.format) +
+       ", binding = 0) uniform writeonly image2D fx_out_image;\n";
+  s += builtinDeclarations(BuiltinScope::compute);
+  if (shape.pixelsX == 1)
+    return s + R"(void main() {
+  ivec2 local = ivec2(gl_GlobalInvocationID.xy);
+  if (local.x >= fx_extent.x || local.y >= fx_extent.y) return;
+  ivec2 p = fx_origin + local;
+  imageStore(fx_out_image, p, effect((vec2(p) + 0.5) * fx_texel, p));
+}
+)";
+  const std::string gx = std::to_string(shape.groupX), px = std::to_string(shape.pixelsX);
+  return s + "void main() {\n  const int kGroupX = " + gx + ", kPixelsX = " + px + ";\n" + R"(
+  ivec2 first = ivec2(int(gl_WorkGroupID.x) * kGroupX * kPixelsX + int(gl_LocalInvocationID.x),
+                      int(gl_GlobalInvocationID.y));
+  if (first.y >= fx_extent.y) return;
+  for (int i = 0; i < kPixelsX; ++i) {
+    ivec2 local = ivec2(first.x + i * kGroupX, first.y);
+    if (local.x >= fx_extent.x) return;
+    ivec2 p = fx_origin + local;
+    imageStore(fx_out_image, p, effect((vec2(p) + 0.5) * fx_texel, p));
+  }
+}
+)";
+}
+
 }  // namespace
 
 const char* imageFormatQualifier(graph::Format f) {
@@ -104,18 +136,7 @@ std::string wrapShader(const PassProgram& program, PassMode mode) {
   // Wrapper lines report as the prelude's (source string 0), far from its real lines.
   s += "#line 10000 0\n";
   if (mode == PassMode::compute) {
-    s += "layout(local_size_x = " + std::to_string(kGroupX) +
-         ", local_size_y = " + std::to_string(kGroupY) + ") in;\n";
-    s += std::string("layout(") + imageFormatQualifier(program.format) +
-         ", binding = 0) uniform writeonly image2D fx_out_image;\n";
-    s += builtinDeclarations(BuiltinScope::compute);
-    s += R"(void main() {
-  ivec2 local = ivec2(gl_GlobalInvocationID.xy);
-  if (local.x >= fx_extent.x || local.y >= fx_extent.y) return;
-  ivec2 p = fx_origin + local;
-  imageStore(fx_out_image, p, effect((vec2(p) + 0.5) * fx_texel, p));
-}
-)";
+    s += computeMain(program);
   } else {
     s += R"(layout(location = 0) out vec4 fx_out;
 void main() {

@@ -23,7 +23,4 @@ namespace fx::effect {
 // The complete GLSL for `program` in `mode`. Errors in it map back through program.source.files.
 [[nodiscard]] std::string wrapShader(const PassProgram& program, PassMode mode);
 
-// Compute workgroup size used by the wrapper; dispatch ceil(w / kGroupX) x ceil(h / kGroupY).
-inline constexpr int kGroupX = 8, kGroupY = 8;
-
 }  // namespace fx::effect

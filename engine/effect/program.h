@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "engine/effect/chain.h"
+#include "engine/effect/compute_shape.h"
 #include "engine/effect/effect.h"
 #include "engine/graph/graph.h"
 
@@ -64,6 +65,7 @@ struct PassProgram {
   std::vector<std::string> enumConstants;  // "#define TONEMAP_OPERATOR_ACES_HILL 3" lines
   int iteration = 0, iterations = 1;
   PassMode mode = PassMode::auto_;  // what the effect asks for; the chosen mode is the plan's
+  ComputeShape shape;               // threads to pixels when it runs as compute
   std::string output;               // graph resource written
   graph::ResourceId outputId;       // that resource, set by linkChain()
   graph::Format format = graph::Format::rgba16f;

@@ -13,12 +13,12 @@ namespace {
 // there; these sizes make the build say so (x86-64 libstdc++, where CI builds). Update them with
 // the key.
 #if defined(__x86_64__) && defined(__GLIBCXX__)
-static_assert(sizeof(PassProgram) == 312, "PassProgram changed: update structureKey()");
+static_assert(sizeof(PassProgram) == 320, "PassProgram changed: update structureKey()");
 static_assert(sizeof(SamplerBinding) == 80, "SamplerBinding changed: update structureKey()");
 static_assert(sizeof(UniformValue) == 80, "UniformValue changed: update structureKey()");
 static_assert(sizeof(ExpandedChain::Region) == 104, "Region changed: update structureKey()");
 static_assert(sizeof(ExpandedChain) == 368, "ExpandedChain changed: update structureKey()");
-static_assert(sizeof(graph::PassDesc) == 200, "PassDesc changed: update structureKey()");
+static_assert(sizeof(graph::PassDesc) == 256, "PassDesc changed: update structureKey()");
 static_assert(sizeof(graph::ResourceDesc) == 192, "ResourceDesc changed: update structureKey()");
 #endif
 
@@ -63,7 +63,7 @@ void writeGraph(Key& k, const graph::Graph& g) {
   k << g.passes.size();
   for (const graph::PassDesc& p : g.passes)
     k << p.name << p.kind << p.effect << p.reads << p.writes << p.sideEffect << p.mode
-      << p.modeReason;
+      << p.modeReason << p.fused << p.fuseNote;
 }
 
 // The wrapped source covers defines, enum constants, the uniforms' names, types and array
@@ -71,8 +71,9 @@ void writeGraph(Key& k, const graph::Graph& g) {
 // compiled program is made of. Uniform values are not in it.
 void writeProgram(Key& k, const PassProgram& p) {
   k << p.pass << p.instance << p.effect << p.source.files << wrapShader(p, PassMode::compute)
-    << wrapShader(p, PassMode::fragment) << p.iteration << p.iterations << p.mode << p.output
-    << p.outputId.index << p.format << p.region.index << p.composite << p.samplers.size();
+    << wrapShader(p, PassMode::fragment) << p.iteration << p.iterations << p.mode << p.shape.groupX
+    << p.shape.groupY << p.shape.pixelsX << p.output << p.outputId.index << p.format
+    << p.region.index << p.composite << p.samplers.size();
   for (const SamplerBinding& b : p.samplers)
     k << b.sampler << b.resource << b.id.index << b.texture << b.history << b.is3d << b.filter
       << b.wrap;

@@ -29,6 +29,8 @@ Result<effect::ExpandedChain> ChainRenderer::expand(effect::Chain chain,
   effect::ExpandOptions options;
   options.fp32 = settings.fp32;
   options.mode = settings.mode;
+  options.shape = settings.shape;
+  options.fuse = settings.fuse;
   if (ScenePassRenderer* pass = settings.scene ? settings.scene->scenePass() : nullptr) {
     options.scenePass = true;
     options.masks = pass->maskNames();

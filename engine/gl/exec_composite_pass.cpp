@@ -65,8 +65,7 @@ void CompositePass::run(const FrameContext& f) const {
   }
   const uint32_t out = f.textures.texture(d.output);
   glBindImageTexture(0, out, 0, GL_FALSE, 0, GL_WRITE_ONLY, d.imageFormat);
-  glDispatchCompute(GLuint((d.width + effect::kGroupX - 1) / effect::kGroupX),
-                    GLuint((d.height + effect::kGroupY - 1) / effect::kGroupY), 1);
+  glDispatchCompute(GLuint(d.shape.groupsX(d.width)), GLuint(d.shape.groupsY(d.height)), 1);
   glMemoryBarrier(GL_FRAMEBUFFER_BARRIER_BIT | GL_TEXTURE_FETCH_BARRIER_BIT |
                   GL_SHADER_IMAGE_ACCESS_BARRIER_BIT | GL_TEXTURE_UPDATE_BARRIER_BIT);
   glUseProgram(prog);

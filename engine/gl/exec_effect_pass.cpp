@@ -83,6 +83,7 @@ Result<EffectPass> prepareEffectPass(PrepareContext& c, const graph::PlanPass& p
                                      const effect::PassProgram& prog, PassInfo& info) {
   EffectPass p;
   p.mode = pass.mode;
+  p.shape = prog.shape;
   auto program = compileProgram(c.programs, prog, p.mode, prog.pass, pass.loc);
   if (!program) return program.errors();
   p.program = program.value();
@@ -136,8 +137,7 @@ void EffectPass::run(const FrameContext& f) const {
     // A region off screen: nothing of this pass can reach the output.
   } else if (mode == effect::PassMode::compute) {
     glBindImageTexture(0, out, 0, GL_FALSE, 0, GL_WRITE_ONLY, imageFormat);
-    glDispatchCompute(GLuint((rect.width() + effect::kGroupX - 1) / effect::kGroupX),
-                      GLuint((rect.height() + effect::kGroupY - 1) / effect::kGroupY), 1);
+    glDispatchCompute(GLuint(shape.groupsX(rect.width())), GLuint(shape.groupsY(rect.height())), 1);
     // Later passes sample this output (texture fetch), blit or read it back.
     glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT | GL_SHADER_IMAGE_ACCESS_BARRIER_BIT |
                     GL_FRAMEBUFFER_BARRIER_BIT | GL_TEXTURE_UPDATE_BARRIER_BIT |

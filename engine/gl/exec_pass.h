@@ -127,6 +127,7 @@ struct UniformSlot {
 struct EffectPass {
   const CachedProgram* program = nullptr;
   effect::PassMode mode = effect::PassMode::compute;
+  effect::ComputeShape shape;  // the program's, for the dispatch
   BuiltinLocations builtins;
   std::vector<InputBinding> inputs;
   std::vector<UniformSlot> uniforms;  // in PassProgram::uniforms order

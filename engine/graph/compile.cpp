@@ -41,6 +41,8 @@ void buildPlan(const CompileState& s, Plan& plan) {
     pass.sideEffect = desc.sideEffect;
     pass.mode = desc.mode;
     pass.modeReason = desc.modeReason;
+    pass.fused = desc.fused;
+    pass.fuseNote = desc.fuseNote;
     pass.declIndex = p;
     pass.loc = desc.loc;
     plan.passes.push_back(std::move(pass));

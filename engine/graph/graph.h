@@ -75,6 +75,11 @@ struct PassDesc {
   // chain expansion. The compiler does not interpret them; the plan carries them to the executor.
   PassMode mode = PassMode::auto_;
   std::string modeReason;
+  // Pointwise fusion (engine/effect/chain_fuse.h), also carried as is: the passes this one runs
+  // as one program, in order, when it runs several; and for a pass that could have been fused
+  // into the one before it but was not, why.
+  std::vector<std::string> fused;
+  std::string fuseNote;
   SourceLoc loc;
 };
 

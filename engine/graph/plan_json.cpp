@@ -37,6 +37,11 @@ json::Value planToJson(const Plan& plan) {
     // Chains only: raw graphs carry no mode.
     if (p.mode != PassMode::auto_) j["mode"] = std::string(passModeName(p.mode));
     if (!p.modeReason.empty()) j["mode_reason"] = p.modeReason;
+    if (!p.fused.empty()) {
+      json::Value& members = j["fused"] = json::Value::array();
+      for (const std::string& m : p.fused) members.push_back(m);
+    }
+    if (!p.fuseNote.empty()) j["fuse_note"] = p.fuseNote;
     if (p.bounds)
       j["bounds"] = {{"x", p.bounds->x0},
                      {"y", p.bounds->y0},

@@ -56,6 +56,8 @@ std::string passesTable(const Plan& plan) {
       const std::string mode(passModeName(p.mode));
       status.push_back(p.modeReason.empty() ? mode : mode + " (" + p.modeReason + ")");
     }
+    if (!p.fused.empty()) status.push_back("fused " + std::to_string(p.fused.size()) + " passes");
+    if (!p.fuseNote.empty()) status.push_back(p.fuseNote);
     if (p.bounds)
       status.push_back(p.bounds->empty()
                            ? "bounds empty"

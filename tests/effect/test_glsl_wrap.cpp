@@ -89,14 +89,21 @@ TEST_CASE("glsl_wrap: compute writes the output image and fragment writes fx_out
   const ExpandedChain c = expandFixture("chains/glow.chain.json");
   const PassProgram& p = program(c, "glow/bright");
   const std::string comp = wrapShader(p, PassMode::compute);
-  CHECK(contains(comp, "layout(local_size_x = 8, local_size_y = 8) in;\n"));
+  CHECK(p.shape == kDefaultComputeShape);
+  CHECK(contains(comp, "layout(local_size_x = " + std::to_string(p.shape.groupX) +
+                           ", local_size_y = " + std::to_string(p.shape.groupY) + ") in;\n"));
   CHECK(contains(comp, "layout(rgba16f, binding = 0) uniform writeonly image2D fx_out_image;\n"));
   CHECK(contains(comp, "uniform ivec2 fx_origin;"));
   CHECK(contains(comp, "uniform ivec2 fx_extent;"));
   CHECK(contains(comp, "imageStore(fx_out_image, p, effect((vec2(p) + 0.5) * fx_texel, p));"));
   CHECK_FALSE(contains(comp, "fx_out;"));
-  CHECK(kGroupX == 8);
-  CHECK(kGroupY == 8);
+  // Several pixels a thread: a loop one workgroup width apart, each pixel clipped.
+  PassProgram wide = p;
+  wide.shape = {32, 8, 2};
+  const std::string two = wrapShader(wide, PassMode::compute);
+  CHECK(contains(two, "layout(local_size_x = 32, local_size_y = 8) in;\n"));
+  CHECK(contains(two, "const int kGroupX = 32, kPixelsX = 2;"));
+  CHECK(contains(two, "ivec2 local = ivec2(first.x + i * kGroupX, first.y);"));
 
   const std::string frag = wrapShader(p, PassMode::fragment);
   CHECK(frag.rfind("#version 450 core\n#define FX_FRAGMENT 1\n", 0) == 0);

@@ -9,6 +9,7 @@
 #include <fstream>
 
 #include "engine/effect/chain_expand.h"
+#include "engine/effect/chain_load.h"
 #include "engine/effect/glsl_wrap.h"
 #include "engine/effect/library.h"
 
@@ -31,7 +32,36 @@ std::string glslang(const std::string& source, const std::string& stage, const s
   return std::string(std::istreambuf_iterator<char>(in), {}) + "(exit " + std::to_string(rc) + ")";
 }
 
+// Every program of `chain` (loaded against the library and the test fixtures), in both modes.
+void checkChain(const std::string& text) {
+  const std::string root = FXGRAPH_SOURCE_DIR;
+  auto expanded =
+      fx::effect::loadAndExpandChain(fx::effect::ChainSource::text(text, "fused.json"),
+                                     {root + "/effects", root + "/tests/effect/fixtures/effects"});
+  REQUIRE_MESSAGE(expanded.ok(), fx::errorText(expanded));
+  for (const fx::effect::PassProgram& prog : expanded->programs) {
+    std::string tag = prog.pass;
+    for (char& c : tag)
+      if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+    for (auto [mode, stage] : {std::pair{fx::effect::PassMode::compute, "comp"},
+                               std::pair{fx::effect::PassMode::fragment, "frag"}}) {
+      const std::string log = glslang(fx::effect::wrapShader(prog, mode), stage, tag);
+      CHECK_MESSAGE(log.empty(), prog.pass << " (" << stage << "):\n" << log);
+    }
+  }
+}
+
 }  // namespace
+
+TEST_CASE("fused programs compile with glslangValidator in both modes") {
+  // Five pointwise effects, negative three times; bloom's combine with grade, tint and tonemap;
+  // an effect with its own helper, constant and struct fused with itself.
+  checkChain(R"({"effects": [{"effect": "negative"}, {"effect": "color_grade"},
+    {"effect": "negative"}, {"effect": "tint_gradient"}, {"effect": "negative"}]})");
+  checkChain(R"({"effects": [{"effect": "bloom"}, {"effect": "color_grade"},
+    {"effect": "tint_gradient"}, {"effect": "tonemap"}]})");
+  checkChain(R"({"effects": [{"effect": "shade"}, {"effect": "shade"}, {"effect": "negative"}]})");
+}
 
 TEST_CASE("every library effect compiles with glslangValidator in both modes") {
   if (std::system("glslangValidator --version > /dev/null 2>&1") != 0) {

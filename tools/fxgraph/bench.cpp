@@ -125,33 +125,51 @@ RunTiming measure(gl::Executor& ex, const std::function<void(double)>& frame, in
 
 double gbps(uint64_t bytes, double ms) { return ms > 0 ? double(bytes) / (ms * 1e6) : 0.0; }
 
+// "x bound": a pass's time over the time its bytes take at the same-run copy bandwidth, so 1.0
+// is as fast as memory allows and 3.0 leaves two thirds of the time to be won.
+double xBound(uint64_t bytes, double ms, double copyGbps) {
+  return bytes > 0 && copyGbps > 0 ? ms / (double(bytes) / (copyGbps * 1e6)) : 0.0;
+}
+
 void printRun(const RunTiming& run, double copyGbps) {
   std::printf("\n%s\n", run.label.c_str());
-  std::printf("  %-28s %-8s %-11s %10s %12s %9s %7s\n", "pass", "mode", "size", "median ms",
-              "bytes", "GB/s", "%copy");
+  std::printf("  %-28s %-8s %-11s %10s %12s %9s %8s\n", "pass", "mode", "size", "median ms",
+              "bytes", "GB/s", "x bound");
+  uint64_t bytes = 0;
   for (const PassTiming& p : run.passes) {
-    const double g = gbps(p.bytes, p.ms);
-    std::printf("  %-28s %-8s %5dx%-5d %10.4f %12llu %9.1f %6.1f%%%s\n", p.name.c_str(),
-                p.mode.c_str(), p.width, p.height, p.ms, (unsigned long long)p.bytes, g,
-                copyGbps > 0 ? 100.0 * g / copyGbps : 0.0,
+    bytes += p.bytes;
+    std::printf("  %-28s %-8s %5dx%-5d %10.4f %12llu %9.1f %7.2fx%s\n", p.name.c_str(),
+                p.mode.c_str(), p.width, p.height, p.ms, (unsigned long long)p.bytes,
+                gbps(p.bytes, p.ms), xBound(p.bytes, p.ms, copyGbps),
                 p.bounds ? ("  bounds " + std::to_string(p.bounds->width()) + "x" +
                             std::to_string(p.bounds->height()))
                                .c_str()
                          : "");
   }
-  std::printf("  total %.4f ms (sum of pass medians); frame %.4f ms (median wall, with glFinish)\n",
-              run.totalMs, run.frameMs);
+  const double boundMs = copyGbps > 0 ? double(bytes) / (copyGbps * 1e6) : 0.0;
+  std::printf(
+      "  total %.4f ms (sum of pass medians) against %.4f ms bound (%.2fx); frame %.4f ms "
+      "(median wall, with glFinish)\n",
+      run.totalMs, boundMs, boundMs > 0 ? run.totalMs / boundMs : 0.0, run.frameMs);
 }
 
-nlohmann::json runJson(const RunTiming& run) {
+nlohmann::json runJson(const RunTiming& run, double copyGbps) {
   nlohmann::json j = {{"label", run.label}, {"total_ms", run.totalMs}, {"frame_ms", run.frameMs}};
+  uint64_t bytes = 0;
   for (const PassTiming& p : run.passes) {
-    nlohmann::json pj = {{"name", p.name},    {"mode", p.mode},   {"size", {p.width, p.height}},
-                         {"median_ms", p.ms}, {"bytes", p.bytes}, {"gbps", gbps(p.bytes, p.ms)}};
+    bytes += p.bytes;
+    nlohmann::json pj = {{"name", p.name},
+                         {"mode", p.mode},
+                         {"size", {p.width, p.height}},
+                         {"median_ms", p.ms},
+                         {"bytes", p.bytes},
+                         {"gbps", gbps(p.bytes, p.ms)},
+                         {"x_bound", xBound(p.bytes, p.ms, copyGbps)}};
     if (p.bounds)
       pj["bounds"] = {p.bounds->x0, p.bounds->y0, p.bounds->width(), p.bounds->height()};
     j["passes"].push_back(pj);
   }
+  j["bound_ms"] = copyGbps > 0 ? double(bytes) / (copyGbps * 1e6) : 0.0;
   return j;
 }
 
@@ -209,7 +227,7 @@ int run(const BenchArgs& args) {
                         {"version", info.version},
                         {"frames", args.frames},
                         {"copy_gbps", copyGbps}};
-    for (const RunTiming& r : runs) j["runs"].push_back(runJson(r));
+    for (const RunTiming& r : runs) j["runs"].push_back(runJson(r, copyGbps));
     std::printf("%s\n", j.dump(2).c_str());
     return kOk;
   }

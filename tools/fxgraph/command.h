@@ -40,4 +40,8 @@ struct SizeArg {
 };
 CLI::Option* addSizeOption(CLI::App& app, SizeArg& size, const std::string& help);
 
+// --no-fuse: run every pass on its own instead of fusing pointwise runs (docs/compiler.md,
+// "Pointwise fusion"). Every command that expands a chain has it.
+CLI::Option* addNoFuseFlag(CLI::App& app, bool& noFuse);
+
 }  // namespace fx::cli

@@ -26,6 +26,12 @@ int reportErrors(const Errors& errors) {
   return kBadInput;
 }
 
+CLI::Option* addNoFuseFlag(CLI::App& app, bool& noFuse) {
+  return app.add_flag("--no-fuse", noFuse,
+                      "Run every pass on its own: no fusion of pointwise passes (as \"fuse\": "
+                      "false in the chain)");
+}
+
 CLI::Option* addSizeOption(CLI::App& app, SizeArg& size, const std::string& help) {
   auto* option = app.add_option_function<std::string>(
       "--size",

@@ -11,6 +11,8 @@ gl::RenderSettings GpuArgs::settings() const {
            : mode == "fragment" ? effect::PassMode::fragment
                                 : effect::PassMode::auto_;
   s.fp32 = precision == "fp32";
+  if (auto shape = effect::parseComputeShape(computeShape)) s.shape = *shape;
+  s.fuse = !noFuse;
   return s;
 }
 
@@ -28,6 +30,18 @@ void addGpuOptions(CLI::App& app, GpuArgs& args) {
   app.add_option("--precision", args.precision,
                  "fp16 (the effects' own formats) or fp32 (16-bit float intermediates promoted)")
       ->check(CLI::IsMember({"fp16", "fp32"}));
+  addNoFuseFlag(app, args.noFuse);
+  app.add_option("--compute-shape", args.computeShape,
+                 "Workgroup size and pixels per thread of every compute pass, GXxGY[xP], e.g. "
+                 "32x8x2 (default " +
+                     effect::computeShapeName(effect::kDefaultComputeShape) +
+                     "; docs/benchmarks.md has the measurements)")
+      ->check([](const std::string& v) {
+        return effect::parseComputeShape(v) ? std::string()
+                                            : "expected GXxGY or GXxGYxP: at most 1024 threads, "
+                                              "P from 1 to 8";
+      })
+      ->type_name("SHAPE");
 }
 
 gl::SceneRenderSettings SceneArgs::settings(const GpuArgs& gpu) const {

@@ -15,6 +15,8 @@ struct GpuArgs {
   SizeArg size;
   std::string mode = "auto";
   std::string precision = "fp16";
+  std::string computeShape;  // "" keeps the default
+  bool noFuse = false;
 
   [[nodiscard]] gl::RenderSettings settings() const;
 };

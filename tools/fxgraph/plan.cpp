@@ -30,6 +30,7 @@ struct PlanArgs {
   std::string scene;
   int camera = -1;
   double time = 0.0;
+  bool noFuse = false;
 };
 
 Result<graph::Plan> planFile(const PlanArgs& args) {
@@ -44,7 +45,8 @@ Result<graph::Plan> planFile(const PlanArgs& args) {
     if (!graph) return graph.errors();
     return graph::compile(graph.value(), options);
   }
-  Result<ChainInput> in = loadChainInput(effect::ChainSource::document(doc.value()), args.scene);
+  Result<ChainInput> in =
+      loadChainInput(effect::ChainSource::document(doc.value()), args.scene, !args.noFuse);
   if (!in) return in.errors();
   if (options.viewportWidth == 0)
     defaultSceneSize(in.value(), args.camera, &options.viewportWidth, &options.viewportHeight);
@@ -95,6 +97,7 @@ Command registerPlan(CLI::App& root) {
   app->add_option("FILE", args->file, "Chain file, or raw graph file (docs/graph-format.md)")
       ->required();
   addSizeOption(*app, args->size, "Viewport size; default: the file's \"viewport\" or 1920x1080");
+  addNoFuseFlag(*app, args->noFuse);
   auto* json = app->add_flag("--json", args->json, "Print the plan as JSON (the golden format)");
   auto* dot = app->add_flag("--dot", args->dot, "Print the plan as Graphviz DOT");
   auto* golden = app->add_option("--check", args->golden,

@@ -24,11 +24,12 @@ InputKind detectInputKind(const json::Document& doc) {
 }
 
 Result<ChainInput> loadChainInput(const effect::ChainSource& source,
-                                  const std::string& sceneOverride) {
+                                  const std::string& sceneOverride, bool fuse) {
   auto chain = effect::readChain(source);
   if (!chain) return chain.errors();
   ChainInput in;
   effect::ExpandOptions options;
+  options.fuse = fuse;
   const std::string scenePath = !sceneOverride.empty() ? sceneOverride : chain->scene;
   if (!scenePath.empty()) {
     auto scene = scene::loadGltf(scenePath);

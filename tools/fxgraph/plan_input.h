@@ -29,7 +29,8 @@ struct ChainInput {
   std::unique_ptr<scene::Scene> scene;  // null without one
 };
 [[nodiscard]] Result<ChainInput> loadChainInput(const effect::ChainSource& source,
-                                                const std::string& sceneOverride = "");
+                                                const std::string& sceneOverride = "",
+                                                bool fuse = true);
 
 // The default viewport of a chain's plan: render's, 1920 wide at the scene camera's aspect;
 // 0x0 (the graph's own) without a scene.

@@ -26,6 +26,7 @@ namespace fs = std::filesystem;
 struct ValidateArgs {
   std::vector<std::string> files;
   bool noGl = false;
+  bool noFuse = false;
 };
 
 // Compiles every pass of an expanded chain, as compute and as fragment.
@@ -69,8 +70,8 @@ Errors validateEffect(const std::string& path, bool gl) {
   return compileShaders(expanded.value());
 }
 
-Errors validateChain(const json::Document& doc, bool gl) {
-  auto in = loadChainInput(effect::ChainSource::document(doc));
+Errors validateChain(const json::Document& doc, bool gl, bool fuse) {
+  auto in = loadChainInput(effect::ChainSource::document(doc), "", fuse);
   if (!in) return in.errors();
   const effect::ExpandedChain& chain = in->chain;
   for (const effect::Warning& w : chain.warnings) std::fprintf(stderr, "%s\n", w.str().c_str());
@@ -79,11 +80,11 @@ Errors validateChain(const json::Document& doc, bool gl) {
   return gl ? compileShaders(chain) : Errors{};
 }
 
-Errors validateFile(const std::string& path, bool gl) {
+Errors validateFile(const std::string& path, bool gl, bool fuse) {
   auto doc = json::Document::load(path);
   if (!doc) return doc.errors();
   if (fs::path(path).filename() == "effect.json") return validateEffect(path, gl);
-  if (detectInputKind(doc.value()) == InputKind::chain) return validateChain(doc.value(), gl);
+  if (detectInputKind(doc.value()) == InputKind::chain) return validateChain(doc.value(), gl, fuse);
   auto graph = graph::graphFromDocument(doc.value());
   if (!graph) return graph.errors();
   auto plan = graph::compile(graph.value());
@@ -100,7 +101,7 @@ int run(const ValidateArgs& args) {
   }
   size_t problems = 0;
   for (const std::string& file : args.files) {
-    const Errors errors = validateFile(file, context != nullptr);
+    const Errors errors = validateFile(file, context != nullptr, !args.noFuse);
     problems += errors.size();
     if (!errors.empty()) reportErrors(errors);
   }
@@ -117,6 +118,7 @@ Command registerValidate(CLI::App& root) {
       "validate", "Check effect, chain and graph files and compile their shaders");
   app->add_option("FILE", args->files, "effect.json, chain or raw graph files")->required();
   app->add_flag("--no-gl", args->noGl, "Skip compiling shaders (no GL context needed)");
+  addNoFuseFlag(*app, args->noFuse);
   return Command{app, [args] { return run(*args); }};
 }
 

@@ -5,8 +5,10 @@
 
 #include "engine/effect/chain_expand.h"
 #include "engine/effect/chain_file.h"
+#include "engine/effect/chain_write.h"
 #include "engine/effect/program_structure.h"
 #include "engine/graph/plan.h"
+#include "engine/graph/plan_dot.h"
 #include "engine/graph/plan_json.h"
 #include "engine/graph/plan_text.h"
 #include "tests/effect/effect_test_util.h"
@@ -86,6 +88,7 @@ TEST_CASE("fusion: five pointwise effects become one pass writing output") {
   CHECK(graph::planToText(plan.value()).find("fused 5 passes") != std::string::npos);
   const std::string json = graph::planToJsonText(plan.value());
   CHECK(json.find("\"fused\": [\n        \"negative/invert\",") != std::string::npos);
+  CHECK(graph::planToDot(plan.value()).find("\\nfused 5 passes") != std::string::npos);
 }
 
 TEST_CASE("fusion: bloom's combine takes grade, tint and tonemap into its store") {
@@ -121,6 +124,12 @@ TEST_CASE("fusion: a chain file's \"fuse\" is read and written back") {
   auto chain = parseChain(doc.value());
   REQUIRE(chain.ok());
   CHECK_FALSE(chain->fuse);
+  EffectLibrary none({});
+  auto written = chainToJson(chain.value(), "dir/c.json", none);
+  REQUIRE(written.ok());
+  CHECK(written.value()["fuse"] == false);
+  chain->fuse = true;  // the default is not written
+  CHECK_FALSE(chainToJson(chain.value(), "dir/c.json", none)->contains("fuse"));
 }
 
 TEST_CASE("fusion: barriers (neighbourhood effects, 8-bit results, texture reads, masks)") {

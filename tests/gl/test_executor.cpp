@@ -30,8 +30,9 @@ fx::Image flat(int w, int h, float v) {
   return img;
 }
 
-const char* kTwoNegatives =
-    R"({"effects": [{"effect": "negative"}, {"effect": "negative", "params": {"amount": 0.5}}]})";
+// Two passes of one source: "fuse": false keeps them apart (fused they would be one pass).
+const char* kTwoNegatives = R"({"fuse": false, "effects": [{"effect": "negative"},
+  {"effect": "negative", "params": {"amount": 0.5}}]})";
 
 fx::graph::Plan compiled(const fx::effect::ExpandedChain& chain, int w, int h) {
   auto plan = fx::graph::compile(chain.graph, {w, h});

@@ -34,6 +34,9 @@ inline std::unique_ptr<Run> renderWithMasks(const std::string& name, const std::
   s.render.width = kW;
   s.render.height = kH;
   s.render.timers = false;
+  // A masked entry is a fusion barrier (engine/effect/chain_fuse.h): the full-screen references
+  // that masked renders are compared with bit for bit run unfused too, rounding alike.
+  s.render.fuse = false;
   s.scene = fx::test::defaultScene();
   const fx::Status st = run->r.load(chain, s);
   REQUIRE_MESSAGE(st.ok(), (st.ok() ? "" : st.error().str()));

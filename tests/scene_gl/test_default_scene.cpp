@@ -1,6 +1,7 @@
 // The default chain on the default scene (what `make run` renders), HDR emitters in
 // scene.color, and the CLI's scene options.
 #include <algorithm>
+#include <regex>
 
 #include "engine/core/image.h"
 #include "tests/scene_gl/scene_gl_util.h"
@@ -99,7 +100,7 @@ TEST_CASE("scene_gl: fxgraph render --scene --camera --time") {
   // The plan of a chain with a scene shows its scene pass and what it renders.
   auto plan = fx::test::runCli(FXGRAPH_CLI, "plan '" + chain + "'");
   REQUIRE(plan.code == 0);
-  CHECK(plan.out.find("scene               scene") != std::string::npos);
+  CHECK(std::regex_search(plan.out, std::regex("\n +0 +scene +scene ")));
   CHECK(plan.out.find("scene buffers: scene.color\n") != std::string::npos);
 }
 #endif

@@ -48,6 +48,23 @@ inline ImageD flipY(const ImageD& in) {
   return out;
 }
 
+// A result worked out in GL row order (bottom row first), with per-pixel `fragile` and `tol`
+// alongside its `output`, in image order (top row first): what tests compare against.
+template <class Result>
+Result flipResultY(const Result& gl) {
+  Result r = gl;
+  r.output = flipY(gl.output);
+  const int w = gl.output.width, h = gl.output.height;
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      const size_t to = size_t(y) * size_t(w) + size_t(x);
+      const size_t from = size_t(h - 1 - y) * size_t(w) + size_t(x);
+      r.fragile[to] = gl.fragile[from];
+      r.tol[to] = gl.tol[from];
+    }
+  return r;
+}
+
 // fp16 with round toward zero: keep 11 significant bits (fewer below 2^-14, where the spacing
 // is 2^-24), truncating. Finite values above the largest half, 65504, truncate to it, as IEEE
 // round-toward-zero overflow does; NaN and Inf stay.

@@ -145,17 +145,7 @@ inline FxaaResult fxaaGl(const ImageD& in, const FxaaParams& p) {
 
 // In image order (top row first), as tests hold images: flipped to GL order and back.
 inline FxaaResult fxaa(const ImageD& in, const FxaaParams& p) {
-  FxaaResult gl = fxaaGl(flipY(in), p);
-  FxaaResult r = gl;
-  r.output = flipY(gl.output);
-  for (int y = 0; y < in.height; ++y)
-    for (int x = 0; x < in.width; ++x) {
-      const size_t to = size_t(y) * size_t(in.width) + size_t(x);
-      const size_t from = size_t(in.height - 1 - y) * size_t(in.width) + size_t(x);
-      r.fragile[to] = gl.fragile[from];
-      r.tol[to] = gl.tol[from];
-    }
-  return r;
+  return flipResultY(fxaaGl(flipY(in), p));
 }
 
 }  // namespace fx::ref

@@ -268,17 +268,7 @@ inline KuwaharaResult kuwaharaGl(const ImageD& in, const KuwaharaParams& p) {
 
 // In image order (top row first).
 inline KuwaharaResult kuwahara(const ImageD& in, const KuwaharaParams& p) {
-  KuwaharaResult gl = kuwaharaGl(flipY(in), p);
-  KuwaharaResult r = gl;
-  r.output = flipY(gl.output);
-  for (int y = 0; y < in.height; ++y)
-    for (int x = 0; x < in.width; ++x) {
-      const size_t to = size_t(y) * size_t(in.width) + size_t(x);
-      const size_t from = size_t(in.height - 1 - y) * size_t(in.width) + size_t(x);
-      r.fragile[to] = gl.fragile[from];
-      r.tol[to] = gl.tol[from];
-    }
-  return r;
+  return flipResultY(kuwaharaGl(flipY(in), p));
 }
 
 }  // namespace fx::ref

@@ -7,7 +7,6 @@
 
 #include <algorithm>
 #include <filesystem>
-#include <thread>
 
 namespace fx {
 namespace {
@@ -67,9 +66,9 @@ Status FileWatcher::watch(const std::vector<std::string>& files) {
     }
   }
   for (const std::string& f : next) {
-    bool watched = false;
-    for (const auto& [wd, d] : dirs_) watched = watched || d == parentDir(f);
-    if (watched) continue;
+    if (std::any_of(dirs_.begin(), dirs_.end(),
+                    [&](const auto& w) { return w.second == parentDir(f); }))
+      continue;
     // Polled: a directory inotify could not watch (missing), or no inotify at all. A file
     // already polled keeps its stamp, so a change made during a reload is not lost.
     auto old = polled_.find(f);
@@ -132,8 +131,8 @@ std::vector<std::string> FileWatcher::poll() {
   if (fd_ >= 0) readEvents();
   pollStamps();
   if (pending_.empty()) return {};
-  bool complete = true;
-  for (const auto& [path, done] : pending_) complete = complete && done;
+  const bool complete =
+      std::all_of(pending_.begin(), pending_.end(), [](const auto& p) { return p.second; });
   const int quietMs =
       complete ? std::min(options_.settleMs, options_.debounceMs) : options_.debounceMs;
   const auto left = std::chrono::milliseconds(quietMs) - (Clock::now() - lastEvent_);
@@ -149,21 +148,6 @@ std::vector<std::string> FileWatcher::poll() {
   for (const auto& [path, done] : pending_) changed.push_back(path);
   pending_.clear();
   return changed;
-}
-
-std::vector<std::string> FileWatcher::waitForChanges(int timeoutMs) {
-  const auto end = Clock::now() + std::chrono::milliseconds(timeoutMs);
-  for (;;) {
-    std::vector<std::string> changed = poll();
-    if (!changed.empty() || Clock::now() >= end) return changed;
-    // Sleep on the inotify fd when nothing is pending; otherwise just past the debounce.
-    if (fd_ >= 0 && pending_.empty() && polled_.empty()) {
-      pollfd p{fd_, POLLIN, 0};
-      ::poll(&p, 1, 5);
-    } else {
-      std::this_thread::sleep_for(std::chrono::milliseconds(1));
-    }
-  }
 }
 
 }  // namespace fx

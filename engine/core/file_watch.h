@@ -40,8 +40,6 @@ class FileWatcher {
   // The watched files that changed (normalised, sorted, each once), once the debounce has
   // elapsed; empty otherwise. Blocks only to settle a completed save: at most settleMs.
   [[nodiscard]] std::vector<std::string> poll();
-  // poll() until something changed or `timeoutMs` passed (tests, benchmarks, CLI --watch).
-  [[nodiscard]] std::vector<std::string> waitForChanges(int timeoutMs);
 
   [[nodiscard]] bool usingInotify() const { return fd_ >= 0; }
   [[nodiscard]] const std::set<std::string>& files() const { return files_; }

@@ -48,12 +48,16 @@ Status writeBinaryFile(const std::string& path, const std::vector<unsigned char>
   return Ok{};
 }
 
-Status checkImage(const std::string& path, const Image& image) {
-  if (image.width < 1 || image.height < 1 || image.width > kMaxImageSide ||
-      image.height > kMaxImageSide)
-    return fileError(path, "cannot write a " + std::to_string(image.width) + "x" +
-                               std::to_string(image.height) + " image (each side must be 1.." +
+Status checkImageSize(const std::string& path, int width, int height) {
+  if (width < 1 || height < 1 || width > kMaxImageSide || height > kMaxImageSide)
+    return fileError(path, "cannot write a " + std::to_string(width) + "x" +
+                               std::to_string(height) + " image (each side must be 1.." +
                                std::to_string(kMaxImageSide) + ")");
+  return Ok{};
+}
+
+Status checkImage(const std::string& path, const Image& image) {
+  if (Status s = checkImageSize(path, image.width, image.height); !s) return s;
   if (image.rgba.size() != size_t(image.width) * size_t(image.height) * 4)
     return fileError(path, "image has " + std::to_string(image.rgba.size()) +
                                " floats, expected width * height * 4");

@@ -17,7 +17,9 @@ namespace fx::detail {
 // An fx::Error that names `path` (no line or column: image files are binary).
 [[nodiscard]] Error fileError(const std::string& path, std::string message);
 
-// Checks that an Image's size is in range and matches its pixel buffer, before writing it.
+// Checks that an image's size is in range (and an Image's that it matches its pixel buffer),
+// before writing it.
+[[nodiscard]] Status checkImageSize(const std::string& path, int width, int height);
 [[nodiscard]] Status checkImage(const std::string& path, const Image& image);
 
 // Proves a Radiance HDR stream is complete and well formed before stb reads it (stb reads

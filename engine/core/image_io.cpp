@@ -2,7 +2,6 @@
 // (from memory, so every failure names the file), PFM through pfm.cpp.
 #include <stb/stb_image.h>
 
-#include <algorithm>
 #include <cctype>
 #include <climits>
 #include <cstring>

@@ -22,14 +22,6 @@ void appendBytes(void* context, void* data, int size) {
   out->insert(out->end(), p, p + size);
 }
 
-Status checkSize(const std::string& path, int width, int height) {
-  if (width < 1 || height < 1 || width > kMaxImageSide || height > kMaxImageSide)
-    return fileError(path, "cannot write a " + std::to_string(width) + "x" +
-                               std::to_string(height) + " image (each side must be 1.." +
-                               std::to_string(kMaxImageSide) + ")");
-  return Ok{};
-}
-
 // [0,1]-clamped (NaN -> 0), optionally sRGB-encoded, rounded to nearest.
 uint8_t toByte(float v, bool encodeSrgb) {
   double d = std::isnan(v) ? 0.0 : std::clamp(double(v), 0.0, 1.0);
@@ -40,7 +32,7 @@ uint8_t toByte(float v, bool encodeSrgb) {
 }  // namespace
 
 Status savePng(const std::string& path, int width, int height, const uint8_t* rgba8, bool flipY) {
-  if (Status s = checkSize(path, width, height); !s) return s;
+  if (Status s = detail::checkImageSize(path, width, height); !s) return s;
   if (!rgba8) return fileError(path, "no pixels to write");
   const size_t stride = size_t(width) * 4;
   std::vector<uint8_t> rows;

@@ -103,7 +103,6 @@ Node Document::root() const { return Node(data_, &data_->root, "", "", ""); }
 const std::string& Document::file() const { return data_->file; }
 const std::string& Document::text() const { return data_->text; }
 SourceLoc Document::loc(const std::string& pointer) const { return data_->locOf(pointer, false); }
-SourceLoc Document::locAt(size_t offset) const { return data_->lines->at(offset, data_->file); }
 
 Result<std::string> readTextFile(const std::string& path) {
   std::error_code ec;

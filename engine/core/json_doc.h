@@ -1,9 +1,8 @@
 // JSON documents that remember where every value came from.
 //
 //   auto doc = fx::json::Document::load("effects/bloom/effect.json");
-//   if (!doc) return doc.errors();              // "file:3:7: error: unexpected '}'; expected a
-//   value" fx::json::Node root = doc->root(); if (auto passes = root.find("passes")) ...  //
-//   passes->loc() is the '[' in the file
+//   if (!doc) return doc.errors();  // "file:3:7: error: unexpected '}'; expected a value"
+//   if (auto passes = doc->root().find("passes")) ...  // passes->loc() is the '[' in the file
 //
 // Values are nlohmann::ordered_json, so objects keep the file's key order. Duplicate keys are an
 // error at parse time. Typed getters and key checks that report at a value's location are in
@@ -60,12 +59,6 @@ class Node {
   [[nodiscard]] Error keyError(ErrorId id, std::string message) const {
     return makeError(id, keyLoc(), std::move(message));
   }
-  [[nodiscard]] Error error(std::string message) const {
-    return makeError(loc(), std::move(message));
-  }
-  [[nodiscard]] Error keyError(std::string message) const {
-    return makeError(keyLoc(), std::move(message));
-  }
 
  private:
   friend class Document;
@@ -92,8 +85,6 @@ class Document {
   [[nodiscard]] const std::string& text() const;
   // Location of the value at `pointer`, or just the file when there is no such value.
   [[nodiscard]] SourceLoc loc(const std::string& pointer) const;
-  // Location of a byte offset in the text.
-  [[nodiscard]] SourceLoc locAt(size_t offset) const;
 
  private:
   explicit Document(std::shared_ptr<const DocumentData> data) : data_(std::move(data)) {}

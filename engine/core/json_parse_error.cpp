@@ -23,10 +23,7 @@ void replaceAll(std::string& s, std::string_view from, std::string_view to) {
     s.replace(p, from.size(), to);
 }
 
-bool isWordChar(char c) {
-  return !(c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == ',' || c == ':' || c == '[' ||
-           c == ']' || c == '{' || c == '}' || c == '"');
-}
+bool isWordChar(char c) { return !isDelimiter(c); }
 
 // "syntax error while parsing value - unexpected '}'; ..." -> "unexpected '}'; ..."
 std::string detailOf(const std::string& what) {
@@ -62,9 +59,7 @@ std::string detailOf(const std::string& what) {
 
 // Index just past the last non-whitespace character before `before`.
 size_t lastNonSpace(std::string_view text, size_t before) {
-  while (before > 0 && (text[before - 1] == ' ' || text[before - 1] == '\t' ||
-                        text[before - 1] == '\n' || text[before - 1] == '\r'))
-    --before;
+  while (before > 0 && isSpace(text[before - 1])) --before;
   return before;
 }
 

@@ -11,12 +11,6 @@ namespace {
 
 constexpr std::string_view kBom = "\xEF\xBB\xBF";
 
-bool isSpace(char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r'; }
-bool isDelimiter(char c) {
-  return isSpace(c) || c == ',' || c == ':' || c == '[' || c == ']' || c == '{' || c == '}' ||
-         c == '"';
-}
-
 size_t skipBom(std::string_view text) { return text.substr(0, 3) == kBom ? 3 : 0; }
 
 // Index just past the string token starting at `p` (a '"'); the text's end if unterminated.
@@ -126,6 +120,12 @@ class Scanner {
 };
 
 }  // namespace
+
+bool isSpace(char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r'; }
+bool isDelimiter(char c) {
+  return isSpace(c) || c == ',' || c == ':' || c == '[' || c == ']' || c == '{' || c == '}' ||
+         c == '"';
+}
 
 LineIndex::LineIndex(std::string_view text) : text_(text) {
   lineStarts_.push_back(0);

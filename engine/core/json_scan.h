@@ -46,6 +46,10 @@ inline constexpr int kMaxDepth = 256;
 [[nodiscard]] Status scanLocations(std::string_view text, const std::string& file,
                                    LocationMap* out);
 
+// JSON whitespace, and the characters that end a bare token (a number or a literal).
+[[nodiscard]] bool isSpace(char c);
+[[nodiscard]] bool isDelimiter(char c);
+
 // Offset of the first byte of the JSON token containing `offset`, found by lexing from the start.
 // Used to point parse errors at the start of a bad token rather than where the lexer gave up.
 [[nodiscard]] size_t tokenStart(std::string_view text, size_t offset);

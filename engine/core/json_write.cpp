@@ -1,5 +1,7 @@
 #include "engine/core/json_write.h"
 
+#include <algorithm>
+
 namespace fx::json {
 namespace {
 
@@ -8,9 +10,7 @@ std::string scalar(const Value& v) {
 }
 
 bool allScalars(const Value& array) {
-  for (const Value& e : array)
-    if (e.is_structured()) return false;
-  return true;
+  return std::none_of(array.begin(), array.end(), [](const Value& e) { return e.is_structured(); });
 }
 
 void write(const Value& v, int depth, size_t column, int inlineWidth, std::string& out) {

@@ -47,11 +47,6 @@ std::optional<std::string> closestName(std::string_view word,
   return best;
 }
 
-std::optional<std::string> closestName(std::string_view word,
-                                       const std::vector<std::string>& candidates) {
-  return closestName(word, std::vector<std::string_view>(candidates.begin(), candidates.end()));
-}
-
 std::string didYouMean(std::string_view word, const std::vector<std::string_view>& candidates) {
   const auto best = closestName(word, candidates);
   return best ? "; did you mean '" + *best + "'?" : std::string();
@@ -61,12 +56,15 @@ std::string didYouMean(std::string_view word, const std::vector<std::string>& ca
   return didYouMean(word, std::vector<std::string_view>(candidates.begin(), candidates.end()));
 }
 
+std::string joinNames(const std::vector<std::string>& names) {
+  std::string out;
+  for (const std::string& n : names) out += (out.empty() ? "" : ", ") + n;
+  return out;
+}
+
 std::string quotedList(const std::vector<std::string_view>& names) {
   std::string out;
-  for (std::string_view n : names) {
-    if (!out.empty()) out += ", ";
-    out += "'" + std::string(n) + "'";
-  }
+  for (std::string_view n : names) out += (out.empty() ? "'" : ", '") + std::string(n) + "'";
   return out;
 }
 

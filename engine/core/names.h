@@ -17,14 +17,15 @@ namespace fx {
 // the earliest candidate, so callers control the preference by order.
 [[nodiscard]] std::optional<std::string> closestName(
     std::string_view word, const std::vector<std::string_view>& candidates);
-[[nodiscard]] std::optional<std::string> closestName(std::string_view word,
-                                                     const std::vector<std::string>& candidates);
 
 // "; did you mean 'reads'?" when a close candidate exists, else "". Append it to a message.
 [[nodiscard]] std::string didYouMean(std::string_view word,
                                      const std::vector<std::string_view>& candidates);
 [[nodiscard]] std::string didYouMean(std::string_view word,
                                      const std::vector<std::string>& candidates);
+
+// "a, b, c": names listed in a message.
+[[nodiscard]] std::string joinNames(const std::vector<std::string>& names);
 
 // "'a', 'b', 'c'" for "expected one of ..." messages.
 [[nodiscard]] std::string quotedList(const std::vector<std::string_view>& names);

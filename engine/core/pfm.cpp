@@ -1,7 +1,6 @@
 // Portable Float Map: "PF" (RGB) or "Pf" (grey), then width, height and a scale whose sign
 // gives the byte order (negative: little-endian), each separated by whitespace; one whitespace
 // byte, then fp32 samples with the rows BOTTOM to top. The scale's magnitude is ignored.
-#include <cctype>
 #include <charconv>
 #include <cmath>
 #include <cstdint>
@@ -28,9 +27,8 @@ bool nextToken(const std::vector<unsigned char>& b, size_t& pos, std::string& to
 }
 
 bool parseInt(const std::string& s, long& out) {
-  if (s.empty() || s.size() > 9) return false;
-  for (char c : s)
-    if (!std::isdigit(static_cast<unsigned char>(c))) return false;
+  if (s.empty() || s.size() > 9 || s.find_first_not_of("0123456789") != std::string::npos)
+    return false;
   return std::from_chars(s.data(), s.data() + s.size(), out).ec == std::errc();
 }
 

@@ -50,13 +50,11 @@ PixelRect screenBounds(const float* xyz, size_t vertexCount, const float* viewPr
     }
   }
   if (!(minX <= maxX) || !(minY <= maxY)) return {};
-  PixelRect r;
-  r.x0 = int(std::clamp(std::floor(minX), 0.0, double(width)));
-  r.y0 = int(std::clamp(std::floor(minY), 0.0, double(height)));
-  r.x1 = int(std::clamp(std::ceil(maxX), 0.0, double(width)));
-  r.y1 = int(std::clamp(std::ceil(maxY), 0.0, double(height)));
-  if (r.empty()) return {};
-  return r;
+  const PixelRect r{int(std::clamp(std::floor(minX), 0.0, double(width))),
+                    int(std::clamp(std::floor(minY), 0.0, double(height))),
+                    int(std::clamp(std::ceil(maxX), 0.0, double(width))),
+                    int(std::clamp(std::ceil(maxY), 0.0, double(height)))};
+  return r.empty() ? PixelRect{} : r;
 }
 
 PixelRect growRect(const PixelRect& r, int by, int width, int height) {
@@ -69,12 +67,9 @@ PixelRect scaleRect(const PixelRect& r, int fromW, int fromH, int toW, int toH) 
   if (r.empty()) return {};
   if (fromW == toW && fromH == toH) return r;
   const double sx = double(toW) / fromW, sy = double(toH) / fromH;
-  PixelRect s;
-  s.x0 = std::max(0, int(std::floor(r.x0 * sx)) - 1);
-  s.y0 = std::max(0, int(std::floor(r.y0 * sy)) - 1);
-  s.x1 = std::min(toW, int(std::ceil(r.x1 * sx)) + 1);
-  s.y1 = std::min(toH, int(std::ceil(r.y1 * sy)) + 1);
-  return s;
+  return {std::max(0, int(std::floor(r.x0 * sx)) - 1), std::max(0, int(std::floor(r.y0 * sy)) - 1),
+          std::min(toW, int(std::ceil(r.x1 * sx)) + 1),
+          std::min(toH, int(std::ceil(r.y1 * sy)) + 1)};
 }
 
 void boxTriangles(const float center[3], const float size[3], std::vector<float>* xyz) {

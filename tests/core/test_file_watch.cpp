@@ -7,6 +7,7 @@
 #include <fstream>
 #include <random>
 #include <string>
+#include <thread>
 
 #include "engine/core/file_watch.h"
 
@@ -39,6 +40,16 @@ void saveByRename(const std::string& path, const std::string& text) {
 
 std::vector<std::string> one(const std::string& path) { return {fx::FileWatcher::normalize(path)}; }
 
+// poll() until something changed or `timeoutMs` passed.
+std::vector<std::string> waitForChanges(fx::FileWatcher& watcher, int timeoutMs) {
+  const auto end = std::chrono::steady_clock::now() + std::chrono::milliseconds(timeoutMs);
+  for (;;) {
+    std::vector<std::string> changed = watcher.poll();
+    if (!changed.empty() || std::chrono::steady_clock::now() >= end) return changed;
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
+}
+
 constexpr int kTimeoutMs = 2000;
 
 }  // namespace
@@ -59,40 +70,40 @@ TEST_CASE("file watch on both backends") {
       write(a, "two!");
       // Polling cannot tell a completed save, so it waits out the debounce (inotify settles).
       if (backend == fx::WatchBackend::polling) CHECK(watcher.poll().empty());
-      CHECK(watcher.waitForChanges(kTimeoutMs) == one(a));
+      CHECK(waitForChanges(watcher, kTimeoutMs) == one(a));
       CHECK(watcher.poll().empty());
     }
     SUBCASE("a save by temp file and rename is seen") {
       saveByRename(b, "{\"x\": 1}");
-      CHECK(watcher.waitForChanges(kTimeoutMs) == one(b));
+      CHECK(waitForChanges(watcher, kTimeoutMs) == one(b));
     }
     SUBCASE("delete then re-create is seen, both times") {
       fs::remove(a);
-      CHECK(watcher.waitForChanges(kTimeoutMs) == one(a));
+      CHECK(waitForChanges(watcher, kTimeoutMs) == one(a));
       write(a, "back again");
-      CHECK(watcher.waitForChanges(kTimeoutMs) == one(a));
+      CHECK(waitForChanges(watcher, kTimeoutMs) == one(a));
     }
     SUBCASE("several writes in a burst report once") {
       for (int k = 0; k < 5; ++k) write(a, std::string(size_t(k + 5), 'x'));
       write(b, "{ }");
-      auto changed = watcher.waitForChanges(kTimeoutMs);
+      auto changed = waitForChanges(watcher, kTimeoutMs);
       CHECK(changed.size() == 2);
-      CHECK(watcher.waitForChanges(60).empty());
+      CHECK(waitForChanges(watcher, 60).empty());
     }
     SUBCASE("an unwatched neighbour is ignored") {
       write(other, "noise");
-      CHECK(watcher.waitForChanges(100).empty());
+      CHECK(waitForChanges(watcher, 100).empty());
     }
     SUBCASE("a file that does not exist yet is seen when created") {
       const std::string later = dir.file("later.glsl");
       REQUIRE(watcher.watch({a, b, later}).ok());
       write(later, "hello");
-      CHECK(watcher.waitForChanges(kTimeoutMs) == one(later));
+      CHECK(waitForChanges(watcher, kTimeoutMs) == one(later));
     }
     SUBCASE("a file dropped from the set is no longer reported") {
       REQUIRE(watcher.watch({b}).ok());
       write(a, "changed, unwatched");
-      CHECK(watcher.waitForChanges(100).empty());
+      CHECK(waitForChanges(watcher, 100).empty());
     }
   }
 }
@@ -104,7 +115,7 @@ TEST_CASE("file watch: a missing directory is polled until it appears") {
   REQUIRE(watcher.watch({f}).ok());
   fs::create_directories(dir.path / "sub");
   write(f, "made");
-  CHECK(watcher.waitForChanges(kTimeoutMs) == one(f));
+  CHECK(waitForChanges(watcher, kTimeoutMs) == one(f));
 }
 
 TEST_CASE("file watch: a completed write settles early, one still open waits for the debounce") {
@@ -115,13 +126,13 @@ TEST_CASE("file watch: a completed write settles early, one still open waits for
   REQUIRE(watcher.watch({f}).ok());
   const auto start = std::chrono::steady_clock::now();
   write(f, "two");  // closed: IN_CLOSE_WRITE
-  CHECK(watcher.waitForChanges(kTimeoutMs) == one(f));
+  CHECK(waitForChanges(watcher, kTimeoutMs) == one(f));
   CHECK(std::chrono::steady_clock::now() - start < std::chrono::milliseconds(500));
 
   std::ofstream open(f, std::ios::binary);
   open << "half" << std::flush;  // modified, not closed: a save in progress
-  CHECK(watcher.waitForChanges(200).empty());
+  CHECK(waitForChanges(watcher, 200).empty());
   open << " and the rest";
   open.close();
-  CHECK(watcher.waitForChanges(kTimeoutMs) == one(f));
+  CHECK(waitForChanges(watcher, kTimeoutMs) == one(f));
 }

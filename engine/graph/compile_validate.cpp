@@ -11,11 +11,7 @@
 namespace fx::graph::detail {
 namespace {
 
-bool formatKnown(Format f) {
-  int count = 0;
-  (void)allFormatNames(&count);
-  return int(f) < count;  // Format is unsigned
-}
+bool formatKnown(Format f) { return size_t(f) < allFormatNames().size(); }
 
 SourceLoc graphLoc(const Graph& g) { return SourceLoc{g.file, 0, 0}; }
 

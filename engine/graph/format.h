@@ -4,26 +4,33 @@
 #include <cstdint>
 #include <optional>
 #include <string_view>
+#include <vector>
 
 namespace fx::graph {
 
-enum class Format : uint8_t {
-  rgba8,
-  srgb8_alpha8,
-  rgba16f,
-  rgba32f,
-  r8,
-  rg8,
-  r16f,
-  rg16f,
-  r32f,
-  rg32f,
-  r11g11b10f,
-  rgb10a2,
-  depth32f,
-  depth24_stencil8,
-  stencil8,
-};
+// Every format once: its name, bytes per pixel and whether it is depth or stencil.
+// clang-format off
+#define FX_FORMATS(X) \
+  X(rgba8, 4, false) \
+  X(srgb8_alpha8, 4, false) \
+  X(rgba16f, 8, false) \
+  X(rgba32f, 16, false) \
+  X(r8, 1, false) \
+  X(rg8, 2, false) \
+  X(r16f, 2, false) \
+  X(rg16f, 4, false) \
+  X(r32f, 4, false) \
+  X(rg32f, 8, false) \
+  X(r11g11b10f, 4, false) \
+  X(rgb10a2, 4, false) \
+  X(depth32f, 4, true) \
+  X(depth24_stencil8, 4, true) \
+  X(stencil8, 1, true)
+// clang-format on
+
+#define FX_FORMAT_ENUM(name, bytes, depthStencil) name,
+enum class Format : uint8_t { FX_FORMATS(FX_FORMAT_ENUM) };
+#undef FX_FORMAT_ENUM
 
 [[nodiscard]] std::string_view formatName(Format f);
 [[nodiscard]] std::optional<Format> parseFormat(std::string_view name);
@@ -31,6 +38,6 @@ enum class Format : uint8_t {
 [[nodiscard]] bool isDepthOrStencil(Format f);
 
 // Every format name, in enum order; for error suggestions and docs.
-[[nodiscard]] const std::string_view* allFormatNames(int* count);
+[[nodiscard]] const std::vector<std::string_view>& allFormatNames();
 
 }  // namespace fx::graph

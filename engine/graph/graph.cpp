@@ -38,4 +38,10 @@ const std::vector<ResourceDesc>& importedDefaults() {
   return defaults;
 }
 
+const ResourceDesc* importedDefault(const std::string& name) {
+  for (const ResourceDesc& r : importedDefaults())
+    if (r.name == name) return &r;
+  return nullptr;
+}
+
 }  // namespace fx::graph

@@ -93,6 +93,8 @@ inline constexpr const char* kOutput = "output";
 // The standard imports with viewport size: scene.color rgba16f, scene.depth depth32f,
 // scene.velocity rg16f, scene.normal rgba16f, output rgba8.
 [[nodiscard]] const std::vector<ResourceDesc>& importedDefaults();
+// The standard descriptor of `name`; null when it is not a standard import.
+[[nodiscard]] const ResourceDesc* importedDefault(const std::string& name);
 
 struct Graph {
   std::string file;                     // where it came from, for messages; may be empty

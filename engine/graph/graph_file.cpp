@@ -23,18 +23,6 @@ const std::vector<std::string_view> kPassKeys = {"name",  "kind",   "effect",
                                                  "reads", "writes", "side_effect"};
 const std::vector<std::string_view> kPassKinds = {"scene", "mask", "fullscreen", "masked"};
 
-const ResourceDesc* standardImport(const std::string& name) {
-  for (const ResourceDesc& r : importedDefaults())
-    if (r.name == name) return &r;
-  return nullptr;
-}
-
-std::string standardImportList() {
-  std::string out;
-  for (const ResourceDesc& r : importedDefaults()) out += (out.empty() ? "" : ", ") + r.name;
-  return out;
-}
-
 // The elements of an array of names, each with its node for later checks.
 std::vector<std::pair<std::string, Node>> readNames(const Node& array, Collector& c) {
   std::vector<std::pair<std::string, Node>> out;
@@ -145,7 +133,7 @@ Result<Graph> graphFromDocument(const json::Document& doc) {
         ResourceDesc r = *decl;
         r.imported = true;
         g.resources.push_back(r);
-      } else if (const ResourceDesc* standard = standardImport(name)) {
+      } else if (const ResourceDesc* standard = importedDefault(name)) {
         ResourceDesc r = *standard;
         r.loc = element.loc();
         g.resources.push_back(r);
@@ -154,7 +142,7 @@ Result<Graph> graphFromDocument(const json::Document& doc) {
         for (const ResourceDesc& r : importedDefaults()) standards.push_back(r.name);
         c.add(element.error(ErrorId::graph_unknown_import,
                             "import '" + name + "' is neither a standard import (" +
-                                standardImportList() + ") nor declared in 'resources'" +
+                                joinNames(standards) + ") nor declared in 'resources'" +
                                 didYouMean(name, standards)));
       }
     }

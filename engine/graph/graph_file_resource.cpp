@@ -15,12 +15,6 @@ using json::Node;
 
 const std::vector<std::string_view> kResourceKeys = {"format", "size", "history"};
 
-std::vector<std::string_view> formatNames() {
-  int count = 0;
-  const std::string_view* names = allFormatNames(&count);
-  return std::vector<std::string_view>(names, names + count);
-}
-
 }  // namespace
 
 std::optional<ResourceDesc> readResource(const Node& member, Collector& c,
@@ -40,7 +34,7 @@ std::optional<ResourceDesc> readResource(const Node& member, Collector& c,
   const size_t before = c.errors().size();
   c.check(json::checkKeys(member, kResourceKeys, what));
   if (auto format = c.take(json::require(member, "format", what))) {
-    if (auto index = c.take(json::getChoice(*format, formatNames(), "format")))
+    if (auto index = c.take(json::getChoice(*format, allFormatNames(), "format")))
       r.format = Format(*index);
   }
   if (auto size = member.find("size")) {

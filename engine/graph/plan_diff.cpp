@@ -3,6 +3,8 @@
 #include <map>
 #include <optional>
 
+#include "engine/core/names.h"
+
 namespace fx::graph {
 namespace {
 
@@ -39,12 +41,6 @@ int indexOf(const std::vector<std::string>& names, const std::string& name) {
   for (size_t i = 0; i < names.size(); ++i)
     if (names[i] == name) return int(i);
   return -1;
-}
-
-std::string joinNames(const std::vector<std::string>& names) {
-  std::string out;
-  for (const std::string& n : names) out += (out.empty() ? "" : ", ") + n;
-  return out;
 }
 
 void diff(const std::string& path, const Value& e, const Value& a, std::vector<std::string>& out);

@@ -4,6 +4,8 @@
 #include <cstdio>
 #include <vector>
 
+#include "engine/core/names.h"
+
 namespace fx::graph {
 namespace {
 
@@ -30,10 +32,7 @@ std::string table(const std::vector<Row>& rows) {
 }
 
 std::string join(const std::vector<std::string>& items) {
-  if (items.empty()) return "-";
-  std::string out;
-  for (const std::string& s : items) out += (out.empty() ? "" : ", ") + s;
-  return out;
+  return items.empty() ? "-" : joinNames(items);
 }
 
 std::string names(const Plan& plan, const std::vector<int>& indices) {
@@ -141,8 +140,8 @@ std::string planToText(const Plan& plan) {
   out += "\nresources\n" + (plan.resources.empty() ? "  (none)\n" : resourcesTable(plan));
   out += "\nphysical textures\n" + (plan.physical.empty() ? "  (none)\n" : physicalTable(plan));
   out += "\n" + memoryLine(plan);
-  std::vector<std::string> scene(plan.sceneBuffers.begin(), plan.sceneBuffers.end());
-  out += "scene buffers: " + (scene.empty() ? std::string("none") : join(scene)) + "\n";
+  out += "scene buffers: " +
+         (plan.sceneBuffers.empty() ? std::string("none") : joinNames(plan.sceneBuffers)) + "\n";
   return out;
 }
 

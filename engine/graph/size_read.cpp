@@ -38,11 +38,7 @@ Result<SizeSpec> readAbsolute(const Node& node, const std::string& what) {
   const auto width = c.take(json::getInt(*w, 1, kMaxTextureSide));
   const auto height = c.take(json::getInt(*h, 1, kMaxTextureSide));
   if (!width || !height) return c.release();
-  SizeSpec size;
-  size.mode = SizeSpec::Mode::absolute;
-  size.width = *width;
-  size.height = *height;
-  return size;
+  return SizeSpec{SizeSpec::Mode::absolute, 1.0, 1.0, *width, *height};
 }
 
 // "scale": s or [sx, sy], each greater than 0. Sets both factors of `size`.

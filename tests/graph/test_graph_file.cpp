@@ -181,9 +181,7 @@ TEST_CASE("graph file: the JSON Schema lists the same formats, kinds and keys as
   auto schema = fx::json::Document::load(FXGRAPH_SOURCE_DIR "/docs/schemas/graph.schema.json");
   REQUIRE_MESSAGE(schema.ok(), fx::errorText(schema));
   const fx::json::Value& s = schema->root().value();
-  int count = 0;
-  const std::string_view* names = allFormatNames(&count);
-  std::vector<std::string> formats(names, names + count);
+  const std::vector<std::string> formats(allFormatNames().begin(), allFormatNames().end());
   CHECK(s["$defs"]["format"]["enum"].get<std::vector<std::string>>() == formats);
   std::vector<std::string> kinds;
   for (PassKind k : {PassKind::scene, PassKind::mask, PassKind::fullscreen, PassKind::masked})

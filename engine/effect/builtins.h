@@ -50,8 +50,4 @@ inline constexpr BuiltinInfo kBuiltinInfo[] = {
 
 inline constexpr size_t kBuiltinCount = sizeof(kBuiltinInfo) / sizeof(kBuiltinInfo[0]);
 
-[[nodiscard]] constexpr const BuiltinInfo& builtinInfo(Builtin b) {
-  return kBuiltinInfo[size_t(b)];
-}
-
 }  // namespace fx::effect

@@ -39,7 +39,7 @@ class Expander {
     out_.graph.file = chain_.file;
     out_.files.push_back(chain_.file);
     importResource(graph::kSceneColor);
-    graph::ResourceDesc output = *findImport(graph::kOutput);
+    graph::ResourceDesc output = *graph::importedDefault(graph::kOutput);
     output.format = chain_.outputFormat;
     out_.graph.resources.push_back(output);
     out_.graph.outputs.push_back(graph::kOutput);
@@ -104,16 +104,8 @@ class Expander {
     std::map<std::string, long> counts;  // pass output -> instance count
   };
 
-  static const graph::ResourceDesc* findImport(const std::string& name) {
-    for (const graph::ResourceDesc& r : graph::importedDefaults())
-      if (r.name == name) return &r;
-    return nullptr;
-  }
-
   void importResource(const std::string& name) {
-    for (const graph::ResourceDesc& r : out_.graph.resources)
-      if (r.name == name) return;
-    out_.graph.resources.push_back(*findImport(name));
+    if (!findResource(name)) out_.graph.resources.push_back(*graph::importedDefault(name));
   }
 
   graph::ResourceDesc* findResource(const std::string& name) {
@@ -147,14 +139,10 @@ class Expander {
     out_.graph.passes.insert(out_.graph.passes.begin(), scene);
   }
 
-  static ParamValue paramValue(const Instance& inst, const ParamDesc& p) {
-    return paramValueOf(*inst.entry, p);
-  }
-
   long repeatCount(const Instance& inst, const PassDesc& p) {
     if (p.repeat.empty()) return 1;
     if (const ParamDesc* param = inst.effect->findParam(p.repeat))
-      return long(paramValue(inst, *param).v[0]);
+      return long(paramValueOf(*inst.entry, *param).v[0]);
     return std::stol(p.repeat);
   }
 
@@ -207,7 +195,7 @@ class Expander {
     for (const TextureDesc& t : inst.effect->textures) {
       if (t.name != ref.name) continue;
       std::string path = t.file;
-      if (!t.param.empty()) path = paramValue(inst, *inst.effect->findParam(t.param)).path;
+      if (!t.param.empty()) path = paramValueOf(*inst.entry, *inst.effect->findParam(t.param)).path;
       TextureAsset asset{path, path.size() > 5 && path.substr(path.size() - 5) == ".cube",
                          out->filter, out->wrap, t.srgb};
       out->is3d = asset.lut3d;

@@ -145,10 +145,6 @@ std::string Warning::str() const {
   return at == std::string::npos ? s : s.replace(at, 7, "warning: ");
 }
 
-bool looksLikeChain(const json::Document& doc) {
-  return doc.root().isObject() && doc.root().find("effects").has_value();
-}
-
 Result<Chain> parseChain(const json::Document& doc) {
   Chain chain;
   chain.file = doc.file();
@@ -177,12 +173,6 @@ Result<Chain> parseChain(const json::Document& doc) {
         if (auto e = c.take(parseEntry(n))) chain.entries.push_back(std::move(*e));
   if (!c.ok()) return c.release();
   return chain;
-}
-
-Result<Chain> loadChainFile(const std::string& path) {
-  auto doc = json::Document::load(path);
-  if (!doc) return doc.errors();
-  return parseChain(doc.value());
 }
 
 Status resolveChain(Chain& chain, EffectLibrary& library, std::vector<Warning>* warnings) {

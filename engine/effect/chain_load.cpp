@@ -7,24 +7,15 @@
 
 namespace fx::effect {
 
-ChainSource ChainSource::file(std::string path) {
-  ChainSource s;
-  s.path_ = std::move(path);
-  return s;
-}
+ChainSource ChainSource::file(std::string path) { return {std::move(path), {}, {}}; }
 
 ChainSource ChainSource::text(std::string text, std::string path) {
-  ChainSource s;
-  s.path_ = std::move(path);
-  s.text_ = std::move(text);
-  return s;
+  return {std::move(path), std::move(text), {}};
 }
 
 ChainSource ChainSource::document(json::Document doc) {
-  ChainSource s;
-  s.path_ = doc.file();
-  s.doc_ = std::move(doc);
-  return s;
+  std::string path = doc.file();
+  return {std::move(path), {}, std::move(doc)};
 }
 
 Result<json::Document> ChainSource::load() const {

@@ -23,6 +23,7 @@ namespace fx::effect {
 // is held in memory and never read from that path.
 class ChainSource {
  public:
+  ChainSource() = default;
   // A chain file on disk, read on every load (hot reload reads it again).
   [[nodiscard]] static ChainSource file(std::string path);
   // JSON text, as if read from `path`.
@@ -31,11 +32,13 @@ class ChainSource {
   [[nodiscard]] static ChainSource document(json::Document doc);
 
   [[nodiscard]] const std::string& path() const { return path_; }
-  [[nodiscard]] bool inMemory() const { return text_.has_value() || doc_.has_value(); }
   // The chain's JSON: the document held, the text parsed, or the file read.
   [[nodiscard]] Result<json::Document> load() const;
 
  private:
+  ChainSource(std::string path, std::optional<std::string> text, std::optional<json::Document> doc)
+      : path_(std::move(path)), text_(std::move(text)), doc_(std::move(doc)) {}
+
   std::string path_;
   std::optional<std::string> text_;
   std::optional<json::Document> doc_;

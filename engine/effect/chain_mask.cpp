@@ -82,8 +82,7 @@ Result<int> useMask(ExpandedChain& out, const ChainEntry& entry) {
   if (maskPass == g.passes.end()) {
     if (std::none_of(g.resources.begin(), g.resources.end(),
                      [](const graph::ResourceDesc& r) { return r.name == graph::kSceneDepth; }))
-      for (const graph::ResourceDesc& r : graph::importedDefaults())
-        if (r.name == graph::kSceneDepth) g.resources.push_back(r);
+      g.resources.push_back(*graph::importedDefault(graph::kSceneDepth));
     addResource(g, kMaskStencil, graph::Format::depth24_stencil8, entry.loc);
     graph::PassDesc mask;
     mask.name = kMaskPass;

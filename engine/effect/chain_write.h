@@ -1,4 +1,4 @@
-// Chain files written back (the viewer's "Save"): stable, diff-friendly JSON that loadChainFile()
+// Chain files written back (the viewer's "Save"): stable, diff-friendly JSON that readChain()
 // reads into an equal chain. Paths are written relative to the file being written.
 #pragma once
 

@@ -59,22 +59,16 @@ bool toNumber(std::string_view s, float& out, std::string& why) {
   if (digits.size() > 1 && digits[0] == '+' && digits[1] != '-') digits.remove_prefix(1);
   double d = 0;
   const auto [end, ec] = std::from_chars(digits.data(), digits.data() + digits.size(), d);
-  if (ec == std::errc::result_out_of_range) {
-    why = quoted(s) + " is out of range";
+  auto fail = [&why](std::string message) {
+    why = std::move(message);
     return false;
-  }
-  if (ec != std::errc() || end != digits.data() + digits.size()) {
-    why = "expected a number, found " + quoted(s);
-    return false;
-  }
-  if (!std::isfinite(d)) {
-    why = quoted(s) + " is not a finite number";
-    return false;
-  }
-  if (std::fabs(d) > double(std::numeric_limits<float>::max())) {
-    why = quoted(s) + " is out of range for a 32-bit float";
-    return false;
-  }
+  };
+  if (ec == std::errc::result_out_of_range) return fail(quoted(s) + " is out of range");
+  if (ec != std::errc() || end != digits.data() + digits.size())
+    return fail("expected a number, found " + quoted(s));
+  if (!std::isfinite(d)) return fail(quoted(s) + " is not a finite number");
+  if (std::fabs(d) > double(std::numeric_limits<float>::max()))
+    return fail(quoted(s) + " is out of range for a 32-bit float");
   out = float(d);
   return true;
 }

@@ -4,7 +4,6 @@
 #include "engine/effect/effect_file.h"
 
 #include <filesystem>
-#include <set>
 
 #include "engine/core/error_ids.h"
 #include "engine/core/json_read.h"
@@ -175,12 +174,10 @@ TextureDesc readTexture(json::Collector& c, const json::Node& t, const std::stri
   td.loc = t.keyLoc();
   c.check(json::checkKeys(t, kTextureKeys, "texture '" + td.name + "'"));
   const auto f = t.find("file"), p = t.find("param");
-  if (f && p) {
-    c.add(p->keyError(ErrorId::effect_texture_source,
-                      "texture '" + td.name + "' needs exactly one of 'file' or 'param'"));
-  } else if (!f && !p) {
-    c.add(t.error(ErrorId::effect_texture_source,
-                  "texture '" + td.name + "' needs exactly one of 'file' or 'param'"));
+  if (bool(f) == bool(p)) {
+    const std::string why = "texture '" + td.name + "' needs exactly one of 'file' or 'param'";
+    c.add(f ? p->keyError(ErrorId::effect_texture_source, why)
+            : t.error(ErrorId::effect_texture_source, why));
   }
   if (f)
     if (auto file = c.take(json::get<std::string>(*f))) {

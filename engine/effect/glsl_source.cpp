@@ -2,6 +2,7 @@
 
 #include <filesystem>
 #include <regex>
+#include <sstream>
 #include <vector>
 
 #include "engine/core/error_ids.h"
@@ -43,13 +44,9 @@ struct Loader {
     const int index = fileIndex(path);
     stack.push_back(path);
     out.text += lineDirective(1, index);
-    size_t lineStart = 0;
+    std::istringstream in(text.value());
     int line = 1;
-    const std::string& s = text.value();
-    while (lineStart < s.size()) {
-      size_t end = s.find('\n', lineStart);
-      if (end == std::string::npos) end = s.size();
-      std::string l = s.substr(lineStart, end - lineStart);
+    for (std::string l; std::getline(in, l); ++line) {
       if (!l.empty() && l.back() == '\r') l.pop_back();
       const size_t first = l.find_first_not_of(" \t");
       if (first != std::string::npos && l.compare(first, 8, "#include") == 0) {
@@ -70,8 +67,6 @@ struct Loader {
         out.text += l;
         out.text += '\n';
       }
-      lineStart = end + 1;
-      ++line;
     }
     stack.pop_back();
     return Ok{};
@@ -98,12 +93,8 @@ Errors mapCompileLog(const std::string& log, const ShaderSource& source,
   static const std::regex mesa(R"(^\s*(\d+):(\d+)\((\d+)\):\s*(error|warning):\s*(.*)$)");
   static const std::regex nvidia(R"(^\s*(\d+)\((\d+)\)\s*:\s*(error|warning)\s*\w*:\s*(.*)$)");
   Errors errors;
-  size_t start = 0;
-  while (start < log.size()) {
-    size_t end = log.find('\n', start);
-    if (end == std::string::npos) end = log.size();
-    std::string line = log.substr(start, end - start);
-    start = end + 1;
+  std::istringstream in(log);
+  for (std::string line; std::getline(in, line);) {
     // ECMAScript's '.' and '$' stop at '\r', so a CRLF log would match neither form.
     if (!line.empty() && line.back() == '\r') line.pop_back();
     std::smatch m;

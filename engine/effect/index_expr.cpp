@@ -78,19 +78,12 @@ struct Parser {
   std::optional<long> expr() {
     auto v = term();
     while (v) {
-      if (eat('+')) {
-        const size_t at = pos - 1;
-        auto r = term();
-        if (!r) return r;
-        v = checked(*v + *r, at);
-      } else if (eat('-')) {
-        const size_t at = pos - 1;
-        auto r = term();
-        if (!r) return r;
-        v = checked(*v - *r, at);
-      } else {
-        break;
-      }
+      const bool plus = eat('+');
+      if (!plus && !eat('-')) break;
+      const size_t at = pos - 1;
+      auto r = term();
+      if (!r) return r;
+      v = checked(plus ? *v + *r : *v - *r, at);
     }
     return v;
   }

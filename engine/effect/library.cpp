@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cstdlib>
 #include <filesystem>
+#include <sstream>
 
 #include "engine/core/names.h"
 #include "engine/effect/effect_file.h"
@@ -22,11 +23,9 @@ Result<const EffectDesc*> EffectLibrary::find(const std::string& name,
     if (!effect) return effect.errors();
     return &cache_.emplace(name, std::move(effect.value())).first->second;
   }
-  std::string where;
-  for (const std::string& dir : searchPath_) where += (where.empty() ? "" : ", ") + dir;
   return makeError(ErrorId::effect_unknown, requestedAt,
                    "unknown effect '" + name + "'" + didYouMean(name, available()) +
-                       " (search path: " + where + ")");
+                       " (search path: " + joinNames(searchPath_) + ")");
 }
 
 std::vector<std::string> EffectLibrary::available() const {
@@ -45,14 +44,9 @@ std::vector<std::string> EffectLibrary::available() const {
 std::vector<std::string> defaultEffectPath() {
   std::vector<std::string> path;
   if (const char* env = std::getenv("FXGRAPH_EFFECT_PATH")) {
-    std::string s = env;
-    size_t start = 0;
-    while (start <= s.size()) {
-      size_t end = s.find(':', start);
-      if (end == std::string::npos) end = s.size();
-      if (end > start) path.push_back(s.substr(start, end - start));
-      start = end + 1;
-    }
+    std::istringstream in(env);
+    for (std::string dir; std::getline(in, dir, ':');)
+      if (!dir.empty()) path.push_back(dir);
     return path;
   }
   if (fs::is_directory("effects")) path.push_back("effects");

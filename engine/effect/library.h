@@ -25,8 +25,6 @@ class EffectLibrary {
   // Forgets loaded effects, so the next find() reads the files again (hot reload).
   void clear() { cache_.clear(); }
 
-  [[nodiscard]] const std::vector<std::string>& searchPath() const { return searchPath_; }
-
  private:
   std::vector<std::string> searchPath_;
   std::map<std::string, EffectDesc> cache_;

@@ -29,6 +29,16 @@ std::string number(double v) {
   return s.str();
 }
 
+// The numbers of an array of `n` into out.v (the caller checked the size).
+Result<ParamValue> readComponents(const json::Node& node, int n, ParamValue out) {
+  for (int k = 0; k < n; ++k) {
+    auto x = json::get<double>(node.at(size_t(k)));
+    if (!x) return x.errors();
+    out.v[k] = x.value();
+  }
+  return out;
+}
+
 // A bound: a number (every component) or an array of as many numbers as the type has.
 Result<ParamValue> parseBound(const json::Node& node, ParamType type) {
   ParamValue out;
@@ -37,14 +47,7 @@ Result<ParamValue> parseBound(const json::Node& node, ParamType type) {
     for (int k = 0; k < n; ++k) out.v[k] = node.value().get<double>();
     return out;
   }
-  if (n > 1 && node.isArray() && int(node.size()) == n) {
-    for (int k = 0; k < n; ++k) {
-      auto x = json::get<double>(node.at(size_t(k)));
-      if (!x) return x.errors();
-      out.v[k] = x.value();
-    }
-    return out;
-  }
+  if (n > 1 && node.isArray() && int(node.size()) == n) return readComponents(node, n, out);
   return json::typeError(node, n > 1 ? "a number or an array of " + std::to_string(n) + " numbers"
                                      : std::string("a number"));
 }
@@ -67,25 +70,15 @@ int paramComponents(ParamType t) {
 Result<ParamValue> parseParamValue(const json::Node& node, const ParamDesc& desc,
                                    const std::string& baseDir) {
   ParamValue out;
+  auto scalar = [&out](auto v) -> Result<ParamValue> {
+    if (!v) return v.errors();
+    out.v[0] = double(v.value());
+    return out;
+  };
   switch (desc.type) {
-    case ParamType::float_: {
-      auto v = json::get<double>(node);
-      if (!v) return v.errors();
-      out.v[0] = v.value();
-      return out;
-    }
-    case ParamType::int_: {
-      auto v = json::get<int>(node);
-      if (!v) return v.errors();
-      out.v[0] = v.value();
-      return out;
-    }
-    case ParamType::bool_: {
-      auto v = json::get<bool>(node);
-      if (!v) return v.errors();
-      out.v[0] = v.value() ? 1 : 0;
-      return out;
-    }
+    case ParamType::float_: return scalar(json::get<double>(node));
+    case ParamType::int_: return scalar(json::get<int>(node));
+    case ParamType::bool_: return scalar(json::get<bool>(node));
     case ParamType::enum_: {
       auto v = json::get<std::string>(node);
       if (!v) return v.errors();
@@ -110,12 +103,7 @@ Result<ParamValue> parseParamValue(const json::Node& node, const ParamDesc& desc
       const int n = paramComponents(desc.type);
       if (!node.isArray() || int(node.size()) != n)
         return json::typeError(node, "an array of " + std::to_string(n) + " numbers");
-      for (int k = 0; k < n; ++k) {
-        auto x = json::get<double>(node.at(size_t(k)));
-        if (!x) return x.errors();
-        out.v[k] = x.value();
-      }
-      return out;
+      return readComponents(node, n, out);
     }
   }
 }
@@ -210,23 +198,6 @@ std::string clampParam(ParamValue& value, const ParamDesc& desc) {
     }
   }
   return change;
-}
-
-std::string formatParamValue(const ParamValue& value, const ParamDesc& desc) {
-  switch (desc.type) {
-    case ParamType::bool_: return value.v[0] != 0 ? "true" : "false";
-    case ParamType::enum_: {
-      const size_t k = size_t(value.v[0]);
-      return k < desc.choices.size() ? "'" + desc.choices[k] + "'" : number(value.v[0]);
-    }
-    case ParamType::file: return "'" + value.path + "'";
-    default: break;
-  }
-  const int n = paramComponents(desc.type);
-  if (n == 1) return number(value.v[0]);
-  std::string s = "[";
-  for (int k = 0; k < n; ++k) s += (k ? ", " : "") + number(value.v[k]);
-  return s + "]";
 }
 
 }  // namespace fx::effect

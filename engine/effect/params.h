@@ -21,7 +21,4 @@ namespace fx::effect {
 // change ("3.5 is above the maximum 2; clamped to 2") or "" when the value was in range.
 [[nodiscard]] std::string clampParam(ParamValue& value, const ParamDesc& desc);
 
-// "2", "[1, 0.5, 0]", "'aces_hill'", "true": for messages and saved chains.
-[[nodiscard]] std::string formatParamValue(const ParamValue& value, const ParamDesc& desc);
-
 }  // namespace fx::effect

@@ -68,7 +68,7 @@ using Names = std::vector<std::string>;
 }  // namespace
 
 TEST_CASE("chain: every top-level key is read, paths relative to the chain") {
-  auto chain = loadChainFile(fixture("chains/everything.chain.json"));
+  auto chain = readChain(ChainSource::file(fixture("chains/everything.chain.json")));
   REQUIRE_MESSAGE(chain.ok(), errorText(chain));
   const std::string root = FXGRAPH_SOURCE_DIR;
   CHECK(chain->file == fixture("chains/everything.chain.json"));
@@ -95,7 +95,6 @@ TEST_CASE("chain: defaults of the optional keys") {
   CHECK(chain->outputFormat == graph::Format::rgba8);
   CHECK(chain->effectPath.empty());
   CHECK(chain->entries.empty());
-  CHECK(looksLikeChain(doc.value()));
 }
 
 TEST_CASE("chain: an empty chain presents scene.color") {

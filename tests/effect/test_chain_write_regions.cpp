@@ -17,11 +17,11 @@ TEST_CASE("chain write: masks and areas round-trip, and a second save is byte-id
       {"effect": "glow", "area": {"center": [0.5, 1, -3], "size": 0.35}},
       {"effect": "glow", "area": {"center": [0, 0, 0], "size": [1, 2, 3]}}]})");
   EffectLibrary lib(effect::test::fixtureSearchPath());
-  auto chain = loadChainFile(first);
+  auto chain = readChain(ChainSource::file(first));
   REQUIRE(chain.ok());
   const std::string saved = first + ".saved.json";
   REQUIRE(writeChainFile(chain.value(), saved, lib).ok());
-  auto again = loadChainFile(saved);
+  auto again = readChain(ChainSource::file(saved));
   REQUIRE(again.ok());
   REQUIRE(again->masks.size() == 1);
   CHECK(again->masks[0].name == "quad");

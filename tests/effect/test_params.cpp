@@ -271,16 +271,3 @@ TEST_CASE("params: bool, enum and file values are never clamped") {
   CHECK(clampParam(v, b) == "");
   CHECK(v.v[0] == 7);
 }
-
-TEST_CASE("params: values formatted for messages and saved chains") {
-  const ParamDesc f = good(R"({"type": "float", "default": 0.125})");
-  CHECK(formatParamValue(f.defaultValue, f) == "0.125");
-  const ParamDesc c = good(R"({"type": "color3", "default": [1, 0.5, 0]})");
-  CHECK(formatParamValue(c.defaultValue, c) == "[1, 0.5, 0]");
-  const ParamDesc b = good(R"({"type": "bool", "default": false})");
-  CHECK(formatParamValue(b.defaultValue, b) == "false");
-  const ParamDesc e = good(R"({"type": "enum", "choices": ["a", "b"], "default": "b"})");
-  CHECK(formatParamValue(e.defaultValue, e) == "'b'");
-  const ParamDesc p = good(R"({"type": "file", "default": "x.png"})");
-  CHECK(formatParamValue(p.defaultValue, p) == "'fx/dir/x.png'");
-}

@@ -11,16 +11,12 @@ namespace {
 Result<AnimSampler> readSampler(const Context& ctx, const tinygltf::AnimationSampler& in,
                                 const std::string& at, const std::string& what, int components) {
   AnimSampler s;
-  if (in.interpolation == "LINEAR")
-    s.interpolation = Interpolation::linear;
-  else if (in.interpolation == "STEP")
-    s.interpolation = Interpolation::step;
-  else if (in.interpolation == "CUBICSPLINE")
-    s.interpolation = Interpolation::cubicspline;
-  else
+  const int interpolation = choiceIndex(in.interpolation, {"LINEAR", "STEP", "CUBICSPLINE"});
+  if (interpolation < 0)
     return ctx.error(ErrorId::gltf_animation_invalid, at + "/interpolation",
                      what + ": unknown interpolation '" + in.interpolation +
                          "'; expected 'LINEAR', 'STEP' or 'CUBICSPLINE'");
+  s.interpolation = Interpolation(interpolation);
   auto times = readFloats(ctx, in.input, {1}, at + "/input", what + " input");
   if (!times) return times.errors();
   s.times = std::move(times->v);
@@ -67,16 +63,12 @@ Status convertAnimations(const Context& ctx, Scene& scene) {
         continue;
       }
       AnimChannel out_ch;
-      int components = 3;
-      if (ch.target_path == "translation")
-        out_ch.path = AnimPath::translation;
-      else if (ch.target_path == "rotation")
-        out_ch.path = AnimPath::rotation, components = 4;
-      else if (ch.target_path == "scale")
-        out_ch.path = AnimPath::scale;
-      else
+      const int path = choiceIndex(ch.target_path, {"translation", "rotation", "scale"});
+      if (path < 0)
         return ctx.error(ErrorId::gltf_animation_invalid, cat + "/target/path",
                          what + ": unknown path '" + ch.target_path + "'");
+      out_ch.path = AnimPath(path);
+      const int components = out_ch.path == AnimPath::rotation ? 4 : 3;
       if (ch.target_node < 0 || size_t(ch.target_node) >= scene.nodes.size())
         return ctx.error(ErrorId::gltf_missing_object, cat + "/target",
                          what + " targets no existing node");

@@ -4,10 +4,12 @@
 
 #include <tiny_gltf.h>
 
+#include <algorithm>
 #include <cstddef>
 #include <initializer_list>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "engine/core/error.h"
@@ -56,6 +58,13 @@ struct Context {
 
 // "/accessors/3" and friends.
 [[nodiscard]] std::string ptr(const char* array, size_t index);
+
+// The position of `s` in `choices`, or -1: glTF's enum strings map onto our enums in order.
+[[nodiscard]] inline int choiceIndex(const std::string& s,
+                                     std::initializer_list<std::string_view> choices) {
+  const auto it = std::find(choices.begin(), choices.end(), s);
+  return it == choices.end() ? -1 : int(it - choices.begin());
+}
 
 // JSON checks before tinygltf sees the file: version, required extensions, array sizes, buffer
 // and image URIs (scheme, absolute, escaping the folder, missing file), bufferView ranges.

@@ -127,16 +127,12 @@ Status readFactors(const Context& ctx, size_t i, Material& out) {
   out.occlusionStrength = float(in.occlusionTexture.strength);
   out.alphaCutoff = float(in.alphaCutoff);
   out.doubleSided = in.doubleSided;
-  if (in.alphaMode == "OPAQUE")
-    out.alphaMode = AlphaMode::opaque;
-  else if (in.alphaMode == "MASK")
-    out.alphaMode = AlphaMode::mask;
-  else if (in.alphaMode == "BLEND")
-    out.alphaMode = AlphaMode::blend;
-  else
+  const int alphaMode = choiceIndex(in.alphaMode, {"OPAQUE", "MASK", "BLEND"});
+  if (alphaMode < 0)
     return ctx.error(
         ErrorId::gltf_material_invalid, at + "/alphaMode",
         "unknown alphaMode '" + in.alphaMode + "'; expected 'OPAQUE', 'MASK' or 'BLEND'");
+  out.alphaMode = AlphaMode(alphaMode);
   auto strength =
       number(ctx, at + "/extensions/KHR_materials_emissive_strength/emissiveStrength", 1.0f);
   if (!strength) return strength.errors();

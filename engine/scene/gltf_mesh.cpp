@@ -1,8 +1,6 @@
 // Meshes: every primitive to an indexed triangle list with the attributes the renderer uses;
 // strips and fans are triangulated, points and lines skipped (with a warning), normals and
 // tangents generated where the file lacks them.
-#include <algorithm>
-
 #include "engine/scene/gltf_internal.h"
 
 namespace fx::scene::detail {

@@ -1,8 +1,10 @@
 // Nodes and the hierarchy: every reference checked, one parent per node, no cycles (a node
 // order with parents first, so evaluation never recurses), the default scene's roots, and mask
 // names inherited down the tree.
+#include <algorithm>
 #include <cmath>
 #include <deque>
+#include <glm/gtc/type_ptr.hpp>
 
 #include "engine/scene/gltf_internal.h"
 
@@ -11,9 +13,7 @@ namespace fx::scene::detail {
 namespace {
 
 bool finite(const std::vector<double>& v) {
-  for (double d : v)
-    if (!std::isfinite(d)) return false;
-  return true;
+  return std::all_of(v.begin(), v.end(), [](double d) { return std::isfinite(d); });
 }
 
 Status readTransform(const Context& ctx, const tinygltf::Node& in, size_t i, Node& out) {
@@ -29,8 +29,7 @@ Status readTransform(const Context& ctx, const tinygltf::Node& in, size_t i, Nod
     if (!s) return s.errors();
   if (!in.matrix.empty()) {
     out.hasMatrix = true;
-    for (int c = 0; c < 4; ++c)
-      for (int r = 0; r < 4; ++r) out.matrix[c][r] = float(in.matrix[size_t(c * 4 + r)]);
+    out.matrix = glm::mat4(glm::make_mat4(in.matrix.data()));  // column-major, as glm
   }
   if (!in.translation.empty())
     out.translation = glm::vec3(in.translation[0], in.translation[1], in.translation[2]);

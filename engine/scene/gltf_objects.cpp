@@ -1,5 +1,6 @@
 // Cameras, KHR_lights_punctual lights and skins, each tied to the node that places it.
 #include <cmath>
+#include <glm/gtc/type_ptr.hpp>
 
 #include "engine/scene/gltf_internal.h"
 
@@ -78,16 +79,12 @@ Status convertCamerasAndLights(const Context& ctx, Scene& scene) {
     const std::string what = "light " + std::to_string(i);
     Light l;
     l.name = in.name;
-    if (in.type == "directional")
-      l.type = Light::Type::directional;
-    else if (in.type == "point")
-      l.type = Light::Type::point;
-    else if (in.type == "spot")
-      l.type = Light::Type::spot;
-    else
+    const int type = choiceIndex(in.type, {"directional", "point", "spot"});
+    if (type < 0)
       return ctx.error(
           ErrorId::gltf_light_invalid, at,
           what + ": unknown type '" + in.type + "'; expected 'directional', 'point' or 'spot'");
+    l.type = Light::Type(type);
     for (size_t k = 0; k < in.color.size() && k < 3; ++k) l.color[int(k)] = float(in.color[k]);
     l.intensity = float(in.intensity);
     l.range = float(in.range);
@@ -139,9 +136,7 @@ Status convertSkins(const Context& ctx, Scene& scene) {
                          what + " has " + std::to_string(s.joints.size()) + " joints but " +
                              std::to_string(f->count) + " inverse bind matrices");
       for (size_t j = 0; j < s.joints.size(); ++j)
-        for (int c = 0; c < 4; ++c)
-          for (int r = 0; r < 4; ++r)
-            s.inverseBindMatrices[j][c][r] = f->v[j * 16 + size_t(c * 4 + r)];
+        s.inverseBindMatrices[j] = glm::make_mat4(&f->v[j * 16]);  // column-major, as glm
     }
     scene.skins.push_back(std::move(s));
   }

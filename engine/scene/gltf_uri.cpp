@@ -70,21 +70,17 @@ std::string expandNothing(const std::string& path, void*) { return path; }
 bool readWholeFile(std::vector<unsigned char>* out, std::string* err, const std::string& path,
                    void* userData) {
   const std::string& root = *static_cast<const std::string*>(userData);
+  auto refuse = [err](const char* why) {
+    if (err) *err += why;
+    return false;
+  };
   std::error_code ec;
-  if (!insideRoot(root, path) || !fs::is_regular_file(path, ec)) {
-    if (err) *err += "refused: not a file inside the asset's folder";
-    return false;
-  }
+  if (!insideRoot(root, path) || !fs::is_regular_file(path, ec))
+    return refuse("refused: not a file inside the asset's folder");
   const auto size = fs::file_size(path, ec);
-  if (ec || size > kMaxBufferBytes) {
-    if (err) *err += "file is too large or unreadable";
-    return false;
-  }
+  if (ec || size > kMaxBufferBytes) return refuse("file is too large or unreadable");
   std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    if (err) *err += "cannot open file";
-    return false;
-  }
+  if (!in) return refuse("cannot open file");
   out->assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
   return !in.bad();
 }

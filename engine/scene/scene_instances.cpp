@@ -34,10 +34,7 @@ Status buildInstances(const Context& ctx, Scene& scene) {
     }
     auto it = std::find_if(scene.masks.begin(), scene.masks.end(),
                            [&](const Mask& m) { return m.name == maskName; });
-    if (it == scene.masks.end()) {
-      scene.masks.push_back(Mask{maskName, {}, {}});
-      it = scene.masks.end() - 1;
-    }
+    if (it == scene.masks.end()) it = scene.masks.insert(it, Mask{maskName, {}, {}});
     it->parts.push_back({n, node.mesh, skin});
   }
   return Ok{};

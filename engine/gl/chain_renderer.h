@@ -55,10 +55,6 @@ class ChainRenderer {
   // the chain first (its scene decides the expansion).
   [[nodiscard]] static Result<effect::ExpandedChain> expand(const effect::ChainSource& source,
                                                             const RenderSettings& settings);
-  [[nodiscard]] static Result<effect::ExpandedChain> expand(const std::string& chainPath,
-                                                            const RenderSettings& settings) {
-    return expand(effect::ChainSource::file(chainPath), settings);
-  }
   [[nodiscard]] static Result<effect::ExpandedChain> expand(effect::Chain chain,
                                                             const RenderSettings& settings);
   // `chainPath` names the chain in the error for a missing input image.

@@ -157,14 +157,9 @@ Result<std::unique_ptr<HeadlessContext>> HeadlessContext::create(const HeadlessO
       eglTerminate(c.display);
       continue;
     }
-    if (!gladLoadGL(loadGL)) {
-      failures += "\n  " + c.platform + ": glad could not load GL";
-      eglMakeCurrent(c.display, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
-      eglDestroyContext(c.display, ctx);
-      eglTerminate(c.display);
-      continue;
-    }
-    auto info = queryCurrentContext(c.platform);
+    auto info = gladLoadGL(loadGL) ? queryCurrentContext(c.platform)
+                                   : Result<ContextInfo>(makeError(ErrorId::gl_context_unavailable,
+                                                                   {}, "glad could not load GL"));
     if (!info) {
       failures += "\n  " + c.platform + ": " + info.error().message;
       eglMakeCurrent(c.display, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);

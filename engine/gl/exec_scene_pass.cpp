@@ -33,26 +33,15 @@ Result<ScenePass> prepareScenePass(PrepareContext& c, const graph::PlanPass& pas
   const graph::PlanResource& color = plan.resources[size_t(p.buffers[0].index)];
   p.width = info.width = color.width;
   p.height = info.height = color.height;
-  ScenePassSetup setup;
-  setup.width = p.width;
-  setup.height = p.height;
-  setup.depth = p.buffers[1].valid();
-  setup.velocity = p.buffers[2].valid();
-  setup.normal = p.buffers[3].valid();
+  const ScenePassSetup setup{p.width, p.height, p.buffers[1].valid(), p.buffers[2].valid(),
+                             p.buffers[3].valid()};
   if (Status st = c.scene->prepare(setup); !st) return st.errors();
   return p;
 }
 
 void ScenePass::run(const FrameContext& f) const {
   auto target = [&](int b) { return buffers[b].valid() ? f.textures.texture(buffers[b]) : 0u; };
-  SceneTargets t;
-  t.width = width;
-  t.height = height;
-  t.color = target(0);
-  t.depth = target(1);
-  t.velocity = target(2);
-  t.normal = target(3);
-  f.scene->render(f.inputs, t);
+  f.scene->render(f.inputs, {width, height, target(0), target(1), target(2), target(3)});
 }
 
 Result<MaskPass> prepareMaskPass(PrepareContext& c, const graph::PlanPass& pass, PassInfo& info) {
@@ -69,9 +58,7 @@ Result<MaskPass> prepareMaskPass(PrepareContext& c, const graph::PlanPass& pass,
       format(pass.reads[0]) != graph::Format::depth32f ||
       format(pass.writes[0]) != graph::Format::depth24_stencil8)
     return makeError(ErrorId::exec_mask_pass_shape, pass.loc,
-                     "mask pass '" + pass.name +
-                         "' must read scene.depth and write one "
-                         "stencil");
+                     "mask pass '" + pass.name + "' must read scene.depth and write one stencil");
   MaskPass p;
   p.sceneDepth = graph::ResourceId{pass.reads[0]};
   p.stencil = graph::ResourceId{pass.writes[0]};

@@ -5,8 +5,6 @@
 
 #include <glad/gl.h>
 
-#include <algorithm>
-
 #include "engine/gl/gl_format.h"
 #include "engine/gl/texture_upload.h"
 
@@ -185,14 +183,12 @@ void Executor::updateUniforms(const effect::ExpandedChain& chain) {
 }
 
 ExecutorStats Executor::stats() const {
-  ExecutorStats s;
-  s.textures = pool_.liveTextures() + assets_.size() + ownedImports_.size();
-  s.programs = programs_.size();
-  s.framebuffers = framebuffers_.size();
-  s.samplers = samplers_.size();
-  s.textureAllocations = pool_.allocations();
-  s.programCompiles = programs_.compiles();
-  return s;
+  return {pool_.liveTextures() + assets_.size() + ownedImports_.size(),
+          programs_.size(),
+          framebuffers_.size(),
+          samplers_.size(),
+          pool_.allocations(),
+          programs_.compiles()};
 }
 
 }  // namespace fx::gl

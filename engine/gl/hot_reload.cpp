@@ -49,13 +49,6 @@ ExecutorOptions ChainFileTarget::executorOptions() const { return executorOption
 HotReloader::HotReloader(ReloadTarget& target, FileWatchOptions watch)
     : target_(target), watcher_(watch) {}
 
-HotReloader::HotReloader(ChainRenderer& renderer, std::string chainPath, RenderSettings settings,
-                         FileWatchOptions watch)
-    : owned_(
-          std::make_unique<ChainFileTarget>(renderer, std::move(chainPath), std::move(settings))),
-      target_(*owned_),
-      watcher_(watch) {}
-
 Status HotReloader::load() {
   (void)run({});
   if (!errors_.empty()) return errors_;

@@ -12,7 +12,6 @@
 #pragma once
 
 #include <cstdint>
-#include <memory>
 #include <string>
 #include <vector>
 
@@ -85,9 +84,6 @@ class HotReloader {
  public:
   // `target` must outlive the reloader.
   explicit HotReloader(ReloadTarget& target, FileWatchOptions watch = {});
-  // A chain file: a ChainFileTarget on `renderer` (which must outlive the reloader).
-  HotReloader(ChainRenderer& renderer, std::string chainPath, RenderSettings settings,
-              FileWatchOptions watch = {});
 
   // The first load. Files are watched even when it fails, so the fix loads by itself.
   [[nodiscard]] Status load();
@@ -115,7 +111,6 @@ class HotReloader {
   [[nodiscard]] Status invalidateTextures(const std::vector<std::string>& changed, bool* any);
   void rewatch();
 
-  std::unique_ptr<ChainFileTarget> owned_;  // the chain-file constructor's target
   ReloadTarget& target_;
   FileWatcher watcher_;
   Errors errors_;

@@ -60,11 +60,9 @@ Result<const CachedProgram*> ProgramCache::get(const std::string& source, bool c
   }
   Result<ProgramId> id = buildProgram(stages.data(), int(stages.size()), rawLog);
   if (!id) return id.errors();
-  auto program = std::make_unique<CachedProgram>();
-  program->id = id.value();
-  program->uniforms = activeUniforms(program->id);
   Entry& e = programs_[key];
-  e.program = std::move(program);
+  e.program =
+      std::make_unique<CachedProgram>(CachedProgram{id.value(), activeUniforms(id.value())});
   e.used = true;
   return e.program.get();
 }

@@ -37,7 +37,6 @@ struct SceneTargets {
     return width == o.width && height == o.height && color == o.color && depth == o.depth &&
            velocity == o.velocity && normal == o.normal;
   }
-  bool operator!=(const SceneTargets& o) const { return !(*this == o); }
 };
 
 class SceneSource {

@@ -10,17 +10,10 @@ namespace {
 
 std::string infoLog(GLuint object, bool isProgram) {
   GLint length = 0;
-  if (isProgram)
-    glGetProgramiv(object, GL_INFO_LOG_LENGTH, &length);
-  else
-    glGetShaderiv(object, GL_INFO_LOG_LENGTH, &length);
+  (isProgram ? glGetProgramiv : glGetShaderiv)(object, GL_INFO_LOG_LENGTH, &length);
   std::string log(size_t(length > 0 ? length : 0), '\0');
-  if (length > 0) {
-    if (isProgram)
-      glGetProgramInfoLog(object, length, nullptr, log.data());
-    else
-      glGetShaderInfoLog(object, length, nullptr, log.data());
-  }
+  if (length > 0)
+    (isProgram ? glGetProgramInfoLog : glGetShaderInfoLog)(object, length, nullptr, log.data());
   while (!log.empty() && (log.back() == '\0' || log.back() == '\n')) log.pop_back();
   return log;
 }

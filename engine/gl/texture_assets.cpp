@@ -3,7 +3,6 @@
 #include <glad/gl.h>
 
 #include <algorithm>
-#include <cmath>
 
 #include "engine/core/image.h"
 #include "engine/effect/cube_lut.h"
@@ -16,10 +15,8 @@ namespace {
 Result<uint32_t> createLut(const std::string& path, TextureAssets::LutDomain* domain) {
   auto lut = effect::loadCube(path);
   if (!lut) return lut.errors();
-  for (int c = 0; c < 3; ++c) {
-    domain->min[c] = lut->domainMin[c];
-    domain->max[c] = lut->domainMax[c];
-  }
+  std::copy_n(lut->domainMin, 3, domain->min);
+  std::copy_n(lut->domainMax, 3, domain->max);
   const int n = lut->size;
   GLuint tex = 0;
   glCreateTextures(GL_TEXTURE_3D, 1, &tex);

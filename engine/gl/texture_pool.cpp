@@ -47,14 +47,10 @@ void TexturePool::beginPlan() {
 void TexturePool::trim() {
   for (auto it = slots_.begin(); it != slots_.end();) {
     std::vector<Slot>& list = it->second;
-    for (size_t k = 0; k < list.size();) {
-      if (list[k].used) {
-        ++k;
-        continue;
-      }
-      glDeleteTextures(1, &list[k].texture);
-      list.erase(list.begin() + long(k));
-    }
+    for (const Slot& s : list)
+      if (!s.used) glDeleteTextures(1, &s.texture);
+    list.erase(std::remove_if(list.begin(), list.end(), [](const Slot& s) { return !s.used; }),
+               list.end());
     it = list.empty() ? slots_.erase(it) : std::next(it);
   }
 }

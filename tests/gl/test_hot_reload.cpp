@@ -112,7 +112,8 @@ TEST_CASE("hot reload: edits, broken edits and recovery") {
   fx::test::glContext();
   Fixture f;
   fx::gl::ChainRenderer renderer;
-  fx::gl::HotReloader hr(renderer, f.path("chain.json"), f.settings(), kWatch);
+  fx::gl::ChainFileTarget target(renderer, f.path("chain.json"), f.settings());
+  fx::gl::HotReloader hr(target, kWatch);
   REQUIRE_MESSAGE(hr.load().ok(), fx::formatErrors(hr.errors()));
   auto px = frame(renderer);
   CHECK(px[0] == near(0.75));
@@ -236,7 +237,8 @@ TEST_CASE("hot reload: a chain broken at start loads once fixed") {
   Fixture f;
   write(f.path("chain.json"), "{\"effects\": [\n  {\"effect\": }]}");
   fx::gl::ChainRenderer renderer;
-  fx::gl::HotReloader hr(renderer, f.path("chain.json"), f.settings(), kWatch);
+  fx::gl::ChainFileTarget target(renderer, f.path("chain.json"), f.settings());
+  fx::gl::HotReloader hr(target, kWatch);
   CHECK_FALSE(hr.load().ok());
   CHECK_FALSE(hr.running());
   CHECK(hr.errors().front().loc.line == 2);
@@ -250,7 +252,8 @@ TEST_CASE("hot reload: object counts stay flat over 200 reload cycles") {
   fx::test::glContext();
   Fixture f;
   fx::gl::ChainRenderer renderer;
-  fx::gl::HotReloader hr(renderer, f.path("chain.json"), f.settings(), kWatch);
+  fx::gl::ChainFileTarget target(renderer, f.path("chain.json"), f.settings());
+  fx::gl::HotReloader hr(target, kWatch);
   REQUIRE(hr.load().ok());
   const std::string a = f.path("effects/a/a.glsl"), tex = f.path("effects/c/pattern.pfm");
   fx::gl::ExecutorStats first;
@@ -286,7 +289,8 @@ TEST_CASE("hot reload: the chain's input image is its source: watched, and a cha
   fx::gl::RenderSettings settings = f.settings();
   settings.inputImage = {};  // the chain's "input", read from disk
   fx::gl::ChainRenderer renderer;
-  fx::gl::HotReloader hr(renderer, f.path("chain.json"), settings, kWatch);
+  fx::gl::ChainFileTarget target(renderer, f.path("chain.json"), settings);
+  fx::gl::HotReloader hr(target, kWatch);
   REQUIRE_MESSAGE(hr.load().ok(), fx::formatErrors(hr.errors()));
   CHECK(renderer.width() == 2);  // the image's size
   REQUIRE(renderer.sourceFiles().size() == 1);

@@ -34,7 +34,7 @@ void addBlock(std::vector<uint8_t>& bytes, std::vector<Block>& blocks, const std
   blocks.push_back({location, offset, int(sizeof(T))});
 }
 
-GpuPrimitive upload(const scene::Primitive& p, uint64_t* bytesOut) {
+GpuPrimitive upload(const scene::Primitive& p) {
   GpuPrimitive g;
   g.material = p.material;
   g.centre = 0.5f * (p.boundsMin + p.boundsMax);
@@ -67,7 +67,6 @@ GpuPrimitive upload(const scene::Primitive& p, uint64_t* bytesOut) {
   g.attribs = (p.tangents.empty() ? 0 : kHasTangent) | (p.uv0.empty() ? 0 : kHasUv0) |
               (p.uv1.empty() ? 0 : kHasUv1) | (p.colors.empty() ? 0 : kHasColor) |
               (skinned ? kHasSkin : 0);
-  *bytesOut += bytes.size();
   return g;
 }
 
@@ -93,8 +92,7 @@ Result<std::unique_ptr<GpuScene>> GpuScene::create(const scene::Scene& scene) {
 void GpuScene::uploadMeshes() {
   meshes_.resize(scene_->meshes.size());
   for (size_t m = 0; m < scene_->meshes.size(); ++m)
-    for (const scene::Primitive& p : scene_->meshes[m].primitives)
-      meshes_[m].push_back(upload(p, &vertexBytes_));
+    for (const scene::Primitive& p : scene_->meshes[m].primitives) meshes_[m].push_back(upload(p));
 }
 
 GpuScene::~GpuScene() {

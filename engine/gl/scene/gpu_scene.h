@@ -81,9 +81,6 @@ class GpuScene {
   [[nodiscard]] uint32_t materialBuffer() const { return materialBuffer_; }
   [[nodiscard]] size_t materialStride() const { return materialStride_; }
   [[nodiscard]] static size_t materialBlockSize();
-  [[nodiscard]] uint64_t vertexBytes() const { return vertexBytes_; }
-  [[nodiscard]] uint64_t textureBytes() const { return textureBytes_; }
-  [[nodiscard]] size_t textureCount() const { return textures_.size(); }
 
  private:
   GpuScene() = default;
@@ -97,7 +94,6 @@ class GpuScene {
   std::vector<GpuMaterialBinding> bindings_;
   uint32_t materialBuffer_ = 0;
   size_t materialStride_ = 0;
-  uint64_t vertexBytes_ = 0, textureBytes_ = 0;
 };
 
 }  // namespace fx::gl

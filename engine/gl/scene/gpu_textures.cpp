@@ -8,15 +8,10 @@
 #include <cmath>
 
 #include "engine/gl/scene/gpu_scene.h"
+#include "engine/gl/texture_pool.h"
 
 namespace fx::gl {
 namespace {
-
-int mipLevels(int w, int h) {
-  int levels = 1;
-  while ((std::max(w, h) >> levels) > 0) ++levels;
-  return levels;
-}
 
 template <class T>
 std::vector<T> quantise(const Image& image, float scale) {
@@ -26,8 +21,8 @@ std::vector<T> quantise(const Image& image, float scale) {
   return out;
 }
 
-// An immutable, mipmapped texture of the image; returns its name and adds its bytes.
-uint32_t uploadImage(const scene::TextureImage& img, bool color, uint64_t* bytes) {
+// An immutable, mipmapped texture of the image; returns its name.
+uint32_t uploadImage(const scene::TextureImage& img, bool color) {
   const Image& px = img.pixels;
   if (px.width <= 0 || px.height <= 0 || px.rgba.size() < size_t(px.width) * px.height * 4)
     return 0;
@@ -47,7 +42,6 @@ uint32_t uploadImage(const scene::TextureImage& img, bool color, uint64_t* bytes
   }
   glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
   glGenerateTextureMipmap(tex);
-  *bytes += uint64_t(px.width) * uint64_t(px.height) * (wide ? 8u : 4u) * 4u / 3u;
   return tex;
 }
 
@@ -69,8 +63,8 @@ void GpuScene::uploadTextures() {
   const scene::Scene& s = *scene_;
   std::vector<uint32_t> colorTex(s.images.size(), 0), dataTex(s.images.size(), 0);
   for (size_t i = 0; i < s.images.size(); ++i) {
-    if (s.images[i].usedAsColor) colorTex[i] = uploadImage(s.images[i], true, &textureBytes_);
-    if (s.images[i].usedAsData) dataTex[i] = uploadImage(s.images[i], false, &textureBytes_);
+    if (s.images[i].usedAsColor) colorTex[i] = uploadImage(s.images[i], true);
+    if (s.images[i].usedAsData) dataTex[i] = uploadImage(s.images[i], false);
     for (uint32_t t : {colorTex[i], dataTex[i]})
       if (t) textures_.push_back(t);
   }

@@ -37,14 +37,12 @@ Status SceneFramebuffer::use(const SceneTargets& t) {
                      "the scene pass has no scene.color target");
   glCreateFramebuffers(1, &fbo_);
   GLenum draw[3] = {GL_COLOR_ATTACHMENT0, GL_NONE, GL_NONE};
-  int n = 0;
+  int n = 1;
   glNamedFramebufferTexture(fbo_, GL_COLOR_ATTACHMENT0, t.color, 0);
-  draw[n++] = GL_COLOR_ATTACHMENT0;
   for (uint32_t tex : {t.velocity, t.normal}) {
     if (!tex) continue;
-    glNamedFramebufferTexture(fbo_, GLenum(GL_COLOR_ATTACHMENT0 + n), tex, 0);
     draw[n] = GLenum(GL_COLOR_ATTACHMENT0 + n);
-    ++n;
+    glNamedFramebufferTexture(fbo_, draw[n++], tex, 0);
   }
   glNamedFramebufferDrawBuffers(fbo_, n, draw);
   attachments_.colorAttachments = n;

@@ -12,10 +12,8 @@ std::vector<GpuLight> packLights(const scene::Scene& scene, const scene::FrameTr
     const glm::vec3 z(world[2]);
     const glm::vec3 dir = glm::dot(z, z) > 0.0f ? -glm::normalize(z) : glm::vec3(0, 0, -1);
     GpuLight g;
-    const int type = l.type == scene::Light::Type::directional ? 0
-                     : l.type == scene::Light::Type::point     ? 1
-                                                               : 2;
-    g.positionType = glm::vec4(glm::vec3(world[3]), float(type));
+    // The shader's light types are Light::Type's values: directional 0, point 1, spot 2.
+    g.positionType = glm::vec4(glm::vec3(world[3]), float(int(l.type)));
     g.directionRange = glm::vec4(dir, std::max(l.range, 0.0f));
     g.color = glm::vec4(l.color * l.intensity, 0.0f);
     // cd * scale + offset ramps from 0 at the outer cone to 1 at the inner cone.

@@ -4,6 +4,8 @@
 
 #include <glad/gl.h>
 
+#include <algorithm>
+
 #include <glm/gtc/type_ptr.hpp>
 
 #include "engine/gl/executor.h"
@@ -48,9 +50,7 @@ SceneRenderer::~SceneRenderer() {
 }
 
 Result<SceneRenderer::Program> SceneRenderer::build(bool velocity, bool normal) const {
-  SceneShaderOptions o;
-  o.velocity = velocity;
-  o.normal = normal;
+  const SceneShaderOptions o{velocity, normal};
   const ShaderStage vs{GL_VERTEX_SHADER, sceneVertexSource(o), "scene"};
   const ShaderStage fs{GL_FRAGMENT_SHADER, sceneFragmentSource(o), "scene"};
   auto id = buildProgram(vs, fs);
@@ -76,17 +76,15 @@ Result<SceneRenderer::Program> SceneRenderer::build(bool velocity, bool normal) 
 }
 
 Status SceneRenderer::prepare(const ScenePassSetup& setup) {
-  for (const Program& p : programs_)
-    if (p.velocity == setup.velocity && p.normal == setup.normal) {
-      program_ = &p;
-      setup_ = setup;
-      return Ok{};
-    }
-  auto p = build(setup.velocity, setup.normal);
-  if (!p) return p.errors();
-  programs_.push_back(p.value());
-  program_ = &programs_.back();
-  setup_ = setup;
+  auto it = std::find_if(programs_.begin(), programs_.end(), [&](const Program& p) {
+    return p.velocity == setup.velocity && p.normal == setup.normal;
+  });
+  if (it == programs_.end()) {
+    auto p = build(setup.velocity, setup.normal);
+    if (!p) return p.errors();
+    it = programs_.insert(programs_.end(), p.value());
+  }
+  program_ = &*it;
   return Ok{};
 }
 
@@ -121,10 +119,6 @@ void SceneRenderer::fillCamera(FrameInputs& in, int width, int height) const {
   std::copy_n(glm::value_ptr(before.viewProj), 16, in.prevViewProj);
   std::copy_n(glm::value_ptr(inv), 16, in.invViewProj);
 }
-
-}  // namespace fx::gl
-
-namespace fx::gl {
 
 std::vector<std::string> SceneRenderer::maskNames() const {
   std::vector<std::string> names;

@@ -72,14 +72,10 @@ class SceneRenderer final : public ScenePassRenderer {
     options_.customCamera = camera;
     camera_ = &*options_.customCamera;
   }
-  [[nodiscard]] const ScenePassSetup& setup() const { return setup_; }
   // The framebuffer the last frame rendered into and its attachments. For the mask pass: its
   // depth is scene.depth when rendered, else framebuffer().privateDepthStencil() (with stencil).
   [[nodiscard]] const SceneFramebuffer& framebuffer() const { return fbo_; }
   [[nodiscard]] const SceneFrameStats& stats() const { return stats_; }
-  [[nodiscard]] const GpuScene& gpu() const { return *gpu_; }
-  // Programs compiled so far (one per buffer combination used).
-  [[nodiscard]] size_t programs() const { return programs_.size(); }
 
  private:
   struct Program {
@@ -126,7 +122,6 @@ class SceneRenderer final : public ScenePassRenderer {
   std::unique_ptr<GpuScene> gpu_;
   std::vector<Program> programs_;
   const Program* program_ = nullptr;  // the one prepare() chose
-  ScenePassSetup setup_;
   SceneFramebuffer fbo_;
   std::vector<int> jointBase_;  // per skin: first joint in the joints buffer (this frame)
   int jointCount_ = 0;          // joints per frame; the previous frame's follow

@@ -13,7 +13,6 @@ struct SceneShaderOptions {
 
   [[nodiscard]] int velocityLocation() const { return 1; }
   [[nodiscard]] int normalLocation() const { return velocity ? 2 : 1; }
-  [[nodiscard]] int colorOutputs() const { return 1 + (velocity ? 1 : 0) + (normal ? 1 : 0); }
 };
 
 // Buffer binding points shared with the renderer: the material UBO, the joint and light SSBOs.

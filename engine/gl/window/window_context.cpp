@@ -40,12 +40,10 @@ Result<std::unique_ptr<WindowContext>> WindowContext::create(const WindowOptions
   }
   glfwMakeContextCurrent(window);
   glfwSwapInterval(options.vsync ? 1 : 0);
-  if (!gladLoadGL(reinterpret_cast<GLADloadfunc>(glfwGetProcAddress))) {
-    glfwDestroyWindow(window);
-    glfwTerminate();
-    return makeError(ErrorId::gl_context_unavailable, {}, "glad could not load GL through GLFW");
-  }
-  auto info = queryCurrentContext("glfw");
+  auto info = gladLoadGL(reinterpret_cast<GLADloadfunc>(glfwGetProcAddress))
+                  ? queryCurrentContext("glfw")
+                  : Result<ContextInfo>(makeError(ErrorId::gl_context_unavailable, {},
+                                                  "glad could not load GL through GLFW"));
   if (!info) {
     glfwDestroyWindow(window);
     glfwTerminate();

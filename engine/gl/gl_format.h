@@ -9,9 +9,7 @@ namespace fx::gl {
 
 struct GlFormat {
   uint32_t internalFormat;  // for glTextureStorage2D
-  uint32_t pixelFormat;     // for uploads and readback: GL_RGBA, GL_RED, GL_DEPTH_COMPONENT, ...
   uint32_t attachment;      // GL_COLOR_ATTACHMENT0, GL_DEPTH_ATTACHMENT, ...
-  int channels;
 };
 
 [[nodiscard]] GlFormat glFormat(graph::Format f);

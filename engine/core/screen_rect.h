@@ -19,6 +19,7 @@ struct PixelRect {
   bool operator==(const PixelRect& o) const {
     return x0 == o.x0 && y0 == o.y0 && x1 == o.x1 && y1 == o.y1;
   }
+  bool operator!=(const PixelRect& o) const { return !(*this == o); }
 };
 
 [[nodiscard]] inline PixelRect fullRect(int width, int height) { return {0, 0, width, height}; }

@@ -76,6 +76,8 @@ class SceneRenderer final : public ScenePassRenderer {
   // depth is scene.depth when rendered, else framebuffer().privateDepthStencil() (with stencil).
   [[nodiscard]] const SceneFramebuffer& framebuffer() const { return fbo_; }
   [[nodiscard]] const SceneFrameStats& stats() const { return stats_; }
+  // Programs compiled so far (one per buffer combination used).
+  [[nodiscard]] size_t programs() const { return programs_.size(); }
 
  private:
   struct Program {

@@ -182,7 +182,7 @@ TEST_CASE("scene_gl: moving an area is a uniform update: the next frame uses the
       R"({"output_format": "rgba16f", "effects": [{"effect": "negative", "area": {"center": [1, 1.5, -8], "size": 2}}]})");
   fx::gl::RenderSettings settings;
   settings.scene = run->r.sceneRenderer();
-  auto chain = fx::gl::ChainRenderer::expand(moved, settings);
+  auto chain = fx::gl::ChainRenderer::expand(fx::effect::ChainSource::file(moved), settings);
   REQUIRE(chain.ok());
   REQUIRE(fx::effect::sameStructure(run->r.chain().chain(), chain.value()));
   const uint64_t compiles = run->r.executor().stats().programCompiles;

@@ -30,7 +30,7 @@ ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 SCENE = os.path.join(ROOT, "assets", "scenes", "default.gltf")
 
 # Effects that read display-referred (tone-mapped, sRGB-encoded) values.
-AFTER_TONEMAP = {"posterize", "fxaa"}
+AFTER_TONEMAP = {"posterize", "fxaa", "watercolour"}
 
 # Parameter values for the picture where the defaults would show nothing on the default scene.
 PARAMS = {
@@ -38,6 +38,7 @@ PARAMS = {
     "chromatic_aberration": {"amount": 0.025},
     "edge": {"geometry": 1},  # silhouettes and creases as well as luma lines
     "sharpen": {"amount": 1.5},  # the default 0.6 is hard to see at 480x270
+    "neon": {"geometry": 1},  # silhouettes and creases glow too
 }
 
 # Extra `fxgraph render` options: feedback effects need frames (and motion) to show anything.

@@ -1,5 +1,7 @@
 // Edge lines over the image: luma edges (Sobel or Scharr) and, with geometry = 1, the geometry
 // pass's silhouettes and creases (`geom`; it is the input itself when that pass does not run).
+// effects/neon borrows this file and geometry.glsl: it supplies the same names, with `color` and
+// `image` as defines.
 #include "../common/color.glsl"
 
 // Display-referred luma: luminance through x / (1 + x) (HDR and 1e6 land below 1) and the sRGB

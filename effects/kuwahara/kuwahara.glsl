@@ -2,6 +2,8 @@
 // the centre pixel K: with d = x - K, mean = K + S1 / W and variance = S2 / W - (S1 / W)^2. On a
 // bright flat region d is small, so nothing cancels; the naive E[x^2] - E[x]^2 of values near
 // 1000 loses everything below ~0.06 in fp32 (the float spacing at 1e6).
+// effects/watercolour borrows this file and tensor.glsl for its abstraction, with the same
+// parameter, computed uniform and sampler names (method, radius, sectors, sharpness, smoothing).
 #include "../common/color.glsl"
 
 #define MAX_SECTORS 16

@@ -6,7 +6,7 @@
 # are printed last.
 #   FRAMES=60 bash tools/gpu-bench.sh                 the whole suite
 #   FX=other/tools/fxgraph bash tools/gpu-bench.sh    the same with another build (a baseline)
-#   ONLY=probe|sweep|fusion|suite bash tools/gpu-bench.sh   one part
+#   ONLY=probe|sweep|fusion|suite|tiling|effects bash tools/gpu-bench.sh   one part
 set -uo pipefail
 for f in .gl/*.deb; do dpkg -x "$f" /; done
 ldconfig
@@ -77,6 +77,33 @@ if part suite; then
   done
   for c in gaussian_sigma4 bloom bloom_exact pointwise5; do
     bench "${c}_3840x2160" assets/chains/bench/$c.json --size 3840x2160 --baselines
+  done
+fi
+
+# 6. Shared-memory tiling: the tiled blurs against the same passes with --no-tile, and tiled
+# shapes on the Gaussian (--compute-shape sets both of its passes).
+if part tiling; then
+  for c in gaussian_sigma4 box_r4; do
+    for size in 3840x2160 1920x1080; do
+      bench "tiling_${c}_tiled_$size" assets/chains/bench/$c.json --size $size
+      bench "tiling_${c}_untiled_$size" assets/chains/bench/$c.json --size $size --no-tile
+    done
+  done
+  for shape in ${TILE_SHAPES:-32x8x4 32x8x2 32x8 16x16 16x16x2 64x4x2 32x4x4 16x32 8x32x2}; do
+    bench "tiling_gaussian_${shape}" assets/chains/bench/gaussian_sigma4.json --size 3840x2160 \
+      --compute-shape "$shape"
+  done
+fi
+
+# 5. Every effect of the library alone at its defaults, 1080p and 4K, for its docs/effects page
+# (the chain is generated: one entry, rgba16f output; effects/ is found from the repo root).
+if part effects; then
+  gen=$(mktemp -d)
+  for dir in effects/*/; do
+    e=$(basename "$dir")
+    [ -f "$dir/effect.json" ] || continue
+    printf '{"effects": [{"effect": "%s"}], "output_format": "rgba16f"}\n' "$e" > "$gen/$e.json"
+    for size in 1920x1080 3840x2160; do bench "effect_${e}_$size" "$gen/$e.json" --size $size; done
   done
 fi
 

@@ -92,6 +92,8 @@
   X(effect_index_forward, "a repeated pass reads a later instance of itself") \
   X(effect_size_of_unknown, "a relative size names a sampler that is not an input of the pass") \
   X(effect_size_of_texture, "a relative size names a texture sampler") \
+  X(effect_tile_input, "a tiled pass names a sampler that is not one of its inputs") \
+  X(effect_tile_param, "a tile radius names a parameter that is not a float or int") \
   /* Parameters (engine/effect/params.cpp). */ \
   X(param_unknown, "a chain sets a parameter its effect does not have") \
   X(param_empty_path, "a file parameter is an empty path") \

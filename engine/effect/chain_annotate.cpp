@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <unordered_map>
 
+#include "engine/effect/chain_tile.h"
 #include "engine/effect/glsl_wrap.h"
 
 namespace fx::effect {
@@ -78,6 +79,7 @@ void annotateModes(ExpandedChain& chain, PassMode force) {
 
 ExpandedChain withMode(ExpandedChain chain, PassMode force) {
   annotateModes(chain, force);
+  annotateTiles(chain);
   return chain;
 }
 

@@ -8,6 +8,7 @@
 #include "engine/effect/chain_file.h"
 #include "engine/effect/chain_fuse.h"
 #include "engine/effect/chain_mask.h"
+#include "engine/effect/chain_tile.h"
 #include "engine/effect/glsl_source.h"
 #include "engine/effect/glsl_wrap.h"
 #include "engine/effect/index_expr.h"
@@ -88,10 +89,14 @@ class Expander {
         },
         options.fuse && chain_.fuse);
     if (options.scenePass) addScenePass();
-    for (PassProgram& p : out_.programs) p.shape = options.shape;
+    for (PassProgram& p : out_.programs) {
+      p.shape = options.shape.value_or(kDefaultComputeShape);
+      if (p.tile) p.tile->allowed = options.tile, p.tile->shapeForced = options.shape.has_value();
+    }
     if (Status st = linkChain(out_); !st) return st.errors();
     markMipmappedReads(out_);
     annotateModes(out_, options.mode);
+    annotateTiles(out_);
     return std::move(out_);
   }
 
@@ -296,6 +301,7 @@ class Expander {
         gp.writes.push_back(prog.output);
         graph::ResourceDesc res = outputResource(p, prog);
         addParamUniforms(*inst.effect, *inst.entry, prog);
+        if (p.tile) addProgramTile(*inst.effect, *inst.entry, *p.tile, prog);
         out_.graph.resources.push_back(res);
         out_.graph.passes.push_back(gp);
         out_.programs.push_back(std::move(prog));

@@ -4,6 +4,7 @@
 // predecessor's result; the last pass writes the imported `output`.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -26,8 +27,11 @@ struct ExpandOptions {
   // Fuse runs of pointwise passes into one program (chain_fuse.h); --no-fuse turns it off, as
   // does the chain's "fuse": false.
   bool fuse = true;
-  // --compute-shape: how every compute pass maps threads to pixels.
-  ComputeShape shape = kDefaultComputeShape;
+  // --compute-shape: how every compute pass maps threads to pixels. Unset: kDefaultComputeShape,
+  // and the tile table's shape for tiled passes (chain_tile.h).
+  std::optional<ComputeShape> shape;
+  // Run passes that declare a tile from shared memory (chain_tile.h); --no-tile turns it off.
+  bool tile = true;
   // The scene's mask names, for entries with "mask" (chain_mask.h); empty: the input has none.
   std::vector<std::string> masks;
 };

@@ -139,6 +139,10 @@ PassProgram fusedProgram(const std::vector<const PassProgram*>& members,
   fused.output = members.back()->output;
   fused.format = members.back()->format;
   fused.source.files = {kPreludeName};
+  if (fused.tile) {
+    fused.tile->sampler = prefix(0) + fused.tile->sampler;
+    fused.tile->radiusUniform = prefix(0) + fused.tile->radiusUniform;
+  }
   std::string text = lineDirective(1, 0) + kFusedPrelude;
   std::set<std::string> pasted;
   for (size_t k = 0; k < members.size(); ++k) {

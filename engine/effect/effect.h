@@ -3,6 +3,7 @@
 // passes.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -83,6 +84,21 @@ using graph::PassMode;
 // 'max' set to millions.
 inline constexpr int kMaxRepeat = 256;
 
+// Tiled execution of a compute pass (docs/effect-format.md, "tile"): each workgroup loads the
+// pixels it writes plus an apron of one input into shared memory once, and fx_fetch on that
+// input reads them from there, so a blur's taps stop re-reading the texture.
+struct PassTile {
+  std::string input;                  // the sampler served from shared memory
+  bool alongX = true, alongY = true;  // the axes the apron extends along ("axes": "x", "y", "xy")
+  // The apron in pixels, pixels + scale * param as in a footprint; without "radius", the
+  // effect's footprint.
+  bool ownRadius = false;
+  int pixels = 0;
+  std::string param;
+  double scale = 1.0;
+  SourceLoc loc;
+};
+
 struct PassDesc {
   std::string name;
   std::string shader;  // path, resolved against the effect file's folder
@@ -94,6 +110,7 @@ struct PassDesc {
   std::string repeat;    // empty, or an int parameter (or literal) giving the instance count
   PassMode mode = PassMode::auto_;
   std::vector<std::pair<std::string, std::string>> defines;  // injected as #define NAME VALUE
+  std::optional<PassTile> tile;
   SourceLoc loc;
 };
 

@@ -225,6 +225,22 @@ void checkRelativeSize(Check& c, const PassDesc& p) {
               "', which is a texture, not a resource");
 }
 
+// A tiled pass serves one of its own inputs from shared memory, over a radius of a number type.
+void checkTile(Check& c, const PassDesc& p) {
+  if (!p.tile) return;
+  const PassTile& t = *p.tile;
+  const bool isInput = std::any_of(p.inputs.begin(), p.inputs.end(), [&](const PassInput& in) {
+    return in.sampler == t.input && in.ref.kind != SourceKind::texture;
+  });
+  if (!isInput)
+    c.add(ErrorId::effect_tile_input, t.loc,
+          "pass '" + p.name + "' tiles '" + t.input + "', which is not one of its inputs");
+  if (!t.param.empty() && !c.paramOfType(t.param, ParamType::float_) &&
+      !c.paramOfType(t.param, ParamType::int_))
+    c.add(ErrorId::effect_tile_param, t.loc,
+          "tile radius parameter '" + t.param + "' is not a float or int parameter");
+}
+
 void checkPasses(Check& c) {
   std::set<std::string> passNames;
   for (size_t k = 0; k < c.e.passes.size(); ++k) {
@@ -237,6 +253,7 @@ void checkPasses(Check& c) {
       for (const InputRef& fb : in.ref.fallback) checkRef(c, p, k, fb);
     }
     checkRelativeSize(c, p);
+    checkTile(c, p);
   }
 }
 

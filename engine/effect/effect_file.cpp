@@ -20,12 +20,14 @@ namespace fs = std::filesystem;
 
 const std::vector<std::string_view> kEffectKeys = {
     "$schema", "name", "description", "params", "textures", "computed", "passes", "footprint"};
-const std::vector<std::string_view> kPassKeys = {"name", "shader", "inputs", "output", "format",
-                                                 "size", "repeat", "mode",   "defines"};
+const std::vector<std::string_view> kPassKeys = {"name", "shader", "inputs", "output",  "format",
+                                                 "size", "repeat", "mode",   "defines", "tile"};
 const std::vector<std::string_view> kInputKeys = {"from", "fallback", "filter", "wrap"};
 const std::vector<std::string_view> kTextureKeys = {"file", "param", "srgb"};
 const std::vector<std::string_view> kComputedKeys = {"function", "sigma"};
 const std::vector<std::string_view> kFootprintKeys = {"pixels", "param", "scale"};
+const std::vector<std::string_view> kTileKeys = {"input", "axes", "radius"};
+const std::vector<std::string_view> kTileAxes = {"x", "y", "xy"};
 const std::vector<std::string_view> kFilters = {"nearest", "linear", "mipmap"};
 const std::vector<std::string_view> kWraps = {"clamp", "repeat", "mirror"};
 const std::vector<std::string_view> kModes = {"auto", "compute", "fragment"};
@@ -104,6 +106,42 @@ Result<PassInput> parseInput(const json::Node& node) {
   return in;
 }
 
+// {"pixels": n, "param": name, "scale": s}: a footprint, or a tiled pass's apron.
+void readPixelReach(json::Collector& c, const json::Node& fp, const char* what, int& pixels,
+                    std::string& param, SourceLoc& paramLoc, double& scale) {
+  c.check(json::checkKeys(fp, kFootprintKeys, what));
+  if (auto px = fp.find("pixels"))
+    pixels = c.take(json::getInt(*px, 0, graph::kMaxTextureSide)).value_or(0);
+  if (auto p = fp.find("param")) {
+    param = c.take(json::get<std::string>(*p)).value_or("");
+    paramLoc = p->loc();
+  }
+  scale = c.take(json::getOr<double>(fp, "scale", 1.0)).value_or(1.0);
+  if (scale < 0)
+    c.add(fp.find("scale")->error(ErrorId::effect_footprint,
+                                  std::string(what) + " 'scale' must be at least 0"));
+}
+
+// "tile": {"input": SAMPLER, "axes": "x" | "y" | "xy", "radius": {pixels, param, scale}}.
+PassTile readTile(json::Collector& c, const json::Node& node) {
+  PassTile t;
+  t.loc = node.loc();
+  if (!c.check(json::expectObject(node))) return t;
+  c.check(json::checkKeys(node, kTileKeys, "tile"));
+  t.input = c.take(json::getRequired<std::string>(node, "input", "tile")).value_or("");
+  if (auto a = node.find("axes"))
+    if (auto v = c.take(json::getChoice(*a, kTileAxes, "tile axes"))) {
+      t.alongX = *v != 1;
+      t.alongY = *v != 0;
+    }
+  if (auto r = node.find("radius"); r && c.check(json::expectObject(*r))) {
+    t.ownRadius = true;
+    SourceLoc paramLoc;
+    readPixelReach(c, *r, "tile radius", t.pixels, t.param, paramLoc, t.scale);
+  }
+  return t;
+}
+
 Result<PassDesc> parsePass(const json::Node& node, const std::string& dir) {
   PassDesc p;
   p.loc = node.loc();
@@ -151,6 +189,7 @@ Result<PassDesc> parsePass(const json::Node& node, const std::string& dir) {
       for (const json::Node& in : ins->children())
         if (auto v = c.take(parseInput(in))) p.inputs.push_back(*v);
   }
+  if (auto t = node.find("tile")) p.tile = readTile(c, *t);
   if (auto defs = node.find("defines")) {
     if (c.check(json::expectObject(*defs)))
       for (const json::Node& d : defs->children()) {
@@ -214,17 +253,8 @@ void readFootprint(json::Collector& c, const json::Node& fp, EffectDesc& e) {
   }
   if (!c.check(json::expectObject(fp))) return;
   e.footprintBounded = true;
-  c.check(json::checkKeys(fp, kFootprintKeys, "footprint"));
-  if (auto px = fp.find("pixels"))
-    e.footprint = c.take(json::getInt(*px, 0, graph::kMaxTextureSide)).value_or(0);
-  if (auto p = fp.find("param")) {
-    e.footprintParam = c.take(json::get<std::string>(*p)).value_or("");
-    e.footprintLoc = p->loc();
-  }
-  e.footprintScale = c.take(json::getOr<double>(fp, "scale", 1.0)).value_or(1.0);
-  if (e.footprintScale < 0)
-    c.add(
-        fp.find("scale")->error(ErrorId::effect_footprint, "footprint 'scale' must be at least 0"));
+  readPixelReach(c, fp, "footprint", e.footprint, e.footprintParam, e.footprintLoc,
+                 e.footprintScale);
 }
 
 // The members of an optional object `key` of the root, each read by `read`.

@@ -3,6 +3,7 @@
 #include <set>
 
 #include "engine/effect/builtins.h"
+#include "engine/effect/glsl_tile.h"
 
 namespace fx::effect {
 namespace {
@@ -52,6 +53,7 @@ std::string computeMain(const PassProgram& program) {
   s += std::string("layout(") + imageFormatQualifier(program.format) +
        ", binding = 0) uniform writeonly image2D fx_out_image;\n";
   s += builtinDeclarations(BuiltinScope::compute);
+  if (program.tile && program.tile->active) return s + tiledComputeMain(program);
   if (shape.pixelsX == 1)
     return s + R"(void main() {
   ivec2 local = ivec2(gl_GlobalInvocationID.xy);
@@ -132,9 +134,12 @@ std::string wrapShader(const PassProgram& program, PassMode mode) {
            "_domain_max;\n";
   }
   s += "vec4 effect(vec2 uv, ivec2 pixel);\n";
+  const bool tiled = mode == PassMode::compute && program.tile && program.tile->active;
+  if (tiled) s += tilePrelude(program);
   s += program.source.text;
   // Wrapper lines report as the prelude's (source string 0), far from its real lines.
   s += "#line 10000 0\n";
+  if (tiled) s += tileEpilogue(program);
   if (mode == PassMode::compute) {
     s += computeMain(program);
   } else {

@@ -54,6 +54,21 @@ struct SamplerBinding {
   Wrap wrap = Wrap::clamp;
 };
 
+// A tiled compute pass (effect::PassTile, chain_tile.h) for one instance. Shared memory is sized
+// for the largest apron the radius's parameter allows; the apron now is the uniform
+// `radiusUniform`, so a parameter edit stays a uniform edit.
+struct ProgramTile {
+  std::string sampler;  // served from shared memory
+  std::string radiusUniform = "fx_tile_radius";
+  bool alongX = true, alongY = true;
+  int maxRadius = -1;         // -1: unbounded (the radius's parameter has no max)
+  bool allowed = true;        // false: --no-tile
+  bool shapeForced = false;   // --compute-shape chose the shape; the tile table does not
+  bool active = false;        // annotateTiles(): the wrapper generates the tiled main()
+  bool packedHalves = false;  // the input is a 16-bit float format: halves packed in uvec2
+  std::string blocker;        // why the GLSL cannot be tiled whatever the mode; "" when it can
+};
+
 struct PassProgram {
   std::string pass;      // the graph pass name, e.g. "bloom/down[2]"
   std::string instance;  // the effect instance, e.g. "bloom" or "bloom#2"
@@ -66,6 +81,7 @@ struct PassProgram {
   int iteration = 0, iterations = 1;
   PassMode mode = PassMode::auto_;  // what the effect asks for; the chosen mode is the plan's
   ComputeShape shape;               // threads to pixels when it runs as compute
+  std::optional<ProgramTile> tile;  // a tiled pass
   std::string output;               // graph resource written
   graph::ResourceId outputId;       // that resource, set by linkChain()
   graph::Format format = graph::Format::rgba16f;

@@ -13,12 +13,12 @@ namespace {
 // there; these sizes make the build say so (x86-64 libstdc++, where CI builds). Update them with
 // the key.
 #if defined(__x86_64__) && defined(__GLIBCXX__)
-static_assert(sizeof(PassProgram) == 320, "PassProgram changed: update structureKey()");
+static_assert(sizeof(PassProgram) == 440, "PassProgram changed: update structureKey()");
 static_assert(sizeof(SamplerBinding) == 80, "SamplerBinding changed: update structureKey()");
 static_assert(sizeof(UniformValue) == 80, "UniformValue changed: update structureKey()");
 static_assert(sizeof(ExpandedChain::Region) == 104, "Region changed: update structureKey()");
 static_assert(sizeof(ExpandedChain) == 368, "ExpandedChain changed: update structureKey()");
-static_assert(sizeof(graph::PassDesc) == 256, "PassDesc changed: update structureKey()");
+static_assert(sizeof(graph::PassDesc) == 288, "PassDesc changed: update structureKey()");
 static_assert(sizeof(graph::ResourceDesc) == 192, "ResourceDesc changed: update structureKey()");
 #endif
 
@@ -63,7 +63,7 @@ void writeGraph(Key& k, const graph::Graph& g) {
   k << g.passes.size();
   for (const graph::PassDesc& p : g.passes)
     k << p.name << p.kind << p.effect << p.reads << p.writes << p.sideEffect << p.mode
-      << p.modeReason << p.fused << p.fuseNote;
+      << p.modeReason << p.fused << p.fuseNote << p.tileNote;
 }
 
 // The wrapped source covers defines, enum constants, the uniforms' names, types and array
@@ -77,6 +77,10 @@ void writeProgram(Key& k, const PassProgram& p) {
   for (const SamplerBinding& b : p.samplers)
     k << b.sampler << b.resource << b.id.index << b.texture << b.history << b.is3d << b.filter
       << b.wrap;
+  k << p.tile.has_value();
+  if (const std::optional<ProgramTile>& t = p.tile)
+    k << t->sampler << t->radiusUniform << t->alongX << t->alongY << t->maxRadius << t->allowed
+      << t->shapeForced << t->active << t->packedHalves << t->blocker;
 }
 
 }  // namespace

@@ -31,6 +31,7 @@ Result<effect::ExpandedChain> ChainRenderer::expand(effect::Chain chain,
   options.mode = settings.mode;
   options.shape = settings.shape;
   options.fuse = settings.fuse;
+  options.tile = settings.tile;
   if (ScenePassRenderer* pass = settings.scene ? settings.scene->scenePass() : nullptr) {
     options.scenePass = true;
     options.masks = pass->maskNames();

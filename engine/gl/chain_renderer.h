@@ -24,10 +24,11 @@ struct RenderSettings {
   std::string input;          // image file; "" uses the chain's "input"
   Image inputImage;           // used instead of any file when it has pixels (benchmarks: noise)
   effect::PassMode mode = effect::PassMode::auto_;
-  effect::ComputeShape shape = effect::kDefaultComputeShape;  // --compute-shape
-  bool fuse = true;                                           // false: --no-fuse
-  bool fp32 = false;                    // promote 16-bit float intermediates to 32-bit
-  std::vector<std::string> searchPath;  // empty: effect::defaultEffectPath()
+  std::optional<effect::ComputeShape> shape;  // --compute-shape; unset: each pass's default
+  bool fuse = true;                           // false: --no-fuse
+  bool tile = true;                           // false: --no-tile
+  bool fp32 = false;                          // promote 16-bit float intermediates to 32-bit
+  std::vector<std::string> searchPath;        // empty: effect::defaultEffectPath()
   bool timers = true;
   bool copyOnly = false;  // ignore the chain: one compute copy of the input (bench baseline)
   // What gives scene.color (engine/gl/scene: SceneChainRenderer sets its glTF scene). Not

@@ -43,6 +43,7 @@ void buildPlan(const CompileState& s, Plan& plan) {
     pass.modeReason = desc.modeReason;
     pass.fused = desc.fused;
     pass.fuseNote = desc.fuseNote;
+    pass.tileNote = desc.tileNote;
     pass.declIndex = p;
     pass.loc = desc.loc;
     plan.passes.push_back(std::move(pass));

@@ -80,6 +80,9 @@ struct PassDesc {
   // into the one before it but was not, why.
   std::vector<std::string> fused;
   std::string fuseNote;
+  // Shared-memory tiling (engine/effect/chain_tile.h), carried as is: for a pass that declares a
+  // tile, how it runs tiled or why it does not.
+  std::string tileNote;
   SourceLoc loc;
 };
 

@@ -26,8 +26,9 @@ struct PlanPass {
   bool sideEffect = false;
   PassMode mode = PassMode::auto_;  // copied from PassDesc; auto_ for raw graphs
   std::string modeReason;
-  std::vector<std::string> fused;  // PassDesc::fused and ::fuseNote, copied
+  std::vector<std::string> fused;  // PassDesc::fused, ::fuseNote and ::tileNote, copied
   std::string fuseNote;
+  std::string tileNote;
   // Masked and area passes: the pixels of the pass's output it writes, for the camera the plan
   // was made with (engine/effect/region_bounds.h). Unset: the whole output. Not compiled.
   std::optional<PixelRect> bounds;

@@ -25,6 +25,7 @@ std::string passNode(const Plan& plan, size_t i) {
   if (!p.effect.empty()) label += " (" + escape(p.effect) + ")";
   if (!p.fused.empty()) label += "\\nfused " + std::to_string(p.fused.size()) + " passes";
   if (!p.fuseNote.empty()) label += "\\n" + escape(p.fuseNote);
+  if (!p.tileNote.empty()) label += "\\n" + escape(p.tileNote);
   if (p.sideEffect) label += "\\nside effect";
   if (p.culled) label += "\\nculled";
   std::string attrs = "shape=box, style=\"rounded,filled\", fillcolor=\"#ffffff\"";

@@ -42,6 +42,7 @@ json::Value planToJson(const Plan& plan) {
       for (const std::string& m : p.fused) members.push_back(m);
     }
     if (!p.fuseNote.empty()) j["fuse_note"] = p.fuseNote;
+    if (!p.tileNote.empty()) j["tile"] = p.tileNote;
     if (p.bounds)
       j["bounds"] = {{"x", p.bounds->x0},
                      {"y", p.bounds->y0},

@@ -57,6 +57,7 @@ std::string passesTable(const Plan& plan) {
     }
     if (!p.fused.empty()) status.push_back("fused " + std::to_string(p.fused.size()) + " passes");
     if (!p.fuseNote.empty()) status.push_back(p.fuseNote);
+    if (!p.tileNote.empty()) status.push_back(p.tileNote);
     if (p.bounds)
       status.push_back(p.bounds->empty()
                            ? "bounds empty"

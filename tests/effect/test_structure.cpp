@@ -18,8 +18,8 @@ namespace {
 
 using Edit = std::pair<const char*, std::function<void(ExpandedChain&)>>;
 
-// everything.chain.json, plus a region, a chain mask and a texture so that every list has an
-// element to change.
+// everything.chain.json, plus a region, a chain mask, a texture and a tile so that every list
+// and optional has an element to change.
 ExpandedChain base() {
   ExpandedChain c = effect::test::expandFixture("chains/everything.chain.json");
   c.regions.push_back({"knobs", "window", ChainArea{}, 1, 4});
@@ -27,6 +27,7 @@ ExpandedChain base() {
   c.stencilMasks.push_back("window");
   if (c.textures.empty()) c.textures.push_back({"a.png"});
   REQUIRE(!c.programs.empty());
+  c.programs[0].tile.emplace().sampler = "src";
   REQUIRE(!c.programs[0].samplers.empty());
   REQUIRE(!c.programs[0].uniforms.empty());
   REQUIRE(!c.graph.passes.empty());
@@ -43,6 +44,7 @@ void flip(T& v, T a, T b) {
 PassProgram& prog(ExpandedChain& c) { return c.programs[0]; }
 SamplerBinding& sampler(ExpandedChain& c) { return c.programs[0].samplers[0]; }
 UniformValue& uniform(ExpandedChain& c) { return c.programs[0].uniforms[0]; }
+ProgramTile& tile(ExpandedChain& c) { return *c.programs[0].tile; }
 graph::PassDesc& pass(ExpandedChain& c) { return c.graph.passes.back(); }
 graph::ResourceDesc& resource(ExpandedChain& c) { return c.graph.resources.back(); }
 
@@ -101,6 +103,21 @@ const std::vector<Edit> kStructural = {
      [](ExpandedChain& c) { flip(prog(c).format, graph::Format::r8, graph::Format::rgba8); }},
     {"program region", [](ExpandedChain& c) { prog(c).region.index += 1; }},
     {"program composite", [](ExpandedChain& c) { prog(c).composite = !prog(c).composite; }},
+    {"program shape", [](ExpandedChain& c) { prog(c).shape.pixelsX += 1; }},
+    {"pass fused", [](ExpandedChain& c) { pass(c).fused.push_back("x"); }},
+    {"pass fuse note", [](ExpandedChain& c) { pass(c).fuseNote += "x"; }},
+    {"pass tile note", [](ExpandedChain& c) { pass(c).tileNote += "x"; }},
+    {"program tile", [](ExpandedChain& c) { prog(c).tile.reset(); }},
+    {"tile sampler", [](ExpandedChain& c) { tile(c).sampler += "x"; }},
+    {"tile radius uniform", [](ExpandedChain& c) { tile(c).radiusUniform += "x"; }},
+    {"tile along x", [](ExpandedChain& c) { tile(c).alongX = !tile(c).alongX; }},
+    {"tile along y", [](ExpandedChain& c) { tile(c).alongY = !tile(c).alongY; }},
+    {"tile max radius", [](ExpandedChain& c) { tile(c).maxRadius += 1; }},
+    {"tile allowed", [](ExpandedChain& c) { tile(c).allowed = !tile(c).allowed; }},
+    {"tile shape forced", [](ExpandedChain& c) { tile(c).shapeForced = !tile(c).shapeForced; }},
+    {"tile active", [](ExpandedChain& c) { tile(c).active = !tile(c).active; }},
+    {"tile packed halves", [](ExpandedChain& c) { tile(c).packedHalves = !tile(c).packedHalves; }},
+    {"tile blocker", [](ExpandedChain& c) { tile(c).blocker += "x"; }},
     {"uniform name", [](ExpandedChain& c) { uniform(c).name += "x"; }},
     {"uniform type",
      [](ExpandedChain& c) { flip(uniform(c).type, ParamType::vec4, ParamType::float_); }},

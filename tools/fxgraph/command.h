@@ -43,5 +43,7 @@ CLI::Option* addSizeOption(CLI::App& app, SizeArg& size, const std::string& help
 // --no-fuse: run every pass on its own instead of fusing pointwise runs (docs/compiler.md,
 // "Pointwise fusion"). Every command that expands a chain has it.
 CLI::Option* addNoFuseFlag(CLI::App& app, bool& noFuse);
+// --no-tile: run tiled passes untiled (docs/compiler.md, "Shared-memory tiling").
+CLI::Option* addNoTileFlag(CLI::App& app, bool& noTile);
 
 }  // namespace fx::cli

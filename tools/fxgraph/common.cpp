@@ -32,6 +32,11 @@ CLI::Option* addNoFuseFlag(CLI::App& app, bool& noFuse) {
                       "false in the chain)");
 }
 
+CLI::Option* addNoTileFlag(CLI::App& app, bool& noTile) {
+  return app.add_flag("--no-tile", noTile,
+                      "Run passes that declare a tile without shared memory (texture reads only)");
+}
+
 CLI::Option* addSizeOption(CLI::App& app, SizeArg& size, const std::string& help) {
   auto* option = app.add_option_function<std::string>(
       "--size",

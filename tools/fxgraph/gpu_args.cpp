@@ -13,6 +13,7 @@ gl::RenderSettings GpuArgs::settings() const {
   s.fp32 = precision == "fp32";
   if (auto shape = effect::parseComputeShape(computeShape)) s.shape = *shape;
   s.fuse = !noFuse;
+  s.tile = !noTile;
   return s;
 }
 
@@ -31,11 +32,12 @@ void addGpuOptions(CLI::App& app, GpuArgs& args) {
                  "fp16 (the effects' own formats) or fp32 (16-bit float intermediates promoted)")
       ->check(CLI::IsMember({"fp16", "fp32"}));
   addNoFuseFlag(app, args.noFuse);
+  addNoTileFlag(app, args.noTile);
   app.add_option("--compute-shape", args.computeShape,
                  "Workgroup size and pixels per thread of every compute pass, GXxGY[xP], e.g. "
                  "32x8x2 (default " +
                      effect::computeShapeName(effect::kDefaultComputeShape) +
-                     "; docs/benchmarks.md has the measurements)")
+                     ", tiled passes the tile table's; docs/benchmarks.md has the measurements)")
       ->check([](const std::string& v) {
         return effect::parseComputeShape(v) ? std::string()
                                             : "expected GXxGY or GXxGYxP: at most 1024 threads, "

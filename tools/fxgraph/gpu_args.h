@@ -17,6 +17,7 @@ struct GpuArgs {
   std::string precision = "fp16";
   std::string computeShape;  // "" keeps the default
   bool noFuse = false;
+  bool noTile = false;
 
   [[nodiscard]] gl::RenderSettings settings() const;
 };

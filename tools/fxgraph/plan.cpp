@@ -31,6 +31,7 @@ struct PlanArgs {
   int camera = -1;
   double time = 0.0;
   bool noFuse = false;
+  bool noTile = false;
 };
 
 Result<graph::Plan> planFile(const PlanArgs& args) {
@@ -45,8 +46,8 @@ Result<graph::Plan> planFile(const PlanArgs& args) {
     if (!graph) return graph.errors();
     return graph::compile(graph.value(), options);
   }
-  Result<ChainInput> in =
-      loadChainInput(effect::ChainSource::document(doc.value()), args.scene, !args.noFuse);
+  Result<ChainInput> in = loadChainInput(effect::ChainSource::document(doc.value()), args.scene,
+                                         !args.noFuse, !args.noTile);
   if (!in) return in.errors();
   if (options.viewportWidth == 0)
     defaultSceneSize(in.value(), args.camera, &options.viewportWidth, &options.viewportHeight);
@@ -98,6 +99,7 @@ Command registerPlan(CLI::App& root) {
       ->required();
   addSizeOption(*app, args->size, "Viewport size; default: the file's \"viewport\" or 1920x1080");
   addNoFuseFlag(*app, args->noFuse);
+  addNoTileFlag(*app, args->noTile);
   auto* json = app->add_flag("--json", args->json, "Print the plan as JSON (the golden format)");
   auto* dot = app->add_flag("--dot", args->dot, "Print the plan as Graphviz DOT");
   auto* golden = app->add_option("--check", args->golden,

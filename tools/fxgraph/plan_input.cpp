@@ -24,12 +24,13 @@ InputKind detectInputKind(const json::Document& doc) {
 }
 
 Result<ChainInput> loadChainInput(const effect::ChainSource& source,
-                                  const std::string& sceneOverride, bool fuse) {
+                                  const std::string& sceneOverride, bool fuse, bool tile) {
   auto chain = effect::readChain(source);
   if (!chain) return chain.errors();
   ChainInput in;
   effect::ExpandOptions options;
   options.fuse = fuse;
+  options.tile = tile;
   const std::string scenePath = !sceneOverride.empty() ? sceneOverride : chain->scene;
   if (!scenePath.empty()) {
     auto scene = scene::loadGltf(scenePath);

@@ -30,7 +30,7 @@ struct ChainInput {
 };
 [[nodiscard]] Result<ChainInput> loadChainInput(const effect::ChainSource& source,
                                                 const std::string& sceneOverride = "",
-                                                bool fuse = true);
+                                                bool fuse = true, bool tile = true);
 
 // The default viewport of a chain's plan: render's, 1920 wide at the scene camera's aspect;
 // 0x0 (the graph's own) without a scene.

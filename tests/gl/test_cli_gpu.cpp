@@ -1,6 +1,8 @@
 // The GPU commands of the real `fxgraph` binary: render, validate and bench, headless.
 #include <doctest/doctest.h>
 
+#include <filesystem>
+
 #ifdef FXGRAPH_CLI
 
 #include "engine/core/image.h"
@@ -47,6 +49,14 @@ TEST_CASE("cli: render writes PNG, PFM and HDR files of the result") {
   auto a = fx::loadImage(png, fx::ColorSpace::raw).value();
   auto b = fx::loadImage(pfm, fx::ColorSpace::raw).value();
   CHECK(a.pixel(7, 5)[1] == doctest::Approx(b.pixel(7, 5)[1]).epsilon(1e-6));
+}
+
+TEST_CASE("cli: render --out refuses a name that is not .png and points to the float options") {
+  const std::string pfm = (fx::test::scratchDir() / "wrong.pfm").string();
+  auto r = fxgraph("render '" + negativeChain() + "' --size 8x8 --out '" + pfm + "'");
+  CHECK(r.code != 0);
+  CHECK(contains(r.err, "--out-float FILE.pfm"));
+  CHECK(!std::filesystem::exists(pfm));
 }
 
 TEST_CASE("cli: a chain with neither scene nor input renders the default scene") {

@@ -100,7 +100,15 @@ Command registerRender(CLI::App& root) {
   addSceneOptions(*app, args->scene);
   app->add_option("--frames", args->frames, "Frames to run, so feedback effects converge")
       ->check(CLI::Range(1, 1000000));
-  app->add_option("--out", args->out, "PNG of the result (default out.png)")->type_name("FILE.png");
+  app->add_option("--out", args->out, "PNG of the result (default out.png)")
+      ->type_name("FILE.png")
+      // The other formats have options of their own; a PNG named .pfm would mislead.
+      ->check([](const std::string& v) {
+        const bool png = v.size() >= 4 && v.compare(v.size() - 4, 4, ".png") == 0;
+        return png ? std::string()
+                   : "--out writes a PNG and needs a .png name: use --out-float FILE.pfm or "
+                     "--hdr FILE.hdr for floats";
+      });
   app->add_option("--out-float", args->outFloat, "Exact fp32 PFM of the result")
       ->type_name("FILE.pfm");
   app->add_option("--hdr", args->hdr, "Radiance HDR of the result")->type_name("FILE.hdr");

@@ -77,15 +77,8 @@ std::string tiledComputeMain(const PassProgram& program) {
   }
   barrier();
   ivec2 first = base + ivec2(gl_LocalInvocationID.xy);
-  if (first.y >= fx_extent.y) return;
-  for (int i = 0; i < kPixelsX; ++i) {
-    ivec2 local = ivec2(first.x + i * kGroupX, first.y);
-    if (local.x >= fx_extent.x) return;
-    ivec2 p = fx_origin + local;
-    imageStore(fx_out_image, p, effect((vec2(p) + 0.5) * fx_texel, p));
-  }
-}
-)";
+)" + kStorePixels +
+         "}\n";
 }
 
 }  // namespace fx::effect

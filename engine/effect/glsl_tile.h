@@ -20,4 +20,8 @@ namespace fx::effect {
 // main() does (ComputeShape: pixelsX per thread, a workgroup width apart).
 [[nodiscard]] std::string tiledComputeMain(const PassProgram& program);
 
+// The end of both compute main()s (glsl_wrap.cpp): given `first`, the thread's first pixel in
+// the dispatch rectangle, and the constants kGroupX and kPixelsX, it writes the thread's pixels.
+extern const char* const kStorePixels;
+
 }  // namespace fx::effect

@@ -66,18 +66,20 @@ std::string computeMain(const PassProgram& program) {
   return s + "void main() {\n  const int kGroupX = " + gx + ", kPixelsX = " + px + ";\n" + R"(
   ivec2 first = ivec2(int(gl_WorkGroupID.x) * kGroupX * kPixelsX + int(gl_LocalInvocationID.x),
                       int(gl_GlobalInvocationID.y));
-  if (first.y >= fx_extent.y) return;
+)" + kStorePixels +
+         "}\n";
+}
+
+}  // namespace
+
+const char* const kStorePixels = R"(  if (first.y >= fx_extent.y) return;
   for (int i = 0; i < kPixelsX; ++i) {
     ivec2 local = ivec2(first.x + i * kGroupX, first.y);
     if (local.x >= fx_extent.x) return;
     ivec2 p = fx_origin + local;
     imageStore(fx_out_image, p, effect((vec2(p) + 0.5) * fx_texel, p));
   }
-}
 )";
-}
-
-}  // namespace
 
 const char* imageFormatQualifier(graph::Format f) {
   switch (f) {

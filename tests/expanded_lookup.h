@@ -2,12 +2,29 @@
 // programs and regions by id (engine/effect/program.h); tests name what they check.
 #pragma once
 
+#include <doctest/doctest.h>
+
 #include <string>
 #include <vector>
 
 #include "engine/effect/program.h"
 
 namespace fx::test {
+
+// The names of the graph's passes, in declaration order.
+inline std::vector<std::string> passNames(const effect::ExpandedChain& c) {
+  std::vector<std::string> names;
+  for (const graph::PassDesc& p : c.graph.passes) names.push_back(p.name);
+  return names;
+}
+
+// The graph pass named `name`; the test fails when there is none.
+inline const graph::PassDesc& pass(const effect::ExpandedChain& c, const std::string& name) {
+  for (const graph::PassDesc& p : c.graph.passes)
+    if (p.name == name) return p;
+  FAIL("no pass " << name);
+  return c.graph.passes.front();
+}
 
 // The program of the pass named `pass`, or null. A pass fused into another (chain_fuse.h) is
 // found as the fused program, whose name joins its members' with '+'.

@@ -16,18 +16,8 @@ using namespace fx::effect::test;
 
 namespace {
 
-std::vector<std::string> passNames(const ExpandedChain& c) {
-  std::vector<std::string> out;
-  for (const graph::PassDesc& p : c.graph.passes) out.push_back(p.name);
-  return out;
-}
-
-const graph::PassDesc& pass(const ExpandedChain& c, const std::string& name) {
-  for (const graph::PassDesc& p : c.graph.passes)
-    if (p.name == name) return p;
-  FAIL("no pass " << name);
-  return c.graph.passes.front();
-}
+using fx::test::pass;
+using fx::test::passNames;
 
 const graph::ResourceDesc& resource(const ExpandedChain& c, const std::string& name) {
   for (const graph::ResourceDesc& r : c.graph.resources)

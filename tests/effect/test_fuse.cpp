@@ -12,6 +12,7 @@
 #include "engine/graph/plan_json.h"
 #include "engine/graph/plan_text.h"
 #include "tests/effect/effect_test_util.h"
+#include "tests/expanded_lookup.h"
 
 using namespace fx;
 using namespace fx::effect;
@@ -31,18 +32,8 @@ ExpandedChain expand(const std::string& text, ExpandOptions options = {}) {
   return std::move(out).value();
 }
 
-Names passNames(const ExpandedChain& c) {
-  Names names;
-  for (const graph::PassDesc& p : c.graph.passes) names.push_back(p.name);
-  return names;
-}
-
-const graph::PassDesc& pass(const ExpandedChain& c, const std::string& name) {
-  for (const graph::PassDesc& p : c.graph.passes)
-    if (p.name == name) return p;
-  FAIL("no pass " << name);
-  return c.graph.passes.front();
-}
+using fx::test::pass;
+using fx::test::passNames;
 
 const char* kPointwise5 = R"({"effects": [
   {"effect": "negative", "params": {"amount": 0.5}},

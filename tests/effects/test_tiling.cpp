@@ -9,6 +9,7 @@
 
 #include "engine/effect/chain_tile.h"
 #include "tests/effects/effect_harness.h"
+#include "tests/expanded_lookup.h"
 
 namespace {
 
@@ -30,10 +31,7 @@ ExpandedChain expand(const std::string& effects, bool tile, std::optional<Comput
 }
 
 std::string noteOf(const ExpandedChain& chain, const std::string& pass) {
-  for (const fx::graph::PassDesc& p : chain.graph.passes)
-    if (p.name == pass) return p.tileNote;
-  FAIL("no pass " << pass);
-  return "";
+  return fx::test::pass(chain, pass).tileNote;
 }
 
 bool startsWith(const std::string& s, const std::string& prefix) { return s.rfind(prefix, 0) == 0; }

@@ -24,6 +24,10 @@ namespace fx::effect {
   X(viewProj, "mat4", "fx_view_proj", all, "this frame's view-projection")                   \
   X(prevViewProj, "mat4", "fx_prev_view_proj", all, "the previous frame's")                  \
   X(invViewProj, "mat4", "fx_inv_view_proj", all, "inverse of fx_view_proj")                 \
+  X(view, "mat4", "fx_view", all, "this frame's view (world to view space)")                 \
+  X(proj, "mat4", "fx_proj", all, "this frame's projection (view to clip space)")            \
+  X(invView, "mat4", "fx_inv_view", all, "inverse of fx_view (the camera's world matrix)")   \
+  X(invProj, "mat4", "fx_inv_proj", all, "inverse of fx_proj")                               \
   X(origin, "ivec2", "fx_origin", compute, "first pixel of the region this dispatch covers") \
   X(extent, "ivec2", "fx_extent", compute, "size of that region")
 

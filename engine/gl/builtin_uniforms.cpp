@@ -43,6 +43,14 @@ void BuiltinLocations::set(uint32_t program, const BuiltinFrame& frame,
       case Builtin::invViewProj:
         glProgramUniformMatrix4fv(program, loc, 1, GL_FALSE, in.invViewProj);
         break;
+      case Builtin::view: glProgramUniformMatrix4fv(program, loc, 1, GL_FALSE, in.view); break;
+      case Builtin::proj: glProgramUniformMatrix4fv(program, loc, 1, GL_FALSE, in.proj); break;
+      case Builtin::invView:
+        glProgramUniformMatrix4fv(program, loc, 1, GL_FALSE, in.invView);
+        break;
+      case Builtin::invProj:
+        glProgramUniformMatrix4fv(program, loc, 1, GL_FALSE, in.invProj);
+        break;
       case Builtin::origin:
         glProgramUniform2i(program, loc, pass.dispatch.x0, pass.dispatch.y0);
         break;

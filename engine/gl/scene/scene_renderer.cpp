@@ -6,9 +6,8 @@
 
 #include <algorithm>
 
-#include <glm/gtc/type_ptr.hpp>
-
 #include "engine/gl/executor.h"
+#include "engine/gl/scene/frame_camera.h"
 #include "engine/gl/scene/gltf_files.h"
 #include "engine/gl/scene/scene_shaders.h"
 #include "engine/gl/shader.h"
@@ -112,12 +111,7 @@ void SceneRenderer::fillCamera(FrameInputs& in, int width, int height) const {
   const float aspect = float(width) / float(std::max(height, 1));
   const SceneView now = view(in.time, aspect);
   const SceneView before = view(in.time - in.deltaTime, aspect);
-  in.nearPlane = now.znear;
-  in.farPlane = now.zfar;
-  const glm::mat4 inv = glm::inverse(now.viewProj);
-  std::copy_n(glm::value_ptr(now.viewProj), 16, in.viewProj);
-  std::copy_n(glm::value_ptr(before.viewProj), 16, in.prevViewProj);
-  std::copy_n(glm::value_ptr(inv), 16, in.invViewProj);
+  setFrameCamera(now, before, in);
 }
 
 std::vector<std::string> SceneRenderer::maskNames() const {

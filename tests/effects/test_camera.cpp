@@ -1,0 +1,287 @@
+// effects/common/camera.glsl through tests/effects/camera_probe against tests/reference/camera.h:
+// linear depth, view distance, view and world positions, the view ray, the eye and last frame's
+// uv, for a perspective, an infinite perspective and an orthographic camera, from a scene.depth
+// given as an import, in compute and fragment modes. The far plane and depths that are not in
+// [0, 1) give finite values.
+#include <cmath>
+#include <limits>
+#include <string>
+
+#include "tests/effects/color_test_util.h"
+#include "tests/reference/camera.h"
+
+namespace {
+
+using fx::effect::PassMode;
+using fx::ref::CameraParams;
+using fx::ref::Vec3;
+
+constexpr int kW = 61, kH = 37;
+
+// fp32's unit roundoff, 2^-24.
+const double kEps = std::ldexp(1.0, -24);
+
+Vec3 normalized(const Vec3& v) { return fx::ref::scale(v, 1.0 / fx::ref::length(v)); }
+
+Vec3 cross(const Vec3& a, const Vec3& b) {
+  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
+}
+
+// A camera at `eye` looking along `forward`, level with the world's +y.
+CameraParams cameraLooking(CameraParams c, const Vec3& eye, const Vec3& forward) {
+  const Vec3 f = normalized(forward);
+  c.eye = eye;
+  c.right = normalized(cross(f, {0, 1, 0}));
+  c.up = cross(c.right, f);
+  c.back = fx::ref::scale(f, -1.0);
+  c.aspect = double(kW) / kH;
+  return c;
+}
+
+CameraParams perspective() {
+  CameraParams c;
+  c.yfov = 0.8;
+  c.znear = 0.1;
+  c.zfar = 100.0;
+  return cameraLooking(c, {1, 2, 3}, {0.3, -0.4, -1});
+}
+
+CameraParams infinitePerspective() {
+  CameraParams c;
+  c.yfov = 1.1;
+  c.znear = 0.05;
+  c.zfar = 0.0;
+  return cameraLooking(c, {-4, 1, 0.5}, {1, 0.1, 0.2});
+}
+
+CameraParams orthographic() {
+  CameraParams c;
+  c.perspective = false;
+  c.ymag = 3.0;
+  c.znear = 0.5;
+  c.zfar = 50.0;
+  return cameraLooking(c, {2, 5, -1}, {-0.2, -1, 0.3});
+}
+
+// The previous frame's camera: the same one moved a little.
+CameraParams moved(CameraParams c) {
+  c.eye = fx::ref::add(c.eye, {0.3, -0.2, 0.5});
+  return c;
+}
+
+void toFloats(const fx::ref::Mat4& m, float* out) {
+  for (size_t k = 0; k < 16; ++k) out[k] = float(m[k]);
+}
+
+fx::gl::FrameInputs frameInputs(const CameraParams& c) {
+  fx::gl::FrameInputs in;
+  in.nearPlane = float(c.znear);
+  in.farPlane = float(fx::ref::farValue(c));
+  const fx::ref::Mat4 view = fx::ref::viewMatrix(c), proj = fx::ref::projectionMatrix(c);
+  const CameraParams prev = moved(c);
+  toFloats(view, in.view);
+  toFloats(proj, in.proj);
+  toFloats(fx::ref::inverseViewMatrix(c), in.invView);
+  toFloats(fx::ref::inverseProjectionMatrix(c), in.invProj);
+  toFloats(fx::ref::multiply(proj, view), in.viewProj);
+  toFloats(fx::ref::multiply(fx::ref::projectionMatrix(prev), fx::ref::viewMatrix(prev)),
+           in.prevViewProj);
+  return in;
+}
+
+// Depths covering the view range log-uniformly (so both ends are dense), with the top row at the
+// far plane (d = 1) and a few pixels holding what a depth buffer never does: 0, above 1, NaN.
+fx::Image depthImage(const CameraParams& c) {
+  fx::Image img = fx::test::blankImage(kW, kH);
+  const double lo = c.znear * 1.001, hi = (c.zfar > 0 ? c.zfar : 1.0e4) * 0.999;
+  for (int y = 0; y < kH; ++y)
+    for (int x = 0; x < kW; ++x) {
+      const double t = double(y * kW + x) / (kW * kH - 1);
+      const double z = lo * std::pow(hi / lo, t);
+      img.pixel(x, y)[0] = y == 0 ? 1.0f : float(fx::ref::windowDepth(c, z));
+    }
+  img.pixel(1, 1)[0] = 0.0f;
+  img.pixel(2, 1)[0] = 1.5f;
+  img.pixel(3, 1)[0] = std::numeric_limits<float>::quiet_NaN();
+  img.pixel(4, 1)[0] = std::numeric_limits<float>::infinity();
+  return img;
+}
+
+fx::effect::ExpandedChain probeChain(const std::string& what) {
+  auto chain = fx::test::chainFromText(
+      R"({"effect_path": [")" + fx::test::repoPath("tests/effects") +
+      R"("], "output_format": "rgba32f", "effects": [{"effect": "camera_probe", "params": {"what": ")" +
+      what + R"("}}]})");
+  REQUIRE_MESSAGE(chain.ok(), fx::errorText(chain));
+  return std::move(chain.value());
+}
+
+fx::Image render(const std::string& what, const CameraParams& c, PassMode mode) {
+  fx::test::glContext();
+  const fx::effect::ExpandedChain chain = fx::effect::withMode(probeChain(what), mode);
+  auto plan = fx::graph::compile(chain.graph, {kW, kH});
+  REQUIRE_MESSAGE(plan.ok(), fx::errorText(plan));
+  fx::gl::Executor ex;
+  ex.setImportImage(fx::graph::kSceneColor, fx::test::blankImage(kW, kH),
+                    fx::graph::Format::rgba32f);
+  ex.setImportImage(fx::graph::kSceneDepth, depthImage(c), fx::graph::Format::r32f);
+  REQUIRE(ex.prepare(plan.value(), chain).ok());
+  ex.runFrame(frameInputs(c));
+  auto out = ex.readImage(fx::graph::kOutput);
+  REQUIRE(out.ok());
+  return std::move(out.value());
+}
+
+// The first-order fp32 error bound of fx_linear_depth at window depth d: z = num / den with
+// num = ndc P33 - P32 and den = ndc P23 - P22. Each rounded input and operation contributes
+// kEps relative to the magnitudes it combines, so num is off by kEps (2 |ndc P33| + |P32| +
+// |num|), den likewise, and the quotient adds one more kEps; the relative bound is the sum over
+// |num| and |den|. That is what the cancellation near the far plane amplifies (den -> 0 for a
+// perspective camera). A factor 4 covers GLSL's division (2.5 ulps) and fused arithmetic.
+double linearDepthTol(const CameraParams& c, double d) {
+  if (!(d < 1.0)) return 0.0;  // fx_far exactly
+  const fx::ref::Mat4 p = fx::ref::projectionMatrix(c);
+  const double ndc = 2.0 * d - 1.0;
+  const double num = ndc * p[15] - p[14], den = ndc * p[11] - p[10];
+  const double rel = (2.0 * std::abs(ndc * p[15]) + std::abs(p[14])) / std::abs(num) +
+                     (2.0 * std::abs(ndc * p[11]) + std::abs(p[10])) / std::abs(den) + 3.0;
+  return 4.0 * kEps * rel * fx::ref::linearDepth(c, d);
+}
+
+// Positions scale with the depth along their ray, so the depth's relative error carries over to
+// them; the ray's two unprojected points and the line through them add a few roundings of the
+// magnitudes involved (the point, the near-plane point, and for world space the eye), 64 kEps
+// of their sum covering the 4x4 products and the division by w.
+double positionTol(const CameraParams& c, double u, double v, double d, bool world) {
+  const double z = fx::ref::linearDepth(c, d);
+  const double p = fx::ref::length(fx::ref::viewPosition(c, u, v, d));
+  const double nearPoint = fx::ref::length(fx::ref::viewPosition(c, u, v, 0.0));
+  const double eye = world ? fx::ref::length(c.eye) : 0.0;
+  return linearDepthTol(c, d) / z * p + 64.0 * kEps * (p + nearPoint + eye);
+}
+
+struct Check {
+  int checked = 0, wrong = 0, nonFinite = 0;
+  double worst = 0;  // error over tolerance
+  double worstGpu = 0, worstWant = 0;
+};
+
+void expectNear(Check& k, double gpu, double want, double tol) {
+  ++k.checked;
+  if (!std::isfinite(gpu)) {
+    ++k.nonFinite;
+    return;
+  }
+  const double e = std::abs(gpu - want);
+  if (e / std::max(tol, 1e-300) > k.worst) {
+    k.worst = e / std::max(tol, 1e-300);
+    k.worstGpu = gpu;
+    k.worstWant = want;
+  }
+  if (e > tol) ++k.wrong;
+}
+
+void report(const Check& k) {
+  CAPTURE(k.worst);
+  CAPTURE(k.worstGpu);
+  CAPTURE(k.worstWant);
+  CHECK(k.checked > 0);
+  CHECK(k.nonFinite == 0);
+  CHECK(k.wrong == 0);
+}
+
+// Every pixel of every probe output against the reference, for one camera.
+void checkCamera(const CameraParams& c) {
+  const fx::Image depth = depthImage(c);
+  fx::test::forEachMode([&](PassMode mode) {
+    for (const std::string what : {"depth", "view", "world", "ray", "eye", "prev_uv"}) {
+      CAPTURE(what);
+      const fx::Image out = render(what, c, mode);
+      Check k;
+      for (int y = 0; y < kH; ++y)
+        for (int x = 0; x < kW; ++x) {
+          const double u = (x + 0.5) / kW, v = (kH - 1 - y + 0.5) / kH;
+          const double d = depth.pixel(x, y)[0];
+          const float* g = out.pixel(x, y);
+          const std::string w = what;
+          if (w == "depth") {
+            const double z = fx::ref::linearDepth(c, d);
+            expectNear(k, g[0], z, linearDepthTol(c, d));
+            const double dist = fx::ref::viewDistance(c, u, v, d);
+            expectNear(k, g[1], dist, linearDepthTol(c, d) / z * dist + 64.0 * kEps * dist);
+            expectNear(k, g[2], std::isnan(d) || d >= 1.0 ? 1.0 : 0.0, 0.0);
+          } else if (w == "view" || w == "world") {
+            const Vec3 p = w == "view" ? fx::ref::viewPosition(c, u, v, d)
+                                       : fx::ref::worldPosition(c, u, v, d);
+            const double tol = positionTol(c, u, v, d, w == "world");
+            for (int i = 0; i < 3; ++i) expectNear(k, g[i], p[size_t(i)], tol);
+          } else if (w == "ray") {
+            // A unit vector from differences of unprojected points: 64 kEps as above.
+            const Vec3 r = fx::ref::viewRay(c, u, v);
+            for (int i = 0; i < 3; ++i) expectNear(k, g[i], r[size_t(i)], 64.0 * kEps);
+          } else if (w == "eye") {
+            for (int i = 0; i < 3; ++i)
+              expectNear(k, g[i], c.eye[size_t(i)], kEps * std::abs(c.eye[size_t(i)]));
+          } else if (!std::isnan(d) && d < 1.0) {
+            // The world point's error e, seen from the previous camera at its distance s there:
+            // u = x / (2 hx s) + 1/2 moves by (e + |x / s| e) / (2 hx s), and |x / s| is
+            // 2 hx |u - 1/2| (likewise for v with hy <= hx). Plus the projection's roundings.
+            const CameraParams prev = moved(c);
+            const Vec3 p = fx::ref::worldPosition(c, u, v, d);
+            const auto uvPrev = fx::ref::screenUv(prev, p);
+            const Vec3 rel = {p[0] - prev.eye[0], p[1] - prev.eye[1], p[2] - prev.eye[2]};
+            const double s = prev.perspective ? -fx::ref::dot(rel, prev.back) : 1.0;
+            const double hy = fx::ref::halfHeight(prev), hx = hy * prev.aspect;
+            const double lever =
+                1.0 + 2.0 * hx * (std::abs(uvPrev[0] - 0.5) + std::abs(uvPrev[1] - 0.5));
+            const double tol = positionTol(c, u, v, d, true) / (2.0 * hy * s) * lever +
+                               64.0 * kEps * (1.0 + std::abs(uvPrev[0]) + std::abs(uvPrev[1]));
+            if (s > 0.0) {
+              expectNear(k, g[0], uvPrev[0], tol);
+              expectNear(k, g[1], uvPrev[1], tol);
+            }
+          } else {
+            expectNear(k, g[0], g[0], 0.0);  // the sky: any finite value
+          }
+        }
+      report(k);
+    }
+  });
+}
+
+}  // namespace
+
+TEST_CASE("camera: helpers match the reference for a perspective camera") {
+  checkCamera(perspective());
+}
+
+TEST_CASE("camera: helpers match the reference for an infinite perspective camera") {
+  checkCamera(infinitePerspective());
+}
+
+TEST_CASE("camera: helpers match the reference for an orthographic camera") {
+  checkCamera(orthographic());
+}
+
+TEST_CASE("camera: the far plane, depths above 1, NaN and Inf give fx_far and finite positions") {
+  for (const CameraParams& c : {perspective(), infinitePerspective(), orthographic()}) {
+    const float far = float(fx::ref::farValue(c));
+    fx::test::forEachMode([&](PassMode mode) {
+      const fx::Image depth = render("depth", c, mode);
+      // Row 0 is the far plane; (2, 1), (3, 1) and (4, 1) hold 1.5, NaN and Inf.
+      for (int x = 0; x < kW; ++x) CHECK(depth.pixel(x, 0)[0] == far);
+      for (int x : {2, 3, 4}) {
+        CHECK(depth.pixel(x, 1)[0] == far);
+        CHECK(depth.pixel(x, 1)[2] == 1.0f);
+      }
+      CHECK(depth.pixel(1, 1)[0] == doctest::Approx(c.znear).epsilon(1e-5));
+      for (const std::string what : {"view", "world", "ray", "prev_uv"}) {
+        const fx::Image out = render(what, c, mode);
+        int nonFinite = 0;
+        for (float v : out.rgba) nonFinite += std::isfinite(v) ? 0 : 1;
+        CAPTURE(what);
+        CHECK(nonFinite == 0);
+      }
+    });
+  }
+}

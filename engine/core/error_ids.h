@@ -136,6 +136,7 @@
   X(exec_mask_pass_shape, "a mask pass does not read scene.depth and write one stencil") \
   X(exec_masks_need_scene, "the masks of a chain need a scene and there is none") \
   X(exec_area_needs_scene, "an area needs a scene and there is none") \
+  X(exec_scene_buffer_needs_scene, "a pass reads scene.depth, scene.velocity or scene.normal and there is no scene") \
   X(exec_no_input, "a chain has neither a scene nor an input image") \
   X(exec_unknown_resource, "a read-back names a resource the plan lacks or did not allocate") \
   X(texture_load_failed, "an effect's texture cannot be loaded") \

@@ -113,6 +113,13 @@ class Expander {
     if (!findResource(name)) out_.graph.resources.push_back(*graph::importedDefault(name));
   }
 
+  // An input image has no depth, velocity or normals: the import keeps the location of the
+  // first entry that reads it, where the executor refuses the chain when no scene renders it.
+  void markSceneRead(const std::string& name, const SourceLoc& entry) {
+    graph::ResourceDesc* r = findResource(name);
+    if (r && name != graph::kSceneColor && r->loc.file.empty()) r->loc = entry;
+  }
+
   graph::ResourceDesc* findResource(const std::string& name) {
     for (graph::ResourceDesc& r : out_.graph.resources)
       if (r.name == name) return &r;
@@ -159,6 +166,7 @@ class Expander {
       case SourceKind::input: out->resource = inst.input; return true;
       case SourceKind::scene:
         importResource(ref.name);
+        markSceneRead(ref.name, inst.entry->loc);
         out->resource = ref.name;
         return true;
       case SourceKind::texture: return bindTexture(inst, ref, out);

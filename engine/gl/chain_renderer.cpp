@@ -2,6 +2,7 @@
 #include "engine/core/error_ids.h"
 
 #include "engine/effect/library.h"
+#include "engine/gl/scene_reads.h"
 
 namespace fx::gl {
 namespace {
@@ -83,6 +84,8 @@ Status ChainRenderer::load(effect::ExpandedChain chain, const std::string& chain
       settings.height > 0 ? settings.height : source->defaultHeight(compileOptions.viewportWidth);
   auto plan = graph::compile(chain.graph, compileOptions);
   if (!plan) return plan.errors();
+  if (!source->scenePass())
+    if (Errors missing = sceneBuffersWithoutScene(plan.value()); !missing.empty()) return missing;
   source->attach(executor_, plan.value());
   if (Status st = executor_.prepare(plan.value(), chain, executorOptionsFor(settings)); !st) {
     // The running plan keeps its own scene pass.

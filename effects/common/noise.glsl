@@ -88,4 +88,72 @@ float fx_ign_frame(ivec2 pixel, int frame) {
   return fx_ign(vec2(pixel) + 5.588238 * float(frame & 63));
 }
 
+// Gradient noise (Ken Perlin, "Improving Noise", SIGGRAPH 2002): at every integer lattice point a
+// pseudo-random gradient, here chosen by fx_pcg3d of the point from Perlin's 16 directions (the
+// 12 edges of a cube, four of them twice); between them the quintic fade 6t^5 - 15t^4 + 10t^3,
+// so the noise and its first two derivatives are continuous. 0 at every lattice point, about
+// [-1, 1] elsewhere, smooth on the scale of one lattice cell: for patterns that move (caustics,
+// ripples), with the third coordinate as time. tests/reference/gradient_noise.h is its twin.
+float fx_gradient_dot_(ivec3 cell, vec3 f) {
+  uint h = fx_pcg3d(uvec3(cell)).x & 15u;
+  float u = h < 8u ? f.x : f.y;
+  float v = h < 4u ? f.y : (h == 12u || h == 14u ? f.x : f.z);
+  return ((h & 1u) == 0u ? u : -u) + ((h & 2u) == 0u ? v : -v);
+}
+
+float fx_gradient_noise(vec3 p) {
+  vec3 i = floor(p);
+  vec3 f = p - i;
+  ivec3 c = ivec3(i);
+  vec3 w = f * f * f * (f * (f * 6.0 - 15.0) + 10.0);
+  float n000 = fx_gradient_dot_(c, f);
+  float n100 = fx_gradient_dot_(c + ivec3(1, 0, 0), f - vec3(1, 0, 0));
+  float n010 = fx_gradient_dot_(c + ivec3(0, 1, 0), f - vec3(0, 1, 0));
+  float n110 = fx_gradient_dot_(c + ivec3(1, 1, 0), f - vec3(1, 1, 0));
+  float n001 = fx_gradient_dot_(c + ivec3(0, 0, 1), f - vec3(0, 0, 1));
+  float n101 = fx_gradient_dot_(c + ivec3(1, 0, 1), f - vec3(1, 0, 1));
+  float n011 = fx_gradient_dot_(c + ivec3(0, 1, 1), f - vec3(0, 1, 1));
+  float n111 = fx_gradient_dot_(c + ivec3(1, 1, 1), f - vec3(1, 1, 1));
+  float x00 = mix(n000, n100, w.x), x10 = mix(n010, n110, w.x);
+  float x01 = mix(n001, n101, w.x), x11 = mix(n011, n111, w.x);
+  return mix(mix(x00, x10, w.y), mix(x01, x11, w.y), w.z);
+}
+
+#endif
+
+// Blue noise: effects/common/blue_noise.png, a tileable 64x64 texture of four independent
+// blue-noise channels made by tools/make-blue-noise.py (void and cluster, Ulichney 1993).
+// Neighbouring values differ as much as possible, so a dither or a sample pattern driven by it
+// averages out over a few pixels with no clumps and no low-frequency blotches. The texture is an
+// input of the pass, so the effect declares it (docs/effect-format.md#blue-noise) and names its
+// sampler before including this file:
+//     #define FX_BLUE_NOISE blue_noise
+//     #include "../common/noise.glsl"
+// This block has its own guard, outside the file's, so the #define may come before any include
+// of noise.glsl that has it in effect.
+#if defined(FX_BLUE_NOISE) && !defined(FX_COMMON_BLUE_NOISE_GLSL)
+#define FX_COMMON_BLUE_NOISE_GLSL
+
+// The four channels at `pixel` (repeating every 64 pixels), each uniform on (0, 1): the file's
+// bytes k give (k + 0.5) / 256. Engines may store the 8-bit file at another precision (this one
+// uploads it as rgba16f, which does not hold k / 255 exactly), so k is recovered by rounding.
+vec4 fx_blue_noise(ivec2 pixel) {
+  vec4 t = texelFetch(FX_BLUE_NOISE, pixel & 63, 0);
+  return (floor(t * 255.0 + 0.5) + 0.5) / 256.0;
+}
+
+// The texture's shift in frame `frame`: the R2 sequence (Martin Roberts, "The Unreasonable
+// Effectiveness of Quasirandom Sequences", 2018), frame * (1 / g, 1 / g^2) modulo 1 with g the
+// plastic number 1.3247..., times 64. It is computed in 32-bit fixed point (the two constants are
+// 2^32 / g and 2^32 / g^2, rounded; uint arithmetic wraps modulo 2^32, which is the modulo 1),
+// so it is exact on every GPU and for every frame. Successive shifts are well spread over the
+// 64 x 64 tile, so each pixel sees a low-discrepancy sequence over time.
+ivec2 fx_blue_noise_shift(int frame) {
+  return ivec2((uint(frame) * uvec2(3242174889u, 2447445414u)) >> 26u);
+}
+
+// Blue noise that changes every frame (fx_frame): spatially blue in every frame, and each
+// pixel's values over frames well spread, for temporal accumulation.
+vec4 fx_blue_noise_frame(ivec2 pixel) { return fx_blue_noise(pixel + fx_blue_noise_shift(fx_frame)); }
+
 #endif

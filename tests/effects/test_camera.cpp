@@ -7,6 +7,7 @@
 #include <limits>
 #include <string>
 
+#include "tests/effects/camera_test_util.h"
 #include "tests/effects/color_test_util.h"
 #include "tests/reference/camera.h"
 
@@ -21,21 +22,9 @@ constexpr int kW = 61, kH = 37;
 // fp32's unit roundoff, 2^-24.
 const double kEps = std::ldexp(1.0, -24);
 
-Vec3 normalized(const Vec3& v) { return fx::ref::scale(v, 1.0 / fx::ref::length(v)); }
-
-Vec3 cross(const Vec3& a, const Vec3& b) {
-  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
-}
-
-// A camera at `eye` looking along `forward`, level with the world's +y.
-CameraParams cameraLooking(CameraParams c, const Vec3& eye, const Vec3& forward) {
-  const Vec3 f = normalized(forward);
-  c.eye = eye;
-  c.right = normalized(cross(f, {0, 1, 0}));
-  c.up = cross(c.right, f);
-  c.back = fx::ref::scale(f, -1.0);
-  c.aspect = double(kW) / kH;
-  return c;
+// A camera at `eye` looking along `forward`, level with the world's +y, for the probe's size.
+CameraParams cameraLooking(const CameraParams& c, const Vec3& eye, const Vec3& forward) {
+  return fx::test::cameraLooking(c, eye, forward, kW, kH);
 }
 
 CameraParams perspective() {
@@ -69,26 +58,6 @@ CameraParams moved(CameraParams c) {
   return c;
 }
 
-void toFloats(const fx::ref::Mat4& m, float* out) {
-  for (size_t k = 0; k < 16; ++k) out[k] = float(m[k]);
-}
-
-fx::gl::FrameInputs frameInputs(const CameraParams& c) {
-  fx::gl::FrameInputs in;
-  in.nearPlane = float(c.znear);
-  in.farPlane = float(fx::ref::farValue(c));
-  const fx::ref::Mat4 view = fx::ref::viewMatrix(c), proj = fx::ref::projectionMatrix(c);
-  const CameraParams prev = moved(c);
-  toFloats(view, in.view);
-  toFloats(proj, in.proj);
-  toFloats(fx::ref::inverseViewMatrix(c), in.invView);
-  toFloats(fx::ref::inverseProjectionMatrix(c), in.invProj);
-  toFloats(fx::ref::multiply(proj, view), in.viewProj);
-  toFloats(fx::ref::multiply(fx::ref::projectionMatrix(prev), fx::ref::viewMatrix(prev)),
-           in.prevViewProj);
-  return in;
-}
-
 // Depths covering the view range log-uniformly (so both ends are dense), with the top row at the
 // far plane (d = 1) and a few pixels holding what a depth buffer never does: 0, above 1, NaN.
 fx::Image depthImage(const CameraParams& c) {
@@ -117,19 +86,8 @@ fx::effect::ExpandedChain probeChain(const std::string& what) {
 }
 
 fx::Image render(const std::string& what, const CameraParams& c, PassMode mode) {
-  fx::test::glContext();
-  const fx::effect::ExpandedChain chain = fx::effect::withMode(probeChain(what), mode);
-  auto plan = fx::graph::compile(chain.graph, {kW, kH});
-  REQUIRE_MESSAGE(plan.ok(), fx::errorText(plan));
-  fx::gl::Executor ex;
-  ex.setImportImage(fx::graph::kSceneColor, fx::test::blankImage(kW, kH),
-                    fx::graph::Format::rgba32f);
-  ex.setImportImage(fx::graph::kSceneDepth, depthImage(c), fx::graph::Format::r32f);
-  REQUIRE(ex.prepare(plan.value(), chain).ok());
-  ex.runFrame(frameInputs(c));
-  auto out = ex.readImage(fx::graph::kOutput);
-  REQUIRE(out.ok());
-  return std::move(out.value());
+  return fx::test::renderWithDepth(probeChain(what), fx::test::blankImage(kW, kH), depthImage(c),
+                                   fx::test::cameraInputs(c, moved(c)), mode);
 }
 
 // The first-order fp32 error bound of fx_linear_depth at window depth d: z = num / den with

@@ -39,6 +39,8 @@ PARAMS = {
     "edge": {"geometry": 1},  # silhouettes and creases as well as luma lines
     "sharpen": {"amount": 1.5},  # the default 0.6 is hard to see at 480x270
     "neon": {"geometry": 1},  # silhouettes and creases glow too
+    # 50 mm at f/2 blurs by 1 to 2 pixels at 270 pixels high: 85 mm at f/1.4 shows the layers.
+    "depth_of_field": {"focal_length": 85.0, "f_number": 1.4},
 }
 
 # Extra `fxgraph render` options: feedback effects need frames (and motion) to show anything.

@@ -220,28 +220,33 @@ TEST_CASE("depth_of_field: a blurred foreground spreads over the sharp backgroun
   // is within 0.05 (measured: 0.018);
   // beyond s = 16 + 3 (the disc, the half-pixel coverage ramp, the bilinear reach) the background
   // is the input exactly, and deep inside the foreground (s < -19) it is red.
+  // The step lies on a 2x2 block boundary, at 48 inside a 16-pixel tile of half resolution and
+  // at 60 two half-resolution pixels before a tile's edge, so the spread crosses into the next
+  // tile through the neighbourhood dilation.
   const DofParams p = layers();
-  const int step = 48;
-  const Scene s = stepScene(96, 32, step, fx::ref::dofWindowDepth(p, kNearZ),
-                            fx::ref::dofWindowDepth(p, kSharpZ));
-  renderEachMode(expand(p), s, p, [&](const fx::Image& out) {
-    double worst = 0.0;
-    for (int x = 0; x < 96; ++x) {
-      const float* o = out.pixel(x, 16);
-      const double dist = x + 0.5 - step;  // > 0 on the background
-      CAPTURE(x);
-      CHECK(std::abs(o[0] + o[2] - 1.0) <= 1e-4);  // a blend of red and blue, nothing else
-      if (dist > 0.0) {
-        const double want = fx::ref::dofHalfPlaneCoverage(-dist, 16.0);
-        worst = std::max(worst, std::abs(o[0] - want));
-        CHECK(std::abs(o[0] - want) <= 0.05);
-        if (dist > 19.0) CHECK((o[0] == 0.0f && o[2] == 1.0f));
-      } else if (dist < -19.0) {
-        CHECK(std::abs(o[0] - 1.0) <= 1e-4);
+  for (int step : {48, 60}) {
+    CAPTURE(step);
+    const Scene s = stepScene(96, 32, step, fx::ref::dofWindowDepth(p, kNearZ),
+                              fx::ref::dofWindowDepth(p, kSharpZ));
+    renderEachMode(expand(p), s, p, [&](const fx::Image& out) {
+      double worst = 0.0;
+      for (int x = 0; x < 96; ++x) {
+        const float* o = out.pixel(x, 16);
+        const double dist = x + 0.5 - step;  // > 0 on the background
+        CAPTURE(x);
+        CHECK(std::abs(o[0] + o[2] - 1.0) <= 1e-4);  // a blend of red and blue, nothing else
+        if (dist > 0.0) {
+          const double want = fx::ref::dofHalfPlaneCoverage(-dist, 16.0);
+          worst = std::max(worst, std::abs(o[0] - want));
+          CHECK(std::abs(o[0] - want) <= 0.05);
+          if (dist > 19.0) CHECK((o[0] == 0.0f && o[2] == 1.0f));
+        } else if (dist < -19.0) {
+          CHECK(std::abs(o[0] - 1.0) <= 1e-4);
+        }
       }
-    }
-    if (std::getenv("FX_EFFECT_ERRORS")) MESSAGE("near spread: worst coverage error " << worst);
-  });
+      if (std::getenv("FX_EFFECT_ERRORS")) MESSAGE("near spread: worst coverage error " << worst);
+    });
+  }
 }
 
 TEST_CASE("depth_of_field: the far field blurs a colour edge by a disc of the CoC's radius") {
@@ -308,4 +313,33 @@ TEST_CASE("depth_of_field: 1x1 and odd sizes blur a uniform colour to itself") {
       CHECK(fx::test::checkNear(out, fx::ref::toDouble(s.color), 0.0, 1e-5, "uniform") == 0);
     });
   }
+}
+
+TEST_CASE("depth_of_field: pixels beyond the declared footprint do not change the result") {
+  // The footprint (100 px) bounds how far the effect reads: change colour and depth everywhere
+  // farther than 100 columns from columns 120..135 of a 256-wide image and those columns come
+  // out bit for bit the same. The changes are the worst for reach: foreground at the full near
+  // CoC, which widens the tiles' gather radius.
+  const DofParams p = layers();
+  Scene a{fx::test::noiseImage(256, 48, 21), fx::test::noiseImage(256, 48, 22, 0.9f, 1.0f)};
+  Scene b = a;
+  for (int y = 0; y < 48; ++y)
+    for (int x = 0; x < 256; ++x)
+      if (x < 20 || x >= 236) {
+        b.color.pixel(x, y)[0] = 50.0f;
+        b.depth.pixel(x, y)[0] = float(fx::ref::dofWindowDepth(p, kNearZ));
+      }
+  const fx::effect::ExpandedChain chain = expand(p);
+  fx::test::forEachMode([&](PassMode mode) {
+    const fx::Image ra = render(chain, a, mode, p), rb = render(chain, b, mode, p);
+    int differ = 0;
+    for (int y = 0; y < 48; ++y)
+      for (int x = 120; x < 136; ++x)
+        for (int c = 0; c < 4; ++c) differ += ra.pixel(x, y)[c] != rb.pixel(x, y)[c];
+    CHECK(differ == 0);
+    // And the change does reach inside the footprint (the test could fail).
+    int inside = 0;
+    for (int y = 0; y < 48; ++y) inside += ra.pixel(25, y)[0] != rb.pixel(25, y)[0];
+    CHECK(inside > 0);
+  });
 }

@@ -47,11 +47,19 @@ vec3 dof_sanitize(vec3 c) { return fx_sanitize(c, vec3(0.0)); }
 // each ring's annulus between radii (k -+ 1/2) R / (K + 1/2)).
 int dof_rings() { return quality == QUALITY_LOW ? 2 : quality == QUALITY_MEDIUM ? 3 : 5; }
 
-// Offset of sample j of ring k in units of the radius; odd rings turn by half a step so that
-// samples of neighbouring rings do not line up.
-vec2 dof_ring_offset(int k, int j, int rings) {
-  float angle = 6.28318530718 * (float(j) + 0.5 * float(k & 1)) / float(8 * k);
-  return vec2(cos(angle), sin(angle)) * (float(k) / (float(rings) + 0.5));
+// Ring k of `rings`: the first sample's offset in units of the radius and the rotation from one
+// sample to the next (cos, sin of 2 pi / 8k), so the loop turns a vector instead of calling cos
+// and sin per sample (the rounding over at most 40 turns is about 1e-6). Odd rings start half a
+// step round so that samples of neighbouring rings do not line up.
+void dof_ring(int k, int rings, out vec2 first, out vec2 turn) {
+  float step = 6.28318530718 / float(8 * k);
+  float start = 0.5 * step * float(k & 1);
+  first = vec2(cos(start), sin(start)) * (float(k) / (float(rings) + 0.5));
+  turn = vec2(cos(step), sin(step));
+}
+
+vec2 dof_turn(vec2 v, vec2 turn) {
+  return vec2(v.x * turn.x - v.y * turn.y, v.x * turn.y + v.y * turn.x);
 }
 
 // How much of a sample whose disc has radius r reaches a pixel at distance `dist`: 1 inside,

@@ -14,14 +14,17 @@ vec4 effect(vec2 uv, ivec2 pixel) {
   int rings = dof_rings();
   vec3 sum = centre.rgb / max(radius * radius, 1.0);
   float weight = 1.0 / max(radius * radius, 1.0);
-  for (int k = 1; k <= rings; ++k)
-    for (int j = 0; j < 8 * k; ++j) {
-      vec2 offset = dof_ring_offset(k, j, rings) * radius;
-      vec4 s = fx_fetch(src, pixel + ivec2(round(offset)));
+  for (int k = 1; k <= rings; ++k) {
+    vec2 dir, turn;
+    dof_ring(k, rings, dir, turn);
+    float dist = radius * float(k) / (float(rings) + 0.5);
+    for (int j = 0; j < 8 * k; ++j, dir = dof_turn(dir, turn)) {
+      vec4 s = fx_fetch(src, pixel + ivec2(round(dir * radius)));
       float r = max(s.a, 0.0);
-      float w = dof_coverage(r, length(offset)) / max(r * r, 1.0);
+      float w = dof_coverage(r, dist) / max(r * r, 1.0);
       sum += w * s.rgb;
       weight += w;
     }
+  }
   return vec4(sum / weight, 1.0);
 }

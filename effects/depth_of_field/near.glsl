@@ -17,16 +17,19 @@ vec4 effect(vec2 uv, ivec2 pixel) {
   int rings = dof_rings();
   vec3 sum = vec3(0.0);
   float weight = 0.0;
-  for (int k = 0; k <= rings; ++k)
-    for (int j = 0; j < max(8 * k, 1); ++j) {
-      vec2 offset = k == 0 ? vec2(0.0) : dof_ring_offset(k, j, rings) * radius;
-      vec4 s = fx_fetch(src, pixel + ivec2(round(offset)));
+  for (int k = 0; k <= rings; ++k) {
+    vec2 dir = vec2(0.0), turn = vec2(1.0, 0.0);
+    if (k > 0) dof_ring(k, rings, dir, turn);
+    float dist = radius * float(k) / (float(rings) + 0.5);
+    for (int j = 0; j < max(8 * k, 1); ++j, dir = dof_turn(dir, turn)) {
+      vec4 s = fx_fetch(src, pixel + ivec2(round(dir * radius)));
       float n = max(-s.a, 0.0);
       float nearness = clamp(2.0 * n - 0.5, 0.0, 1.0);
-      float w = nearness * dof_coverage(n, length(offset)) / max(n * n, 1.0);
+      float w = nearness * dof_coverage(n, dist) / max(n * n, 1.0);
       sum += w * s.rgb;
       weight += w;
     }
+  }
   if (!(weight > 0.0)) return vec4(0.0);
   float samples = float((2 * rings + 1) * (2 * rings + 1));
   float alpha = min(1.0, weight * radius * radius / samples);

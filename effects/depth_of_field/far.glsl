@@ -1,6 +1,7 @@
 // The far field (Jimenez 2014, "background"): a bokeh disc of this pixel's own far CoC, gathered
-// on rings. A sample counts as far as its own disc reaches this pixel (dof_coverage of its far
-// CoC at its distance), weighted by 1 / (its disc's area) as a scattered disc would be: pixels in
+// on rings. A sample counts as far as its own disc reaches this pixel (dof_coverage of the
+// smaller of its far CoC and this pixel's at its distance, Jimenez's background comparison, so a
+// more blurred background does not smear over a less blurred one), weighted by 1 / (its disc's area) as a scattered disc would be: pixels in
 // focus or in front (far CoC 0) do not reach past themselves, so a sharp foreground does not
 // bleed into the blurred background beside it. A pixel whose far CoC is under half a pixel keeps
 // its own colour.
@@ -21,7 +22,8 @@ vec4 effect(vec2 uv, ivec2 pixel) {
     for (int j = 0; j < 8 * k; ++j, dir = dof_turn(dir, turn)) {
       vec4 s = fx_fetch(src, pixel + ivec2(round(dir * radius)));
       float r = max(s.a, 0.0);
-      float w = dof_coverage(r, dist) / max(r * r, 1.0);
+      // Jimenez's background comparison: the smaller of the two CoCs against the distance.
+      float w = dof_coverage(min(r, radius), dist) / max(r * r, 1.0);
       sum += w * s.rgb;
       weight += w;
     }

@@ -4,7 +4,7 @@
 #define FX_DOF_COMMON_GLSL
 
 #include "../common/color.glsl"
-#include "dof_depth.glsl"
+#include "../common/camera.glsl"
 
 // The half-resolution tile of the near-field dilation, in half-resolution pixels. It must be at
 // least the largest CoC radius in those pixels (max_radius / 2 <= 16), so that the 3x3
@@ -15,8 +15,9 @@ const int kDofTile = 16;
 // negative in front of the focus (near field), positive behind it (far field), clamped to
 // +-max_radius scaled from the full-resolution height to `height`.
 float dof_coc(float d, float height, float fullHeight) {
-  if (!fx_is_finite(d)) d = 1.0;
-  float z = dof_linear_depth(clamp(d, 0.0, 1.0));
+  // fx_linear_depth is finite for every d (the far plane for d >= 1 and NaN); the floor keeps
+  // the thin lens's 1 / z finite for an orthographic camera whose near plane is at 0.
+  float z = max(fx_linear_depth(d), 1e-6);
   float c;  // in full-resolution pixels
   if (mode == MODE_MANUAL) {
     // Full blur at and before near_start, sharp from near_end to far_start, full blur at and

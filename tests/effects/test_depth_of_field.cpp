@@ -2,8 +2,8 @@
 // the thin-lens CoC of fronto-parallel planes, identities (focus on the plane, CoC 0), the
 // separation of near and far fields at a depth step (no halo of one layer over the other beyond
 // the stated widths, and the analytic spread of a blurred foreground), the far field's disc,
-// non-finite input, and 1x1 and odd sizes. Scene depth is an r32f import; the camera's clip
-// planes are set in the executor's FrameInputs, as a scene would set them.
+// non-finite input, and 1x1 and odd sizes. Scene depth is an r32f import; the camera's matrices
+// (tests/reference/camera.h) are set in the executor's FrameInputs, as a scene would set them.
 #include "tests/reference/depth_of_field.h"
 
 #include <cmath>
@@ -13,6 +13,7 @@
 #include "tests/effects/effect_harness.h"
 #include "tests/effects/neighbourhood_test_util.h"
 #include "tests/reference/blur_testing.h"
+#include "tests/reference/camera.h"
 
 namespace {
 
@@ -74,9 +75,21 @@ fx::Image render(const fx::effect::ExpandedChain& expanded, const Scene& s, Pass
   ex.setImportImage(fx::graph::kSceneColor, s.color, fx::graph::Format::rgba32f);
   ex.setImportImage(fx::graph::kSceneDepth, s.depth, fx::graph::Format::r32f);
   REQUIRE(ex.prepare(plan.value(), chain).ok());
+  // The camera a scene would set: a glTF perspective camera with the clip planes of `p` at the
+  // origin, looking down -z; fx_linear_depth reads fx_proj and fx_far.
+  fx::ref::CameraParams camera;
+  camera.aspect = double(s.color.width) / s.color.height;
+  camera.znear = p.nearPlane, camera.zfar = p.farPlane;
   fx::gl::FrameInputs in;
   in.nearPlane = float(p.nearPlane);
   in.farPlane = float(p.farPlane);
+  auto set = [](const fx::ref::Mat4& m, float* out) {
+    for (size_t k = 0; k < 16; ++k) out[k] = float(m[k]);
+  };
+  set(fx::ref::projectionMatrix(camera), in.proj);
+  set(fx::ref::inverseProjectionMatrix(camera), in.invProj);
+  set(fx::ref::projectionMatrix(camera), in.viewProj);
+  set(fx::ref::inverseProjectionMatrix(camera), in.invViewProj);
   ex.runFrame(in);
   auto out = ex.readImage(fx::graph::kOutput);
   REQUIRE(out.ok());

@@ -18,8 +18,8 @@ struct DofParams {
 };
 
 // Window depth in [0, 1] of view distance z under a GL perspective projection with the given
-// clip planes (depth range [0, 1]): d = f (z - n) / ((f - n) z), 0 at the near plane, 1 at the
-// far plane.
+// clip planes (depth range [0, 1]; tests/reference/camera.h's projectionMatrix):
+// d = f (z - n) / ((f - n) z), 0 at the near plane, 1 at the far plane.
 inline double dofWindowDepth(const DofParams& p, double z) {
   const double n = p.nearPlane, f = p.farPlane;
   return f * (z - n) / ((f - n) * z);

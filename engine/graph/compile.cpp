@@ -10,13 +10,13 @@
 namespace fx::graph {
 namespace detail {
 
-void buildPlan(const CompileState& s, Plan& plan) {
+void buildPlan(CompileState& s, Plan& plan) {
   plan.width = s.viewportWidth;
   plan.height = s.viewportHeight;
   plan.resources.reserve(s.resources.size());
   for (int r = 0; r < s.resourceCount(); ++r) {
     const ResourceDesc& desc = *s.resources[r];
-    PlanResource res;
+    PlanResource& res = plan.resources.emplace_back();
     res.name = desc.name;
     res.format = desc.format;
     res.width = s.width[r];
@@ -26,17 +26,16 @@ void buildPlan(const CompileState& s, Plan& plan) {
     res.mips = desc.mips && !desc.imported;
     res.culled = !s.resourceLive[r];
     res.loc = desc.loc;
-    plan.resources.push_back(std::move(res));
   }
   plan.passes.reserve(s.order.size());
   for (int p : s.order) {
     const PassDesc& desc = s.graph->passes[p];
-    PlanPass pass;
+    PlanPass& pass = plan.passes.emplace_back();
     pass.name = desc.name;
     pass.effect = desc.effect;
     pass.kind = desc.kind;
-    pass.reads = s.passReads[p];
-    pass.writes = s.passWrites[p];
+    pass.reads = std::move(s.passReads[p]);
+    pass.writes = std::move(s.passWrites[p]);
     pass.culled = !s.passLive[p];
     pass.sideEffect = desc.sideEffect;
     pass.mode = desc.mode;
@@ -46,7 +45,6 @@ void buildPlan(const CompileState& s, Plan& plan) {
     pass.tileNote = desc.tileNote;
     pass.declIndex = p;
     pass.loc = desc.loc;
-    plan.passes.push_back(std::move(pass));
   }
 }
 

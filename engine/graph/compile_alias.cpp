@@ -41,40 +41,45 @@ uint64_t textureBytes(const PlanResource& r) {
   return r.history ? 2 * bytes : bytes;
 }
 
+// The live non-imported resources in order of first use, ties in index order: a counting sort
+// on `first` (a pass index), which is stable.
+std::vector<int> sweepOrder(const Plan& plan) {
+  std::vector<int> start(plan.passes.size() + 1, 0);
+  auto allocated = [](const PlanResource& res) { return !res.culled && !res.imported; };
+  for (const PlanResource& res : plan.resources)
+    if (allocated(res)) ++start[size_t(res.first) + 1];
+  for (size_t i = 1; i < start.size(); ++i) start[i] += start[i - 1];
+  std::vector<int> sweep(size_t(start.back()));
+  for (int r = 0; r < int(plan.resources.size()); ++r)
+    if (allocated(plan.resources[r])) sweep[size_t(start[size_t(plan.resources[r].first)]++)] = r;
+  return sweep;
+}
+
 }  // namespace
 
 void allocatePhysical(Plan& plan) {
-  std::vector<int> sweep;
-  sweep.reserve(plan.resources.size());
-  for (int r = 0; r < int(plan.resources.size()); ++r) {
-    const PlanResource& res = plan.resources[r];
-    if (!res.culled && !res.imported) sweep.push_back(r);
-  }
-  std::sort(sweep.begin(), sweep.end(), [&](int a, int b) {
-    const PlanResource &ra = plan.resources[a], &rb = plan.resources[b];
-    return ra.first != rb.first ? ra.first < rb.first : a < b;
-  });
+  const std::vector<int> sweep = sweepOrder(plan);
 
   std::unordered_map<uint64_t, DescriptorClass> classes;
-  auto create = [&](const PlanResource& res) {
-    PhysicalTexture tex;
-    tex.id = int(plan.physical.size());
+  auto create = [&](const PlanResource& res, uint64_t bytes) {
+    PhysicalTexture& tex = plan.physical.emplace_back();
+    tex.id = int(plan.physical.size()) - 1;
     tex.format = res.format;
     tex.width = res.width;
     tex.height = res.height;
     tex.history = res.history;
     tex.mips = res.mips;
-    tex.bytes = textureBytes(res);
-    plan.physical.push_back(std::move(tex));
-    return plan.physical.back().id;
+    tex.bytes = bytes;
+    return tex.id;
   };
 
   for (int r : sweep) {
     PlanResource& res = plan.resources[r];
-    plan.unaliasedBytes += textureBytes(res);
+    const uint64_t bytes = textureBytes(res);
+    plan.unaliasedBytes += bytes;
     int id;
     if (res.history) {
-      id = create(res);
+      id = create(res, bytes);
     } else {
       DescriptorClass& cls = classes[descriptorKey(res)];
       while (!cls.busy.empty() && cls.busy.top().first < res.first) {
@@ -82,7 +87,7 @@ void allocatePhysical(Plan& plan) {
         cls.busy.pop();
       }
       if (cls.idle.empty()) {
-        id = create(res);
+        id = create(res, bytes);
       } else {
         id = cls.idle.top();
         cls.idle.pop();
@@ -90,9 +95,16 @@ void allocatePhysical(Plan& plan) {
       cls.busy.emplace(res.last, id);
     }
     res.physical = id;
-    plan.physical[id].resources.push_back(r);
   }
-  for (const PhysicalTexture& tex : plan.physical) plan.physicalBytes += tex.bytes;
+
+  // Each texture's residents, by first use: counted first so that each list is allocated once.
+  std::vector<int> residents(plan.physical.size(), 0);
+  for (int r : sweep) ++residents[size_t(plan.resources[r].physical)];
+  for (PhysicalTexture& tex : plan.physical) {
+    tex.resources.reserve(size_t(residents[size_t(tex.id)]));
+    plan.physicalBytes += tex.bytes;
+  }
+  for (int r : sweep) plan.physical[size_t(plan.resources[r].physical)].resources.push_back(r);
 }
 
 }  // namespace fx::graph::detail

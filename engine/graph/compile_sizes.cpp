@@ -36,6 +36,7 @@ struct Resolver {
   CompileState& s;
   bool viewportOk;
   std::vector<Mark> mark;
+  std::vector<int> walk;  // resolve()'s explicit stack, kept between calls to reuse its memory
 
   // Checks r's own spec, independent of any base, so every bad spec is reported.
   bool specValid(int r) {
@@ -55,7 +56,7 @@ struct Resolver {
                   number(size.scaleY) + "; a scale must be greater than 0");
       ok = false;
     }
-    if (size.mode == SizeSpec::Mode::relative && !s.resourceIndex.count(size.relativeTo)) {
+    if (size.mode == SizeSpec::Mode::relative && s.resourceIndex.find(size.relativeTo) < 0) {
       s.error(ErrorId::size_relative_unknown, res.loc,
               "resource " + quoted(res.name) + " is sized relative to unknown resource " +
                   quoted(size.relativeTo));
@@ -100,42 +101,43 @@ struct Resolver {
 
   // Walks the relative chain starting at r with an explicit stack.
   void resolve(int root) {
-    std::vector<int> stack{root};
+    walk.clear();
+    walk.push_back(root);
     mark[root] = Mark::inProgress;
-    while (!stack.empty()) {
-      const int r = stack.back();
+    while (!walk.empty()) {
+      const int r = walk.back();
       const ResourceDesc& res = *s.resources[r];
       if (mark[r] != Mark::inProgress) {  // already failed as part of a cycle
-        stack.pop_back();
+        walk.pop_back();
         continue;
       }
       if (res.size.mode != SizeSpec::Mode::relative) {
         bool viewport = res.size.mode == SizeSpec::Mode::viewport;
         bool ok = (viewport && !viewportOk) ? false : apply(r, s.viewportWidth, s.viewportHeight);
         mark[r] = ok ? Mark::done : Mark::failed;
-        stack.pop_back();
+        walk.pop_back();
         continue;
       }
-      const int base = s.resourceIndex.at(res.size.relativeTo);  // specValid checked it
+      const int base = s.resourceIndex.find(res.size.relativeTo);  // specValid checked it
       switch (mark[base]) {
         case Mark::unvisited:
           mark[base] = Mark::inProgress;
-          stack.push_back(base);
+          walk.push_back(base);
           break;
         case Mark::done:
           mark[r] = apply(r, s.width[base], s.height[base]) ? Mark::done : Mark::failed;
-          stack.pop_back();
+          walk.pop_back();
           break;
         case Mark::failed:
           mark[r] = Mark::failed;
-          stack.pop_back();
+          walk.pop_back();
           break;
         case Mark::inProgress: {  // base is on the stack: the members from base up form a cycle
-          size_t from = stack.size() - 1;
-          while (stack[from] != base) --from;
-          reportCycle(stack, from);
-          for (size_t i = from; i < stack.size(); ++i) mark[stack[i]] = Mark::failed;
-          stack.resize(from);
+          size_t from = walk.size() - 1;
+          while (walk[from] != base) --from;
+          reportCycle(walk, from);
+          for (size_t i = from; i < walk.size(); ++i) mark[walk[i]] = Mark::failed;
+          walk.resize(from);
           break;
         }
       }
@@ -150,8 +152,10 @@ void resolveSizes(CompileState& s) {
   s.width.assign(n, 0);
   s.height.assign(n, 0);
   auto inRange = [](int v) { return v >= 1 && v <= kMaxTextureSide; };
-  Resolver resolver{s, inRange(s.viewportWidth) && inRange(s.viewportHeight),
-                    std::vector<Mark>(n, Mark::unvisited)};
+  Resolver resolver{s,
+                    inRange(s.viewportWidth) && inRange(s.viewportHeight),
+                    std::vector<Mark>(n, Mark::unvisited),
+                    {}};
   for (int r = 0; r < n; ++r)
     if (!resolver.specValid(r)) resolver.mark[r] = Mark::failed;
   for (int r = 0; r < n; ++r)

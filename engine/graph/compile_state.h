@@ -16,12 +16,12 @@
 #pragma once
 
 #include <string_view>
-#include <unordered_map>
 #include <vector>
 
 #include "engine/core/error.h"
 #include "engine/core/error_ids.h"
 #include "engine/graph/graph.h"
+#include "engine/graph/name_table.h"
 #include "engine/graph/plan.h"
 
 namespace fx::graph::detail {
@@ -34,8 +34,9 @@ struct CompileState {
   // (importedDefaults()) that passes or outputs name without declaring it.
   std::vector<ResourceDesc> implicitImports;
   std::vector<const ResourceDesc*> resources;
-  std::unordered_map<std::string_view, int> resourceIndex;  // first declaration wins
-  std::vector<std::vector<int>> passReads, passWrites;      // per pass; unknown names dropped
+  NameTable resourceIndex;  // first declaration wins
+  // Per pass, unknown names dropped. buildPlan moves them into the plan.
+  std::vector<std::vector<int>> passReads, passWrites;
   std::vector<int> writer;   // per resource: declaration index of its writer, -1 for none
   std::vector<int> outputs;  // resource indices of Graph::outputs that exist
 
@@ -66,7 +67,9 @@ void orderPasses(CompileState& state);
 void cull(CompileState& state);
 
 // The plan-building phases run on a valid graph and fill `plan` (passes already in order).
-void buildPlan(const CompileState& state, Plan& plan);
+// buildPlan moves the state's per-pass read and write lists into the plan: later phases read the
+// plan's.
+void buildPlan(CompileState& state, Plan& plan);
 void computeLifetimes(const CompileState& state, Plan& plan);
 void allocatePhysical(Plan& plan);
 

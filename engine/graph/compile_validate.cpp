@@ -25,7 +25,8 @@ void checkViewport(CompileState& s) {
 
 void declareResources(CompileState& s) {
   const Graph& g = *s.graph;
-  s.resourceIndex.reserve(g.resources.size() + 8);
+  s.resources.reserve(g.resources.size() + importedDefaults().size());
+  s.resourceIndex.reserve(g.resources.size() + importedDefaults().size());
   for (const ResourceDesc& r : g.resources) {
     int index = int(s.resources.size());
     s.resources.push_back(&r);
@@ -33,11 +34,11 @@ void declareResources(CompileState& s) {
       s.error(ErrorId::graph_empty_name, r.loc, "resource with an empty name");
       continue;
     }
-    auto [it, added] = s.resourceIndex.emplace(r.name, index);
-    if (!added) {
-      const SourceLoc& first = s.resources[it->second]->loc;
+    int first = s.resourceIndex.insert(r.name, index);
+    if (first != index) {
+      const SourceLoc& loc = s.resources[first]->loc;
       std::string where =
-          first.line > 0 ? " (first declared at line " + std::to_string(first.line) + ")" : "";
+          loc.line > 0 ? " (first declared at line " + std::to_string(loc.line) + ")" : "";
       s.error(ErrorId::graph_duplicate_resource, r.loc,
               "resource " + quoted(r.name) + " is declared twice" + where);
     }
@@ -51,71 +52,92 @@ void declareResources(CompileState& s) {
                   " cannot be both imported and history: history textures are owned "
                   "by the plan");
   }
+}
 
-  // Standard imports may be used without a declaration; they join the table in
-  // importedDefaults() order after everything declared.
+// Each name of a list as the index it has among the declared resources, -1 where it has none.
+std::vector<int> lookUp(const CompileState& s, const std::vector<std::string>& names) {
+  std::vector<int> ids;
+  ids.reserve(names.size());
+  for (const std::string& name : names) ids.push_back(s.resourceIndex.find(name));
+  return ids;
+}
+
+// Looks every name the passes read and write up once; declarePasses finishes the lists. Standard
+// imports may be used without a declaration: those used join the table, in importedDefaults()
+// order, after everything declared.
+void lookUpNames(CompileState& s) {
+  const Graph& g = *s.graph;
+  const int n = s.passCount();
   const auto& defaults = importedDefaults();
   std::vector<char> used(defaults.size(), 0);
   auto note = [&](const std::string& name) {
-    if (s.resourceIndex.count(name)) return;
     for (size_t i = 0; i < defaults.size(); ++i)
       if (defaults[i].name == name) used[i] = 1;
   };
-  for (const std::string& name : g.outputs) note(name);
-  for (const PassDesc& p : g.passes) {
-    for (const std::string& name : p.reads) note(name);
-    for (const std::string& name : p.writes) note(name);
+  auto noteUndeclared = [&](const std::vector<std::string>& names, const std::vector<int>& ids) {
+    for (size_t i = 0; i < names.size(); ++i)
+      if (ids[i] < 0) note(names[i]);
+  };
+  s.passReads.resize(n);
+  s.passWrites.resize(n);
+  for (int p = 0; p < n; ++p) {
+    const PassDesc& pass = g.passes[p];
+    s.passReads[p] = lookUp(s, pass.reads);
+    s.passWrites[p] = lookUp(s, pass.writes);
+    noteUndeclared(pass.reads, s.passReads[p]);
+    noteUndeclared(pass.writes, s.passWrites[p]);
   }
+  for (const std::string& name : g.outputs)
+    if (s.resourceIndex.find(name) < 0) note(name);
+
   s.implicitImports.reserve(defaults.size());  // pointers into it are kept below
   for (size_t i = 0; i < defaults.size(); ++i)
     if (used[i]) s.implicitImports.push_back(defaults[i]);
   for (const ResourceDesc& r : s.implicitImports) {
-    s.resourceIndex.emplace(r.name, int(s.resources.size()));
+    s.resourceIndex.insert(r.name, int(s.resources.size()));
     s.resources.push_back(&r);
   }
 }
 
-// Resolves one pass's read or write list, reporting unknown and repeated names.
-std::vector<int> resolveList(CompileState& s, const PassDesc& p,
-                             const std::vector<std::string>& names, const char* verb) {
-  std::vector<int> out;
-  out.reserve(names.size());
-  for (const std::string& name : names) {
-    auto it = s.resourceIndex.find(name);
-    if (it == s.resourceIndex.end()) {
+// Finishes one pass's read or write list in place: a name that was not declared is a standard
+// import by now or is reported and dropped, and so is a name listed twice.
+void resolveList(CompileState& s, const PassDesc& p, const std::vector<std::string>& names,
+                 std::vector<int>& ids, const char* verb) {
+  size_t kept = 0;
+  for (size_t i = 0; i < names.size(); ++i) {
+    const int r = ids[i] >= 0 ? ids[i] : s.resourceIndex.find(names[i]);
+    if (r < 0) {
       s.error(ErrorId::graph_undeclared_resource, p.loc,
-              "pass " + quoted(p.name) + " " + verb + " undeclared resource " + quoted(name));
+              "pass " + quoted(p.name) + " " + verb + " undeclared resource " + quoted(names[i]));
       continue;
     }
-    if (std::find(out.begin(), out.end(), it->second) != out.end()) {
+    if (std::find(ids.begin(), ids.begin() + kept, r) != ids.begin() + kept) {
       s.error(ErrorId::graph_listed_twice, p.loc,
-              "pass " + quoted(p.name) + " " + verb + " " + quoted(name) + " twice");
+              "pass " + quoted(p.name) + " " + verb + " " + quoted(names[i]) + " twice");
       continue;
     }
-    out.push_back(it->second);
+    ids[kept++] = r;
   }
-  return out;
+  ids.resize(kept);
 }
 
 void declarePasses(CompileState& s) {
   const Graph& g = *s.graph;
   const int n = s.passCount();
-  s.passReads.resize(n);
-  s.passWrites.resize(n);
   s.writer.assign(s.resources.size(), -1);
-  std::unordered_map<std::string_view, int> passIndex;
+  NameTable passIndex;
   passIndex.reserve(g.passes.size());
 
   for (int p = 0; p < n; ++p) {
     const PassDesc& pass = g.passes[p];
     if (pass.name.empty())
       s.error(ErrorId::graph_empty_name, pass.loc, "pass with an empty name");
-    else if (!passIndex.emplace(pass.name, p).second)
+    else if (passIndex.insert(pass.name, p) != p)
       s.error(ErrorId::graph_duplicate_pass, pass.loc,
               "pass " + quoted(pass.name) + " is declared twice");
 
-    s.passReads[p] = resolveList(s, pass, pass.reads, "reads");
-    s.passWrites[p] = resolveList(s, pass, pass.writes, "writes");
+    resolveList(s, pass, pass.reads, s.passReads[p], "reads");
+    resolveList(s, pass, pass.writes, s.passWrites[p], "writes");
     if (pass.writes.empty() && !pass.sideEffect)
       s.error(ErrorId::graph_no_writes, pass.loc,
               "pass " + quoted(pass.name) +
@@ -161,13 +183,12 @@ void checkReadsHaveWriters(CompileState& s) {
 void checkOutputs(CompileState& s) {
   const Graph& g = *s.graph;
   for (const std::string& name : g.outputs) {
-    auto it = s.resourceIndex.find(name);
-    if (it == s.resourceIndex.end()) {
+    const int r = s.resourceIndex.find(name);
+    if (r < 0) {
       s.error(ErrorId::graph_unknown_output, graphLoc(g),
               "output " + quoted(name) + " is not a declared resource");
       continue;
     }
-    int r = it->second;
     if (std::find(s.outputs.begin(), s.outputs.end(), r) != s.outputs.end()) continue;
     s.outputs.push_back(r);
     if (s.writer[r] < 0 && !s.resources[r]->imported)
@@ -190,6 +211,7 @@ std::string quoted(std::string_view name) {
 void validate(CompileState& s) {
   checkViewport(s);
   declareResources(s);
+  lookUpNames(s);
   declarePasses(s);
   checkReadsHaveWriters(s);
   checkOutputs(s);

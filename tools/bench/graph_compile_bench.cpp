@@ -167,7 +167,7 @@ void BM_Compile(benchmark::State& state) {
   state.counters["resources"] = double(check->resources.size());
   state.counters["textures"] = double(check->physical.size());
 }
-BENCHMARK(BM_Compile)->Arg(10)->Arg(100)->Arg(1000)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_Compile)->Arg(10)->Arg(50)->Arg(100)->Arg(1000)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 

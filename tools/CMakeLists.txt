@@ -28,4 +28,10 @@ if(FXGRAPH_BENCH)
   add_executable(reload_latency ${CMAKE_CURRENT_SOURCE_DIR}/bench/reload_latency/reload_latency.cpp)
   target_link_libraries(reload_latency PRIVATE fx_gl fx_effect fx_core fx_warnings)
   target_compile_definitions(reload_latency PRIVATE FXGRAPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  # Needs a GL context too: the executor's CPU time per frame for a 50-pass plan.
+  add_executable(executor_frame_bench
+                 ${CMAKE_CURRENT_SOURCE_DIR}/bench/executor_frame/executor_frame_bench.cpp)
+  target_link_libraries(executor_frame_bench PRIVATE fx_gl fx_effect fx_core benchmark::benchmark
+                                                     fx_warnings)
+  target_compile_definitions(executor_frame_bench PRIVATE FXGRAPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()

@@ -14,7 +14,8 @@ own page, docs/effects/img/none_linear.png (the linear render clamped to [0, 1],
     tools/make-effect-pictures.py --param-table vignette   # a Markdown table of its parameters
 
 An engineer adding an effect adds its name to AFTER_TONEMAP if it works on display values,
-to PARAMS if its defaults show nothing on this scene, and to RENDER for extra render options.
+to PARAMS if its defaults show nothing on this scene, to RENDER for extra render options, and
+to SCENES if it needs a variant of the scene (then NAME_none.png is that variant without it).
 """
 
 import argparse
@@ -46,7 +47,14 @@ PARAMS = {
 # Extra `fxgraph render` options: feedback effects need frames (and motion) to show anything.
 RENDER = {
     "motion_blur_feedback": ["--frames", "30", "--time", "0.5"],
+    # t = 0.5 s: the mover, the slider and the bouncer move steadily and the camera of
+    # SCENES["motion_blur"] strafes and pans at its steady rate.
+    "motion_blur": ["--time", "0.5"],
 }
+
+# Effects pictured on a variant of the default scene: NAME -> a function writing the variant's
+# glTF into a folder and returning its path.
+SCENES = {}
 
 TONEMAP = {"effect": "tonemap", "params": {"operator": "aces_hill", "exposure": 0.0}}
 
@@ -57,7 +65,67 @@ def effect_names():
                   if os.path.isfile(os.path.join(folder, n, "effect.json")))
 
 
-def chain_for(name):
+def moving_camera_scene(folder):
+    """The default scene with camera 0 strafing right at 3 m/s and panning right at 30 degrees/s
+    around t = 0.5 s (a 4 s loop, like the scene's own animation), so that everything on screen
+    moves: motion blur's picture shows camera motion and object motion together. The glTF is
+    self-contained (data: URIs), so it can live anywhere; docs/effects/motion_blur.md and its bench
+    chains use it (--write-moving-camera writes it)."""
+    import base64
+    import math
+    with open(SCENE) as f:
+        g = json.load(f)
+    with open(os.path.join(ROOT, "assets", "scenes", g["buffers"][0]["uri"]), "rb") as f:
+        base = f.read()
+    g["buffers"][0]["uri"] = "data:application/octet-stream;base64," + base64.b64encode(
+        base).decode()
+    cam = next(i for i, n in enumerate(g["nodes"]) if n.get("name") == "camera_main")
+    node = g["nodes"][cam]
+    times = [0.0, 1.0, 2.0, 3.0, 4.0]
+    offsets = [0.0, 3.0, 0.0, -3.0, 0.0]  # x, metres
+    yaws = [0.0, -30.0, 0.0, 30.0, 0.0]  # degrees about +y; negative turns right
+
+    def times_q(q, yaw):  # q * (rotation by yaw about +y), both (x, y, z, w)
+        h = math.radians(yaw) / 2
+        b = (0.0, math.sin(h), 0.0, math.cos(h))
+        x1, y1, z1, w1 = q
+        x2, y2, z2, w2 = b
+        return (w1 * x2 + x1 * w2 + y1 * z2 - z1 * y2, w1 * y2 - x1 * z2 + y1 * w2 + z1 * x2,
+                w1 * z2 + x1 * y2 - y1 * x2 + z1 * w2, w1 * w2 - x1 * x2 - y1 * y2 - z1 * z2)
+
+    t0, r0 = node["translation"], node["rotation"]
+    trans = [(t0[0] + o, t0[1], t0[2]) for o in offsets]
+    rots = [times_q(r0, y) for y in yaws]
+    rots = [tuple(c / math.sqrt(sum(v * v for v in q)) for c in q) for q in rots]
+    blob = struct.pack("<5f", *times) + b"".join(struct.pack("<3f", *t) for t in trans) + \
+        b"".join(struct.pack("<4f", *q) for q in rots)
+    g["buffers"].append({"byteLength": len(blob), "uri": "data:application/octet-stream;base64," +
+                         base64.b64encode(blob).decode()})
+    buf = len(g["buffers"]) - 1
+    views = [(0, 20), (20, 60), (80, 80)]
+    first_view, first_acc = len(g["bufferViews"]), len(g["accessors"])
+    for off, n in views:
+        g["bufferViews"].append({"buffer": buf, "byteOffset": off, "byteLength": n})
+    g["accessors"] += [
+        {"bufferView": first_view, "componentType": 5126, "count": 5, "type": "SCALAR",
+         "min": [0.0], "max": [4.0]},
+        {"bufferView": first_view + 1, "componentType": 5126, "count": 5, "type": "VEC3"},
+        {"bufferView": first_view + 2, "componentType": 5126, "count": 5, "type": "VEC4"}]
+    g["animations"].append({"name": "camera_move", "samplers": [
+        {"input": first_acc, "output": first_acc + 1, "interpolation": "LINEAR"},
+        {"input": first_acc, "output": first_acc + 2, "interpolation": "LINEAR"}], "channels": [
+        {"sampler": 0, "target": {"node": cam, "path": "translation"}},
+        {"sampler": 1, "target": {"node": cam, "path": "rotation"}}]})
+    path = os.path.join(folder, "default_moving_camera.gltf")
+    with open(path, "w") as f:
+        json.dump(g, f, separators=(",", ":"))
+    return path
+
+
+SCENES["motion_blur"] = moving_camera_scene
+
+
+def chain_for(name, scene=SCENE):
     """The chain that shows `name`: None is no effect at all, "" is tone mapping only."""
     if name is None:
         effects = []
@@ -70,7 +138,7 @@ def chain_for(name):
         if name in PARAMS:
             entry["params"] = PARAMS[name]
         effects = [TONEMAP, entry] if name in AFTER_TONEMAP else [entry, TONEMAP]
-    return {"description": "generated by tools/make-effect-pictures.py", "scene": SCENE,
+    return {"description": "generated by tools/make-effect-pictures.py", "scene": scene,
             "effect_path": [os.path.join(ROOT, "effects")], "effects": effects}
 
 
@@ -170,7 +238,12 @@ def main():
     ap.add_argument("--size", default="480x270", help="picture size, WxH")
     ap.add_argument("--out", default=os.path.join(ROOT, "docs", "effects", "img"))
     ap.add_argument("--param-table", metavar="NAME", help="print NAME's parameters as Markdown")
+    ap.add_argument("--write-moving-camera", metavar="FOLDER",
+                    help="write the moving-camera scene variant there (motion_blur's bench scene)")
     args = ap.parse_args()
+    if args.write_moving_camera:
+        print(moving_camera_scene(args.write_moving_camera))
+        return
     if args.param_table:
         print(param_table(args.param_table))
         return
@@ -187,8 +260,13 @@ def main():
         render(binary, chain_for(None), os.path.join(args.out, "none_linear.png"), args.size, [],
                tmp)
         for name in names:
-            render(binary, chain_for(name), os.path.join(args.out, name + ".png"), args.size,
-                   RENDER.get(name, []), tmp)
+            scene = SCENE
+            if name in SCENES:  # and the same variant without the effect: NAME_none.png
+                scene = SCENES[name](tmp)
+                render(binary, chain_for("", scene), os.path.join(args.out, name + "_none.png"),
+                       args.size, RENDER.get(name, []), tmp)
+            render(binary, chain_for(name, scene), os.path.join(args.out, name + ".png"),
+                   args.size, RENDER.get(name, []), tmp)
 
 
 if __name__ == "__main__":

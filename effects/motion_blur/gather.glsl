@@ -32,7 +32,8 @@ bool mb_finite(vec4 c) {
 vec4 effect(vec2 uv, ivec2 pixel) {
   vec4 cx = fx_fetch(src, pixel);
   ivec2 tile = min(pixel / MB_TILE, ivec2(near_size.xy) - 1);
-  vec2 vmax = fx_fetch(near, tile).xy;
+  vec4 nb = fx_fetch(near, tile);
+  vec2 vmax = nb.xy;
   float reach = length(vmax);
   // Nothing near moves by half a pixel or more each way: the pixel is its own blur, exactly.
   if (reach < 0.5 || !mb_finite(cx)) return cx;
@@ -45,6 +46,17 @@ vec4 effect(vec2 uv, ivec2 pixel) {
   float j = animated_noise ? fx_ign_frame(pixel, fx_frame) : fx_ign(vec2(pixel));
   vec2 centre = vec2(pixel) + 0.5;
   vec4 acc = vec4(0.0);
+  // Every blur near is within half a pixel of the longest (a camera pan, say): each weight is 1
+  // except, possibly, at offsets within half a pixel of the reach (a fast path as in Jimenez
+  // 2014), so the colours are averaged without reading the pack.
+  if (nb.z >= reach - 0.5) {
+    for (int i = 0; i < n; ++i) {
+      float t = -1.0 + 2.0 * (float(i) + j) / float(n);
+      vec4 cy = fx_fetch(src, ivec2(floor(centre + t * ((i & 1) == 1 ? vown : vmax))));
+      if (mb_finite(cy)) acc += cy - cx;
+    }
+    return cx + acc / float(n);
+  }
   for (int i = 0; i < n; ++i) {
     // Sample i in the i-th of n equal strata of [-1, 1), all shifted by the same jitter.
     float t = -1.0 + 2.0 * (float(i) + j) / float(n);

@@ -247,6 +247,39 @@ TEST_CASE("motion_blur: a moving object blurs, the still background stays sharp 
   });
 }
 
+TEST_CASE(
+    "motion_blur: the fast path differs from the weighted gather only in the last half pixel") {
+  // Half-vectors of lengths 5.5 to 6 (all different) in turning directions and noisy depths: every
+  // tile takes the fast path (min |h| >= reach - 1/2). The weighted gather gives every sample at
+  // offset d <= reach - 1/2 the weight 1 there too, so the two differ only by the samples beyond:
+  // |fast - full| <= (number of samples with |t| reach > reach - 1/2) / n * max |C_Y - C_X|.
+  const int w = 40, h = 24;
+  Scene s{fx::test::noiseImage(w, h, 21, 0.0f, 1.0f), flat(w, h, 0.0f),
+          fx::test::noiseImage(w, h, 22, 0.9f, 0.999f)};
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      // Every length differs (by >= 1e-3), so the longest is unambiguous in fp32 as well.
+      const double a = 0.05 * x + 0.03 * y, len = 11.0 + double(y * w + x) / (w * h);
+      s.velocity.pixel(x, y)[0] = float(len * std::cos(a));
+      s.velocity.pixel(x, y)[1] = float(len * std::sin(a));
+    }
+  MotionBlurParams p;
+  checkReference(s, p, "fast path", [](PassMode, const fx::test::RenderResult&) {});
+  const auto col = fx::ref::toDouble(s.color), vel = fx::ref::toDouble(s.velocity),
+             dep = fx::ref::toDouble(s.depth);
+  const fx::ref::MotionBlurResult fast = fx::ref::motionBlur(col, vel, dep, p);
+  p.fastPath = false;
+  const fx::ref::MotionBlurResult full = fx::ref::motionBlur(col, vel, dep, p);
+  // reach <= 6 and n = 10: |t| > 1 - 0.5 / 5.5 holds for at most the outermost sample each way.
+  double worst = 0.0, differs = 0.0;
+  for (size_t k = 0; k < fast.output.rgba.size(); ++k) {
+    worst = std::max(worst, std::abs(fast.output.rgba[k] - full.output.rgba[k]));
+    differs += fast.output.rgba[k] != full.output.rgba[k];
+  }
+  CHECK(worst <= 2.0 / 10 * 1.0);
+  CHECK(differs > 0);  // the fast path was taken
+}
+
 TEST_CASE("motion_blur: native rgba16f intermediates give the same box blur") {
   // Half-vectors of 6 and 3 and window depths are the pack pass's only fp16 values: the halves
   // are exact, and a uniform depth rounds to one value, so f = 1/2 exactly and the bound of the
@@ -274,8 +307,10 @@ TEST_CASE("motion_blur: odd sizes, 1x1 and camera-like rotation match the refere
             fx::test::noiseImage(w, h, 12, 0.9f, 0.999f)};
     for (int y = 0; y < h; ++y)
       for (int x = 0; x < w; ++x) {
-        s.velocity.pixel(x, y)[0] = 0.9f * float(y - h / 2);
-        s.velocity.pixel(x, y)[1] = 0.9f * float(x - w / 2);
+        // Not quite symmetric, so that no two lengths tie for a tile's longest (fp32 and double
+        // might break a tie differently).
+        s.velocity.pixel(x, y)[0] = 0.9f * float(y - h / 2) + 0.011f * float(x);
+        s.velocity.pixel(x, y)[1] = 0.83f * float(x - w / 2) + 0.0037f * float(y);
       }
     MotionBlurParams p;
     p.maxBlur = 8;

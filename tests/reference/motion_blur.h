@@ -49,6 +49,7 @@ struct MotionBlurParams {
   int samples = 10;  // quality: low 6, medium 10, high 16, ultra 32
   double depthSoftness = 0.05;
   double nearPlane = 0.1, farPlane = 100.0;  // the perspective camera the depth is read with
+  bool fastPath = true;  // false: the reference always weighs (to bound what the fast path skips)
 };
 
 inline constexpr int kMotionBlurTile = 8;
@@ -98,11 +99,13 @@ inline MotionBlurPack motionBlurPack(const ImageD& velocity, const ImageD& depth
   return pk;
 }
 
-using MotionBlurTiles = std::vector<std::array<double, 2>>;  // GL order, tw x th
+using MotionBlurTiles = std::vector<std::array<double, 3>>;  // (h, min |h|), GL order, tw x th
 
-inline std::array<double, 2> longer(const std::array<double, 2>& held,
-                                    const std::array<double, 2>& v) {
-  return v[0] * v[0] + v[1] * v[1] > held[0] * held[0] + held[1] * held[1] ? v : held;
+// The longer half-vector of the two (the held one on a tie), and the shorter of the minima.
+inline std::array<double, 3> longer(const std::array<double, 3>& held,
+                                    const std::array<double, 3>& v) {
+  const bool take = v[0] * v[0] + v[1] * v[1] > held[0] * held[0] + held[1] * held[1];
+  return {take ? v[0] : held[0], take ? v[1] : held[1], std::min(held[2], v[2])};
 }
 
 // tile_max.glsl then neighbour_max.glsl along x and along y, candidates in the shader's order.
@@ -110,14 +113,17 @@ inline MotionBlurTiles motionBlurNeighbourMax(const MotionBlurPack& pk, int maxB
                                               int* thOut) {
   const int t = kMotionBlurTile;
   const int tw = std::max(1, pk.width / t), th = std::max(1, pk.height / t);
-  MotionBlurTiles tiles(size_t(tw) * size_t(th), {0.0, 0.0});
+  MotionBlurTiles tiles(size_t(tw) * size_t(th), {0.0, 0.0, 0.0});
   for (int ty = 0; ty < th; ++ty)
     for (int tx = 0; tx < tw; ++tx) {
       const int x1 = std::min(tx == tw - 1 ? pk.width : tx * t + t, pk.width);
       const int y1 = std::min(ty == th - 1 ? pk.height : ty * t + t, pk.height);
-      std::array<double, 2> best{0.0, 0.0};
+      std::array<double, 3> best{0.0, 0.0, double(maxBlur)};
       for (int y = ty * t; y < y1; ++y)
-        for (int x = tx * t; x < x1; ++x) best = longer(best, {pk.at(x, y)[0], pk.at(x, y)[1]});
+        for (int x = tx * t; x < x1; ++x) {
+          const auto& h = pk.at(x, y);
+          best = longer(best, {h[0], h[1], std::hypot(h[0], h[1])});
+        }
       tiles[size_t(ty) * size_t(tw) + size_t(tx)] = best;
     }
   const int reach = (maxBlur + t - 1) / t;
@@ -128,7 +134,7 @@ inline MotionBlurTiles motionBlurNeighbourMax(const MotionBlurPack& pk, int maxB
     };
     for (int y = 0; y < th; ++y)
       for (int x = 0; x < tw; ++x) {
-        std::array<double, 2> best = at(x, y);
+        std::array<double, 3> best = at(x, y);
         for (int i = 1; i <= reach; ++i) {
           best = longer(best, at(x - i * dx, y - i * dy));
           best = longer(best, at(x + i * dx, y + i * dy));
@@ -192,14 +198,15 @@ inline MotionBlurResult motionBlur(const ImageD& color, const ImageD& velocity, 
       if (reach < 0.5 || !finiteRgba(c, x, y)) continue;
       const auto& px = pk.at(x, y);
       const double rx = std::hypot(px[0], px[1]);
-      const std::array<double, 2> vown =
-          rx >= 0.5 ? std::array<double, 2>{px[0] * reach / rx, px[1] * reach / rx} : vmax;
+      const std::array<double, 3> vown =
+          rx >= 0.5 ? std::array<double, 3>{px[0] * reach / rx, px[1] * reach / rx, 0.0} : vmax;
+      const bool fast = p.fastPath && vmax[2] >= reach - 0.5;
       const double j = frame >= 0 ? ignFrame(x, y, frame) : ign(float(x), float(y));
       if (j < 1e-3 || j > 1.0 - 1e-3) r.fragile[k] = 1, ++r.fragileCount;
       // The contribution w * (sample - centre) of the sample at pixel (sx, sy), channel ch.
       auto contrib = [&](int sx, int sy, double d, int ch) {
         if (!finiteRgba(c, sx, sy)) return 0.0;
-        const double wt = motionBlurWeight(pk, x, y, sx, sy, d, p.depthSoftness);
+        const double wt = fast ? 1.0 : motionBlurWeight(pk, x, y, sx, sy, d, p.depthSoftness);
         return wt * (c.clamped(sx, sy, ch) - c.at(x, y, ch));
       };
       std::array<double, 4> acc{};

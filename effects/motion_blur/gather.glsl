@@ -19,7 +19,7 @@ int mb_samples() {
 float mb_reaches(float d, float r) { return clamp(1.0 + 2.0 * (r - d), 0.0, 1.0); }
 
 // How much the sample at depth zy lies in front of the pixel at depth zx: 1/2 at equal depth,
-// 1 (0) once it is nearer (farther) by depth_softness times the nearer depth.
+// 1 (0) once it is nearer (farther) by half of depth_softness times the nearer depth.
 float mb_in_front(float zx, float zy) {
   float scale = depth_softness * max(min(zx, zy), 1e-6);
   return clamp(0.5 + (zx - zy) / scale, 0.0, 1.0);

@@ -2,7 +2,9 @@
 // in compute and fragment modes, with scene.velocity and scene.depth given as imports.
 #include "tests/reference/motion_blur.h"
 
+#include <algorithm>
 #include <string>
+#include <vector>
 
 #include "tests/effects/effect_harness.h"
 #include "tests/reference/blur_testing.h"
@@ -359,4 +361,21 @@ TEST_CASE("motion_blur: NaN and Inf in colour, velocity and depth never spread")
           }
         }
   });
+}
+
+TEST_CASE("motion_blur: the scene renders velocity and depth for it, and no normals") {
+  fx::effect::ExpandOptions o;
+  o.scenePass = true;
+  auto chain = fx::test::chainFromText(chainFor(MotionBlurParams{}), o);
+  REQUIRE_MESSAGE(chain.ok(), fx::errorText(chain));
+  std::vector<std::string> written;
+  for (const auto& pass : chain.value().graph.passes)
+    if (pass.name == "scene") written = pass.writes;
+  auto has = [&](const char* name) {
+    return std::find(written.begin(), written.end(), name) != written.end();
+  };
+  CHECK(has(fx::graph::kSceneColor));
+  CHECK(has(fx::graph::kSceneVelocity));
+  CHECK(has(fx::graph::kSceneDepth));
+  CHECK(!has(fx::graph::kSceneNormal));
 }

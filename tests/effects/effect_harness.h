@@ -42,6 +42,18 @@ inline Image noiseImage(int w, int h, uint32_t seed, float lo = 0.0f, float hi =
   return img;
 }
 
+// Every pixel (r, g, b, a): constant images of colour, depth or velocity for the tests.
+inline Image flatImage(int w, int h, float r, float g = 0.0f, float b = 0.0f, float a = 0.0f) {
+  Image img;
+  img.width = w;
+  img.height = h;
+  img.rgba.resize(size_t(w) * size_t(h) * 4);
+  for (size_t i = 0; i < img.rgba.size(); i += 4) {
+    img.rgba[i] = r, img.rgba[i + 1] = g, img.rgba[i + 2] = b, img.rgba[i + 3] = a;
+  }
+  return img;
+}
+
 struct RenderResult {
   Image output;
   Image input;  // scene.color as the GPU holds it (after its format's rounding)

@@ -46,19 +46,11 @@ struct Scene {
   fx::Image color, depth;
 };
 
-fx::Image flat(int w, int h, float r, float g, float b, float a) {
-  fx::Image img = fx::test::noiseImage(w, h, 1);
-  for (int y = 0; y < h; ++y)
-    for (int x = 0; x < w; ++x) {
-      float* px = img.pixel(x, y);
-      px[0] = r, px[1] = g, px[2] = b, px[3] = a;
-    }
-  return img;
-}
+using fx::test::flatImage;
 
 // Depth d(x) per column (window depth), the same in every row.
 fx::Image depthColumns(int w, int h, const std::function<double(int)>& d) {
-  fx::Image img = flat(w, h, 0, 0, 0, 1);
+  fx::Image img = flatImage(w, h, 0, 0, 0, 1);
   for (int y = 0; y < h; ++y)
     for (int x = 0; x < w; ++x) img.pixel(x, y)[0] = float(d(x));
   return img;
@@ -123,7 +115,7 @@ constexpr double kNearZ = 1.0, kSharpZ = 5.0;  // and the far plane (window dept
 // red on the left, blue on the right.
 Scene stepScene(int w, int h, int step, double dl, double dr) {
   Scene s;
-  s.color = flat(w, h, 0, 0, 1, 1);
+  s.color = flatImage(w, h, 0, 0, 1, 1);
   for (int y = 0; y < h; ++y)
     for (int x = 0; x < step; ++x) s.color.pixel(x, y)[2] = 0, s.color.pixel(x, y)[0] = 1;
   s.depth = depthColumns(w, h, [&](int x) { return x < step ? dl : dr; });
@@ -318,7 +310,7 @@ TEST_CASE("depth_of_field: 1x1 and odd sizes blur a uniform colour to itself") {
   // layer's premultiplied blend), with no NaN, whatever the size's halving and tiling does.
   const DofParams p = layers();
   for (auto [w, h] : {std::pair{1, 1}, {1, 3}, {3, 1}, {2, 2}, {37, 23}, {5, 64}, {130, 7}}) {
-    Scene s{flat(w, h, 0.5f, 0.25f, 2.0f, 1.0f), fx::test::noiseImage(w, h, 11)};
+    Scene s{flatImage(w, h, 0.5f, 0.25f, 2.0f, 1.0f), fx::test::noiseImage(w, h, 11)};
     CAPTURE(w);
     CAPTURE(h);
     renderEachMode(expand(p), s, p, [&](const fx::Image& out) {

@@ -31,15 +31,7 @@ struct Scene {
   fx::Image color, velocity, depth;
 };
 
-fx::Image flat(int w, int h, float r, float g = 0.0f, float b = 0.0f, float a = 0.0f) {
-  fx::Image img = fx::test::noiseImage(w, h, 1);
-  for (int y = 0; y < h; ++y)
-    for (int x = 0; x < w; ++x) {
-      float* p = img.pixel(x, y);
-      p[0] = r, p[1] = g, p[2] = b, p[3] = a;
-    }
-  return img;
-}
+using fx::test::flatImage;
 
 // Window depth of view distance z for the executor's default planes (0.1, 100), which
 // MotionBlurParams's nearPlane and farPlane are.
@@ -111,15 +103,15 @@ void checkReference(const Scene& s, const MotionBlurParams& p, const std::string
 
 // A uniform field: every pixel moves by `v` pixels per frame at view depth 5.
 Scene uniformScene(const fx::Image& color, double vx, double vy) {
-  Scene s{color, flat(color.width, color.height, float(vx), float(vy)),
-          flat(color.width, color.height, windowDepth(5.0))};
+  Scene s{color, flatImage(color.width, color.height, float(vx), float(vy)),
+          flatImage(color.width, color.height, windowDepth(5.0))};
   return s;
 }
 
 // Channel c of column x is 1 right of the edge at column 20 + 4c, 0 left of it: a vertical edge
 // per channel, different columns so that the channels are independent.
 fx::Image edges(int w, int h) {
-  fx::Image img = flat(w, h, 0.0f);
+  fx::Image img = flatImage(w, h, 0.0f);
   for (int y = 0; y < h; ++y)
     for (int x = 0; x < w; ++x)
       for (int c = 0; c < 4; ++c) img.pixel(x, y)[c] = x >= 20 + 4 * c ? 1.0f : 0.0f;
@@ -144,11 +136,11 @@ TEST_CASE("motion_blur: zero velocity is the identity, exactly, in both modes") 
     p.shutter = 1.0;
     auto chain = fx::test::chainFromText(chainFor(p));
     REQUIRE_MESSAGE(chain.ok(), fx::errorText(chain));
-    Scene s{fx::test::noiseImage(45, 29, 3, -1.0f, 8.0f), flat(45, 29, 0.0f),
+    Scene s{fx::test::noiseImage(45, 29, 3, -1.0f, 8.0f), flatImage(45, 29, 0.0f),
             fx::test::noiseImage(45, 29, 4)};
     // A velocity below half a pixel each way after the shutter is no blur either.
     for (float v : {0.0f, 0.9f}) {
-      s.velocity = flat(45, 29, v, -v);
+      s.velocity = flatImage(45, 29, v, -v);
       fx::test::forEachMode([&](PassMode mode) {
         const fx::test::RenderResult r = render(chain.value(), s, mode);
         CHECK(r.passes.size() == 5);
@@ -211,7 +203,8 @@ TEST_CASE("motion_blur: a moving object blurs, the still background stays sharp 
   // A textured square at view depth 2 moving right at 16 pixels per frame (a half-vector of 4)
   // over a still, textured background at depth 20.
   const int w = 72, h = 40;
-  Scene s{fx::test::noiseImage(w, h, 7, 0.0f, 2.0f), flat(w, h, 0.0f), flat(w, h, windowDepth(20))};
+  Scene s{fx::test::noiseImage(w, h, 7, 0.0f, 2.0f), flatImage(w, h, 0.0f),
+          flatImage(w, h, windowDepth(20))};
   auto inObject = [](int x, int y) { return x >= 28 && x < 44 && y >= 12 && y < 28; };
   for (int y = 0; y < h; ++y)
     for (int x = 0; x < w; ++x)
@@ -256,7 +249,7 @@ TEST_CASE(
   // offset d <= reach - 1/2 the weight 1 there too, so the two differ only by the samples beyond:
   // |fast - full| <= (number of samples with |t| reach > reach - 1/2) / n * max |C_Y - C_X|.
   const int w = 40, h = 24;
-  Scene s{fx::test::noiseImage(w, h, 21, 0.0f, 1.0f), flat(w, h, 0.0f),
+  Scene s{fx::test::noiseImage(w, h, 21, 0.0f, 1.0f), flatImage(w, h, 0.0f),
           fx::test::noiseImage(w, h, 22, 0.9f, 0.999f)};
   for (int y = 0; y < h; ++y)
     for (int x = 0; x < w; ++x) {
@@ -305,7 +298,7 @@ TEST_CASE("motion_blur: odd sizes, 1x1 and camera-like rotation match the refere
   // A velocity field that turns around the centre (a camera roll) with depth noise: the neighbour
   // max, the pixel's own direction and the depth weights all differ from pixel to pixel.
   for (auto [w, h] : {std::pair{37, 23}, std::pair{9, 17}}) {
-    Scene s{fx::test::noiseImage(w, h, 11, 0.0f, 3.0f), flat(w, h, 0.0f),
+    Scene s{fx::test::noiseImage(w, h, 11, 0.0f, 3.0f), flatImage(w, h, 0.0f),
             fx::test::noiseImage(w, h, 12, 0.9f, 0.999f)};
     for (int y = 0; y < h; ++y)
       for (int x = 0; x < w; ++x) {
@@ -320,7 +313,8 @@ TEST_CASE("motion_blur: odd sizes, 1x1 and camera-like rotation match the refere
     checkReference(s, p, std::to_string(w) + "x" + std::to_string(h),
                    [](PassMode, const fx::test::RenderResult&) {});
   }
-  Scene one{flat(1, 1, 0.25f, 0.5f, 0.75f, 1.0f), flat(1, 1, 300.0f, -7.0f), flat(1, 1, 0.5f)};
+  Scene one{flatImage(1, 1, 0.25f, 0.5f, 0.75f, 1.0f), flatImage(1, 1, 300.0f, -7.0f),
+            flatImage(1, 1, 0.5f)};
   MotionBlurParams p;
   auto chain = fx::test::chainFromText(chainFor(p));
   REQUIRE(chain.ok());
@@ -332,7 +326,7 @@ TEST_CASE("motion_blur: odd sizes, 1x1 and camera-like rotation match the refere
 
 TEST_CASE("motion_blur: NaN and Inf in colour, velocity and depth never spread") {
   const int w = 40, h = 24;
-  Scene s{fx::test::noiseImage(w, h, 5, 0.0f, 1.0f), flat(w, h, 10.0f, 3.0f),
+  Scene s{fx::test::noiseImage(w, h, 5, 0.0f, 1.0f), flatImage(w, h, 10.0f, 3.0f),
           fx::test::noiseImage(w, h, 6, 0.95f, 0.999f)};
   const float nan = std::nanf(""), inf = INFINITY;
   s.color.pixel(10, 10)[0] = nan;

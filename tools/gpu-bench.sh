@@ -55,7 +55,7 @@ if part fusion; then
   for size in 3840x2160 1920x1080; do
     for c in pointwise5 default; do
       path=assets/chains/bench/$c.json
-      [ "$c" = default ] && path=assets/chains/default.json
+      [ "$c" = default ] && path=assets/chains/bench/post_default.json
       bench "fusion_${c}_fused_$size" $path --size $size
       bench "fusion_${c}_unfused_$size" $path --size $size --no-fuse
     done
@@ -73,7 +73,7 @@ if part suite; then
     done
   done
   for size in 1920x1080 3840x2160; do
-    bench "default_$size" assets/chains/default.json --size $size --baselines
+    bench "default_$size" assets/chains/bench/post_default.json --size $size --baselines
   done
   for c in gaussian_sigma4 bloom bloom_exact pointwise5; do
     bench "${c}_3840x2160" assets/chains/bench/$c.json --size 3840x2160 --baselines
@@ -109,4 +109,4 @@ fi
 
 # The human-readable tables last, so they end up in the reply's tail.
 if part probe && [ -x "$probe" ]; then "$probe" --size 3840x2160 --size 1920x1080 --reps 50; fi
-$fx bench assets/chains/default.json --size 3840x2160 --frames "$frames"
+$fx bench assets/chains/bench/post_default.json --size 3840x2160 --frames "$frames"

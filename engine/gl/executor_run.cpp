@@ -87,30 +87,39 @@ uint32_t Executor::texture(const std::string& resource) const {
   return textures_.texture(graph::ResourceId{r}, true);
 }
 
-Result<Image> Executor::readImage(const std::string& resource) const {
-  const int r = plan_.findResource(resource);
+namespace {
+
+// A resource's texture and descriptor, or the error both read-backs report.
+struct Readable {
+  uint32_t texture;
+  const graph::PlanResource* resource;
+};
+
+Result<Readable> readable(const Executor& ex, const std::string& resource) {
+  const int r = ex.plan().findResource(resource);
   if (r < 0)
     return makeError(ErrorId::exec_unknown_resource, {},
                      "the plan has no resource '" + resource + "'");
-  const graph::PlanResource& res = plan_.resources[size_t(r)];
-  const uint32_t tex = texture(resource);
+  const uint32_t tex = ex.texture(resource);
   if (!tex)
     return makeError(ErrorId::exec_unknown_resource, {},
                      "resource '" + resource + "' has no texture (culled?)");
-  return readTexture(tex, res.format, res.width, res.height);
+  return Readable{tex, &ex.plan().resources[size_t(r)]};
+}
+
+}  // namespace
+
+Result<Image> Executor::readImage(const std::string& resource) const {
+  Result<Readable> r = readable(*this, resource);
+  if (!r) return r.errors();
+  const graph::PlanResource& res = *r->resource;
+  return readTexture(r->texture, res.format, res.width, res.height);
 }
 
 Result<std::vector<uint8_t>> Executor::readRgba8(const std::string& resource) const {
-  const int r = plan_.findResource(resource);
-  if (r < 0)
-    return makeError(ErrorId::exec_unknown_resource, {},
-                     "the plan has no resource '" + resource + "'");
-  const graph::PlanResource& res = plan_.resources[size_t(r)];
-  const uint32_t tex = texture(resource);
-  if (!tex)
-    return makeError(ErrorId::exec_unknown_resource, {},
-                     "resource '" + resource + "' has no texture (culled?)");
-  return readTextureRgba8(tex, res.width, res.height);
+  Result<Readable> r = readable(*this, resource);
+  if (!r) return r.errors();
+  return readTextureRgba8(r->texture, r->resource->width, r->resource->height);
 }
 
 }  // namespace fx::gl

@@ -1,5 +1,5 @@
 # The two commands of the README:
-#   make run    installs missing packages, builds, and does the main job
+#   make run    installs missing packages, builds the programs it runs, and does the main job
 #   make test   installs missing packages, checks formatting, builds with warnings as errors,
 #               runs the whole suite
 BUILD ?= build
@@ -20,7 +20,9 @@ configure: deps
 build: configure
 	@cmake --build $(BUILD) -j$(JOBS)
 
-run: build
+# Only what run-main.sh runs is built here (the fx_run_targets target); `make test` builds the rest.
+run: configure
+	@cmake --build $(BUILD) -j$(JOBS) --target fx_run_targets
 	@tools/run-main.sh $(BUILD)
 
 test: format-check build

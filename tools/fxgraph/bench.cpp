@@ -10,19 +10,15 @@
 // need one), scene pass included; the copy baseline still copies noise.
 #include <glad/gl.h>
 
-#include <algorithm>
-#include <chrono>
 #include <cstdio>
-#include <functional>
 #include <memory>
 #include <nlohmann/json.hpp>
-#include <optional>
-#include <random>
 
 #include "engine/effect/chain_expand.h"
 #include "engine/gl/chain_renderer.h"
 #include "engine/gl/context.h"
 #include "engine/gl/scene/scene_chain_renderer.h"
+#include "tools/fxgraph/bench_measure.h"
 #include "tools/fxgraph/command.h"
 #include "tools/fxgraph/gpu_args.h"
 
@@ -37,99 +33,6 @@ struct BenchArgs {
   bool json = false;
   bool baselines = false;
 };
-
-struct PassTiming {
-  std::string name, mode;
-  int width = 0, height = 0;
-  double ms = 0;
-  uint64_t bytes = 0;
-  std::optional<PixelRect> bounds;  // a bounded pass: the rectangle it ran on
-};
-
-struct RunTiming {
-  std::string label;
-  std::vector<PassTiming> passes;
-  double totalMs = 0;  // sum of the pass medians
-  double frameMs = 0;  // median wall time of a whole frame, glFinish to glFinish
-};
-
-double median(std::vector<double> v) {
-  if (v.empty()) return 0;
-  std::sort(v.begin(), v.end());
-  return v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
-}
-
-Image noise(int w, int h) {
-  Image img;
-  img.width = w;
-  img.height = h;
-  img.rgba.resize(size_t(w) * size_t(h) * 4);
-  std::mt19937 rng(12345);
-  std::uniform_real_distribution<float> dist(0.0f, 4.0f);  // HDR-ish, so bloom has work
-  for (float& v : img.rgba) v = dist(rng);
-  return img;
-}
-
-// Runs warm-up frames, then `frames` timed ones, and reads every pass's median. `frame(t)`
-// renders one frame at time t through `ex`.
-RunTiming measure(gl::Executor& ex, const std::function<void(double)>& frame, int frames,
-                  const std::string& label) {
-  for (int f = 0; f < 5; ++f) frame(f / 60.0);
-  glFinish();
-  ex.timers().reset(int(ex.passes().size()));
-  ex.setWallTiming(false);
-  std::vector<double> frameMs;
-  for (int f = 0; f < frames; ++f) {
-    const auto t0 = std::chrono::steady_clock::now();
-    frame(f / 60.0);
-    glFinish();
-    frameMs.push_back(
-        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
-  }
-  ex.timers().collectAll();
-  RunTiming run;
-  run.label = label;
-  run.frameMs = median(frameMs);
-  // llvmpipe's timer queries read (almost) 0 for compute work; when the passes' GPU times add
-  // up to far less than the frame took, they are not seeing the work: time passes on the CPU.
-  double gpuSum = 0;
-  for (size_t k = 0; k < ex.passes().size(); ++k) gpuSum += median(ex.timers().samplesMs(int(k)));
-  const bool zeros = gpuSum < 0.1 * run.frameMs;
-  if (zeros) {
-    ex.setWallTiming(true);
-    for (int f = 0; f < frames; ++f) frame(f / 60.0);
-  }
-  for (size_t k = 0; k < ex.passes().size(); ++k) {
-    const gl::PassInfo& p = ex.passes()[k];
-    PassTiming t;
-    t.name = p.name;
-    t.mode = std::string(graph::passModeName(p.mode));
-    t.width = p.width;
-    t.height = p.height;
-    t.bytes = p.bytesRead + p.bytesWritten;
-    // A bounded effect pass of a masked or area entry touches only its rectangle (its composite
-    // copies the whole previous value, so it keeps the full count).
-    bool composite = false;
-    const PixelRect b = ex.passBounds(int(k), &composite);
-    if (!composite && p.width > 0 && p.height > 0 && b != fullRect(p.width, p.height)) {
-      t.bounds = b;
-      t.bytes = uint64_t(double(t.bytes) * b.width() * b.height() / (double(p.width) * p.height));
-    }
-    t.ms = median(zeros ? ex.wallSamplesMs(int(k)) : ex.timers().samplesMs(int(k)));
-    run.totalMs += t.ms;
-    run.passes.push_back(t);
-  }
-  if (zeros) run.label += " (wall time per pass: GPU timers read 0)";
-  return run;
-}
-
-double gbps(uint64_t bytes, double ms) { return ms > 0 ? double(bytes) / (ms * 1e6) : 0.0; }
-
-// "x bound": a pass's time over the time its bytes take at the same-run copy bandwidth, so 1.0
-// is as fast as memory allows and 3.0 leaves two thirds of the time to be won.
-double xBound(uint64_t bytes, double ms, double copyGbps) {
-  return bytes > 0 && copyGbps > 0 ? ms / (double(bytes) / (copyGbps * 1e6)) : 0.0;
-}
 
 void printRun(const RunTiming& run, double copyGbps) {
   std::printf("\n%s\n", run.label.c_str());
@@ -181,7 +84,7 @@ int run(const BenchArgs& args) {
   if (settings.input.empty()) {
     const int w = settings.width > 0 ? settings.width : 1920;
     const int h = settings.height > 0 ? settings.height : 1080;
-    settings.inputImage = noise(w, h);
+    settings.inputImage = noiseImage(w, h, 0.0f, 4.0f);  // HDR-ish, so bloom has work
   }
   std::vector<RunTiming> runs;
   auto add = [&](const std::string& chain, gl::RenderSettings s, const std::string& label) {

@@ -42,6 +42,7 @@ PARAMS = {
     "neon": {"geometry": 1},  # silhouettes and creases glow too
     # 50 mm at f/2 blurs by 1 to 2 pixels at 270 pixels high: 85 mm at f/1.4 shows the layers.
     "depth_of_field": {"focal_length": 85.0, "f_number": 1.4},
+    "lens_stars": {"ghosts": 4, "halo": 0.5},  # the ghosts and the halo are off by default
 }
 
 # Extra `fxgraph render` options: feedback effects need frames (and motion) to show anything.

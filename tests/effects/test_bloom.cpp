@@ -396,11 +396,13 @@ TEST_CASE("bloom: the fast path's taps, modelled on the CPU, are the exact filte
   }
 }
 
-TEST_CASE("bloom: quality defaults to fast, and the default chain looks the same with exact") {
-  // The default chain (assets/chains/default.json) on its input image, rgba8 sRGB out, with
-  // bloom's default quality and with "exact" set. On llvmpipe the bloom differs by ~1e-6, so the
-  // 8-bit picture may differ by one rounding step at most; on hardware, see below.
-  const std::string path = fx::test::repoPath("assets/chains/default.json");
+TEST_CASE(
+    "bloom: quality defaults to fast, and the post-processing chain looks the same with exact") {
+  // The post-processing chain (assets/chains/bench/post_default.json: bloom, grade, tint and
+  // tonemap, the default chain before the scene-buffer effects) on its input image, rgba8 sRGB
+  // out, with bloom's default quality and with "exact" set. On llvmpipe the bloom differs by ~1e-6,
+  // so the 8-bit picture may differ by one rounding step at most; on hardware, see below.
+  const std::string path = fx::test::repoPath("assets/chains/bench/post_default.json");
   std::stringstream text;
   text << std::ifstream(path).rdbuf();
   std::string exactText = text.str();
@@ -432,7 +434,7 @@ TEST_CASE("bloom: quality defaults to fast, and the default chain looks the same
   // by about 1 (the tone curve and sRGB by at most 1, contrast and saturation 1.05 by about
   // that), so the 8-bit picture moves by at most 1 step in the first case and 5 in the second,
   // at its worst pixel (the median pixel moves by 1e-5 to 1e-4 of its value).
-  const BloomParams defaults{1.0, 0.5, 0.35, 5};  // as in default.json
+  const BloomParams defaults{1.0, 0.5, 0.35, 5};  // as in post_default.json
   const ImageD in = fx::ref::toDouble(image.value());
   const ImageD ref = fx::ref::bloom(in, defaults).output;
   struct Model {
@@ -448,8 +450,9 @@ TEST_CASE("bloom: quality defaults to fast, and the default chain looks the same
       if (k % 4 != 3)
         rel = std::max(rel,
                        std::abs(hw.rgba[k] - ref.rgba[k]) / std::max(std::abs(ref.rgba[k]), 0.01));
-    fx::test::reportDiff(std::string("default chain, bloom's ") + m.name + " 8-bit model, relative",
-                         {rel, 0, 0, 0, 0, false});
+    fx::test::reportDiff(
+        std::string("post_default chain, bloom's ") + m.name + " 8-bit model, relative",
+        {rel, 0, 0, 0, 0, false});
     CHECK_MESSAGE(rel <= m.bound, m.name << ": " << rel << " > " << m.bound);
   }
   const double steps = fx::test::isLlvmpipe() ? 1.0 : 5.0;
@@ -460,7 +463,7 @@ TEST_CASE("bloom: quality defaults to fast, and the default chain looks the same
     REQUIRE_MESSAGE(b.ok(), fx::errorText(b));
     const Diff d = fx::test::compare(
         b->output, [&](int x, int y, int c) { return double(a->output.pixel(x, y)[c]); }, 3);
-    fx::test::reportDiff("default chain fast vs exact " + fx::test::modeName(mode), d);
+    fx::test::reportDiff("post_default chain fast vs exact " + fx::test::modeName(mode), d);
     CHECK_MESSAGE(d.maxAbs <= steps / 255.0 + 1e-6, d.maxAbs * 255 << " steps");
   });
 }

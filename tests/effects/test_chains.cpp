@@ -1,5 +1,6 @@
 // Chains of the colour effects against the composition of their references: three orders of
 // negative, color_grade and tint_gradient, one effect twice in a chain, and the default chain.
+#include <algorithm>
 #include <filesystem>
 
 #include "engine/effect/cube_lut.h"
@@ -240,8 +241,47 @@ TEST_CASE("chains: the same effect twice (negative and negative#2, tint twice, t
   }
 }
 
-TEST_CASE("chains: the default chain expands, and renders its input image in both modes") {
+TEST_CASE("chains: the default chain expands: scene effects, then bloom, grade, tint, tonemap") {
+  // scene -> ssao -> depth_of_field -> motion_blur -> bloom -> grade (and tint) -> tonemap; its
+  // rendering on the default scene is tests/scene_gl/test_default_scene.cpp (it reads depth,
+  // normals and velocity, which an input image does not have).
   const std::string path = fx::test::repoPath("assets/chains/default.json");
+  auto chain = fx::effect::loadAndExpandChain(path, {fx::test::repoPath("effects")});
+  REQUIRE_MESSAGE(chain.ok(), fx::errorText(chain));
+  CHECK(chain->warnings.empty());
+  CHECK(std::filesystem::path(chain->inputImage).lexically_normal() ==
+        std::filesystem::path(fx::test::repoPath("assets/images/input.hdr")).lexically_normal());
+  // The graph's passes in order, a fused pass ("bloom/combine+color_grade/grade+...") split into
+  // the passes it runs.
+  std::vector<std::string> order;
+  for (const auto& pass : chain->graph.passes)
+    for (size_t at = 0, plus = 0; plus != std::string::npos; at = plus + 1) {
+      plus = pass.name.find('+', at);
+      order.push_back(pass.name.substr(at, plus == std::string::npos ? plus : plus - at));
+    }
+  const char* expected[] = {"ssao/gtao",
+                            "ssao/apply",
+                            "depth_of_field/prefilter",
+                            "depth_of_field/composite",
+                            "motion_blur/pack",
+                            "motion_blur/gather",
+                            "bloom/extract",
+                            "color_grade/grade",
+                            "tint_gradient/tint",
+                            "tonemap/tonemap"};
+  size_t at = 0;
+  for (const char* pass : expected) {
+    CHECK_MESSAGE(fx::test::findProgram(chain.value(), pass) != nullptr, pass);
+    const auto it = std::find(order.begin() + long(at), order.end(), pass);
+    CHECK_MESSAGE(it != order.end(), std::string(pass));  // missing or out of order
+    if (it != order.end()) at = size_t(it - order.begin());
+  }
+}
+
+TEST_CASE("chains: the post-processing chain expands, and renders its input image in both modes") {
+  // assets/chains/bench/post_default.json: the default chain before the scene-buffer effects
+  // (bloom, grade, tint, tonemap), which needs no scene buffer and so renders an input image.
+  const std::string path = fx::test::repoPath("assets/chains/bench/post_default.json");
   auto chain = fx::effect::loadAndExpandChain(path, {fx::test::repoPath("effects")});
   REQUIRE_MESSAGE(chain.ok(), fx::errorText(chain));
   CHECK(chain->warnings.empty());
@@ -264,7 +304,7 @@ TEST_CASE("chains: the default chain expands, and renders its input image in bot
         }
         CHECK(inRange);
         const double mean = sum / (double(r.output.rgba.size()) * 0.75);
-        MESSAGE("default chain " << fx::test::modeName(mode) << ": mean " << mean);
+        MESSAGE("post_default chain " << fx::test::modeName(mode) << ": mean " << mean);
         CHECK((mean > 0.1 && mean < 0.9));  // neither black nor washed out
       });
 }

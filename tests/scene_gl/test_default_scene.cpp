@@ -35,7 +35,10 @@ TEST_CASE("scene_gl: the default chain renders the default scene") {
   s.render.timers = false;
   REQUIRE_MESSAGE(r.load(kRepo + "/assets/chains/default.json", s).ok(), "default chain");
   REQUIRE(r.scene() != nullptr);  // the chain's "scene", not its "input" image
-  CHECK(r.plan().sceneBuffers == std::vector<std::string>{"scene.color"});
+  // ssao reads depth and normals, depth_of_field depth, motion_blur velocity and depth: the
+  // scene pass renders all four buffers because they are read.
+  CHECK(r.plan().sceneBuffers ==
+        std::vector<std::string>{"scene.color", "scene.depth", "scene.normal", "scene.velocity"});
   r.renderFrame(0.0, 1.0 / 60.0);
   auto color = r.executor().readImage("scene.color");
   REQUIRE(color.ok());
@@ -53,6 +56,24 @@ TEST_CASE("scene_gl: the default chain renders the default scene") {
   MESSAGE("default chain output: mean luminance " << mean);
   CHECK(mean > 0.1);  // neither black nor washed out
   CHECK(mean < 0.8);
+}
+
+TEST_CASE("scene_gl: a chain without the scene-buffer effects renders scene.color only") {
+  // assets/chains/bench/post_default.json (bloom, grade, tint, tonemap) reads no depth,
+  // normals or velocity, so the scene pass renders none of them on the same scene.
+  fx::test::glContext();
+  fx::gl::SceneChainRenderer r;
+  fx::gl::SceneRenderSettings s;
+  s.render.width = 160;
+  s.render.height = 90;
+  s.render.timers = false;
+  REQUIRE_MESSAGE(r.load(kRepo + "/assets/chains/bench/post_default.json", s).ok(), "post_default");
+  REQUIRE(r.scene() != nullptr);
+  CHECK(r.plan().sceneBuffers == std::vector<std::string>{"scene.color"});
+  r.renderFrame(0.0, 1.0 / 60.0);
+  CHECK(r.executor().texture("scene.depth") == 0);
+  CHECK(r.executor().texture("scene.normal") == 0);
+  CHECK(r.executor().texture("scene.velocity") == 0);
 }
 
 TEST_CASE("scene_gl: CornellBox's emitter gives HDR values in scene.color") {
@@ -101,6 +122,11 @@ TEST_CASE("scene_gl: fxgraph render --scene --camera --time") {
   auto plan = fx::test::runCli(FXGRAPH_CLI, "plan '" + chain + "'");
   REQUIRE(plan.code == 0);
   CHECK(std::regex_search(plan.out, std::regex("\n +0 +scene +scene ")));
-  CHECK(plan.out.find("scene buffers: scene.color\n") != std::string::npos);
+  CHECK(plan.out.find("scene buffers: scene.color, scene.depth, scene.normal, scene.velocity\n") !=
+        std::string::npos);
+  auto post =
+      fx::test::runCli(FXGRAPH_CLI, "plan '" + kRepo + "/assets/chains/bench/post_default.json'");
+  REQUIRE(post.code == 0);
+  CHECK(post.out.find("scene buffers: scene.color\n") != std::string::npos);
 }
 #endif

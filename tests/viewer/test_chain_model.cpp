@@ -14,8 +14,10 @@ using fx::viewer::ChainModel;
 namespace {
 
 std::vector<std::string> effectPath() { return {std::string(FXGRAPH_SOURCE_DIR) + "/effects"}; }
+// The model's edits are tested on the post-processing chain (bloom, grade, tint, tonemap; the
+// default chain before the scene-buffer effects), whose four entries and lines they lean on.
 std::string defaultChain() {
-  return std::string(FXGRAPH_SOURCE_DIR) + "/assets/chains/default.json";
+  return std::string(FXGRAPH_SOURCE_DIR) + "/assets/chains/bench/post_default.json";
 }
 std::vector<std::string> names(const ChainModel& m) {
   std::vector<std::string> out;
@@ -58,6 +60,11 @@ TEST_CASE("chain model: load the default chain with typed parameters") {
   CHECK(m.param(0, "levels")->v[0] == 5);
   CHECK(!m.description().empty());
   CHECK(m.param(0, "nope") == nullptr);
+  // And the default chain itself: the scene-buffer effects, then the post-processing.
+  REQUIRE(m.load(std::string(FXGRAPH_SOURCE_DIR) + "/assets/chains/default.json"));
+  CHECK(names(m) == std::vector<std::string>{"ssao", "depth_of_field", "motion_blur", "bloom",
+                                             "color_grade", "tint_gradient", "tonemap"});
+  CHECK(m.param(3, "levels")->v[0] == 5);
 }
 
 TEST_CASE("chain model: add, remove, reorder, duplicate, enable, mask") {

@@ -56,22 +56,28 @@ TEST_CASE("param widgets: type to widget kind, range and step") {
 TEST_CASE("param widgets: every parameter of the default chain's effects maps to a widget") {
   ChainModel m({std::string(FXGRAPH_SOURCE_DIR) + "/effects"});
   REQUIRE(m.load(std::string(FXGRAPH_SOURCE_DIR) + "/assets/chains/default.json"));
-  const fx::effect::EffectDesc* tonemap = m.effectOf(3);
+  const fx::effect::EffectDesc* tonemap = m.effectOf(6);
   REQUIRE(tonemap);
   const ParamDesc* op = tonemap->findParam("operator");
   REQUIRE(op);
   CHECK(widgetFor(*op).kind == WidgetKind::combo);
-  const ParamDesc* lut = m.effectOf(1)->findParam("lut");
+  const ParamDesc* lut = m.effectOf(4)->findParam("lut");
   REQUIRE(lut);
   CHECK(widgetFor(*lut).kind == WidgetKind::path);
-  const ParamDesc* color = m.effectOf(2)->findParam("color_a");
+  const ParamDesc* color = m.effectOf(5)->findParam("color_a");
   REQUIRE(color);
   CHECK(widgetFor(*color).kind == WidgetKind::color3);
-  const ParamDesc* levels = m.effectOf(0)->findParam("levels");
+  const ParamDesc* levels = m.effectOf(3)->findParam("levels");
   REQUIRE(levels);
   CHECK(widgetFor(*levels).kind == WidgetKind::slider_int);
   CHECK(widgetFor(*levels).min == float(levels->min.v[0]));
   CHECK(widgetFor(*levels).max == float(levels->max.v[0]));
+  const ParamDesc* quality = m.effectOf(0)->findParam("quality");  // ssao
+  REQUIRE(quality);
+  CHECK(widgetFor(*quality).kind == WidgetKind::combo);
+  const ParamDesc* focus = m.effectOf(1)->findParam("focus_distance");  // depth_of_field
+  REQUIRE(focus);
+  CHECK(widgetFor(*focus).kind == WidgetKind::slider_float);
 }
 
 TEST_CASE("viewer: arguments and timing averages") {

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "tests/effects/effect_harness.h"
+#include "tests/effects/camera_test_util.h"
 #include "tests/reference/blur_testing.h"
 
 namespace {
@@ -33,7 +33,7 @@ struct Scene {
 
 using fx::test::flatImage;
 
-// Window depth of view distance z for the executor's default planes (0.1, 100), which
+// Window depth of view distance z for the test camera's planes (0.1, 100), which
 // MotionBlurParams's nearPlane and farPlane are.
 float windowDepth(double z) {
   const double n = 0.1, f = 100.0;
@@ -53,7 +53,12 @@ fx::test::RenderResult render(const fx::effect::ExpandedChain& expanded, const S
   ex.setImportImage(fx::graph::kSceneVelocity, s.velocity, fx::graph::Format::rgba32f);
   ex.setImportImage(fx::graph::kSceneDepth, s.depth, fx::graph::Format::r32f);
   REQUIRE_MESSAGE(ex.prepare(plan.value(), chain).ok(), "prepare failed");
-  fx::gl::FrameInputs in;
+  // The camera a scene would set: fx_linear_depth reads the projection (a glTF perspective
+  // camera with the planes 0.1 and 100 of windowDepth above), and still, so that the previous
+  // frame's matrices are this frame's.
+  fx::ref::CameraParams camera;
+  camera.aspect = double(s.color.width) / s.color.height;
+  const fx::gl::FrameInputs in = fx::test::cameraInputs(camera, camera);
   for (int f = 0; f < frames; ++f) ex.runFrame(in);
   fx::test::RenderResult r;
   auto out = ex.readImage(fx::graph::kOutput);

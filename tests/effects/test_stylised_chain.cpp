@@ -8,8 +8,12 @@ TEST_CASE("chains: stylised.json expands, and renders finite display values in b
   auto chain = fx::effect::loadAndExpandChain(path, {fx::test::repoPath("effects")});
   REQUIRE_MESSAGE(chain.ok(), fx::errorText(chain));
   CHECK(chain->warnings.empty());
-  for (const char* pass : {"bloom/extract", "chromatic_aberration/aberration", "vignette/vignette",
-                           "film_grain/grain", "tonemap/tonemap", "posterize/posterize"})
+  // neon with geometry 1: its geometry pass (edge's silhouettes and creases), the edge strength,
+  // the lines, the two halves of the glow and the composite.
+  for (const char* pass :
+       {"bloom/extract", "neon/geometry[0]", "neon/edge", "neon/lines", "neon/glow_h",
+        "neon/glow_v", "neon/neon", "chromatic_aberration/aberration", "vignette/vignette",
+        "film_grain/grain", "tonemap/tonemap", "posterize/posterize"})
     CHECK_MESSAGE(fx::test::findProgram(chain.value(), pass) != nullptr, pass);
   // A small HDR stand-in for the scene keeps llvmpipe quick: magnitudes from 0.01 to 8.
   const fx::Image input = fx::test::logNoiseImage(160, 90, 81, 0.01, 8.0);

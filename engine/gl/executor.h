@@ -100,6 +100,10 @@ class Executor {
   [[nodiscard]] Result<std::vector<uint8_t>> readRgba8(const std::string& resource) const;
 
   [[nodiscard]] const std::vector<PassInfo>& passes() const { return passInfo_; }
+  // The plan pass that passes()[k] runs (its kind, reads and writes).
+  [[nodiscard]] const graph::PlanPass& planPass(size_t k) const {
+    return plan_.passes[size_t(planPassOf_[k])];
+  }
   [[nodiscard]] const graph::Plan& plan() const { return plan_; }
   [[nodiscard]] GpuTimers& timers() { return timers_; }
   // Benchmarks on drivers whose timer queries read 0 (llvmpipe's compute): glFinish around

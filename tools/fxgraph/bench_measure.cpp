@@ -43,12 +43,16 @@ RunTiming measure(gl::Executor& ex, const std::function<void(double)>& frame, in
   RunTiming run;
   run.label = label;
   run.frameMs = median(frameMs);
-  // llvmpipe's timer queries read (almost) 0 for compute work; when the passes' GPU times add
-  // up to far less than the frame took, they are not seeing the work: time passes on the CPU.
+  // llvmpipe's timer queries read (almost) 0 for compute work, and for its scene pass a value
+  // far longer than the whole frame. Passes that ran inside a frame cannot add up to much more
+  // than its wall time, nor to far less: then the timers are not seeing the work, and passes
+  // are timed on the CPU instead.
   double gpuSum = 0;
   for (size_t k = 0; k < ex.passes().size(); ++k) gpuSum += median(ex.timers().samplesMs(int(k)));
   const bool zeros = gpuSum < 0.1 * run.frameMs;
-  if (zeros) {
+  const bool implausible = gpuSum > 2.0 * run.frameMs;
+  const bool wall = zeros || implausible;
+  if (wall) {
     ex.setWallTiming(true);
     for (int f = 0; f < frames; ++f) frame(f / 60.0);
   }
@@ -56,6 +60,7 @@ RunTiming measure(gl::Executor& ex, const std::function<void(double)>& frame, in
     const gl::PassInfo& p = ex.passes()[k];
     PassTiming t;
     t.name = p.name;
+    t.kind = ex.planPass(k).kind;
     t.mode = std::string(graph::passModeName(p.mode));
     t.width = p.width;
     t.height = p.height;
@@ -68,11 +73,13 @@ RunTiming measure(gl::Executor& ex, const std::function<void(double)>& frame, in
       t.bounds = b;
       t.bytes = uint64_t(double(t.bytes) * b.width() * b.height() / (double(p.width) * p.height));
     }
-    t.ms = median(zeros ? ex.wallSamplesMs(int(k)) : ex.timers().samplesMs(int(k)));
+    t.ms = median(wall ? ex.wallSamplesMs(int(k)) : ex.timers().samplesMs(int(k)));
     run.totalMs += t.ms;
     run.passes.push_back(t);
   }
-  if (zeros) run.label += " (wall time per pass: GPU timers read 0)";
+  if (wall)
+    run.label += zeros ? " (wall time per pass: GPU timers read 0)"
+                       : " (wall time per pass: GPU timers read more than the frame took)";
   return run;
 }
 

@@ -17,6 +17,7 @@ namespace fx::cli {
 
 struct PassTiming {
   std::string name, mode;
+  graph::PassKind kind = graph::PassKind::fullscreen;
   int width = 0, height = 0;
   double ms = 0;
   uint64_t bytes = 0;
@@ -38,7 +39,8 @@ struct RunTiming {
 
 // Runs 5 warm-up frames, then `frames` timed ones, and reads every pass's median. `frame(t)`
 // renders one frame at time t through `ex`. Where the driver's timers read (almost) 0, as
-// llvmpipe's do for compute, the passes are timed on the CPU instead and the label says so.
+// llvmpipe's do for compute, or more than the frames took, the passes are timed on the CPU
+// instead and the label says so.
 [[nodiscard]] RunTiming measure(gl::Executor& ex, const std::function<void(double)>& frame,
                                 int frames, const std::string& label);
 

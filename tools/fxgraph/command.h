@@ -29,6 +29,7 @@ Command registerPlan(CLI::App& root);
 Command registerRender(CLI::App& root);
 Command registerValidate(CLI::App& root);
 Command registerBench(CLI::App& root);
+Command registerFrontier(CLI::App& root);
 
 // Prints each error as `file:line:col: error: message` on stderr; returns kBadInput.
 int reportErrors(const Errors& errors);

@@ -12,6 +12,7 @@ constexpr fx::cli::RegisterFn kCommands[] = {
     fx::cli::registerRender,
     fx::cli::registerValidate,
     fx::cli::registerBench,
+    fx::cli::registerFrontier,
 };
 
 }  // namespace

@@ -6,7 +6,7 @@
 # are printed last.
 #   FRAMES=60 bash tools/gpu-bench.sh                 the whole suite
 #   FX=other/tools/fxgraph bash tools/gpu-bench.sh    the same with another build (a baseline)
-#   ONLY=probe|sweep|fusion|suite|tiling|effects bash tools/gpu-bench.sh   one part
+#   ONLY=probe|sweep|fusion|suite|tiling|effects|scenefx bash tools/gpu-bench.sh   one part
 set -uo pipefail
 for f in .gl/*.deb; do dpkg -x "$f" /; done
 ldconfig
@@ -104,6 +104,24 @@ if part effects; then
     [ -f "$dir/effect.json" ] || continue
     printf '{"effects": [{"effect": "%s"}], "output_format": "rgba16f"}\n' "$e" > "$gen/$e.json"
     for size in 1920x1080 3840x2160; do bench "effect_${e}_$size" "$gen/$e.json" --size $size; done
+  done
+fi
+
+# 7. The scene-buffer effects on the default scene at 4K (their goals: ssao <= 0.35 ms at its
+# default quality, depth_of_field <= 0.4 ms, motion_blur <= 0.3 ms, summed over their passes;
+# the scene pass is listed apart), every quality, and the default chain that uses them.
+if part scenefx; then
+  scene=assets/scenes/default.gltf
+  for c in ssao_low ssao_medium ssao_high ssao_ultra dof_low dof_medium dof_high depth_fog \
+    underwater; do
+    bench "scenefx_${c}" assets/chains/bench/$c.json --size 3840x2160 --scene $scene
+  done
+  for q in low medium high ultra; do
+    bench "scenefx_motion_blur_$q" assets/chains/bench/motion_blur_$q.json --size 3840x2160 \
+      --scene assets/chains/bench/motion_blur_camera.gltf --time 0.5
+  done
+  for size in 1920x1080 3840x2160; do
+    bench "scenefx_default_$size" assets/chains/default.json --size $size --scene $scene
   done
 fi
 

@@ -25,7 +25,8 @@ vec4 effect(vec2 uv, ivec2 pixel) {
     c = mix(vec3(0.0), sign(c) * 0.18 * pow(m, vec3(contrast)), greaterThan(m, vec3(0.0)));
   }
   float y = fx_luminance(c);
-  c = y + (c - y) * saturation;
+  // Skipped at 1: Y + (c - Y) * 1 is not c in fp32 (2^-10 next to 60000 rounds to 0).
+  if (saturation != 1.0) c = y + (c - y) * saturation;
   if (hue_shift != 0.0) c = fx_hue_rotate(c, hue_shift);
   if (lut_strength > 0.0) {
     bool srgb = lut_space == LUT_SPACE_SRGB;

@@ -146,6 +146,24 @@
   X(gl_context_unavailable, "no OpenGL 4.5 core context or window can be created") \
   X(scene_camera_missing, "a camera index names no camera of the scene") \
   X(expand_link_internal, "expansion made a program without its graph pass or output (a bug)") \
+  /* Reliability: limits and hostile input (engine/core/limits.h, docs/reliability.md). */ \
+  X(file_not_regular, "a file is a FIFO, device, socket or other file that is not regular") \
+  X(path_too_long, "a path is longer than the path limit") \
+  X(path_component_too_long, "a name between slashes of a path is longer than the limit") \
+  X(json_nul_byte, "a JSON text contains a NUL byte") \
+  X(json_too_large, "a JSON text is larger than the limit") \
+  X(image_too_large, "an image's header claims a size above the image limits") \
+  X(lut_too_large, "a .cube file's LUT_3D_SIZE is above the limit") \
+  X(lut_not_cube, "a file given as a LUT is not a .cube file") \
+  X(effect_index_too_deep, "an index expression nests deeper than the limit") \
+  X(effect_too_many_passes, "an effect has more passes than the limit") \
+  X(chain_too_many_entries, "a chain has more effects than the limit") \
+  X(mask_too_many_points, "a mask polygon has more points than the limit") \
+  X(mask_not_planar, "a mask polygon's points do not lie in one plane") \
+  X(mask_too_complex, "a mask polygon takes more work to triangulate than the limit") \
+  X(gltf_index_invalid, "a glTF index or count is negative, not an integer, or above int32") \
+  X(gltf_accessor_budget, "a glTF file's accessors claim more numbers than the loader's budget") \
+  X(gltf_min_version, "a glTF asset's minVersion is above the 2.0 this loader implements") \
   /* glTF files (engine/scene/gltf*.cpp). */ \
   X(gltf_glb_invalid, "a GLB container is truncated or malformed") \
   X(gltf_version, "a glTF asset's version is not 2.x") \

@@ -5,6 +5,10 @@
 #include <cstring>
 #include <memory>
 
+#include "engine/core/error_ids.h"
+#include "engine/core/file_read.h"
+#include "engine/core/limits.h"
+
 namespace fx::detail {
 
 namespace {
@@ -14,10 +18,6 @@ struct FileCloser {
 };
 using FilePtr = std::unique_ptr<std::FILE, FileCloser>;
 
-// Files past this are refused before reading: no image we accept can be larger (16384^2 RGB
-// fp32 is 3 GiB; a PNG or HDR of that size is far smaller), and it bounds memory on hostile input.
-constexpr long long kMaxFileBytes = 4LL << 30;
-
 }  // namespace
 
 Error fileError(const std::string& path, std::string message) {
@@ -25,17 +25,28 @@ Error fileError(const std::string& path, std::string message) {
 }
 
 Result<std::vector<unsigned char>> readBinaryFile(const std::string& path, const char* what) {
-  FilePtr f(std::fopen(path.c_str(), "rb"));
-  if (!f) return fileError(path, std::string("cannot open ") + what + ": " + std::strerror(errno));
-  if (std::fseek(f.get(), 0, SEEK_END) != 0) return fileError(path, "cannot seek in file");
-  const long long size = std::ftell(f.get());
-  if (size < 0) return fileError(path, "cannot read file (not a regular file?)");
-  if (size > kMaxFileBytes) return fileError(path, "file is too large to be an image");
-  std::rewind(f.get());
-  std::vector<unsigned char> bytes(static_cast<size_t>(size));
-  if (!bytes.empty() && std::fread(bytes.data(), 1, bytes.size(), f.get()) != bytes.size())
-    return fileError(path, "cannot read file");
-  return bytes;
+  // Regular files only, up to the image limit: no image we accept can be larger (16384^2 RGB
+  // fp32 is 3 GiB; a PNG or HDR of that size is far smaller).
+  Result<std::string> text = readRegularFile(path, limits::kImageFileBytes, what);
+  if (!text) return text.errors();
+  return std::vector<unsigned char>(text->begin(), text->end());
+}
+
+Status checkClaimedSize(const std::string& path, const char* format, long width, long height) {
+  const std::string size = std::to_string(width) + "x" + std::to_string(height);
+  if (width < 1 || height < 1)
+    return fileError(path, std::string(format) + " image is " + size + ", outside 1.." +
+                               std::to_string(kMaxImageSide) + " a side");
+  if (width > limits::kImageSide || height > limits::kImageSide)
+    return makeError(ErrorId::image_too_large, SourceLoc{path},
+                     std::string(format) + " image is " + size + ", outside 1.." +
+                         std::to_string(limits::kImageSide) + " a side");
+  if (size_t(width) * size_t(height) > limits::kImagePixels)
+    return makeError(ErrorId::image_too_large, SourceLoc{path},
+                     std::string(format) + " image is " + size + ", " +
+                         std::to_string(size_t(width) * size_t(height)) +
+                         " pixels, above the limit of " + std::to_string(limits::kImagePixels));
+  return Ok{};
 }
 
 Status writeBinaryFile(const std::string& path, const std::vector<unsigned char>& bytes) {

@@ -56,9 +56,7 @@ Status checkHdrStream(const std::string& path, const std::vector<unsigned char>&
   if (!readLine(b, pos, line) || !parseResolution(line, w, h))
     return fileError(
         path, "unsupported HDR resolution line '" + line + "' (expected '-Y height +X width')");
-  if (w < 1 || h < 1 || w > kMaxImageSide || h > kMaxImageSide)
-    return fileError(path, "HDR image is " + std::to_string(w) + "x" + std::to_string(h) +
-                               ", outside 1.." + std::to_string(kMaxImageSide) + " a side");
+  if (Status s = checkClaimedSize(path, "HDR", w, h); !s) return s;
   const size_t flatBytes = size_t(w) * size_t(h) * 4;
   const Error truncated = fileError(path, "truncated HDR data");
   if (w < 8 || w >= 32768) return b.size() - pos >= flatBytes ? Status(Ok{}) : Status(truncated);

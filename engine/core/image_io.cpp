@@ -46,11 +46,7 @@ Status checkHeader(const std::string& path, const std::vector<unsigned char>& by
   int w = 0, h = 0, comp = 0;
   if (!stbi_info_from_memory(bytes.data(), int(bytes.size()), &w, &h, &comp))
     return fileError(path, std::string("corrupt ") + format + " file: " + stbReason());
-  if (w < 1 || h < 1 || w > kMaxImageSide || h > kMaxImageSide)
-    return fileError(path, std::string(format) + " image is " + std::to_string(w) + "x" +
-                               std::to_string(h) + ", larger than the limit of " +
-                               std::to_string(kMaxImageSide) + " a side");
-  return Ok{};
+  return detail::checkClaimedSize(path, format, w, h);
 }
 
 // Stored integers -> floats: value / maxValue, through the sRGB EOTF when asked (RGB only).

@@ -1,14 +1,11 @@
 #include "engine/core/json_doc.h"
 
-#include <cerrno>
-#include <cstring>
-#include <filesystem>
-#include <fstream>
 #include <optional>
-#include <sstream>
 
 #include "engine/core/error_ids.h"
+#include "engine/core/file_read.h"
 #include "engine/core/json_scan.h"
+#include "engine/core/limits.h"
 
 namespace fx::json {
 
@@ -77,6 +74,9 @@ Error numberOverflow(std::string_view text, const std::string& file, const std::
 }  // namespace
 
 Result<Document> Document::parse(std::string text, std::string file) {
+  // Limits first, so nlohmann never builds a value too deep or too large, and a NUL (where
+  // nlohmann would stop reading) cannot hide the rest of the file.
+  if (Status s = precheckText(text, file); !s) return s.errors();
   auto data = std::make_shared<DocumentData>();
   data->file = std::move(file);
   data->text = std::move(text);
@@ -105,18 +105,7 @@ const std::string& Document::text() const { return data_->text; }
 SourceLoc Document::loc(const std::string& pointer) const { return data_->locOf(pointer, false); }
 
 Result<std::string> readTextFile(const std::string& path) {
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec))
-    return makeError(ErrorId::file_unreadable, SourceLoc{path},
-                     "cannot read file: it is a directory");
-  std::ifstream in(path, std::ios::binary);
-  if (!in)
-    return makeError(ErrorId::file_unreadable, SourceLoc{path},
-                     std::string("cannot open file: ") + std::strerror(errno));
-  std::ostringstream buffer;
-  buffer << in.rdbuf();
-  if (in.bad()) return makeError(ErrorId::file_unreadable, SourceLoc{path}, "cannot read file");
-  return buffer.str();
+  return readRegularFile(path, limits::kTextFileBytes, "file");
 }
 
 }  // namespace fx::json

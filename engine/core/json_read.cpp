@@ -1,4 +1,5 @@
 #include "engine/core/json_read.h"
+#include "engine/core/error_text.h"
 
 #include <algorithm>
 #include <cmath>
@@ -22,7 +23,7 @@ std::string preview(const Value& value) {
   return "";
 }
 
-std::string inQuotes(std::string_view s) { return "'" + std::string(s) + "'"; }
+std::string inQuotes(std::string_view s) { return quoteValue(s); }
 
 Result<int64_t> getInteger(const Node& node) {
   const Value& v = node.value();

@@ -127,10 +127,29 @@ bool isDelimiter(char c) {
          c == '"';
 }
 
+namespace {
+
+bool startsCodePoint(char c) { return (static_cast<unsigned char>(c) & 0xC0) != 0x80; }
+
+}  // namespace
+
 LineIndex::LineIndex(std::string_view text) : text_(text) {
   lineStarts_.push_back(0);
-  for (size_t i = 0; i < text.size(); ++i)
+  blockCodePoints_.reserve(text.size() / kBlock + 1);
+  size_t codePoints = 0;
+  for (size_t i = 0; i < text.size(); ++i) {
+    if (i % kBlock == 0) blockCodePoints_.push_back(codePoints);
     if (text[i] == '\n') lineStarts_.push_back(i + 1);
+    if (startsCodePoint(text[i])) ++codePoints;
+  }
+  if (text.size() % kBlock == 0) blockCodePoints_.push_back(codePoints);  // for offset == size
+}
+
+size_t LineIndex::codePointsBefore(size_t offset) const {
+  const size_t block = offset / kBlock;
+  size_t n = blockCodePoints_[block];
+  for (size_t i = block * kBlock; i < offset; ++i) n += startsCodePoint(text_[i]) ? 1 : 0;
+  return n;
 }
 
 SourceLoc LineIndex::at(size_t offset, const std::string& file) const {
@@ -139,10 +158,8 @@ SourceLoc LineIndex::at(size_t offset, const std::string& file) const {
   const size_t line = size_t(next - lineStarts_.begin());
   size_t start = lineStarts_[line - 1];
   if (line == 1) start = std::min(offset, skipBom(text_));
-  int col = 1;
-  for (size_t i = start; i < offset; ++i)
-    if ((static_cast<unsigned char>(text_[i]) & 0xC0) != 0x80) ++col;  // skip continuation bytes
-  return SourceLoc{file, int(line), col};
+  const size_t col = 1 + codePointsBefore(offset) - codePointsBefore(start);
+  return SourceLoc{file, int(line), int(col)};
 }
 
 std::string pointerAppend(const std::string& pointer, std::string_view key) {
@@ -165,6 +182,36 @@ std::string pointerAppend(const std::string& pointer, size_t index) {
 Status scanLocations(std::string_view text, const std::string& file, LocationMap* out) {
   Errors errors = Scanner(text, file, out).run();
   if (!errors.empty()) return errors;
+  return Ok{};
+}
+
+Status precheckText(std::string_view text, const std::string& file) {
+  if (text.size() > limits::kJsonBytes)
+    return makeError(ErrorId::json_too_large, SourceLoc{file, 1, 1},
+                     "JSON text is " + std::to_string(text.size()) + " bytes, above the limit of " +
+                         std::to_string(limits::kJsonBytes));
+  if (const size_t nul = text.find('\0'); nul != std::string_view::npos)
+    return makeError(ErrorId::json_nul_byte, LineIndex(text).at(nul, file),
+                     "NUL byte in JSON text (write it as \\u0000 inside a string)");
+  int depth = 0;
+  bool inString = false;
+  for (size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    if (inString) {
+      if (c == '\\')
+        ++i;
+      else if (c == '"')
+        inString = false;
+    } else if (c == '"') {
+      inString = true;
+    } else if (c == '[' || c == '{') {
+      if (++depth > kMaxDepth + 1)
+        return makeError(ErrorId::json_too_deep, LineIndex(text).at(i, file),
+                         "JSON nesting is deeper than " + std::to_string(kMaxDepth) + " levels");
+    } else if (c == ']' || c == '}') {
+      --depth;
+    }
+  }
   return Ok{};
 }
 

@@ -10,21 +10,35 @@
 #include <vector>
 
 #include "engine/core/error.h"
+#include "engine/core/limits.h"
 
 namespace fx::json {
 
 // Maps byte offsets in a text to 1-based line and column. Columns count UTF-8 code points, so a
 // caret under "é" lands where an editor puts it. Lines end at '\n' (CRLF files work unchanged:
 // the '\r' is the line's last character). A leading UTF-8 byte order mark is not counted.
+// A lookup costs O(log lines + kBlock), however long the line: one-line (minified) JSON with
+// 100,000 values would be quadratic if each column were counted from its line's start.
 class LineIndex {
  public:
   explicit LineIndex(std::string_view text);
   [[nodiscard]] SourceLoc at(size_t offset, const std::string& file) const;
 
  private:
+  static constexpr size_t kBlock = 64;
+  // Code points in text[0, offset).
+  [[nodiscard]] size_t codePointsBefore(size_t offset) const;
+
   std::string_view text_;
   std::vector<size_t> lineStarts_;
+  std::vector<size_t> blockCodePoints_;  // code points before each kBlock-byte block
 };
+
+// The checks made on JSON text before it is parsed: at most limits::kJsonBytes long (else
+// json_too_large), no NUL byte (json_nul_byte; nlohmann would end the document there and ignore
+// the rest), and objects and arrays nested at most kMaxDepth + 1 deep (json_too_deep, at the
+// bracket that goes too deep), so no parser or scanner ever recurses deeper than that.
+[[nodiscard]] Status precheckText(std::string_view text, const std::string& file);
 
 // Byte offsets of one value: where the value starts and, for an object member, where its key's
 // opening quote is (equal to `value` for array elements and the root).
@@ -42,7 +56,7 @@ using LocationMap = std::unordered_map<std::string, ValueOffsets>;
 // Scans valid JSON `text` and fills `out` with the offsets of every value, keyed by JSON pointer
 // ("" is the root). Reports each duplicate key in an object (nlohmann silently keeps the last)
 // and nesting deeper than kMaxDepth, at their locations in `file`.
-inline constexpr int kMaxDepth = 256;
+inline constexpr int kMaxDepth = limits::kJsonDepth;
 [[nodiscard]] Status scanLocations(std::string_view text, const std::string& file,
                                    LocationMap* out);
 

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cctype>
 
+#include "engine/core/error_text.h"
+
 namespace fx {
 namespace {
 
@@ -64,7 +66,7 @@ std::string joinNames(const std::vector<std::string>& names) {
 
 std::string quotedList(const std::vector<std::string_view>& names) {
   std::string out;
-  for (std::string_view n : names) out += (out.empty() ? "'" : ", '") + std::string(n) + "'";
+  for (std::string_view n : names) out += (out.empty() ? "" : ", ") + quoteValue(n);
   return out;
 }
 

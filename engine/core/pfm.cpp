@@ -60,9 +60,7 @@ Result<Image> parsePfm(const std::vector<unsigned char>& bytes, const std::strin
   if (!nextToken(bytes, pos, ws) || !nextToken(bytes, pos, hs) || !parseInt(ws, w) ||
       !parseInt(hs, h))
     return fileError(path, "corrupt PFM header: expected the width and height as integers");
-  if (w < 1 || h < 1 || w > kMaxImageSide || h > kMaxImageSide)
-    return fileError(path, "PFM image is " + std::to_string(w) + "x" + std::to_string(h) +
-                               ", outside 1.." + std::to_string(kMaxImageSide) + " a side");
+  if (Status s = detail::checkClaimedSize(path, "PFM", w, h); !s) return s.errors();
   if (!nextToken(bytes, pos, scaleText))
     return fileError(path, "corrupt PFM header: missing the scale");
   double scale = 0.0;  // from_chars: independent of the C locale, unlike strtod

@@ -5,6 +5,7 @@
 
 #include "engine/core/error_ids.h"
 #include "engine/core/json_read.h"
+#include "engine/core/limits.h"
 #include "engine/core/names.h"
 #include "engine/core/polygon.h"
 #include "engine/effect/params.h"
@@ -85,11 +86,25 @@ Result<ChainMask> parseMask(const json::Node& node) {
     for (const json::Node& poly : polygons->children()) {
       const std::string which = "mask '" + m.name + "': polygon " + std::to_string(index++);
       if (!c.check(json::expectArray(poly))) continue;
+      if (poly.size() > size_t(limits::kMaskPolygonPoints)) {
+        c.add(poly.error(ErrorId::mask_too_many_points,
+                         which + " has " + std::to_string(poly.size()) +
+                             " points, above the limit of " +
+                             std::to_string(limits::kMaskPolygonPoints)));
+        continue;
+      }
       std::vector<std::array<float, 3>> points;
       for (const json::Node& p : poly.children())
         if (auto v = c.take(getVec3(p))) points.push_back(*v);
       if (points.size() != poly.size()) continue;
-      if (!triangulatePolygon(points, &m.triangles))
+      const PolygonProblem problem = triangulatePolygonChecked(points, &m.triangles);
+      if (problem == PolygonProblem::not_planar)
+        c.add(poly.error(ErrorId::mask_not_planar,
+                         which + " is not planar: its points must lie in one plane"));
+      else if (problem == PolygonProblem::too_complex)
+        c.add(poly.error(ErrorId::mask_too_complex,
+                         which + " takes too much work to triangulate (is it simple?)"));
+      else if (problem != PolygonProblem::none)
         c.add(poly.error(ErrorId::mask_bad_polygon,
                          which +
                              " is not a simple polygon with area: it needs 3 or more points in "
@@ -167,10 +182,17 @@ Result<Chain> parseChain(const json::Document& doc) {
   if (auto masks = root.find("masks"); masks && c.check(json::expectObject(*masks)))
     for (const json::Node& n : masks->children())
       if (auto m = c.take(parseMask(n))) chain.masks.push_back(std::move(*m));
-  if (auto effects = c.take(json::require(root, "effects", "chain")))
-    if (c.check(json::expectArray(*effects)))
+  if (auto effects = c.take(json::require(root, "effects", "chain"))) {
+    if (c.check(json::expectArray(*effects)) && effects->size() > size_t(limits::kChainEntries)) {
+      c.add(effects->error(ErrorId::chain_too_many_entries,
+                           "the chain has " + std::to_string(effects->size()) +
+                               " effects, above the limit of " +
+                               std::to_string(limits::kChainEntries)));
+    } else if (effects->isArray()) {
       for (const json::Node& n : effects->children())
         if (auto e = c.take(parseEntry(n))) chain.entries.push_back(std::move(*e));
+    }
+  }
   if (!c.ok()) return c.release();
   return chain;
 }

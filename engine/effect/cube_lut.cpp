@@ -7,12 +7,13 @@
 #include <string_view>
 
 #include "engine/core/error_ids.h"
+#include "engine/core/limits.h"
 
 namespace fx::effect {
 
 namespace {
 
-constexpr int kMinSize = 2, kMaxSize = 256;
+constexpr int kMinSize = limits::kLutSizeMin, kMaxSize = limits::kLutSizeMax;
 constexpr const char* kChannel[3] = {"red", "green", "blue"};
 
 struct Token {
@@ -165,8 +166,11 @@ Status Parser::keyword(const std::vector<Token>& t) {
     int n = 0;
     const auto [end, ec] =
         std::from_chars(t[1].text.data(), t[1].text.data() + t[1].text.size(), n);
-    if (ec != std::errc() || end != t[1].text.data() + t[1].text.size() || n < kMinSize ||
-        n > kMaxSize)
+    const bool integer = ec == std::errc() && end == t[1].text.data() + t[1].text.size();
+    if (integer && n > kMaxSize)
+      return error(ErrorId::lut_too_large, t[1].col,
+                   "LUT_3D_SIZE must be " + want + ", found " + quoted(t[1].text));
+    if (!integer || n < kMinSize)
       return error(ErrorId::lut_bad_value, t[1].col,
                    "LUT_3D_SIZE must be " + want + ", found " + quoted(t[1].text));
     lut_.size = n;

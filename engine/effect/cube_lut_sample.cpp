@@ -7,34 +7,16 @@
 #include <memory>
 
 #include "engine/core/error_ids.h"
+#include "engine/core/file_read.h"
+#include "engine/core/limits.h"
 #include "engine/effect/cube_lut.h"
 
 namespace fx::effect {
 
-namespace {
-
-struct FileCloser {
-  void operator()(std::FILE* f) const { std::fclose(f); }
-};
-
-}  // namespace
-
 Result<CubeLut> loadCube(const std::string& path) {
-  std::unique_ptr<std::FILE, FileCloser> f(std::fopen(path.c_str(), "rb"));
-  const SourceLoc loc{path, 0, 0};
-  if (!f)
-    return makeError(ErrorId::file_unreadable, loc,
-                     std::string("cannot open LUT file: ") + std::strerror(errno));
-  std::string text;
-  char buf[1 << 16];
-  for (size_t n; (n = std::fread(buf, 1, sizeof buf, f.get())) > 0;) {
-    text.append(buf, n);
-    // A 256^3 table is about 0.5 GB of text; anything far past that is not a LUT.
-    if (text.size() > (size_t(1) << 30))
-      return makeError(ErrorId::file_too_large, loc, "file is too large for a .cube LUT");
-  }
-  if (std::ferror(f.get())) return makeError(ErrorId::file_unreadable, loc, "cannot read LUT file");
-  return parseCube(text, path);
+  Result<std::string> text = readRegularFile(path, limits::kLutFileBytes, "LUT file");
+  if (!text) return text.errors();
+  return parseCube(text.value(), path);
 }
 
 std::array<double, 3> sampleCube(const CubeLut& lut, double r, double g, double b) {

@@ -6,7 +6,9 @@
 #include <filesystem>
 
 #include "engine/core/error_ids.h"
+#include "engine/core/file_read.h"
 #include "engine/core/json_read.h"
+#include "engine/core/limits.h"
 #include "engine/core/names.h"
 #include "engine/effect/index_expr.h"
 #include "engine/effect/params.h"
@@ -72,8 +74,10 @@ Result<InputRef> parseRefText(const json::Node& node) {
     ref.indexExpr = s.substr(open + 1, s.size() - open - 2);
     s = s.substr(0, open);
     std::string why;
-    if (!evalIndexExpr(ref.indexExpr, 0, 1, &why))
-      return node.error(ErrorId::effect_bad_index, "bad index in '" + text.value() + "': " + why);
+    bool tooDeep = false;
+    if (!evalIndexExpr(ref.indexExpr, 0, 1, &why, &tooDeep))
+      return node.error(tooDeep ? ErrorId::effect_index_too_deep : ErrorId::effect_bad_index,
+                        "bad index in '" + text.value() + "': " + why);
   }
   if (s.empty())
     return node.error(ErrorId::effect_malformed_ref, "empty reference '" + text.value() + "'");
@@ -154,7 +158,10 @@ Result<PassDesc> parsePass(const json::Node& node, const std::string& dir) {
     if (auto shader = c.take(json::get<std::string>(*shaderNode))) {
       p.shader = resolve(dir, *shader);
       p.shaderLoc = shaderNode->loc();
-      if (!fs::is_regular_file(p.shader)) {
+      std::error_code ec;
+      if (Status pathOk = checkPathLimits(p.shader); !pathOk) {
+        c.add(shaderNode->error(pathOk.error().id, "shader " + pathOk.error().message));
+      } else if (!fs::is_regular_file(p.shader, ec)) {
         // "../gaussian_blur/gaussian.glsl" borrows another effect's shader (docs/effect-format.md,
         // "Borrowing another effect's shader"): say where such a path was looked for.
         const bool borrowed = shader->rfind("../", 0) == 0;
@@ -222,7 +229,10 @@ TextureDesc readTexture(json::Collector& c, const json::Node& t, const std::stri
     if (auto file = c.take(json::get<std::string>(*f))) {
       td.file = resolve(dir, *file);
       // Found now, at its line, rather than by the executor with no location.
-      if (!fs::is_regular_file(td.file))
+      std::error_code ec;
+      if (Status pathOk = checkPathLimits(td.file); !pathOk)
+        c.add(f->error(pathOk.error().id, "texture " + pathOk.error().message));
+      else if (!fs::is_regular_file(td.file, ec))
         c.add(f->error(ErrorId::file_not_found, "texture file '" + td.file + "' not found"));
     }
   if (p) td.param = c.take(json::get<std::string>(*p)).value_or("");
@@ -301,7 +311,12 @@ Result<EffectDesc> parseEffect(const json::Document& doc, const std::string& exp
   });
   if (auto fp = root.find("footprint")) readFootprint(c, *fp, e);
   if (auto passes = c.take(json::require(root, "passes", "effect"))) {
-    if (c.check(json::expectArray(*passes))) {
+    if (c.check(json::expectArray(*passes)) && passes->size() > size_t(limits::kEffectPasses)) {
+      c.add(passes->error(ErrorId::effect_too_many_passes,
+                          "the effect has " + std::to_string(passes->size()) +
+                              " passes, above the limit of " +
+                              std::to_string(limits::kEffectPasses)));
+    } else if (passes->isArray()) {
       for (const json::Node& p : passes->children())
         if (auto v = c.take(parsePass(p, e.dir))) e.passes.push_back(*v);
       if (passes->size() == 0)

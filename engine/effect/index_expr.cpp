@@ -2,6 +2,8 @@
 
 #include <cctype>
 
+#include "engine/core/limits.h"
+
 namespace fx::effect {
 namespace {
 
@@ -12,6 +14,16 @@ struct Parser {
   size_t pos = 0;
   long i = 0, n = 0;
   std::string error;
+  int depth = 0;  // open parentheses and unary minuses around the current position
+  bool tooDeep = false;
+
+  // Entering one more level of nesting; false (and an error) past the limit.
+  bool enter() {
+    if (++depth <= limits::kIndexExprDepth) return true;
+    tooDeep = error.empty();
+    fail("nesting deeper than " + std::to_string(limits::kIndexExprDepth) + " levels");
+    return false;
+  }
 
   void skip() {
     while (pos < s.size() && std::isspace(static_cast<unsigned char>(s[pos]))) ++pos;
@@ -51,7 +63,9 @@ struct Parser {
       return v;
     }
     if (eat('(')) {
+      if (!enter()) return std::nullopt;
       auto v = expr();
+      --depth;
       if (!v) return v;
       if (!eat(')')) return fail("expected ')'");
       return v;
@@ -60,7 +74,9 @@ struct Parser {
   }
   std::optional<long> unary() {
     if (eat('-')) {
+      if (!enter()) return std::nullopt;
       auto v = unary();
+      --depth;
       return v ? std::optional<long>(-*v) : v;
     }
     return atom();
@@ -91,7 +107,8 @@ struct Parser {
 
 }  // namespace
 
-std::optional<long> evalIndexExpr(const std::string& text, long i, long n, std::string* error) {
+std::optional<long> evalIndexExpr(const std::string& text, long i, long n, std::string* error,
+                                  bool* tooDeep) {
   Parser p{text};
   p.i = i;
   p.n = n;
@@ -99,6 +116,7 @@ std::optional<long> evalIndexExpr(const std::string& text, long i, long n, std::
   p.skip();
   if (v && p.pos != text.size()) v = p.fail("unexpected text");
   if (!v && error) *error = p.error;
+  if (tooDeep) *tooDeep = !v && p.tooDeep;
   return v;
 }
 

@@ -1,5 +1,6 @@
 #include "engine/effect/library.h"
 #include "engine/core/error_ids.h"
+#include "engine/core/error_text.h"
 
 #include <algorithm>
 #include <cstdlib>
@@ -18,13 +19,14 @@ Result<const EffectDesc*> EffectLibrary::find(const std::string& name,
   if (auto it = cache_.find(name); it != cache_.end()) return &it->second;
   for (const std::string& dir : searchPath_) {
     const fs::path file = fs::path(dir) / name / "effect.json";
-    if (!fs::is_regular_file(file)) continue;
+    std::error_code ec;  // a name too long for the file system is no effect, not an exception
+    if (!fs::is_regular_file(file, ec)) continue;
     auto effect = loadEffectFile(file.lexically_normal().generic_string(), name);
     if (!effect) return effect.errors();
     return &cache_.emplace(name, std::move(effect.value())).first->second;
   }
   return makeError(ErrorId::effect_unknown, requestedAt,
-                   "unknown effect '" + name + "'" + didYouMean(name, available()) +
+                   "unknown effect " + quoteValue(name) + didYouMean(name, available()) +
                        " (search path: " + joinNames(searchPath_) + ")");
 }
 
@@ -32,9 +34,9 @@ std::vector<std::string> EffectLibrary::available() const {
   std::vector<std::string> names;
   for (const std::string& dir : searchPath_) {
     std::error_code ec;
-    for (const auto& entry : fs::directory_iterator(dir, ec))
-      if (entry.is_directory() && fs::is_regular_file(entry.path() / "effect.json"))
-        names.push_back(entry.path().filename().string());
+    for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec))
+      if (it->is_directory(ec) && fs::is_regular_file(it->path() / "effect.json", ec))
+        names.push_back(it->path().filename().string());
   }
   std::sort(names.begin(), names.end());
   names.erase(std::unique(names.begin(), names.end()), names.end());
@@ -49,7 +51,8 @@ std::vector<std::string> defaultEffectPath() {
       if (!dir.empty()) path.push_back(dir);
     return path;
   }
-  if (fs::is_directory("effects")) path.push_back("effects");
+  std::error_code ec;
+  if (fs::is_directory("effects", ec)) path.push_back("effects");
 #ifdef FXGRAPH_SOURCE_DIR
   path.push_back(std::string(FXGRAPH_SOURCE_DIR) + "/effects");
 #endif

@@ -1,10 +1,12 @@
 #include "engine/effect/params.h"
+#include "engine/core/error_text.h"
 
 #include <cmath>
 #include <filesystem>
 #include <sstream>
 
 #include "engine/core/error_ids.h"
+#include "engine/core/file_read.h"
 #include "engine/core/json_read.h"
 #include "engine/core/names.h"
 
@@ -16,6 +18,11 @@ const std::vector<std::string_view> kTypeNames = {"float", "int",  "bool",   "en
 
 const std::vector<std::string_view> kParamKeys = {"type", "default", "min",         "max",
                                                   "step", "label",   "description", "choices"};
+
+// The test chain_expand.cpp makes to bind a texture as a 3D LUT.
+bool isCubePath(const std::string& path) {
+  return path.size() > 5 && path.compare(path.size() - 5, 5, ".cube") == 0;
+}
 
 bool isVector(ParamType t) { return paramComponents(t) > 1; }
 bool isNumeric(ParamType t) {
@@ -97,6 +104,14 @@ Result<ParamValue> parseParamValue(const json::Node& node, const ParamDesc& desc
       if (v.value().empty())
         return node.error(ErrorId::param_empty_path, "empty path for '" + desc.name + "'");
       out.path = (std::filesystem::path(baseDir) / v.value()).lexically_normal().generic_string();
+      if (Status s = checkPathLimits(out.path); !s)
+        return node.error(s.error().id, s.error().message);
+      // A file parameter whose default is a .cube LUT feeds a 3D texture: any other file would
+      // reach the shader as a 2D image and fail there, far from the chain's line.
+      if (isCubePath(desc.defaultValue.path) && !isCubePath(out.path))
+        return node.error(
+            ErrorId::lut_not_cube,
+            "'" + desc.name + "' must be a .cube LUT file, got " + quoteValue(v.value()));
       return out;
     }
     default: {

@@ -15,18 +15,20 @@
 #include "engine/core/error.h"
 #include "engine/core/error_ids.h"
 #include "engine/core/json_doc.h"
+#include "engine/core/json_read.h"
+#include "engine/core/limits.h"
 #include "engine/scene/scene.h"
 
 namespace fx::scene::detail {
 
-// Limits on what a file may ask for; beyond them it is rejected rather than allocated.
-inline constexpr size_t kMaxArrayEntries = 1u << 20;        // entries of any top-level array
-inline constexpr size_t kMaxAccessorCount = 1u << 26;       // elements of one accessor
-inline constexpr size_t kMaxBufferBytes = size_t(1) << 30;  // one buffer, and the whole file
-inline constexpr size_t kMaxImagePixels = size_t(1) << 26;  // width * height of one image
-// Totals over the whole file, so many references to the same data can't multiply it either.
-inline constexpr size_t kMaxTotalComponents = size_t(1) << 28;   // accessor numbers read
-inline constexpr size_t kMaxTotalImagePixels = size_t(1) << 27;  // decoded image pixels
+// Limits on what a file may ask for; beyond them it is rejected rather than allocated. They are
+// engine/core/limits.h's, named here as the loader's files have always named them.
+inline constexpr size_t kMaxArrayEntries = limits::kGltfArrayEntries;
+inline constexpr size_t kMaxAccessorCount = limits::kGltfAccessorCount;
+inline constexpr size_t kMaxBufferBytes = limits::kGltfBufferBytes;
+inline constexpr size_t kMaxImagePixels = limits::kGltfImagePixels;
+inline constexpr size_t kMaxTotalComponents = limits::kGltfTotalComponents;
+inline constexpr size_t kMaxTotalImagePixels = limits::kGltfTotalImagePixels;
 
 // The file as read: the raw bytes and the JSON text (the whole file, or a GLB's JSON chunk).
 struct Source {
@@ -46,6 +48,7 @@ struct Context {
   const tinygltf::Model* model = nullptr;
   LoadOptions options;
   bool binary = false;                // a GLB: buffer 0 may be the BIN chunk
+  size_t fileBytes = 0;               // the .gltf or .glb file's size, for budgets
   mutable size_t componentsRead = 0;  // against kMaxTotalComponents
   std::vector<std::string>* warnings = nullptr;
 
@@ -69,6 +72,10 @@ struct Context {
 // JSON checks before tinygltf sees the file: version, required extensions, array sizes, buffer
 // and image URIs (scheme, absolute, escaping the folder, missing file), bufferView ranges.
 [[nodiscard]] Status precheck(const Context& ctx);
+
+// Every index and count field of the JSON (material, mesh, accessor, bufferView, children, ...
+// and byteOffset, count) is an integer from 0 to limits::kGltfIndex (gltf_index_invalid).
+void checkIndexFields(json::Collector& c, const json::Node& root);
 
 // A URI's target inside `root`, decoded as tinygltf decodes it; an error message otherwise.
 // Returns "" (and no error) for data: URIs.

@@ -49,6 +49,7 @@ Result<Scene> load(const std::string& path, const LoadOptions& options) {
   ctx.doc = &doc.value();
   ctx.options = options;
   ctx.binary = src->binary;
+  ctx.fileBytes = src->bytes.size();
   ctx.warnings = &scene.warnings;
   if (Status s = detail::precheck(ctx); !s) return s.errors();
 

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <filesystem>
 
+#include "engine/core/error_text.h"
 #include "engine/core/json_read.h"
 #include "engine/core/names.h"
 #include "engine/scene/gltf_internal.h"
@@ -140,6 +141,15 @@ void checkAsset(Collector& c, const Node& root) {
   } else {
     c.add(asset->error(ErrorId::json_missing_key, "asset is missing required key 'version'"));
   }
+  // glTF 2.0, section 3.2: a loader must refuse an asset whose minVersion it does not support.
+  if (!asset) return;
+  if (std::optional<Node> mv = asset->find("minVersion")) {
+    std::optional<std::string> minVersion = c.take(json::get<std::string>(*mv));
+    if (minVersion && *minVersion != "2.0")
+      c.add(mv->error(ErrorId::gltf_min_version,
+                      "glTF minVersion " + quoteValue(*minVersion) +
+                          " is not supported; this loader implements 2.0"));
+  }
 }
 
 // The top-level arrays the loader reads: arrays of objects, not too long.
@@ -217,14 +227,56 @@ void checkImages(Collector& c, const Context& ctx, const Node& root, size_t view
   }
 }
 
-// Accessors: bounded counts (ranges are checked when read).
-void checkAccessors(Collector& c, const Node& root, size_t viewCount) {
+// Numbers per element of an accessor type ("VEC3" is 3); 1 for an unknown type, which the
+// reader reports.
+size_t typeSize(const Node& accessor) {
+  std::optional<Node> t = accessor.find("type");
+  if (!t || !t->isString()) return 1;
+  const int k = choiceIndex(t->value().get<std::string>(),
+                            {"SCALAR", "VEC2", "VEC3", "VEC4", "MAT2", "MAT3", "MAT4"});
+  constexpr size_t kSizes[] = {1, 2, 3, 4, 4, 9, 16};
+  return k < 0 ? 1 : kSizes[k];
+}
+
+// Accessors: counts against the budgets before anything is read (ranges are checked when read).
+// One without a bufferView is all zeros, which the spec allows: its numbers cost memory the file
+// never paid for, so they have a budget of their own, the file's byte size in numbers.
+void checkAccessors(Collector& c, const Context& ctx, const Node& root, size_t viewCount) {
   const std::vector<Node> accessors = entries(root, "accessors");
+  const size_t zeroBudget = std::max(limits::kGltfZeroNumbersMin, ctx.fileBytes);
+  size_t total = 0, zeros = 0;
   for (size_t i = 0; i < accessors.size(); ++i) {
     const std::string what = "accessor " + std::to_string(i);
-    (void)intMember(c, accessors[i], "count", 1, kMaxAccessorCount, std::nullopt, what);
+    const std::optional<int64_t> count =
+        intMember(c, accessors[i], "count", 1, limits::kGltfIndex, std::nullopt, what);
     if (accessors[i].find("bufferView"))
       (void)intMember(c, accessors[i], "bufferView", 0, int64_t(viewCount) - 1, std::nullopt, what);
+    if (!count) continue;
+    const size_t numbers = size_t(*count) * typeSize(accessors[i]);
+    const bool zeroFilled = !accessors[i].find("bufferView") && !accessors[i].find("sparse");
+    const std::optional<Node> countNode = accessors[i].find("count");
+    if (size_t(*count) > kMaxAccessorCount) {
+      c.add(countNode->error(ErrorId::gltf_accessor_budget, what + " has " +
+                                                                std::to_string(*count) +
+                                                                " elements, above the limit of " +
+                                                                std::to_string(kMaxAccessorCount)));
+      continue;
+    }
+    total += numbers;
+    if (zeroFilled) zeros += numbers;
+    if (total > kMaxTotalComponents)
+      return c.add(countNode->error(ErrorId::gltf_accessor_budget,
+                                    "the accessors up to " + what + " hold " +
+                                        std::to_string(total) + " numbers, above the budget of " +
+                                        std::to_string(kMaxTotalComponents)));
+    if (zeroFilled && zeros > zeroBudget)
+      return c.add(countNode->error(ErrorId::gltf_accessor_budget,
+                                    what + " has no bufferView: its " + std::to_string(numbers) +
+                                        " zeros take the accessors without data to " +
+                                        std::to_string(zeros) + " numbers, above the budget of " +
+                                        std::to_string(zeroBudget) +
+                                        " (the file's size in bytes, at least " +
+                                        std::to_string(limits::kGltfZeroNumbersMin) + ")"));
   }
 }
 
@@ -238,10 +290,12 @@ Status precheck(const Context& ctx) {
   checkExtensions(c, ctx, root);
   checkArrays(c, root);
   if (!c.ok()) return c.release();
+  checkIndexFields(c, root);
+  if (!c.ok()) return c.release();
   const std::vector<int64_t> bufferBytes = checkBuffers(c, ctx, root);
   const size_t viewCount = checkViews(c, root, bufferBytes);
   checkImages(c, ctx, root, viewCount);
-  checkAccessors(c, root, viewCount);
+  checkAccessors(c, ctx, root, viewCount);
   if (!c.ok()) return c.release();
   return Ok{};
 }

@@ -1,10 +1,9 @@
 // Reading a .gltf or .glb into bytes plus JSON text, with the GLB container checked first so a
 // truncated or damaged file is reported as such (tinygltf only says "Invalid glTF binary").
-#include <cerrno>
 #include <cstring>
 #include <filesystem>
-#include <fstream>
 
+#include "engine/core/file_read.h"
 #include "engine/scene/gltf_internal.h"
 
 namespace fx::scene::detail {
@@ -67,21 +66,11 @@ Status checkGlb(const std::string& path, Source& src) {
 }  // namespace
 
 Result<Source> readSource(const std::string& path) {
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec))
-    return fileError(ErrorId::file_unreadable, path, "cannot read file: it is a directory");
-  const auto size = std::filesystem::file_size(path, ec);
-  if (!ec && size > kMaxBufferBytes)
-    return fileError(ErrorId::file_too_large, path,
-                     "file is " + std::to_string(size) + " bytes, above the limit of " +
-                         std::to_string(kMaxBufferBytes));
-  std::ifstream in(path, std::ios::binary);
-  if (!in)
-    return fileError(ErrorId::file_unreadable, path,
-                     std::string("cannot open file: ") + std::strerror(errno));
+  // Regular files only (a FIFO or a device would block or never end), at most the buffer limit.
+  Result<std::string> bytes = readRegularFile(path, kMaxBufferBytes, "file");
+  if (!bytes) return bytes.errors();
   Source src;
-  src.bytes.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-  if (in.bad()) return fileError(ErrorId::file_unreadable, path, "cannot read file");
+  src.bytes.assign(bytes->begin(), bytes->end());
 
   const bool glbMagic = src.bytes.size() >= 4 && std::memcmp(src.bytes.data(), "glTF", 4) == 0;
   const std::string ext = std::filesystem::path(path).extension().string();

@@ -209,8 +209,7 @@ TEST_CASE("image errors name the file") {
     writeBytes(path, bytes);
     auto r = loadImage(path, ColorSpace::raw);
     REQUIRE_FALSE(r.ok());
-    CHECK(r.error().str() ==
-          path + ": error: PNG image is 20100x1, larger than the limit of 16384 a side");
+    CHECK(r.error().str() == path + ": error: PNG image is 20100x1, outside 1..16384 a side");
   }
   SUBCASE("corrupt HDR") {
     const std::string bad = scratchPath("bad.hdr"), cut = scratchPath("cut.hdr");

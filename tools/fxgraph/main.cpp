@@ -1,8 +1,12 @@
 // fxgraph: the command-line face of the engine. Each subcommand is one file with a register
 // function; add it to kCommands and it gets parsing, --help and exit codes from here.
 #include <CLI/CLI.hpp>
+#include <cstdio>
+#include <exception>
+#include <new>
 #include <vector>
 
+#include "engine/core/error_text.h"
 #include "tools/fxgraph/command.h"
 
 namespace {
@@ -32,7 +36,17 @@ int main(int argc, char** argv) {
     // --help and --version arrive as "errors" with exit code 0; anything else is wrong usage.
     return app.exit(e) == 0 ? fx::cli::kOk : fx::cli::kUsage;
   }
-  for (const fx::cli::Command& command : commands)
-    if (command.app->parsed()) return command.run();
+  // The engine returns errors as values; this is the last net for an exception from a library
+  // (std::filesystem, allocation), so it ends as exit 1 with a message instead of an abort.
+  try {
+    for (const fx::cli::Command& command : commands)
+      if (command.app->parsed()) return command.run();
+  } catch (const std::bad_alloc&) {
+    std::fputs("fxgraph: error: out of memory\n", stderr);
+    return fx::cli::kBadInput;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "fxgraph: error: %s\n", fx::escapeControls(e.what()).c_str());
+    return fx::cli::kBadInput;
+  }
   return fx::cli::kUsage;
 }

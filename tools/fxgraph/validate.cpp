@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <memory>
 
+#include "engine/core/image.h"
 #include "engine/core/json_doc.h"
 #include "engine/effect/chain_annotate.h"
 #include "engine/effect/chain_load.h"
@@ -77,6 +78,16 @@ Errors validateChain(const json::Document& doc, bool gl, bool fuse) {
   for (const effect::Warning& w : chain.warnings) std::fprintf(stderr, "%s\n", w.str().c_str());
   auto plan = graph::compile(chain.graph);
   if (!plan) return plan.errors();
+  // The chain's input image is what `render` and `bench` read instead of the scene: a file that
+  // cannot be loaded is an error at the chain's "input" (docs/reliability.md).
+  if (!chain.inputImage.empty())
+    if (auto image = loadImage(chain.inputImage, ColorSpace::raw); !image) {
+      Errors errors;
+      for (const Error& e : image.errors())
+        errors.push_back(makeError(e.id, doc.loc("/input"),
+                                   "input image '" + chain.inputImage + "': " + e.message));
+      return errors;
+    }
   return gl ? compileShaders(chain) : Errors{};
 }
 

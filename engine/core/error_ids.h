@@ -129,6 +129,15 @@
   X(glsl_version_line, "a shader has its own #version line") \
   X(glsl_compile, "the GLSL compiler rejects a shader") \
   X(glsl_link, "the GLSL linker rejects a program") \
+  /* GLSL limits and authoring messages (authoring: engine/effect/glsl_source.cpp, engine/gl/exec_compile.cpp). */ \
+  X(glsl_include_too_deep, "#include files nest deeper than the include depth limit") \
+  X(glsl_expanded_too_large, "a shader with its #include files expanded is above the size limit") \
+  X(glsl_file_too_large, "a GLSL file is above the size limit") \
+  X(glsl_not_a_file, "a shader or #include path names something other than a regular file") \
+  X(glsl_path_outside, "a shader or #include path leaves the effect's search folder and the chain's folder") \
+  X(glsl_line_directive, "a shader has its own #line directive") \
+  X(glsl_no_effect, "a shader does not define vec4 effect(vec2 uv, ivec2 pixel)") \
+  X(glsl_compute_only, "a shader compiles as a fragment shader but not as a compute shader") \
   /* Running a plan on the GPU (engine/gl). */ \
   X(exec_pass_no_program, "a pass of the plan has no program") \
   X(exec_scene_pass_no_color, "a scene pass does not write scene.color") \

@@ -2,6 +2,7 @@
 #include "engine/core/error_ids.h"
 
 #include <algorithm>
+#include <filesystem>
 #include <map>
 
 #include "engine/effect/chain_annotate.h"
@@ -225,7 +226,16 @@ class Expander {
   const ShaderSource* shader(const PassDesc& p) {
     auto it = shaders_.find(p.shader);
     if (it != shaders_.end()) return &it->second;
-    auto src = loadGlsl(p.shader);
+    // Shaders and their includes come from the effect's search folder (so one effect may use
+    // another's shader) or from the chain's folder, nowhere else.
+    std::vector<std::string> roots;
+    const std::filesystem::path effectDir = std::filesystem::path(p.shaderLoc.file).parent_path();
+    if (!p.shaderLoc.file.empty()) roots.push_back(effectDir.parent_path().generic_string());
+    if (!chain_.file.empty())
+      roots.push_back(std::filesystem::path(chain_.file).parent_path().generic_string());
+    for (std::string& r : roots)
+      if (r.empty()) r = ".";
+    auto src = loadGlsl(p.shader, roots);
     if (!src) {
       for (Error e : src.errors()) {
         if (e.loc.line == 0) e.loc = p.shaderLoc;

@@ -106,7 +106,7 @@ void pasteSource(const ShaderSource& src, std::vector<std::string>& files, std::
       auto it = std::find(files.begin(), files.end(), path);
       const int index = int(it - files.begin());
       if (it == files.end()) files.push_back(path);
-      const int lineNo = std::atoi(line.c_str() + 6) - f * kLineStride;
+      const int lineNo = std::atoi(line.c_str() + 6);
       if (!skip) out += lineDirective(lineNo, index);
       continue;
     }

@@ -1,8 +1,10 @@
 #include "engine/effect/glsl_wrap.h"
 
+#include <algorithm>
 #include <set>
 
 #include "engine/effect/builtins.h"
+#include "engine/effect/glsl_source.h"
 #include "engine/effect/glsl_tile.h"
 
 namespace fx::effect {
@@ -116,6 +118,8 @@ PassMode chooseMode(const PassProgram& program, PassMode force, std::string* rea
 std::string wrapShader(const PassProgram& program, PassMode mode) {
   std::string s = "#version 450 core\n";
   s += mode == PassMode::compute ? "#define FX_COMPUTE 1\n" : "#define FX_FRAGMENT 1\n";
+  // Engine lines are numbered past the source's (glsl_source.h), so none can be taken for one.
+  s += engineLineDirective(program.source, 1);
   for (const auto& [name, value] : program.defines) s += "#define " + name + " " + value + "\n";
   for (const std::string& line : program.enumConstants) s += line + "\n";
   s += builtinDeclarations(BuiltinScope::all);
@@ -138,9 +142,9 @@ std::string wrapShader(const PassProgram& program, PassMode mode) {
   s += "vec4 effect(vec2 uv, ivec2 pixel);\n";
   const bool tiled = mode == PassMode::compute && program.tile && program.tile->active;
   if (tiled) s += tilePrelude(program);
-  s += program.source.text;
-  // Wrapper lines report as the prelude's (source string 0), far from its real lines.
-  s += "#line 10000 0\n";
+  const int preludeLines = int(std::count(s.begin(), s.end(), '\n')) - 3;
+  s += driverText(program.source);
+  s += engineLineDirective(program.source, preludeLines + 1);
   if (tiled) s += tileEpilogue(program);
   if (mode == PassMode::compute) {
     s += computeMain(program);

@@ -3,6 +3,7 @@
 // Mesa and NVIDIA mapped back to the user's files.
 #include <doctest/doctest.h>
 
+#include "engine/core/error_ids.h"
 #include "engine/effect/glsl_source.h"
 #include "tests/effect/effect_test_util.h"
 
@@ -33,7 +34,7 @@ std::pair<std::string, int> origin(const ShaderSource& src, int n) {
     ++at;
     if (l.rfind("#line ", 0) == 0) {
       const size_t space = l.find(' ', 6);
-      line = std::stoi(l.substr(6, space - 6)) % kLineStride;  // the file is in the line too
+      line = std::stoi(l.substr(6, space - 6));
       file = std::stoi(l.substr(space + 1));
       continue;
     }
@@ -135,65 +136,125 @@ TEST_CASE("glsl_source: paths are normalised, so 'lib/../main.glsl' is main.glsl
 
 namespace {
 
+// Line L of fx/blur.glsl is line L + 1 of the text (after its #line), line L of fx/common.glsl
+// line L + 16; driverText() numbers the driver's lines so, and the engine's lines start at 26.
 ShaderSource twoFiles() {
   ShaderSource s;
   s.files = {kPreludeName, "fx/blur.glsl", "fx/common.glsl"};
+  s.text = lineDirective(1, 1);
+  for (int i = 1; i <= 14; ++i) s.text += "x = colour;\n";
+  s.text += lineDirective(1, 2);
+  for (int i = 1; i <= 8; ++i) s.text += i == 3 ? "c = fx_fetch(source, pixel);\n" : "y = 1.0;\n";
   return s;
 }
 
 const SourceLoc kFallback{"fx/effect.json", 7, 17};
 
+std::vector<std::string> mapped(const std::string& log) {
+  return errorStrings(Result<Ok>(mapCompileLog(log, twoFiles(), kFallback)));
+}
+
 }  // namespace
 
-TEST_CASE("mapCompileLog: Mesa's 'S:L(C): error: msg'") {
+TEST_CASE("mapCompileLog: Mesa's 'S:L(C): error: msg' at the user's file, line and column") {
   const std::string log =
-      "0:3(10): error: `fx_foo' undeclared\n"
-      "1:12(5): error: `colour' undeclared\n"
-      "2:4(1): warning: unused variable\n"
-      "2:7(22): error: no matching function for call to `lum(vec4)'\n";
-  CHECK(errorStrings(Result<Ok>(mapCompileLog(log, twoFiles(), kFallback))) ==
+      "0:28(10): error: `fx_foo' undeclared\n"
+      "1:13(5): error: `colour' undeclared\n"
+      "2:20(4): warning: unused variable\n"
+      "2:23(1): error: no matching function for call to `lum(vec4)'\n";
+  CHECK(mapped(log) ==
         std::vector<std::string>{
-            "<fxgraph prelude>:3:10: error: `fx_foo' undeclared",
+            "<fxgraph prelude>:3: error: `fx_foo' undeclared",
             "fx/blur.glsl:12:5: error: `colour' undeclared",
-            "fx/common.glsl:7:22: error: no matching function for call to `lum(vec4)'"});
+            "fx/common.glsl:7:1: error: no matching function for call to `lum(vec4)'"});
 }
 
 TEST_CASE("mapCompileLog: NVIDIA's 'S(L) : error C1008: msg', also with CRLF line ends") {
   const std::string log =
-      "1(12) : error C1008: undefined variable \"colour\"\n"
-      "2(3) : warning C7050: \"x\" might be used before being initialized\n"
-      "2(30) : error C1503: undefined variable \"y\"\r\n";
-  CHECK(errorStrings(Result<Ok>(mapCompileLog(log, twoFiles(), kFallback))) ==
+      "1(13) : error C1008: undefined variable \"colour\"\n"
+      "2(20) : warning C7050: \"x\" might be used before being initialized\n"
+      "2(23) : error C1503: undefined variable \"y\"\r\n";
+  CHECK(mapped(log) ==
         std::vector<std::string>{"fx/blur.glsl:12: error: undefined variable \"colour\"",
-                                 "fx/common.glsl:30: error: undefined variable \"y\""});
+                                 "fx/common.glsl:7: error: undefined variable \"y\""});
 }
 
-TEST_CASE("mapCompileLog: unknown file numbers and unparsed lines fall back") {
-  const std::string log =
-      "7:2(1): error: from a source string the program does not know\n"
-      "\n"
-      "internal error: out of registers\n"
-      "some note without the word\n";
-  CHECK(errorStrings(Result<Ok>(mapCompileLog(log, twoFiles(), kFallback))) ==
+TEST_CASE("mapCompileLog: the 'ERROR: S:L: msg' form, and preprocessor errors' own columns") {
+  CHECK(mapped("ERROR: 0:13: 'colour' : undeclared identifier\n") ==
+        std::vector<std::string>{"fx/blur.glsl:12: error: 'colour' : undeclared identifier"});
+  // The preprocessor counts the user's text: its column is kept as it is, if on the line.
+  CHECK(mapped("0:3(12): preprocessor error: syntax error, unexpected NEWLINE\n"
+               "0:5(40): preprocessor error: beyond the line\n") ==
         std::vector<std::string>{
-            "fx/effect.json:7:17: error: from a source string the program does not know",
-            "fx/effect.json:7:17: error: internal error: out of registers"});
+            "fx/blur.glsl:2:12: error: preprocessor: syntax error, unexpected NEWLINE",
+            "fx/blur.glsl:4: error: preprocessor: beyond the line"});
+}
+
+TEST_CASE("mapCompileLog: unknown lines and unparsed lines fall back") {
+  const std::string log =
+      "7:1(1): error: on the #line of the text, which holds no user line\n"
+      "\n"
+      "error: out of registers\n"
+      "some note without the word\n";
+  CHECK(mapped(log) == std::vector<std::string>{
+                           "fx/effect.json:7:17: error: on the #line of the text, which holds no "
+                           "user line",
+                           "fx/effect.json:7:17: error: out of registers"});
 }
 
 TEST_CASE("mapCompileLog: a failed compile's log that has no error line is kept whole") {
-  const std::string log = "Link failed.\n";
-  CHECK(errorStrings(Result<Ok>(mapCompileLog(log, twoFiles(), kFallback))) ==
+  CHECK(mapped("Link failed.\n") ==
         std::vector<std::string>{"fx/effect.json:7:17: error: Link failed.\n"});
   CHECK(mapCompileLog("", twoFiles(), kFallback).empty());
 }
 
-TEST_CASE("mapCompileLog: the file encoded in the line wins over a source string of 0") {
-  // Mesa reports some errors (undeclared identifiers) in source string 0; the line still says
-  // which file it is, since lineDirective() emits line L of file S as S * kLineStride + L.
-  const std::string log = "0:" + std::to_string(2 * kLineStride + 12) +
-                          "(5): error: `q' undeclared\n" + "1(" + std::to_string(kLineStride + 3) +
-                          ") : error C0000: syntax error\n";
-  CHECK(errorStrings(Result<Ok>(mapCompileLog(log, twoFiles(), kFallback))) ==
-        std::vector<std::string>{"fx/common.glsl:12:5: error: `q' undeclared",
-                                 "fx/blur.glsl:3: error: syntax error"});
+TEST_CASE("mapCompileLog: a missing effect() names the shader and the signature, error once") {
+  // Mesa's link log says "error: unresolved reference to function `effect'".
+  CHECK(mapped("error: unresolved reference to function `effect'\n") ==
+        std::vector<std::string>{"fx/blur.glsl: error: the shader does not define the entry point "
+                                 "'vec4 effect(vec2 uv, ivec2 pixel)' that a pass calls"});
+  const Errors e =
+      mapCompileLog("error: unresolved reference to function `effect'\n", twoFiles(), kFallback);
+  REQUIRE(e.size() == 1);
+  CHECK(e[0].id == ErrorId::glsl_no_effect);
+}
+
+TEST_CASE("mapCompileLog: errors on a line already reported and past the tenth are folded") {
+  std::string log =
+      "1:13(5): error: `colour' undeclared\n"
+      "1:13(1): error: operands to arithmetic operators must be numeric\n"
+      "1:13(1): error: could not implicitly convert return value\n";
+  CHECK(mapped(log) == std::vector<std::string>{"fx/blur.glsl:12:5: error: `colour' undeclared "
+                                                "(and 2 more errors in this shader)"});
+  log.clear();
+  for (int i = 2; i <= 15; ++i)
+    log += "1:" + std::to_string(i) + "(5): error: `colour' undeclared\n";
+  const std::vector<std::string> out = mapped(log);
+  REQUIRE(out.size() == 10);
+  CHECK(out[0] == "fx/blur.glsl:1:5: error: `colour' undeclared");
+  CHECK(out[9] ==
+        "fx/blur.glsl:10:5: error: `colour' undeclared (and 4 more errors in this shader)");
+}
+
+TEST_CASE("mapCompileLog: an undeclared name read as an image suggests declaring the input") {
+  CHECK(mapped("1:19(14): error: `source' undeclared\n") ==
+        std::vector<std::string>{
+            "fx/common.glsl:3:14: error: `source' undeclared; to read an image as 'source', "
+            "declare it in the pass's \"inputs\" in effect.json, for example \"inputs\": "
+            "{\"source\": \"input\"}"});
+  CHECK(mapped("1:19(1): error: `source_size' undeclared\n").front().find("inputs") !=
+        std::string::npos);
+  // An undeclared name that is not read as an image gets no such hint.
+  CHECK(mapped("1:13(5): error: `colour' undeclared\n") ==
+        std::vector<std::string>{"fx/blur.glsl:12:5: error: `colour' undeclared"});
+}
+
+TEST_CASE("mapCompileLog: a 40,000-character identifier and absurd numbers are read in one pass") {
+  // std::regex recursed once per character of such a line and overflowed the stack.
+  const std::string name(40000, 'a');
+  const std::vector<std::string> out =
+      mapped("1:13(5): error: `" + name + "' undeclared\n0:99999999999999999999(7): error: x\n");
+  REQUIRE(out.size() == 2);
+  CHECK(out[0] == "fx/blur.glsl:12:5: error: `" + name + "' undeclared");
+  CHECK(out[1].rfind("<fxgraph prelude>:", 0) == 0);
 }

@@ -78,9 +78,13 @@ TEST_CASE("glsl_wrap: the prelude declares built-ins, parameters, computed unifo
   }
   // Declarations, then the user's source (with its #line mapping), then the wrapper's main.
   CHECK(pos(s, "uniform vec4 bright_size;") < pos(s, "vec4 effect(vec2 uv, ivec2 pixel);\n"));
-  CHECK(pos(s, "vec4 effect(vec2 uv, ivec2 pixel);\n") < pos(s, lineDirective(1, 1)));
-  CHECK(pos(s, p.source.text) < pos(s, "#line 10000 0\n"));
-  CHECK(pos(s, "#line 10000 0\n") < pos(s, "void main()"));
+  // The source is numbered as driverText() does; the wrapper's lines come after it, numbered
+  // past the source's last line (glsl_source.h).
+  const std::string source = driverText(p.source);
+  CHECK(pos(s, "vec4 effect(vec2 uv, ivec2 pixel);\n") < pos(s, source));
+  const size_t after = pos(s, source) + source.size();
+  CHECK(s.compare(after, 6, "#line ") == 0);
+  CHECK(after < pos(s, "void main()"));
   CHECK(contains(s, "#version") == (s.find("#version") == 0));  // exactly at the start
   CHECK(s.find("#version", 1) == std::string::npos);
 }

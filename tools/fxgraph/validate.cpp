@@ -29,7 +29,25 @@ struct ValidateArgs {
   bool noFuse = false;
 };
 
-// Compiles every pass of an expanded chain, as compute and as fragment.
+// A GLSL error without the "[pass 'x', compute mode...]" that engine/gl/exec_compile.cpp adds,
+// with its location: what makes the errors of the two modes the same error.
+std::string withoutMode(const Error& e) { return e.str().substr(0, e.str().rfind(" [pass '")); }
+
+// Adds `e`, or marks the error it repeats from the other mode as one of both modes.
+void addModeError(Errors& errors, const Error& e) {
+  for (Error& old : errors) {
+    if (old.str() == e.str()) return;
+    if (withoutMode(old) != withoutMode(e)) continue;
+    const size_t at = old.message.rfind(" compute mode");
+    if (at != std::string::npos && old.message.rfind(" [pass '") < at)
+      old.message.replace(at, 13, " compute and fragment modes");
+    return;
+  }
+  errors.push_back(e);
+}
+
+// Compiles every pass of an expanded chain, as compute and as fragment. An error both modes
+// have is listed once, naming both.
 Errors compileShaders(const effect::ExpandedChain& expanded) {
   Errors errors;
   for (effect::PassMode mode : {effect::PassMode::compute, effect::PassMode::fragment}) {
@@ -40,20 +58,18 @@ Errors compileShaders(const effect::ExpandedChain& expanded) {
     gl::ExecutorOptions options;
     options.timers = false;
     options.shadersOnly = true;
-    if (Status st = executor.prepare(plan.value(), chain, options); !st) {
-      for (const Error& e : st.errors()) {
-        bool seen = false;
-        for (const Error& old : errors) seen |= old.str() == e.str();
-        if (!seen) errors.push_back(e);
-      }
-    }
+    if (Status st = executor.prepare(plan.value(), chain, options); !st)
+      for (const Error& e : st.errors()) addModeError(errors, e);
   }
   return errors;
 }
 
 Errors validateEffect(const std::string& path, bool gl) {
   const fs::path file(path);
-  const std::string name = file.parent_path().filename().string();
+  // "effect.json" alone is the one in the working directory, whose folder names the effect.
+  const fs::path dir = file.has_parent_path() ? file.parent_path() : fs::path(".");
+  std::error_code ec;
+  const std::string name = fs::weakly_canonical(dir, ec).filename().string();
   auto effect = effect::loadEffectFile(path, name);
   if (!effect) return effect.errors();
   if (!gl) return {};
@@ -65,7 +81,7 @@ Errors validateEffect(const std::string& path, bool gl) {
   entry.loc = {path, 1, 1};
   chain.entries.push_back(entry);
   auto expanded = effect::resolveAndExpand(std::move(chain),
-                                           {file.parent_path().parent_path().generic_string()});
+                                           {(dir / "..").lexically_normal().generic_string()});
   if (!expanded) return expanded.errors();
   return compileShaders(expanded.value());
 }

@@ -116,10 +116,9 @@ PassMode chooseMode(const PassProgram& program, PassMode force, std::string* rea
 }
 
 std::string wrapShader(const PassProgram& program, PassMode mode) {
-  std::string s = "#version 450 core\n";
-  s += mode == PassMode::compute ? "#define FX_COMPUTE 1\n" : "#define FX_FRAGMENT 1\n";
   // Engine lines are numbered past the source's (glsl_source.h), so none can be taken for one.
-  s += engineLineDirective(program.source, 1);
+  std::string s = "#version 450 core\n" + engineLineDirective(program.source, 1);
+  s += mode == PassMode::compute ? "#define FX_COMPUTE 1\n" : "#define FX_FRAGMENT 1\n";
   for (const auto& [name, value] : program.defines) s += "#define " + name + " " + value + "\n";
   for (const std::string& line : program.enumConstants) s += line + "\n";
   s += builtinDeclarations(BuiltinScope::all);
@@ -142,7 +141,7 @@ std::string wrapShader(const PassProgram& program, PassMode mode) {
   s += "vec4 effect(vec2 uv, ivec2 pixel);\n";
   const bool tiled = mode == PassMode::compute && program.tile && program.tile->active;
   if (tiled) s += tilePrelude(program);
-  const int preludeLines = int(std::count(s.begin(), s.end(), '\n')) - 3;
+  const int preludeLines = int(std::count(s.begin(), s.end(), '\n')) - 2;
   s += driverText(program.source);
   s += engineLineDirective(program.source, preludeLines + 1);
   if (tiled) s += tileEpilogue(program);

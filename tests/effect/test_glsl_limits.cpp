@@ -133,3 +133,30 @@ TEST_CASE("glsl limits: an error past line 100,000 of a file is reported in that
         std::vector<std::string>{scratch("long/big.glsl") + ":100003:1: error: boom",
                                  scratch("long/main.glsl") + ":3:1: error: after"});
 }
+
+TEST_CASE("glsl limits: an effect's shader path outside its search folder fails at \"shader\"") {
+  const std::string json =
+      R"({"name": "esc", "passes": [{"name": "main", "shader": "../../outside.glsl", )"
+      R"("inputs": {"src": "input"}}]})";
+  writeScratch("conf3/fx/esc/effect.json", json);
+  writeScratch("conf3/outside.glsl", "vec4 effect(vec2 uv, ivec2 pixel) { return vec4(0); }\n");
+  Chain chain;
+  chain.file = scratch("conf3/chains/c.json");
+  ChainEntry entry;
+  entry.effect = "esc";
+  entry.loc = {chain.file, 1, 1};
+  chain.entries.push_back(entry);
+  auto expanded = resolveAndExpand(chain, {scratch("conf3/fx")});
+  REQUIRE_FALSE(expanded.ok());
+  const int col = int(json.find("\"../../outside.glsl\"")) + 1;
+  CHECK(errorIds(expanded.errors()) ==
+        std::vector<std::string>{scratch("conf3/fx/esc/effect.json") + ":1:" + std::to_string(col) +
+                                 ": glsl_path_outside"});
+  // Another effect's shader in the same search folder is allowed (docs/effect-format.md).
+  writeScratch("conf3/fx/base/shared.glsl",
+               "vec4 effect(vec2 uv, ivec2 pixel) { return vec4(0); }\n");
+  writeScratch("conf3/fx/esc/effect.json",
+               R"({"name": "esc", "passes": [{"name": "main", "shader": "../base/shared.glsl", )"
+               R"("inputs": {"src": "input"}}]})");
+  CHECK(resolveAndExpand(chain, {scratch("conf3/fx")}).ok());
+}

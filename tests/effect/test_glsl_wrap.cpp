@@ -42,7 +42,8 @@ TEST_CASE("glsl_wrap: the prelude declares built-ins, parameters, computed unifo
   const ExpandedChain c = expandFixture("chains/glow.chain.json");
   const PassProgram& p = program(c, "glow/combine");
   const std::string s = wrapShader(p, PassMode::compute);
-  CHECK(s.rfind("#version 450 core\n#define FX_COMPUTE 1\n", 0) == 0);
+  CHECK(s.rfind("#version 450 core\n" + engineLineDirective(p.source, 1) + "#define FX_COMPUTE 1\n",
+                0) == 0);
   for (const char* decl :
        {"uniform vec2 fx_resolution;",
         "uniform vec2 fx_texel;",
@@ -110,7 +111,9 @@ TEST_CASE("glsl_wrap: compute writes the output image and fragment writes fx_out
   CHECK(contains(two, "ivec2 local = ivec2(first.x + i * kGroupX, first.y);"));
 
   const std::string frag = wrapShader(p, PassMode::fragment);
-  CHECK(frag.rfind("#version 450 core\n#define FX_FRAGMENT 1\n", 0) == 0);
+  CHECK(frag.rfind(
+            "#version 450 core\n" + engineLineDirective(p.source, 1) + "#define FX_FRAGMENT 1\n",
+            0) == 0);
   CHECK(contains(frag, "layout(location = 0) out vec4 fx_out;\n"));
   CHECK(contains(frag, "ivec2 p = ivec2(gl_FragCoord.xy);"));
   CHECK(contains(frag, "fx_out = effect((vec2(p) + 0.5) * fx_texel, p);"));

@@ -39,6 +39,7 @@ struct ChainEntry {
   std::string mask;               // a mask of the scene or of the chain; "" is full screen
   std::optional<ChainArea> area;  // confine to an area instead (exclusive with `mask`)
   SourceLoc loc, maskLoc;         // maskLoc: the "mask" or "area" value, for errors about it
+  SourceLoc effectLoc;            // the "effect" value, for errors about the effect's name
 };
 
 struct Chain {

@@ -62,7 +62,8 @@ class Expander {
           continue;
         }
       }
-      auto effect = library_.find(entry.effect, entry.loc);
+      auto effect =
+          library_.find(entry.effect, entry.effectLoc.file.empty() ? entry.loc : entry.effectLoc);
       if (!effect) {
         append(effect.errors());
         continue;
@@ -226,9 +227,10 @@ class Expander {
   const ShaderSource* shader(const PassDesc& p) {
     auto it = shaders_.find(p.shader);
     if (it != shaders_.end()) return &it->second;
-    // Shaders and their includes come from the effect's search folder (so one effect may use
-    // another's shader) or from the chain's folder, nowhere else.
-    std::vector<std::string> roots;
+    // Shaders and their includes come from the effect search path (so one effect may use
+    // another's shader or effects/common), the effect's own search folder or the chain's
+    // folder, nowhere else.
+    std::vector<std::string> roots = library_.searchPath();
     const std::filesystem::path effectDir = std::filesystem::path(p.shaderLoc.file).parent_path();
     if (!p.shaderLoc.file.empty()) roots.push_back(effectDir.parent_path().generic_string());
     if (!chain_.file.empty())

@@ -108,6 +108,7 @@ Result<ChainEntry> parseEntry(const json::Node& node) {
   if (!c.check(json::expectObject(node))) return c.release();
   c.check(json::checkKeys(node, kEntryKeys, "chain entry"));
   e.effect = c.take(json::getRequired<std::string>(node, "effect", "chain entry")).value_or("");
+  e.effectLoc = node.find("effect") ? node.find("effect")->loc() : e.loc;
   // A folder name, not a path: "../x" would load from outside the search path and put '/' into
   // pass names.
   if (e.effect == "." || e.effect == ".." || e.effect.find_first_of("/\\") != std::string::npos)
@@ -145,7 +146,7 @@ std::string Warning::str() const {
   return at == std::string::npos ? s : s.replace(at, 7, "warning: ");
 }
 
-Result<Chain> parseChain(const json::Document& doc) {
+Result<Chain> parseChain(const json::Document& doc, Chain* partial) {
   Chain chain;
   chain.file = doc.file();
   chain.dir = fs::path(doc.file()).parent_path().generic_string();
@@ -171,6 +172,7 @@ Result<Chain> parseChain(const json::Document& doc) {
     if (c.check(json::expectArray(*effects)))
       for (const json::Node& n : effects->children())
         if (auto e = c.take(parseEntry(n))) chain.entries.push_back(std::move(*e));
+  if (!c.ok() && partial) *partial = chain;
   if (!c.ok()) return c.release();
   return chain;
 }
@@ -178,7 +180,8 @@ Result<Chain> parseChain(const json::Document& doc) {
 Status resolveChain(Chain& chain, EffectLibrary& library, std::vector<Warning>* warnings) {
   json::Collector c;
   for (ChainEntry& entry : chain.entries) {
-    auto effect = library.find(entry.effect, entry.loc);
+    auto effect =
+        library.find(entry.effect, entry.effectLoc.file.empty() ? entry.loc : entry.effectLoc);
     if (!effect) {
       c.add(effect.errors());
       continue;

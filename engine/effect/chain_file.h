@@ -6,7 +6,9 @@
 
 namespace fx::effect {
 
-[[nodiscard]] Result<Chain> parseChain(const json::Document& doc);
+// On errors, `partial` (when given) receives what did parse, so that later checks can still run
+// on it and report their errors in the same run (fxgraph validate).
+[[nodiscard]] Result<Chain> parseChain(const json::Document& doc, Chain* partial = nullptr);
 
 // Loads every entry's effect and turns its "params" into values: unknown parameters and wrong
 // types are errors; values out of range are clamped and reported in `warnings`.

@@ -13,6 +13,25 @@ namespace fx::effect {
 
 namespace fs = std::filesystem;
 
+namespace {
+
+// The folders of `path`, each once: "effects" and the source tree's "/src/effects" are often
+// the same folder, which the message would otherwise list twice.
+std::vector<std::string> distinctFolders(const std::vector<std::string>& path) {
+  std::vector<std::string> out;
+  std::vector<fs::path> seen;
+  for (const std::string& dir : path) {
+    std::error_code ec;
+    const fs::path canonical = fs::weakly_canonical(dir, ec);
+    if (std::find(seen.begin(), seen.end(), canonical) != seen.end()) continue;
+    seen.push_back(canonical);
+    out.push_back(dir);
+  }
+  return out;
+}
+
+}  // namespace
+
 Result<const EffectDesc*> EffectLibrary::find(const std::string& name,
                                               const SourceLoc& requestedAt) {
   if (auto it = cache_.find(name); it != cache_.end()) return &it->second;
@@ -25,7 +44,7 @@ Result<const EffectDesc*> EffectLibrary::find(const std::string& name,
   }
   return makeError(ErrorId::effect_unknown, requestedAt,
                    "unknown effect '" + name + "'" + didYouMean(name, available()) +
-                       " (search path: " + joinNames(searchPath_) + ")");
+                       " (search path: " + joinNames(distinctFolders(searchPath_)) + ")");
 }
 
 std::vector<std::string> EffectLibrary::available() const {

@@ -22,6 +22,9 @@ class EffectLibrary {
   // Every effect name on the search path, sorted; for suggestions and the viewer's list.
   [[nodiscard]] std::vector<std::string> available() const;
 
+  // The folders searched, in order (shaders may come from any of them: glsl_source.h).
+  [[nodiscard]] const std::vector<std::string>& searchPath() const { return searchPath_; }
+
   // Forgets loaded effects, so the next find() reads the files again (hot reload).
   void clear() { cache_.clear(); }
 

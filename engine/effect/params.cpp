@@ -29,6 +29,16 @@ std::string number(double v) {
   return s.str();
 }
 
+// json::typeError's message, with the length of an array that has the wrong one: "expected an
+// array of 3 numbers for 'default', got an array of 2".
+Error arrayError(const json::Node& node, const std::string& expected) {
+  Error e = json::typeError(node, expected);
+  const size_t at = e.message.find(", got an array");
+  if (node.isArray() && at != std::string::npos)
+    e.message.insert(at + 14, " of " + std::to_string(node.size()));
+  return e;
+}
+
 // The numbers of an array of `n` into out.v (the caller checked the size).
 Result<ParamValue> readComponents(const json::Node& node, int n, ParamValue out) {
   for (int k = 0; k < n; ++k) {
@@ -48,8 +58,8 @@ Result<ParamValue> parseBound(const json::Node& node, ParamType type) {
     return out;
   }
   if (n > 1 && node.isArray() && int(node.size()) == n) return readComponents(node, n, out);
-  return json::typeError(node, n > 1 ? "a number or an array of " + std::to_string(n) + " numbers"
-                                     : std::string("a number"));
+  return arrayError(node, n > 1 ? "a number or an array of " + std::to_string(n) + " numbers"
+                                : std::string("a number"));
 }
 
 }  // namespace
@@ -102,7 +112,7 @@ Result<ParamValue> parseParamValue(const json::Node& node, const ParamDesc& desc
     default: {
       const int n = paramComponents(desc.type);
       if (!node.isArray() || int(node.size()) != n)
-        return json::typeError(node, "an array of " + std::to_string(n) + " numbers");
+        return arrayError(node, "an array of " + std::to_string(n) + " numbers");
       return readComponents(node, n, out);
     }
   }

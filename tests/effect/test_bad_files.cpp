@@ -183,7 +183,7 @@ const std::vector<Bad> kBadChains = {
     {"too_many_repeats.chain.json",
      {"@bad/too_many_repeats.chain.json:3:5: effect_repeat_too_many"}},
     // an unknown effect
-    {"unknown_effect.chain.json", {"@bad/unknown_effect.chain.json:4:5: effect_unknown"}},
+    {"unknown_effect.chain.json", {"@bad/unknown_effect.chain.json:4:16: effect_unknown"}},
     // a mask when the input has no scene masks
     {"mask.chain.json", {"@bad/mask.chain.json:3:32: mask_unknown"}},
     // areas: a centre of 2 numbers, a zero edge and an unknown key, both a mask and an area, no
@@ -255,7 +255,7 @@ const std::vector<Bad> kFullMessages = {
      {"@bad/include_cycle/two.glsl:3:5: error: #include cycle: one.glsl -> two.glsl -> one.glsl"}},
     // an unknown effect, with a suggestion and the search path
     {"unknown_effect.chain.json",
-     {"@bad/unknown_effect.chain.json:4:5: error: unknown effect 'glwo'; did you mean 'glow'? "
+     {"@bad/unknown_effect.chain.json:4:16: error: unknown effect 'glwo'; did you mean 'glow'? "
       "(search path: @fixtures/effects, @bad)"}},
     // an index out of range without a fallback
     {"no_fallback.chain.json",

@@ -98,7 +98,7 @@ TEST_CASE("cli: render reports bad input with a location and wrong usage with ex
   auto r = fxgraph("render '" + broken + "' --input '" + kRepo + "/assets/images/input_small.png'");
   CHECK(r.code == 1);
   CHECK(
-      contains(r.err, broken + ":1:14: error: unknown effect 'negatve'; did you mean 'negative'?"));
+      contains(r.err, broken + ":1:25: error: unknown effect 'negatve'; did you mean 'negative'?"));
   CHECK(fxgraph("render '" + broken + "' --frames 0").code == 2);
   CHECK(fxgraph("render '" + broken + "' --mode sideways").code == 2);
   CHECK(fxgraph("render").code == 2);

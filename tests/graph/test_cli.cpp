@@ -133,7 +133,7 @@ TEST_CASE("cli: chain files are recognised by content and planned through the ch
   const std::string chain = write("c.json", "{\"effects\": [\n  {\"effect\": \"blomm\"}]}");
   CliRun r = fxgraph("plan " + chain);
   CHECK(r.code == 1);
-  CHECK(r.err.rfind(chain + ":2:3: error: unknown effect 'blomm'", 0) == 0);
+  CHECK(r.err.rfind(chain + ":2:14: error: unknown effect 'blomm'", 0) == 0);
   r = fxgraph("plan " + write("ok.chain.json", R"({"effects": [{"effect": "bloom"}]})"));
   CHECK(r.code == 0);
   CHECK(r.out.rfind("plan 1920x1080: ", 0) == 0);

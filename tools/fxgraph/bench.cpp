@@ -10,11 +10,13 @@
 // need one), scene pass included; the copy baseline still copies noise.
 #include <glad/gl.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <memory>
 #include <nlohmann/json.hpp>
 
 #include "engine/effect/chain_expand.h"
+#include "engine/effect/chain_load.h"
 #include "engine/gl/chain_renderer.h"
 #include "engine/gl/context.h"
 #include "engine/gl/scene/scene_chain_renderer.h"
@@ -36,12 +38,15 @@ struct BenchArgs {
 
 void printRun(const RunTiming& run, double copyGbps) {
   std::printf("\n%s\n", run.label.c_str());
-  std::printf("  %-28s %-8s %-11s %10s %12s %9s %8s\n", "pass", "mode", "size", "median ms",
-              "bytes", "GB/s", "x bound");
+  // The pass column is as wide as the longest name, so long names keep the columns aligned.
+  int nameWidth = 28;
+  for (const PassTiming& p : run.passes) nameWidth = std::max(nameWidth, int(p.name.size()));
+  std::printf("  %-*s %-8s %-11s %10s %12s %9s %8s\n", nameWidth, "pass", "mode", "size",
+              "median ms", "bytes", "GB/s", "x bound");
   uint64_t bytes = 0;
   for (const PassTiming& p : run.passes) {
     bytes += p.bytes;
-    std::printf("  %-28s %-8s %5dx%-5d %10.4f %12llu %9.1f %7.2fx%s\n", p.name.c_str(),
+    std::printf("  %-*s %-8s %5dx%-5d %10.4f %12llu %9.1f %7.2fx%s\n", nameWidth, p.name.c_str(),
                 p.mode.c_str(), p.width, p.height, p.ms, (unsigned long long)p.bytes,
                 gbps(p.bytes, p.ms), xBound(p.bytes, p.ms, copyGbps),
                 p.bounds ? ("  bounds " + std::to_string(p.bounds->width()) + "x" +
@@ -86,9 +91,14 @@ int run(const BenchArgs& args) {
     const int h = settings.height > 0 ? settings.height : 1080;
     settings.inputImage = noiseImage(w, h, 0.0f, 4.0f);  // HDR-ish, so bloom has work
   }
+  // The scene is --scene, else the chain's own "scene", as render has it.
+  std::string scenePath = args.scene.scene;
+  if (scenePath.empty())
+    if (auto chain = effect::readChain(effect::ChainSource::file(args.chain)))
+      scenePath = chain->scene;
   std::vector<RunTiming> runs;
   auto add = [&](const std::string& chain, gl::RenderSettings s, const std::string& label) {
-    if (!args.scene.scene.empty() && !s.copyOnly) {
+    if (!scenePath.empty() && !s.copyOnly) {
       gl::SceneRenderSettings ss = args.scene.settings(args.gpu);
       ss.render.mode = s.mode;
       ss.render.timers = true;
@@ -96,7 +106,7 @@ int run(const BenchArgs& args) {
       if (Status st = r.load(chain, ss); !st) return reportErrors(st.errors());
       runs.push_back(measure(
           r.executor(), [&](double t) { r.renderFrame(args.scene.time + t, 1 / 60.0); },
-          args.frames, label + " on " + args.scene.scene));
+          args.frames, label + " on " + scenePath));
       return int(kOk);
     }
     gl::ChainRenderer r;
@@ -152,7 +162,7 @@ Command registerBench(CLI::App& root) {
   // Unlike render, bench keeps its noise input unless a scene is named.
   app->get_option("--scene")->description(
       "glTF scene rendered as the scene buffers (needed by masked and area entries); default: "
-      "none, the input is noise or --input");
+      "the chain's \"scene\", else none: the input is noise or --input");
   app->add_option("--frames", args->frames, "Timed frames (after 5 warm-up frames)")
       ->check(CLI::Range(1, 100000));
   app->add_flag("--json", args->json, "Print JSON instead of tables");

@@ -54,6 +54,16 @@ int run(const RenderArgs& args) {
   gl::Executor& ex = renderer.executor();
   const std::string& what = args.resource;
   const bool wantFloat = !args.outFloat.empty() || !args.hdr.empty();
+  const int index = ex.plan().findResource(what);
+  const bool bytes =
+      index >= 0 && ex.plan().resources[size_t(index)].format == graph::Format::rgba8;
+  // An rgba8 resource holds 8-bit values: the float files get them as they are, in [0, 1].
+  if (wantFloat && bytes)
+    std::fprintf(stderr,
+                 "fxgraph: warning: '%s' is rgba8, so --out-float and --hdr write its 8-bit "
+                 "values, clamped to [0, 1]; name a float resource with --resource (see "
+                 "`fxgraph plan CHAIN`) for unclamped values\n",
+                 what.c_str());
   Image floats;
   if (wantFloat || (!args.out.empty() && what != graph::kOutput)) {
     auto img = ex.readImage(what);
@@ -63,8 +73,6 @@ int run(const RenderArgs& args) {
   std::string out = args.out;
   if (out.empty() && !wantFloat) out = "out.png";
   if (!out.empty()) {
-    const int r = ex.plan().findResource(what);
-    const bool bytes = r >= 0 && ex.plan().resources[size_t(r)].format == graph::Format::rgba8;
     Status st = Ok{};
     if (bytes) {
       auto px = ex.readRgba8(what);
@@ -75,8 +83,11 @@ int run(const RenderArgs& args) {
       st = savePng(out, floats, false);
     }
     if (!st) return reportErrors(st.errors());
-    std::printf("wrote %s (%dx%d, %s after %d frame%s)\n", out.c_str(), renderer.width(),
-                renderer.height(), what.c_str(), args.frames, args.frames == 1 ? "" : "s");
+    // A float resource goes into the PNG as linear values clamped to [0, 1], not encoded to
+    // sRGB: what the pass computed, as a debugging view; the message says so.
+    std::printf("wrote %s (%dx%d, %s after %d frame%s%s)\n", out.c_str(), renderer.width(),
+                renderer.height(), what.c_str(), args.frames, args.frames == 1 ? "" : "s",
+                bytes ? "" : "; linear values clamped to [0, 1], not sRGB-encoded");
   }
   if (!args.outFloat.empty()) {
     if (Status st = savePfm(args.outFloat, floats); !st) return reportErrors(st.errors());
@@ -113,7 +124,9 @@ Command registerRender(CLI::App& root) {
       ->type_name("FILE.pfm");
   app->add_option("--hdr", args->hdr, "Radiance HDR of the result")->type_name("FILE.hdr");
   app->add_option("--resource", args->resource,
-                  "Write this plan resource instead of 'output' (see `fxgraph plan CHAIN`)");
+                  "Write this plan resource instead of 'output' (see `fxgraph plan CHAIN`); a "
+                  "float one goes into --out's PNG as linear values clamped to [0, 1], not "
+                  "sRGB-encoded");
   return Command{app, [args] { return run(*args); }};
 }
 

@@ -9,6 +9,7 @@
 
 #include "engine/core/json_doc.h"
 #include "engine/effect/chain_annotate.h"
+#include "engine/effect/chain_file.h"
 #include "engine/effect/chain_load.h"
 #include "engine/effect/effect_file.h"
 #include "engine/effect/library.h"
@@ -86,21 +87,63 @@ Errors validateEffect(const std::string& path, bool gl) {
   return compileShaders(expanded.value());
 }
 
-Errors validateChain(const json::Document& doc, bool gl, bool fuse) {
+// Every error of reading and resolving `doc` (entries that parse are resolved even when others
+// do not), and the resolution's warnings.
+Errors readAndResolve(const json::Document& doc, std::vector<effect::Warning>* warnings) {
+  Errors errors;
+  effect::Chain chain;
+  auto parsed = effect::parseChain(doc, &chain);
+  if (parsed)
+    chain = std::move(parsed.value());
+  else
+    errors = parsed.errors();
+  std::vector<std::string> dirs = chain.effectPath;
+  for (const std::string& d : effect::defaultEffectPath()) dirs.push_back(d);
+  effect::EffectLibrary library(dirs);
+  if (Status st = effect::resolveChain(chain, library, warnings); !st)
+    errors.insert(errors.end(), st.errors().begin(), st.errors().end());
+  return errors;
+}
+
+// What a file's check adds besides its errors: warnings printed, and a note printed after them.
+struct Extra {
+  size_t warnings = 0;
+  std::string note;
+};
+
+Errors validateChain(const json::Document& doc, bool gl, bool fuse, Extra& extra) {
   auto in = loadChainInput(effect::ChainSource::document(doc), "", fuse);
-  if (!in) return in.errors();
+  if (!in) {
+    // Loading stops at the first stage with errors; run reading and resolving to the end so
+    // that all their errors and warnings come out in this one run, and say what was left.
+    Errors errors = in.errors();
+    std::vector<effect::Warning> warnings;
+    for (const Error& e : readAndResolve(doc, &warnings)) {
+      bool seen = false;
+      for (const Error& old : errors) seen = seen || old.str() == e.str();
+      if (!seen) errors.push_back(e);
+    }
+    for (const effect::Warning& w : warnings) std::fprintf(stderr, "%s\n", w.str().c_str());
+    extra.warnings += warnings.size();
+    extra.note = doc.file() +
+                 ": note: the graph and shader checks did not run because of the "
+                 "errors above";
+    return errors;
+  }
   const effect::ExpandedChain& chain = in->chain;
   for (const effect::Warning& w : chain.warnings) std::fprintf(stderr, "%s\n", w.str().c_str());
+  extra.warnings += chain.warnings.size();
   auto plan = graph::compile(chain.graph);
   if (!plan) return plan.errors();
   return gl ? compileShaders(chain) : Errors{};
 }
 
-Errors validateFile(const std::string& path, bool gl, bool fuse) {
+Errors validateFile(const std::string& path, bool gl, bool fuse, Extra& extra) {
   auto doc = json::Document::load(path);
   if (!doc) return doc.errors();
   if (fs::path(path).filename() == "effect.json") return validateEffect(path, gl);
-  if (detectInputKind(doc.value()) == InputKind::chain) return validateChain(doc.value(), gl, fuse);
+  if (detectInputKind(doc.value()) == InputKind::chain)
+    return validateChain(doc.value(), gl, fuse, extra);
   auto graph = graph::graphFromDocument(doc.value());
   if (!graph) return graph.errors();
   auto plan = graph::compile(graph.value());
@@ -115,14 +158,18 @@ int run(const ValidateArgs& args) {
     if (!ctx) return reportErrors(ctx.errors());
     context = std::move(ctx.value());
   }
-  size_t problems = 0;
+  size_t problems = 0, warnings = 0;
   for (const std::string& file : args.files) {
-    const Errors errors = validateFile(file, context != nullptr, !args.noFuse);
+    Extra extra;
+    const Errors errors = validateFile(file, context != nullptr, !args.noFuse, extra);
     problems += errors.size();
+    warnings += extra.warnings;
     if (!errors.empty()) reportErrors(errors);
+    if (!extra.note.empty()) std::fprintf(stderr, "%s\n", extra.note.c_str());
   }
-  std::printf("%zu file%s checked, %zu error%s\n", args.files.size(),
-              args.files.size() == 1 ? "" : "s", problems, problems == 1 ? "" : "s");
+  std::printf("%zu file%s checked, %zu error%s, %zu warning%s\n", args.files.size(),
+              args.files.size() == 1 ? "" : "s", problems, problems == 1 ? "" : "s", warnings,
+              warnings == 1 ? "" : "s");
   return problems ? kBadInput : kOk;
 }
 

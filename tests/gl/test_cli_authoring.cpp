@@ -1,0 +1,124 @@
+// Messages an author meets first, through the real `fxgraph` binary (issue 15): every error of a
+// broken chain in one run with a summary line; the unknown-effect error at the value with the
+// search path once; an array's wrong length; bench honouring the chain's scene and keeping its
+// table aligned; render's warning for --out-float on rgba8 and its note for a float resource in
+// a PNG.
+#include <doctest/doctest.h>
+
+#ifdef FXGRAPH_CLI
+
+#include <sstream>
+#include <vector>
+
+#include "tests/cli_runner.h"
+
+namespace {
+
+using fx::test::runCli;
+using fx::test::writeScratch;
+
+const std::string kRepo = FXGRAPH_SOURCE_DIR;
+
+fx::test::CliRun fxgraph(const std::string& args) { return runCli(FXGRAPH_CLI, args); }
+
+bool contains(const std::string& s, const std::string& part) {
+  return s.find(part) != std::string::npos;
+}
+
+std::vector<std::string> lines(const std::string& text) {
+  std::vector<std::string> out;
+  std::istringstream in(text);
+  for (std::string l; std::getline(in, l);) out.push_back(l);
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE("cli authoring: validate reports every error of reading and resolving in one run") {
+  // An unknown chain key used to hide the entries' errors, and those the clamp warning.
+  const std::string chain = writeScratch("all_errors.json", R"({"efects": 1,
+ "effects": [
+  {"effect": "negative", "params": {"amount": 5}},
+  {"effect": "negative", "params": {"amuont": 0.5}},
+  {"effect": "tint_gradient", "params": {"angle": "high"}},
+  {"effect": "negativ"}
+ ]})");
+  const fx::test::CliRun r = fxgraph("validate --no-gl '" + chain + "'");
+  CHECK(r.code == 1);
+  const std::vector<std::string> err = lines(r.err);
+  REQUIRE(err.size() == 6);
+  CHECK(contains(err[0], "all_errors.json:1:2: error: unknown key 'efects'"));
+  CHECK(
+      contains(err[1], "all_errors.json:4:37: error: effect 'negative' has no parameter 'amuont'"));
+  CHECK(contains(err[2], "all_errors.json:5:"));
+  // The unknown effect at its value, the search path listed once (run from the source tree,
+  // where "effects" and the source tree's effects folder are one folder).
+  CHECK(err[3] == chain.substr(0, 0) + chain +
+                      ":6:15: error: unknown effect 'negativ'; did you mean 'negative'? (search "
+                      "path: effects)");
+  CHECK(contains(err[4], "all_errors.json:3:37: warning: 'amount' out of range"));
+  CHECK(err[5] == chain +
+                      ": note: the graph and shader checks did not run because of the errors "
+                      "above");
+  CHECK(contains(r.out, "1 file checked, 4 errors, 1 warning"));
+}
+
+TEST_CASE("cli authoring: an array of the wrong length says how long it is") {
+  writeScratch("arrays/len/l.glsl", "vec4 effect(vec2 uv, ivec2 pixel) { return vec4(0); }\n");
+  const std::string effect =
+      writeScratch("arrays/len/effect.json",
+                   R"({"name": "len", "params": {"c": {"type": "color3", "default": [1, 0]}},
+ "passes": [{"name": "m", "shader": "l.glsl", "inputs": {"src": "input"}}]})");
+  const fx::test::CliRun r = fxgraph("validate --no-gl '" + effect + "'");
+  CHECK(r.code == 1);
+  CHECK(contains(r.err,
+                 "effect.json:1:68: error: expected an array of 3 numbers for 'default', "
+                 "got an array of 2"));
+}
+
+TEST_CASE("cli authoring: bench renders the chain's own scene, so masks resolve") {
+  const std::string chain =
+      writeScratch("bench_scene.json", R"({"scene": ")" + kRepo + R"(/assets/scenes/default.gltf",
+ "effects": [{"effect": "negative", "mask": "window",
+              "name": "a_negative_with_a_name_longer_than_the_column"}]})");
+  const fx::test::CliRun r = fxgraph("bench '" + chain + "' --size 32x32 --frames 1");
+  REQUIRE_MESSAGE(r.code == 0, r.err);
+  CHECK(contains(r.out, " on " + kRepo + "/assets/scenes/default.gltf"));
+  // The long name widens the pass column: "mode" starts where every row's mode starts.
+  const std::vector<std::string> out = lines(r.out);
+  size_t header = std::string::npos, row = std::string::npos;
+  for (const std::string& l : out) {
+    if (header == std::string::npos && contains(l, " pass ") && contains(l, " mode "))
+      header = l.find(" mode ") + 1;
+    if (contains(l, "a_negative_with_a_name_longer_than_the_column/")) {
+      const size_t name = l.find("a_negative");
+      row = l.find_first_not_of(' ', l.find(' ', name));
+    }
+  }
+  REQUIRE(header != std::string::npos);
+  CHECK(row == header);
+}
+
+TEST_CASE(
+    "cli authoring: render warns that --out-float of rgba8 is 8-bit, and a float PNG is "
+    "linear") {
+  const std::string chain =
+      writeScratch("render_notes.json",
+                   R"({"input": ")" + kRepo +
+                       R"(/assets/images/input_small.png", "effects": [{"effect": "gaussian_blur"}]})");
+  const std::string pfm = (fx::test::scratchDir() / "notes.pfm").string();
+  fx::test::CliRun r = fxgraph("render '" + chain + "' --size 16x8 --out-float '" + pfm + "'");
+  REQUIRE_MESSAGE(r.code == 0, r.err);
+  CHECK(contains(r.err,
+                 "fxgraph: warning: 'output' is rgba8, so --out-float and --hdr write its "
+                 "8-bit values, clamped to [0, 1]"));
+  const std::string png = (fx::test::scratchDir() / "notes.png").string();
+  r = fxgraph("render '" + chain + "' --size 16x8 --resource gaussian_blur/h --out '" + png + "'");
+  REQUIRE_MESSAGE(r.code == 0, r.err);
+  CHECK(contains(r.out,
+                 "gaussian_blur/h after 1 frame; linear values clamped to [0, 1], not "
+                 "sRGB-encoded)"));
+  CHECK_FALSE(contains(r.err, "warning"));
+}
+
+#endif

@@ -29,7 +29,7 @@ TEST_CASE("chain load: errors of a chain in memory name the given path at the te
     REQUIRE_FALSE(out.ok());
     CHECK(out.error().loc.file == kUserPath);
     CHECK(out.error().loc.line == 4);
-    CHECK(out.error().loc.col == 5);
+    CHECK(out.error().loc.col == 16);  // at the "effect" value
   }
   SUBCASE("an unknown parameter") {
     auto out =

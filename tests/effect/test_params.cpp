@@ -159,7 +159,7 @@ TEST_CASE("params: declaration errors, each at its key or value") {
         "fx/dir/p.json:1:41: error: 'min' is only for numeric parameters\n");
   CHECK(badDecl(R"({"type": "vec2", "default": [0, 0], "max": [1, 2, 3]})") ==
         "fx/dir/p.json:1:50: error: expected a number or an array of 2 numbers for 'max', got an "
-        "array\n");
+        "array of 3\n");
   CHECK(badDecl(R"({"type": "float", "default": 1, "min": 2, "max": 1})") ==
         "fx/dir/p.json:1:7: error: 'min' is above 'max' for 'p'\n");
   CHECK(badDecl(R"({"type": "float", "default": 1, "choices": ["a"]})") ==

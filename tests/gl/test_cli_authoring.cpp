@@ -45,21 +45,19 @@ TEST_CASE("cli authoring: validate reports every error of reading and resolving 
  ]})");
   const fx::test::CliRun r = fxgraph("validate --no-gl '" + chain + "'");
   CHECK(r.code == 1);
-  const std::vector<std::string> err = lines(r.err);
-  REQUIRE(err.size() == 6);
-  CHECK(contains(err[0], "all_errors.json:1:2: error: unknown key 'efects'"));
-  CHECK(
-      contains(err[1], "all_errors.json:4:37: error: effect 'negative' has no parameter 'amuont'"));
-  CHECK(contains(err[2], "all_errors.json:5:"));
-  // The unknown effect at its value, the search path listed once (run from the source tree,
-  // where "effects" and the source tree's effects folder are one folder).
-  CHECK(err[3] == chain.substr(0, 0) + chain +
-                      ":6:15: error: unknown effect 'negativ'; did you mean 'negative'? (search "
-                      "path: effects)");
-  CHECK(contains(err[4], "all_errors.json:3:37: warning: 'amount' out of range"));
-  CHECK(err[5] == chain +
-                      ": note: the graph and shader checks did not run because of the errors "
-                      "above");
+  // The warning, all four errors, the unknown effect at its value with the search path once
+  // (run from the source tree, where "effects" and the source tree's effects folder are one
+  // folder), then the note on what did not run.
+  CHECK(lines(r.err) ==
+        std::vector<std::string>{
+            chain + ":3:47: warning: 'amount' out of range: 5 is above the maximum 1; clamped to 1",
+            chain + ":1:2: error: unknown key 'efects' in chain; did you mean 'effects'?",
+            chain + ":4:37: error: effect 'negative' has no parameter 'amuont'; did you mean "
+                    "'amount'?",
+            chain + ":5:51: error: expected a number for 'angle', got a string (\"high\")",
+            chain + ":6:14: error: unknown effect 'negativ'; did you mean 'negative'? (search "
+                    "path: effects)",
+            chain + ": note: the graph and shader checks did not run because of the errors above"});
   CHECK(contains(r.out, "1 file checked, 4 errors, 1 warning"));
 }
 
@@ -72,7 +70,7 @@ TEST_CASE("cli authoring: an array of the wrong length says how long it is") {
   const fx::test::CliRun r = fxgraph("validate --no-gl '" + effect + "'");
   CHECK(r.code == 1);
   CHECK(contains(r.err,
-                 "effect.json:1:68: error: expected an array of 3 numbers for 'default', "
+                 "effect.json:1:63: error: expected an array of 3 numbers for 'default', "
                  "got an array of 2"));
 }
 
@@ -102,10 +100,10 @@ TEST_CASE("cli authoring: bench renders the chain's own scene, so masks resolve"
 TEST_CASE(
     "cli authoring: render warns that --out-float of rgba8 is 8-bit, and a float PNG is "
     "linear") {
-  const std::string chain =
-      writeScratch("render_notes.json",
-                   R"({"input": ")" + kRepo +
-                       R"(/assets/images/input_small.png", "effects": [{"effect": "gaussian_blur"}]})");
+  const std::string chain = writeScratch(
+      "render_notes.json",
+      R"({"input": ")" + kRepo +
+          R"(/assets/images/input_small.png", "effects": [{"effect": "gaussian_blur"}]})");
   const std::string pfm = (fx::test::scratchDir() / "notes.pfm").string();
   fx::test::CliRun r = fxgraph("render '" + chain + "' --size 16x8 --out-float '" + pfm + "'");
   REQUIRE_MESSAGE(r.code == 0, r.err);

@@ -150,7 +150,8 @@ TEST_CASE("params: declaration errors, each at its key or value") {
   CHECK(badDecl(R"({"type": "bool", "default": 1})") ==
         "fx/dir/p.json:1:35: error: expected a boolean for 'default', got a number (1)\n");
   CHECK(badDecl(R"({"type": "vec3", "default": [1, 2]})") ==
-        "fx/dir/p.json:1:35: error: expected an array of 3 numbers for 'default', got an array of 2\n");
+        "fx/dir/p.json:1:35: error: expected an array of 3 numbers for 'default', got an array of "
+        "2\n");
   CHECK(badDecl(R"({"type": "vec2", "default": [1, "x"]})") ==
         "fx/dir/p.json:1:39: error: expected a number for 'default[1]', got a string (\"x\")\n");
   CHECK(badDecl(R"({"type": "file", "default": ""})") ==

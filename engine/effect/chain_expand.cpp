@@ -2,6 +2,7 @@
 #include "engine/core/error_ids.h"
 
 #include <algorithm>
+#include <filesystem>
 #include <map>
 
 #include "engine/effect/chain_annotate.h"
@@ -61,7 +62,8 @@ class Expander {
           continue;
         }
       }
-      auto effect = library_.find(entry.effect, entry.loc);
+      auto effect =
+          library_.find(entry.effect, entry.effectLoc.file.empty() ? entry.loc : entry.effectLoc);
       if (!effect) {
         append(effect.errors());
         continue;
@@ -225,7 +227,17 @@ class Expander {
   const ShaderSource* shader(const PassDesc& p) {
     auto it = shaders_.find(p.shader);
     if (it != shaders_.end()) return &it->second;
-    auto src = loadGlsl(p.shader);
+    // Shaders and their includes come from the effect search path (so one effect may use
+    // another's shader or effects/common), the effect's own search folder or the chain's
+    // folder, nowhere else.
+    std::vector<std::string> roots = library_.searchPath();
+    const std::filesystem::path effectDir = std::filesystem::path(p.shaderLoc.file).parent_path();
+    if (!p.shaderLoc.file.empty()) roots.push_back(effectDir.parent_path().generic_string());
+    if (!chain_.file.empty())
+      roots.push_back(std::filesystem::path(chain_.file).parent_path().generic_string());
+    for (std::string& r : roots)
+      if (r.empty()) r = ".";
+    auto src = loadGlsl(p.shader, roots);
     if (!src) {
       for (Error e : src.errors()) {
         if (e.loc.line == 0) e.loc = p.shaderLoc;

@@ -42,7 +42,8 @@ TEST_CASE("glsl_wrap: the prelude declares built-ins, parameters, computed unifo
   const ExpandedChain c = expandFixture("chains/glow.chain.json");
   const PassProgram& p = program(c, "glow/combine");
   const std::string s = wrapShader(p, PassMode::compute);
-  CHECK(s.rfind("#version 450 core\n#define FX_COMPUTE 1\n", 0) == 0);
+  CHECK(s.rfind("#version 450 core\n" + engineLineDirective(p.source, 1) + "#define FX_COMPUTE 1\n",
+                0) == 0);
   for (const char* decl :
        {"uniform vec2 fx_resolution;",
         "uniform vec2 fx_texel;",
@@ -78,9 +79,13 @@ TEST_CASE("glsl_wrap: the prelude declares built-ins, parameters, computed unifo
   }
   // Declarations, then the user's source (with its #line mapping), then the wrapper's main.
   CHECK(pos(s, "uniform vec4 bright_size;") < pos(s, "vec4 effect(vec2 uv, ivec2 pixel);\n"));
-  CHECK(pos(s, "vec4 effect(vec2 uv, ivec2 pixel);\n") < pos(s, lineDirective(1, 1)));
-  CHECK(pos(s, p.source.text) < pos(s, "#line 10000 0\n"));
-  CHECK(pos(s, "#line 10000 0\n") < pos(s, "void main()"));
+  // The source is numbered as driverText() does; the wrapper's lines come after it, numbered
+  // past the source's last line (glsl_source.h).
+  const std::string source = driverText(p.source);
+  CHECK(pos(s, "vec4 effect(vec2 uv, ivec2 pixel);\n") < pos(s, source));
+  const size_t after = pos(s, source) + source.size();
+  CHECK(s.compare(after, 6, "#line ") == 0);
+  CHECK(after < pos(s, "void main()"));
   CHECK(contains(s, "#version") == (s.find("#version") == 0));  // exactly at the start
   CHECK(s.find("#version", 1) == std::string::npos);
 }
@@ -106,7 +111,9 @@ TEST_CASE("glsl_wrap: compute writes the output image and fragment writes fx_out
   CHECK(contains(two, "ivec2 local = ivec2(first.x + i * kGroupX, first.y);"));
 
   const std::string frag = wrapShader(p, PassMode::fragment);
-  CHECK(frag.rfind("#version 450 core\n#define FX_FRAGMENT 1\n", 0) == 0);
+  CHECK(frag.rfind(
+            "#version 450 core\n" + engineLineDirective(p.source, 1) + "#define FX_FRAGMENT 1\n",
+            0) == 0);
   CHECK(contains(frag, "layout(location = 0) out vec4 fx_out;\n"));
   CHECK(contains(frag, "ivec2 p = ivec2(gl_FragCoord.xy);"));
   CHECK(contains(frag, "fx_out = effect((vec2(p) + 0.5) * fx_texel, p);"));

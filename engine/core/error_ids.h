@@ -62,6 +62,10 @@
   X(graph_unknown_output, "an output is not a declared resource") \
   X(graph_output_never_written, "an output is never written") \
   X(graph_cycle, "passes depend on each other in a cycle") \
+  /* Frame graph II: versions and plan explanations (engine/graph, issue 14). */ \
+  X(graph_modify_history, "a pass modifies a history resource") \
+  X(graph_modify_unwritten, "a pass modifies a resource that no pass writes and that is not imported") \
+  X(graph_why_unknown, "plan --why names neither a pass nor a resource of the plan") \
   /* Effect files (engine/effect/effect_file.cpp, effect_check.cpp). */ \
   X(effect_unknown, "a chain names an effect the library does not have") \
   X(effect_name_mismatch, "an effect's name differs from its folder") \

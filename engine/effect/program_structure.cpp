@@ -18,7 +18,7 @@ static_assert(sizeof(SamplerBinding) == 80, "SamplerBinding changed: update stru
 static_assert(sizeof(UniformValue) == 80, "UniformValue changed: update structureKey()");
 static_assert(sizeof(ExpandedChain::Region) == 104, "Region changed: update structureKey()");
 static_assert(sizeof(ExpandedChain) == 368, "ExpandedChain changed: update structureKey()");
-static_assert(sizeof(graph::PassDesc) == 288, "PassDesc changed: update structureKey()");
+static_assert(sizeof(graph::PassDesc) == 312, "PassDesc changed: update structureKey()");
 static_assert(sizeof(graph::ResourceDesc) == 192, "ResourceDesc changed: update structureKey()");
 #endif
 
@@ -62,7 +62,7 @@ void writeGraph(Key& k, const graph::Graph& g) {
       << r.size.height << r.size.relativeTo << r.history << r.imported << r.mips;
   k << g.passes.size();
   for (const graph::PassDesc& p : g.passes)
-    k << p.name << p.kind << p.effect << p.reads << p.writes << p.sideEffect << p.mode
+    k << p.name << p.kind << p.effect << p.reads << p.writes << p.modifies << p.sideEffect << p.mode
       << p.modeReason << p.fused << p.fuseNote << p.tileNote;
 }
 

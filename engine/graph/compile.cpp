@@ -1,7 +1,8 @@
 // compile(): runs the phases of compile_state.h in order and assembles the Plan.
 //
-// validate, sizes and order always all run, so a broken graph reports every problem at once,
-// sorted by location; the plan-building phases (cull, lifetimes, alias) run only on a valid graph.
+// validate, versions, sizes and order always all run, so a broken graph reports every problem at
+// once, sorted by location; the plan-building phases (cull, lifetimes, alias, notes) run only on a
+// valid graph.
 #include <algorithm>
 #include <tuple>
 
@@ -36,6 +37,7 @@ void buildPlan(CompileState& s, Plan& plan) {
     pass.kind = desc.kind;
     pass.reads = std::move(s.passReads[p]);
     pass.writes = std::move(s.passWrites[p]);
+    pass.modifies = std::move(s.passModifies[p]);
     pass.culled = !s.passLive[p];
     pass.sideEffect = desc.sideEffect;
     pass.mode = desc.mode;
@@ -50,12 +52,13 @@ void buildPlan(CompileState& s, Plan& plan) {
 
 namespace {
 
-// Imported scene.* buffers that a live pass reads: what the scene pass has to render.
+// Imported scene.* buffers that a live pass reads or modifies: what the scene pass has to render.
 std::vector<std::string> sceneBuffers(const Plan& plan) {
   std::vector<char> read(plan.resources.size(), 0);
   for (const PlanPass& pass : plan.passes)
     if (!pass.culled)
-      for (int r : pass.reads) read[r] = 1;
+      for (const auto* list : {&pass.reads, &pass.modifies})
+        for (int r : *list) read[r] = 1;
   std::vector<std::string> names;
   for (size_t r = 0; r < plan.resources.size(); ++r) {
     const PlanResource& res = plan.resources[r];
@@ -83,6 +86,7 @@ Result<Plan> compile(const Graph& graph, const CompileOptions& options) {
   s.viewportHeight = options.viewportHeight > 0 ? options.viewportHeight : graph.viewportHeight;
 
   detail::validate(s);
+  detail::findVersions(s);
   detail::resolveSizes(s);
   detail::orderPasses(s);
   if (!s.errors.empty()) {
@@ -93,9 +97,12 @@ Result<Plan> compile(const Graph& graph, const CompileOptions& options) {
   detail::cull(s);
   Plan plan;
   detail::buildPlan(s, plan);
+  plan.outputs = s.outputs;
+  detail::describeVersions(s, plan);
   detail::computeLifetimes(s, plan);
   detail::allocatePhysical(plan);
   plan.sceneBuffers = detail::sceneBuffers(plan);
+  detail::addNotes(s, plan);
   return plan;
 }
 

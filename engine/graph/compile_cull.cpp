@@ -1,8 +1,9 @@
 // Phase 4, cull: find the passes and resources the frame needs.
 //
 // A pass is live when a graph output or a side-effect pass can be reached from it along
-// "writes a resource that is read by". The walk goes backwards from the roots (the writers of the
-// outputs, and every side-effect pass) through each live pass's reads to their writers. History
+// "makes a version that is read or modified by". The walk goes backwards from the roots (the
+// makers of the outputs' last versions, and every side-effect pass) through each live pass's
+// reads and modifies to the makers of the versions they see. History
 // reads count: a live reader of a history resource keeps its writer alive, so next frame's value
 // exists. A pass whose results nothing live reads is culled, and so, transitively, is everything
 // that fed only it. Culled passes stay in the plan, flagged.
@@ -26,19 +27,21 @@ void cull(CompileState& s) {
       work.push_back(p);
     }
   };
-  for (int r : s.outputs) keep(s.writer[r]);
+  for (int r : s.outputs) keep(s.lastProducer(r));
   for (int p = 0; p < n; ++p)
     if (s.graph->passes[p].sideEffect) keep(p);
   while (!work.empty()) {
     int p = work.back();
     work.pop_back();
-    for (int r : s.passReads[p]) keep(s.writer[r]);
+    for (int r : s.passReads[p]) keep(s.producerFor(r, p));
+    for (int r : s.passModifies[p]) keep(s.producerFor(r, p));
   }
 
   for (int p = 0; p < n; ++p) {
     if (!s.passLive[p]) continue;
     for (int r : s.passReads[p]) s.resourceLive[r] = 1;
     for (int r : s.passWrites[p]) s.resourceLive[r] = 1;
+    for (int r : s.passModifies[p]) s.resourceLive[r] = 1;
   }
 }
 

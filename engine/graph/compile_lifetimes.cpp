@@ -1,7 +1,8 @@
 // Phase 5, lifetimes: the span of passes during which each live resource must exist.
 //
 // first and last are indices into Plan::passes (execution order) of the first and last live pass
-// that reads or writes the resource. Culled passes do not extend a lifetime. Two kinds of resource
+// that reads, writes or modifies the resource: all its versions share one texture, so one
+// lifetime spans them all. Culled passes do not extend a lifetime. Two kinds of resource
 // outlive their users:
 //   - history resources span the whole frame, from the first live pass to the last: the texture
 //     written this frame is the one read next frame, so it may never be lent to anyone else;
@@ -28,6 +29,7 @@ void computeLifetimes(const CompileState& s, Plan& plan) {
     };
     for (int r : pass.reads) touch(r);
     for (int r : pass.writes) touch(r);
+    for (int r : pass.modifies) touch(r);
   }
   for (PlanResource& res : plan.resources)
     if (res.history && !res.culled) {

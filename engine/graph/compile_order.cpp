@@ -1,7 +1,9 @@
 // Phase 3, order: a topological order of all passes, or the cycles that prevent one.
 //
-// Edges run from a resource's writer to each pass that reads it. History reads add no edge: they
-// see the previous frame's value. The order is Kahn's algorithm with a min-heap on declaration
+// Edges run from the pass that made a version of a resource to each pass that reads or modifies
+// that version, and from each reader of a version to the pass that makes the next one (it must
+// read before the texture is written again). History reads add no edge: they see the previous
+// frame's value. The order is Kahn's algorithm with a min-heap on declaration
 // index, so among the passes that are ready the one declared first runs first: the order is
 // deterministic, keeps declaration order wherever dependencies allow, and costs O((P + E) log P).
 // Culled passes are ordered too (they stay in the plan, flagged).
@@ -30,11 +32,27 @@ Edges buildEdges(const CompileState& s) {
   Edges e;
   e.begin.assign(n + 1, 0);
   auto forEach = [&](auto&& fn) {
-    for (int p = 0; p < n; ++p)
+    for (int p = 0; p < n; ++p) {
       for (int r : s.passReads[p]) {
-        int w = s.writer[r];
-        if (w >= 0 && w != p && !s.resources[r]->history) fn(w, p);
+        if (s.resources[r]->history) continue;
+        const std::vector<int>& later = s.later[size_t(r)];
+        if (later.empty()) {
+          const int w = s.writer[r];
+          if (w >= 0 && w != p) fn(w, p);
+          continue;
+        }
+        const int v = s.versionSeenBy(r, p);
+        const int w = s.producer(r, v);
+        if (w >= 0 && w != p) fn(w, p);
+        if (v < int(later.size()) && later[size_t(v)] != p) fn(p, later[size_t(v)]);
       }
+      // A modifier reads the version before it; an import's writer overwrites one.
+      for (int r : s.passModifies[p])
+        if (int w = s.producerFor(r, p); w >= 0) fn(w, p);
+      for (int r : s.passWrites[p])
+        if (s.resources[r]->imported && !s.later[size_t(r)].empty())
+          if (int w = s.producerFor(r, p); w >= 0 && w != p) fn(w, p);
+    }
   };
   forEach([&](int w, int) { ++e.begin[w + 1]; });
   for (int p = 0; p < n; ++p) e.begin[p + 1] += e.begin[p];

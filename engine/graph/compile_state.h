@@ -4,6 +4,7 @@
 // reads what earlier phases left here and adds its own results, like Filament's frame graph:
 //
 //   validate   compile_validate.cpp   names -> indices, structural checks       (collects errors)
+//   versions   compile_versions.cpp   the passes that make each resource's versions (errors)
 //   sizes      compile_sizes.cpp      resolve every resource's width x height   (collects errors)
 //   order      compile_order.cpp      dependency edges, topological order, cycles (collects errors)
 //   cull       compile_cull.cpp       live passes and resources
@@ -15,6 +16,7 @@
 // Plan::resources[i]; pass p is Graph::passes[p] (declaration index) until the plan is built.
 #pragma once
 
+#include <algorithm>
 #include <string_view>
 #include <vector>
 
@@ -36,9 +38,14 @@ struct CompileState {
   std::vector<const ResourceDesc*> resources;
   NameTable resourceIndex;  // first declaration wins
   // Per pass, unknown names dropped. buildPlan moves them into the plan.
-  std::vector<std::vector<int>> passReads, passWrites;
-  std::vector<int> writer;   // per resource: declaration index of its writer, -1 for none
+  std::vector<std::vector<int>> passReads, passWrites, passModifies;
+  std::vector<int> writer;   // per resource: declaration index of its `writes` pass, -1 for none
   std::vector<int> outputs;  // resource indices of Graph::outputs that exist
+
+  // versions: per resource, the passes that make versions 1, 2, ... in declaration order: its
+  // modifiers, and for an import also its writer (version 0 of an import is its incoming
+  // contents, of any other resource the writer's). Empty for a resource with one version.
+  std::vector<std::vector<int>> later;
 
   // sizes
   std::vector<int> width, height;  // 0 where resolution failed
@@ -53,6 +60,26 @@ struct CompileState {
 
   Errors errors;
 
+  // The version of resource r that pass p (a declaration index) reads or modifies: the number
+  // of later versions declared before p.
+  [[nodiscard]] int versionSeenBy(int r, int p) const {
+    const std::vector<int>& l = later[size_t(r)];
+    return int(std::lower_bound(l.begin(), l.end(), p) - l.begin());
+  }
+  // The pass that made version v of r; -1 for an import's incoming contents or no writer.
+  [[nodiscard]] int producer(int r, int v) const {
+    if (v > 0) return later[size_t(r)][size_t(v - 1)];
+    return resources[size_t(r)]->imported ? -1 : writer[size_t(r)];
+  }
+  // The pass whose version of r pass p reads (or modifies); -1 for none.
+  [[nodiscard]] int producerFor(int r, int p) const {
+    return later[size_t(r)].empty() ? writer[size_t(r)] : producer(r, versionSeenBy(r, p));
+  }
+  // The pass that made r's last version: what an output of r is.
+  [[nodiscard]] int lastProducer(int r) const {
+    return later[size_t(r)].empty() ? writer[size_t(r)] : later[size_t(r)].back();
+  }
+
   [[nodiscard]] int passCount() const { return int(graph->passes.size()); }
   [[nodiscard]] int resourceCount() const { return int(resources.size()); }
   void error(ErrorId id, const SourceLoc& loc, std::string message) {
@@ -62,6 +89,7 @@ struct CompileState {
 
 // Each returns nothing: problems go to state.errors.
 void validate(CompileState& state);
+void findVersions(CompileState& state);
 void resolveSizes(CompileState& state);
 void orderPasses(CompileState& state);
 void cull(CompileState& state);
@@ -72,6 +100,9 @@ void cull(CompileState& state);
 void buildPlan(CompileState& state, Plan& plan);
 void computeLifetimes(const CompileState& state, Plan& plan);
 void allocatePhysical(Plan& plan);
+// PlanResource::versions, where versions matter, and Plan::notes.
+void describeVersions(const CompileState& state, Plan& plan);
+void addNotes(const CompileState& state, Plan& plan);
 
 // "'name'" for messages.
 [[nodiscard]] std::string quoted(std::string_view name);

@@ -80,12 +80,15 @@ void lookUpNames(CompileState& s) {
   };
   s.passReads.resize(n);
   s.passWrites.resize(n);
+  s.passModifies.resize(n);
   for (int p = 0; p < n; ++p) {
     const PassDesc& pass = g.passes[p];
     s.passReads[p] = lookUp(s, pass.reads);
     s.passWrites[p] = lookUp(s, pass.writes);
     noteUndeclared(pass.reads, s.passReads[p]);
     noteUndeclared(pass.writes, s.passWrites[p]);
+    s.passModifies[p] = lookUp(s, pass.modifies);
+    noteUndeclared(pass.modifies, s.passModifies[p]);
   }
   for (const std::string& name : g.outputs)
     if (s.resourceIndex.find(name) < 0) note(name);
@@ -121,6 +124,39 @@ void resolveList(CompileState& s, const PassDesc& p, const std::vector<std::stri
   ids.resize(kept);
 }
 
+// A modified resource must not also be in the pass's reads or writes (modifying reads the
+// previous version and writes the next), nor be history (whose two textures are last frame's and
+// this frame's, so there is nothing to update in place). Offending names are reported and dropped.
+void checkModifies(CompileState& s, int p) {
+  const PassDesc& pass = s.graph->passes[size_t(p)];
+  std::vector<int>& mods = s.passModifies[size_t(p)];
+  size_t kept = 0;
+  for (int r : mods) {
+    const ResourceDesc& res = *s.resources[size_t(r)];
+    auto listed = [r](const std::vector<int>& ids) {
+      return std::find(ids.begin(), ids.end(), r) != ids.end();
+    };
+    const char* also = listed(s.passReads[size_t(p)])    ? "reads"
+                       : listed(s.passWrites[size_t(p)]) ? "writes"
+                                                         : nullptr;
+    if (also) {
+      s.error(ErrorId::graph_listed_twice, pass.loc,
+              "pass " + quoted(pass.name) + " both " + also + " and modifies " + quoted(res.name) +
+                  "; \"modifies\" alone reads the previous version and writes the next");
+      continue;
+    }
+    if (res.history) {
+      s.error(ErrorId::graph_modify_history, pass.loc,
+              "pass " + quoted(pass.name) + " modifies history resource " + quoted(res.name) +
+                  "; a pass that reads and writes a history resource lists it in \"reads\" and "
+                  "\"writes\"");
+      continue;
+    }
+    mods[kept++] = r;
+  }
+  mods.resize(kept);
+}
+
 void declarePasses(CompileState& s) {
   const Graph& g = *s.graph;
   const int n = s.passCount();
@@ -138,7 +174,9 @@ void declarePasses(CompileState& s) {
 
     resolveList(s, pass, pass.reads, s.passReads[p], "reads");
     resolveList(s, pass, pass.writes, s.passWrites[p], "writes");
-    if (pass.writes.empty() && !pass.sideEffect)
+    resolveList(s, pass, pass.modifies, s.passModifies[p], "modifies");
+    checkModifies(s, p);
+    if (pass.writes.empty() && pass.modifies.empty() && !pass.sideEffect)
       s.error(ErrorId::graph_no_writes, pass.loc,
               "pass " + quoted(pass.name) +
                   " writes nothing and has no side effect, so it can never run; "
@@ -149,7 +187,11 @@ void declarePasses(CompileState& s) {
       if (s.writer[r] >= 0) {
         s.error(ErrorId::graph_two_writers, pass.loc,
                 "resource " + quoted(res.name) + " is written by both " +
-                    quoted(g.passes[s.writer[r]].name) + " and " + quoted(pass.name));
+                    quoted(g.passes[s.writer[r]].name) + " and " + quoted(pass.name) +
+                    ", and nothing orders the two writes; if " + quoted(pass.name) +
+                    " updates the other's result, list " + quoted(res.name) +
+                    " in its \"modifies\"; if it needs the previous frame's, mark " +
+                    quoted(res.name) + " history");
         continue;
       }
       s.writer[r] = p;
@@ -157,7 +199,8 @@ void declarePasses(CompileState& s) {
       if (!res.history && std::find(reads.begin(), reads.end(), r) != reads.end())
         s.error(ErrorId::graph_self_dependency, pass.loc,
                 "pass " + quoted(pass.name) + " reads and writes " + quoted(res.name) +
-                    "; mark it history or write a new resource");
+                    "; list it in \"modifies\" to update it in place, mark it history to read "
+                    "the previous frame's, or write a new resource");
     }
   }
 }

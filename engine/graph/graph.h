@@ -3,9 +3,11 @@
 // Plain data, no GL. Effects expand into this structure and the raw graph file
 // (docs/graph-format.md) loads into it, so scheduling can be tested without a GPU.
 //
-// Resources are single-assignment: each resource has at most one writer per frame. A resource
-// marked `history` is read as the previous frame's value, so reading it creates no ordering edge
-// and a pass may read and write it (feedback).
+// Each resource has at most one pass that writes it whole (`writes`); other passes may update it in
+// place (`modifies`). Every write makes a new version of the resource, all versions on one
+// texture, and a read sees the version made by the last writer declared before the reader
+// (docs/compiler.md, "Versions"). A resource marked `history` is read as the previous frame's
+// value, so reading it creates no ordering edge and a pass may read and write it (feedback).
 #pragma once
 
 #include <cstdint>
@@ -70,6 +72,8 @@ struct PassDesc {
   std::string effect;  // the effect instance this pass came from; may be empty
   std::vector<std::string> reads;
   std::vector<std::string> writes;
+  // Read the version before this pass and write the next one in place, on the same texture.
+  std::vector<std::string> modifies;
   bool sideEffect = false;  // kept even when no output depends on it (readback, screenshot, ...)
   // How the executor will run the pass, and why where it is not the default: chosen once, at
   // chain expansion. The compiler does not interpret them; the plan carries them to the executor.

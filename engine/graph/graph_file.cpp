@@ -19,8 +19,8 @@ using json::Node;
 
 const std::vector<std::string_view> kGraphKeys = {"$schema", "description", "viewport", "resources",
                                                   "imports", "passes",      "outputs"};
-const std::vector<std::string_view> kPassKeys = {"name",  "kind",   "effect",
-                                                 "reads", "writes", "side_effect"};
+const std::vector<std::string_view> kPassKeys = {"name",   "kind",     "effect",     "reads",
+                                                 "writes", "modifies", "side_effect"};
 const std::vector<std::string_view> kPassKinds = {"scene", "mask", "fullscreen", "masked"};
 
 // The elements of an array of names, each with its node for later checks.
@@ -69,13 +69,13 @@ std::optional<PassDesc> readPass(const Node& node, Collector& c, std::vector<Nam
   }
   if (auto effect = c.take(json::getOr<std::string>(node, "effect", ""))) p.effect = *effect;
   if (auto side = c.take(json::getOr(node, "side_effect", false))) p.sideEffect = *side;
-  for (const char* key : {"reads", "writes"}) {
+  for (auto [key, names] : {std::pair{"reads", &p.reads}, std::pair{"writes", &p.writes},
+                            std::pair{"modifies", &p.modifies}}) {
     const auto list = node.find(key);
     if (!list) continue;
-    auto& names = std::string_view(key) == "reads" ? p.reads : p.writes;
     for (auto& [name, element] : readNames(*list, c)) {
       refs.push_back({name, element, what + " " + key});
-      names.push_back(name);
+      names->push_back(name);
     }
   }
   if (c.errors().size() != before) return std::nullopt;

@@ -20,8 +20,9 @@ struct PlanPass {
   std::string name;
   std::string effect;
   PassKind kind = PassKind::fullscreen;
-  std::vector<int> reads;   // indices into Plan::resources
-  std::vector<int> writes;  // indices into Plan::resources
+  std::vector<int> reads;     // indices into Plan::resources
+  std::vector<int> writes;    // indices into Plan::resources
+  std::vector<int> modifies;  // indices into Plan::resources: updated in place (a new version)
   bool culled = false;
   bool sideEffect = false;
   PassMode mode = PassMode::auto_;  // copied from PassDesc; auto_ for raw graphs
@@ -36,6 +37,20 @@ struct PlanPass {
   SourceLoc loc;
 };
 
+// One version of a resource (docs/compiler.md, "Versions"): what made it and who reads it.
+struct PlanVersion {
+  enum class How : uint8_t { incoming, write, modify };
+  How how = How::write;      // incoming: an import's contents as the frame starts
+  int writer = -1;           // index into Plan::passes; -1 for incoming
+  std::vector<int> readers;  // indices into Plan::passes, ascending; culled readers too
+};
+
+// "incoming", "write" or "modify".
+[[nodiscard]] std::string_view versionHowName(PlanVersion::How how);
+
+// "name@v" for a resource with several versions (the plan's text and DOT), else "name".
+[[nodiscard]] std::string versionLabel(const std::string& name, size_t versions, int v);
+
 struct PlanResource {
   std::string name;
   Format format = Format::rgba16f;
@@ -46,6 +61,17 @@ struct PlanResource {
   bool imported = false;
   bool culled = false;  // no live pass reads or writes it
   bool mips = false;    // a full mip chain (ResourceDesc::mips)
+  // Filled only where versions matter: a resource some pass modifies, or an import written this
+  // frame whose incoming contents a pass reads. Empty otherwise (one version, nothing to show).
+  std::vector<PlanVersion> versions;
+  SourceLoc loc;
+};
+
+// Something the plan's reader should know that is not an error (docs/compiler.md, "Notes").
+struct PlanNote {
+  enum class Kind : uint8_t { warning, note };
+  Kind kind = Kind::note;
+  std::string text;
   SourceLoc loc;
 };
 
@@ -69,9 +95,14 @@ struct Plan {
   // Imported scene buffers (scene.color, scene.depth, ...) that live passes read, sorted by name.
   // The scene pass renders exactly these.
   std::vector<std::string> sceneBuffers;
+  std::vector<PlanNote> notes;  // warnings and notes, in pass then resource order
+  std::vector<int> outputs;     // Graph::outputs as indices into resources, for explanations
 
   [[nodiscard]] int findResource(const std::string& name) const;
   [[nodiscard]] int findPass(const std::string& name) const;
+  // The version of resource r that pass `pass` (an index into passes) reads or modifies, -1 when
+  // it does neither or r has no versions.
+  [[nodiscard]] int versionReadBy(int r, int pass) const;
 };
 
 struct CompileOptions {

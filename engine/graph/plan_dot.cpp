@@ -23,6 +23,13 @@ std::string passNode(const Plan& plan, size_t i) {
   std::string label =
       std::to_string(i) + ": " + escape(p.name) + "\\n" + std::string(passKindName(p.kind));
   if (!p.effect.empty()) label += " (" + escape(p.effect) + ")";
+  if (p.mode != PassMode::auto_) label += "\\n" + std::string(passModeName(p.mode));
+  if (p.bounds)
+    label += p.bounds->empty()
+                 ? "\\nbounds empty"
+                 : "\\nbounds " + std::to_string(p.bounds->width()) + "x" +
+                       std::to_string(p.bounds->height()) + " at " + std::to_string(p.bounds->x0) +
+                       "," + std::to_string(p.bounds->y0);
   if (!p.fused.empty()) label += "\\nfused " + std::to_string(p.fused.size()) + " passes";
   if (!p.fuseNote.empty()) label += "\\n" + escape(p.fuseNote);
   if (!p.tileNote.empty()) label += "\\n" + escape(p.tileNote);
@@ -33,10 +40,20 @@ std::string passNode(const Plan& plan, size_t i) {
   return "  p" + std::to_string(i) + " [label=\"" + label + "\", " + attrs + "];\n";
 }
 
-std::string resourceNode(const Plan& plan, size_t i) {
+// The node of resource i, or of its version v where it has several ("r3v1"): each version is
+// its own node, and the versions of one resource share its fill colour, as they share its texture.
+std::string nodeId(const Plan& plan, int r, int v) {
+  const bool versioned = plan.resources[size_t(r)].versions.size() > 1;
+  return "r" + std::to_string(r) + (versioned ? "v" + std::to_string(v) : "");
+}
+
+std::string resourceNode(const Plan& plan, size_t i, int v) {
   const PlanResource& r = plan.resources[i];
-  std::string label = escape(r.name) + "\\n" + std::string(formatName(r.format)) + " " +
-                      std::to_string(r.width) + "x" + std::to_string(r.height);
+  std::string label = escape(versionLabel(r.name, r.versions.size(), v)) + "\\n" +
+                      std::string(formatName(r.format)) + " " + std::to_string(r.width) + "x" +
+                      std::to_string(r.height);
+  if (v >= 0 && size_t(v) < r.versions.size())
+    label += "\\n" + std::string(versionHowName(r.versions[size_t(v)].how));
   if (r.physical >= 0) label += "\\nphysical #" + std::to_string(r.physical);
   if (r.imported) label += "\\nimported";
   if (r.history) label += "\\nhistory";
@@ -49,10 +66,19 @@ std::string resourceNode(const Plan& plan, size_t i) {
     attrs = "style=filled, fillcolor=\"#eeeeee\"";
   }
   if (r.imported) attrs += ", peripheries=2";
-  return "  r" + std::to_string(i) + " [label=\"" + label + "\", shape=ellipse, " + attrs + "];\n";
+  return "  " + nodeId(plan, int(i), v) + " [label=\"" + label + "\", shape=ellipse, " + attrs +
+         "];\n";
 }
 
 bool validResource(const Plan& plan, int r) { return r >= 0 && r < int(plan.resources.size()); }
+
+// The version of r that pass i writes; 0 where r has one version.
+int madeBy(const Plan& plan, int r, int i) {
+  const std::vector<PlanVersion>& versions = plan.resources[size_t(r)].versions;
+  for (size_t v = 0; v < versions.size(); ++v)
+    if (versions[v].writer == i) return int(v);
+  return 0;
+}
 
 }  // namespace
 
@@ -63,7 +89,11 @@ std::string planToDot(const Plan& plan) {
   out += "  node [fontname=\"Helvetica\", fontsize=10];\n";
   out += "  edge [fontname=\"Helvetica\", fontsize=9];\n";
   for (size_t i = 0; i < plan.passes.size(); ++i) out += passNode(plan, i);
-  for (size_t i = 0; i < plan.resources.size(); ++i) out += resourceNode(plan, i);
+  for (size_t i = 0; i < plan.resources.size(); ++i) {
+    const size_t n = plan.resources[i].versions.size();
+    if (n < 2) out += resourceNode(plan, i, -1);
+    for (size_t v = 0; n > 1 && v < n; ++v) out += resourceNode(plan, i, int(v));
+  }
   for (size_t i = 0; i < plan.passes.size(); ++i) {
     const PlanPass& p = plan.passes[i];
     const std::string pass = "p" + std::to_string(i);
@@ -71,13 +101,22 @@ std::string planToDot(const Plan& plan) {
     for (int r : p.reads) {
       if (!validResource(plan, r)) continue;
       const bool history = plan.resources[size_t(r)].history;
-      out += "  r" + std::to_string(r) + " -> " + pass +
+      out += "  " + nodeId(plan, r, plan.versionReadBy(r, int(i))) + " -> " + pass +
              (history ? " [style=dashed, label=\"previous frame\"" + grey + "];\n"
                       : (p.culled ? " [color=grey60];\n" : ";\n"));
     }
     for (int r : p.writes) {
       if (!validResource(plan, r)) continue;
-      out += "  " + pass + " -> r" + std::to_string(r) + (p.culled ? " [color=grey60];\n" : ";\n");
+      out += "  " + pass + " -> " + nodeId(plan, r, madeBy(plan, r, int(i))) +
+             (p.culled ? " [color=grey60];\n" : ";\n");
+    }
+    // A modifier reads one version and writes the next, in place.
+    for (int r : p.modifies) {
+      if (!validResource(plan, r)) continue;
+      const int made = madeBy(plan, r, int(i));
+      out +=
+          "  " + nodeId(plan, r, made - 1) + " -> " + pass + " [label=\"modifies\"" + grey + "];\n";
+      out += "  " + pass + " -> " + nodeId(plan, r, made) + " [style=bold" + grey + "];\n";
     }
   }
   out += "}\n";

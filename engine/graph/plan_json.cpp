@@ -18,6 +18,29 @@ json::Value names(const Plan& plan, const std::vector<int>& indices) {
   return out;
 }
 
+std::string passName(const Plan& plan, int index) {
+  if (index < 0 || index >= int(plan.passes.size()))
+    return "<bad pass " + std::to_string(index) + ">";
+  return plan.passes[size_t(index)].name;
+}
+
+// [{"version": 0, "how": "incoming", "readers": [...]}, {"version": 1, "how": "modify",
+// "writer": "p", "readers": [...]}]: the story of a resource with several versions.
+json::Value versions(const Plan& plan, const PlanResource& r) {
+  json::Value out = json::Value::array();
+  for (size_t v = 0; v < r.versions.size(); ++v) {
+    const PlanVersion& version = r.versions[v];
+    json::Value j = json::Value::object();
+    j["version"] = int(v);
+    j["how"] = std::string(versionHowName(version.how));
+    if (version.writer >= 0) j["writer"] = passName(plan, version.writer);
+    json::Value& readers = j["readers"] = json::Value::array();
+    for (int p : version.readers) readers.push_back(passName(plan, p));
+    out.push_back(std::move(j));
+  }
+  return out;
+}
+
 }  // namespace
 
 json::Value planToJson(const Plan& plan) {
@@ -32,6 +55,7 @@ json::Value planToJson(const Plan& plan) {
     j["kind"] = std::string(passKindName(p.kind));
     j["reads"] = names(plan, p.reads);
     j["writes"] = names(plan, p.writes);
+    if (!p.modifies.empty()) j["modifies"] = names(plan, p.modifies);  // absent: older goldens
     j["culled"] = p.culled;
     j["side_effect"] = p.sideEffect;
     // Chains only: raw graphs carry no mode.
@@ -65,6 +89,7 @@ json::Value planToJson(const Plan& plan) {
     if (r.mips) j["mips"] = true;  // chains only; absent keeps older goldens valid
     j["imported"] = r.imported;
     j["culled"] = r.culled;
+    if (!r.versions.empty()) j["versions"] = versions(plan, r);
     resources.push_back(std::move(j));
   }
 
@@ -86,6 +111,12 @@ json::Value planToJson(const Plan& plan) {
   out["memory"]["physical_bytes"] = plan.physicalBytes;
   out["memory"]["unaliased_bytes"] = plan.unaliasedBytes;
   out["scene_buffers"] = plan.sceneBuffers;
+  if (!plan.notes.empty()) {
+    json::Value& notes = out["notes"] = json::Value::array();
+    for (const PlanNote& n : plan.notes)
+      notes.push_back(
+          {{"kind", n.kind == PlanNote::Kind::warning ? "warning" : "note"}, {"text", n.text}});
+  }
   return out;
 }
 

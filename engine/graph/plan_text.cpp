@@ -42,6 +42,35 @@ std::string names(const Plan& plan, const std::vector<int>& indices) {
   return join(out);
 }
 
+// A pass's reads, writes or modifies, with the version of each resource that has several:
+// "depth@0" read, "depth@1" written, "depth@1 (modifies @0)", "scene.color@0 (incoming)".
+void versioned(const Plan& plan, int pass, const std::vector<int>& indices, char list,
+               std::vector<std::string>& out) {
+  for (int r : indices) {
+    if (r < 0 || r >= int(plan.resources.size())) {
+      out.push_back("?");
+      continue;
+    }
+    const PlanResource& res = plan.resources[size_t(r)];
+    const size_t n = res.versions.size();
+    if (n < 2) {
+      out.push_back(res.name + (list == 'm' ? " (modifies)" : ""));
+      continue;
+    }
+    if (list == 'r') {
+      const int v = plan.versionReadBy(r, pass);
+      const bool incoming = v == 0 && res.versions[0].how == PlanVersion::How::incoming;
+      out.push_back(versionLabel(res.name, n, v) + (incoming ? " (incoming)" : ""));
+      continue;
+    }
+    int made = -1;
+    for (size_t v = 0; v < n; ++v)
+      if (res.versions[v].writer == pass) made = int(v);
+    out.push_back(versionLabel(res.name, n, made) +
+                  (list == 'm' ? " (modifies @" + std::to_string(made - 1) + ")" : ""));
+  }
+}
+
 std::string size(int w, int h) { return std::to_string(w) + "x" + std::to_string(h); }
 
 std::string passesTable(const Plan& plan) {
@@ -63,8 +92,12 @@ std::string passesTable(const Plan& plan) {
                            ? "bounds empty"
                            : "bounds " + size(p.bounds->width(), p.bounds->height()) + " at " +
                                  std::to_string(p.bounds->x0) + "," + std::to_string(p.bounds->y0));
+    std::vector<std::string> reads, writes;
+    versioned(plan, int(i), p.reads, 'r', reads);
+    versioned(plan, int(i), p.writes, 'w', writes);
+    versioned(plan, int(i), p.modifies, 'm', writes);
     rows.push_back({std::to_string(i), p.name, std::string(passKindName(p.kind)),
-                    p.effect.empty() ? "-" : p.effect, names(plan, p.reads), names(plan, p.writes),
+                    p.effect.empty() ? "-" : p.effect, join(reads), join(writes),
                     status.empty() ? "" : join(status)});
   }
   return table(rows);
@@ -78,6 +111,7 @@ std::string resourcesTable(const Plan& plan) {
     if (r.history) notes.push_back("history");
     if (r.mips) notes.push_back("mips");
     if (r.culled) notes.push_back("culled");
+    if (r.versions.size() > 1) notes.push_back(std::to_string(r.versions.size()) + " versions");
     const std::string lifetime =
         r.first < 0 ? "-" : std::to_string(r.first) + ".." + std::to_string(r.last);
     rows.push_back({r.name, std::string(formatName(r.format)), size(r.width, r.height),
@@ -143,6 +177,10 @@ std::string planToText(const Plan& plan) {
   out += "\n" + memoryLine(plan);
   out += "scene buffers: " +
          (plan.sceneBuffers.empty() ? std::string("none") : joinNames(plan.sceneBuffers)) + "\n";
+  if (!plan.notes.empty()) out += "\nnotes\n";
+  for (const PlanNote& n : plan.notes)
+    out +=
+        std::string(n.kind == PlanNote::Kind::warning ? "  warning: " : "  note: ") + n.text + "\n";
   return out;
 }
 

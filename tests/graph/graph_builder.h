@@ -79,6 +79,10 @@ class GraphBuilder {
     return *this;
   }
   // Modifiers for the pass declared last.
+  GraphBuilder& modifies(std::vector<std::string> names) {
+    g_.passes.back().modifies = std::move(names);
+    return *this;
+  }
   GraphBuilder& sideEffect() {
     g_.passes.back().sideEffect = true;
     return *this;

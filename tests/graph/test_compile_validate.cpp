@@ -197,5 +197,7 @@ TEST_CASE("validate: all problems at once, sorted by location") {
             "test.graph:2:1: error: resource 'bad' has scale -1x-1; a scale must be greater than 0",
             "test.graph:3:1: error: resource 'a' is declared twice (first declared at line 1)",
             "test.graph:4:1: error: pass 'p' reads undeclared resource 'nope'",
-            "test.graph:5:1: error: resource 'a' is written by both 'p' and 'q'"});
+            "test.graph:5:1: error: resource 'a' is written by both 'p' and 'q', and nothing "
+            "orders the two writes; if 'q' updates the other's result, list 'a' in its "
+            "\"modifies\"; if it needs the previous frame's, mark 'a' history"});
 }

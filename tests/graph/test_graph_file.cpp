@@ -202,6 +202,6 @@ TEST_CASE("graph file: the JSON Schema lists the same formats, kinds and keys as
   for (auto it = s["$defs"]["pass"]["properties"].begin();
        it != s["$defs"]["pass"]["properties"].end(); ++it)
     passKeys.push_back(it.key());
-  CHECK(passKeys ==
-        std::vector<std::string>{"name", "kind", "effect", "reads", "writes", "side_effect"});
+  CHECK(passKeys == std::vector<std::string>{"name", "kind", "effect", "reads", "writes",
+                                             "modifies", "side_effect"});
 }

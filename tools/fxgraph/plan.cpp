@@ -1,5 +1,5 @@
-// fxgraph plan FILE [--size WxH] [--json|--dot] [--check GOLDEN.json] [--scene F] [--camera N]
-//               [--time T]
+// fxgraph plan FILE [--size WxH] [--json|--dot] [--check GOLDEN.json] [--why NAME] [--scene F]
+//               [--camera N] [--time T]
 //
 // Compiles a raw graph or a chain without GL and prints the plan: a table by default, the plan
 // JSON with --json, Graphviz with --dot. --check compares against a golden plan JSON instead and
@@ -15,6 +15,7 @@
 #include "engine/graph/plan_dot.h"
 #include "engine/graph/plan_json.h"
 #include "engine/graph/plan_text.h"
+#include "engine/graph/plan_why.h"
 #include "tools/fxgraph/command.h"
 #include "tools/fxgraph/plan_input.h"
 
@@ -27,6 +28,7 @@ struct PlanArgs {
   bool json = false;
   bool dot = false;
   std::string golden;
+  std::string why;
   std::string scene;
   int camera = -1;
   double time = 0.0;
@@ -82,6 +84,12 @@ int run(const PlanArgs& args) {
   if (!plan) return reportErrors(plan.errors());
 
   if (!args.golden.empty()) return check(plan.value(), args);
+  if (!args.why.empty()) {
+    Result<std::string> text = graph::explainInPlan(plan.value(), args.why);
+    if (!text) return reportErrors(text.errors());
+    std::fputs(text->c_str(), stdout);
+    return kOk;
+  }
   const std::string out = args.json  ? graph::planToJsonText(plan.value())
                           : args.dot ? graph::planToDot(plan.value())
                                      : graph::planToText(plan.value());
@@ -106,6 +114,9 @@ Command registerPlan(CLI::App& root) {
                                  "Compare with a golden plan JSON: exit 0 if equal, else print "
                                  "the differences and exit 1");
   golden->type_name("GOLDEN.json");
+  auto* why = app->add_option("--why", args->why,
+                              "Explain why a pass runs or is culled, and where a resource lives");
+  why->type_name("NAME");
   app->add_option("--scene", args->scene, "glTF scene instead of the chain's \"scene\"")
       ->type_name("FILE");
   app->add_option("--camera", args->camera,
@@ -116,6 +127,7 @@ Command registerPlan(CLI::App& root) {
       ->type_name("T");
   json->excludes(dot);
   golden->excludes(json)->excludes(dot);
+  why->excludes(json)->excludes(dot)->excludes(golden);
   return Command{app, [args] { return run(*args); }};
 }
 

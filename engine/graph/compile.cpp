@@ -56,9 +56,10 @@ namespace {
 std::vector<std::string> sceneBuffers(const Plan& plan) {
   std::vector<char> read(plan.resources.size(), 0);
   for (const PlanPass& pass : plan.passes)
-    if (!pass.culled)
-      for (const auto* list : {&pass.reads, &pass.modifies})
-        for (int r : *list) read[r] = 1;
+    if (!pass.culled) {
+      for (int r : pass.reads) read[r] = 1;
+      for (int r : pass.modifies) read[r] = 1;
+    }
   std::vector<std::string> names;
   for (size_t r = 0; r < plan.resources.size(); ++r) {
     const PlanResource& res = plan.resources[r];

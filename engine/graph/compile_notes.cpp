@@ -39,7 +39,8 @@ void warnImportOnlyWrites(const CompileState& s, const PlanPass& pass, Plan& pla
 }  // namespace
 
 void addNotes(const CompileState& s, Plan& plan) {
-  for (const PlanPass& pass : plan.passes) warnImportOnlyWrites(s, pass, plan);
+  for (const PlanPass& pass : plan.passes)
+    if (pass.culled) warnImportOnlyWrites(s, pass, plan);
   for (int r = 0; r < int(plan.resources.size()); ++r) {
     const PlanResource& res = plan.resources[size_t(r)];
     if (!res.history || !res.culled || s.writer[size_t(r)] < 0) continue;

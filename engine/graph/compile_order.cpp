@@ -32,6 +32,14 @@ Edges buildEdges(const CompileState& s) {
   Edges e;
   e.begin.assign(n + 1, 0);
   auto forEach = [&](auto&& fn) {
+    if (!s.versioned) {  // one version each: writer -> reader, as before versions existed
+      for (int p = 0; p < n; ++p)
+        for (int r : s.passReads[p]) {
+          const int w = s.writer[r];
+          if (w >= 0 && w != p && !s.resources[r]->history) fn(w, p);
+        }
+      return;
+    }
     for (int p = 0; p < n; ++p) {
       for (int r : s.passReads[p]) {
         if (s.resources[r]->history) continue;
@@ -50,7 +58,7 @@ Edges buildEdges(const CompileState& s) {
       for (int r : s.passModifies[p])
         if (int w = s.producerFor(r, p); w >= 0) fn(w, p);
       for (int r : s.passWrites[p])
-        if (s.resources[r]->imported && !s.later[size_t(r)].empty())
+        if (!s.later[size_t(r)].empty() && s.resources[r]->imported)
           if (int w = s.producerFor(r, p); w >= 0 && w != p) fn(w, p);
     }
   };

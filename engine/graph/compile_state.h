@@ -44,8 +44,12 @@ struct CompileState {
 
   // versions: per resource, the passes that make versions 1, 2, ... in declaration order: its
   // modifiers, and for an import also its writer (version 0 of an import is its incoming
-  // contents, of any other resource the writer's). Empty for a resource with one version.
+  // contents, of any other resource the writer's). Empty for a resource with one version, and
+  // not allocated at all when no resource has two (`versioned`).
   std::vector<std::vector<int>> later;
+  bool versioned = false;  // some resource has later versions; else the one-version fast paths
+  // validate: per resource, 1 for an import that a pass declared before its writer reads.
+  std::vector<char> readBeforeWriter;
 
   // sizes
   std::vector<int> width, height;  // 0 where resolution failed
@@ -73,11 +77,12 @@ struct CompileState {
   }
   // The pass whose version of r pass p reads (or modifies); -1 for none.
   [[nodiscard]] int producerFor(int r, int p) const {
-    return later[size_t(r)].empty() ? writer[size_t(r)] : producer(r, versionSeenBy(r, p));
+    return !versioned || later[size_t(r)].empty() ? writer[size_t(r)]
+                                                  : producer(r, versionSeenBy(r, p));
   }
   // The pass that made r's last version: what an output of r is.
   [[nodiscard]] int lastProducer(int r) const {
-    return later[size_t(r)].empty() ? writer[size_t(r)] : later[size_t(r)].back();
+    return !versioned || later[size_t(r)].empty() ? writer[size_t(r)] : later[size_t(r)].back();
   }
 
   [[nodiscard]] int passCount() const { return int(graph->passes.size()); }

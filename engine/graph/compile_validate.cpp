@@ -87,6 +87,7 @@ void lookUpNames(CompileState& s) {
     s.passWrites[p] = lookUp(s, pass.writes);
     noteUndeclared(pass.reads, s.passReads[p]);
     noteUndeclared(pass.writes, s.passWrites[p]);
+    if (pass.modifies.empty()) continue;  // the common case; lookUp would allocate nothing
     s.passModifies[p] = lookUp(s, pass.modifies);
     noteUndeclared(pass.modifies, s.passModifies[p]);
   }
@@ -161,6 +162,8 @@ void declarePasses(CompileState& s) {
   const Graph& g = *s.graph;
   const int n = s.passCount();
   s.writer.assign(s.resources.size(), -1);
+  s.readBeforeWriter.assign(s.resources.size(), 0);
+  std::vector<char> readSoFar(s.resources.size(), 0);  // imports read by passes declared so far
   NameTable passIndex;
   passIndex.reserve(g.passes.size());
 
@@ -174,16 +177,21 @@ void declarePasses(CompileState& s) {
 
     resolveList(s, pass, pass.reads, s.passReads[p], "reads");
     resolveList(s, pass, pass.writes, s.passWrites[p], "writes");
-    resolveList(s, pass, pass.modifies, s.passModifies[p], "modifies");
-    checkModifies(s, p);
+    if (!pass.modifies.empty()) {
+      resolveList(s, pass, pass.modifies, s.passModifies[p], "modifies");
+      checkModifies(s, p);
+    }
     if (pass.writes.empty() && pass.modifies.empty() && !pass.sideEffect)
       s.error(ErrorId::graph_no_writes, pass.loc,
               "pass " + quoted(pass.name) +
                   " writes nothing and has no side effect, so it can never run; "
                   "give it a write or mark it side_effect");
 
+    for (int r : s.passReads[p])
+      if (s.resources[r]->imported) readSoFar[r] = 1;
     for (int r : s.passWrites[p]) {
       const ResourceDesc& res = *s.resources[r];
+      if (res.imported && s.writer[r] < 0) s.readBeforeWriter[r] = readSoFar[r];
       if (s.writer[r] >= 0) {
         s.error(ErrorId::graph_two_writers, pass.loc,
                 "resource " + quoted(res.name) + " is written by both " +

@@ -7,20 +7,22 @@
 // declared before the writer reads what came in, not this frame's drawing. Readers see the
 // version of the last writer declared before them, or the first version when none is, which
 // keeps the single-writer rule's meaning: one writer and any readers, in any declaration order.
+#include <algorithm>
+
 #include "engine/graph/compile_state.h"
 
 namespace fx::graph::detail {
 
 void findVersions(CompileState& s) {
   const Graph& g = *s.graph;
-  s.later.assign(s.resources.size(), {});
-  for (int p = 0; p < s.passCount(); ++p) {
-    for (int r : s.passWrites[size_t(p)]) {
-      const ResourceDesc& res = *s.resources[size_t(r)];
-      if (res.imported && s.writer[size_t(r)] == p) s.later[size_t(r)].push_back(p);
-    }
+  auto versionsOf = [&](int r) -> std::vector<int>& {
+    if (!s.versioned) s.later.assign(s.resources.size(), {});
+    s.versioned = true;
+    return s.later[size_t(r)];
+  };
+  for (int p = 0; p < s.passCount(); ++p)
     for (int r : s.passModifies[size_t(p)]) {
-      s.later[size_t(r)].push_back(p);
+      versionsOf(r).push_back(p);
       const ResourceDesc& res = *s.resources[size_t(r)];
       if (!res.imported && s.writer[size_t(r)] < 0)
         s.error(ErrorId::graph_modify_unwritten, g.passes[size_t(p)].loc,
@@ -28,6 +30,17 @@ void findVersions(CompileState& s) {
                     ", which no pass writes and which is not imported; the first pass to "
                     "produce it lists it in \"writes\"");
     }
+  // An import's writer makes a version of its own only when something can see the one before:
+  // a modifier, or a reader declared before the writer. Otherwise (the scene pass declared first,
+  // say) every reader sees the writer's and the import needs no versions, which also keeps the
+  // common case as cheap as before versions existed.
+  for (int r = 0; r < s.resourceCount(); ++r) {
+    const int w = s.writer[size_t(r)];
+    if (w < 0 || !s.resources[size_t(r)]->imported) continue;
+    const bool modified = s.versioned && !s.later[size_t(r)].empty();
+    if (!modified && !s.readBeforeWriter[size_t(r)]) continue;
+    std::vector<int>& later = versionsOf(r);
+    later.insert(std::lower_bound(later.begin(), later.end(), w), w);
   }
 }
 
@@ -38,6 +51,7 @@ namespace fx::graph::detail {
 // Runs after buildPlan, so positions in the plan are known. Costs nothing for a resource with one
 // version; the benchmark's graphs have only the scene's imports here.
 void describeVersions(const CompileState& s, Plan& plan) {
+  if (!s.versioned) return;
   for (int r = 0; r < s.resourceCount(); ++r) {
     const std::vector<int>& later = s.later[size_t(r)];
     if (later.empty()) continue;

@@ -174,4 +174,15 @@ TEST_CASE("cli: --check against a golden plan") {
   CHECK(contains(r.err, "none.json: error: cannot open file"));
 }
 
+TEST_CASE("cli: plan --why explains a pass or resource, and rejects an unknown name") {
+  CliRun r = fxgraph("plan " + kExample + " --why debug/depth");
+  CHECK(r.code == 0);
+  CHECK(contains(r.out, "pass 'debug/depth' (#10) is culled: nothing that reaches an output"));
+  CHECK(contains(r.out, "resource 'debug/depth' (r16f 480x270) is culled"));
+  r = fxgraph("plan " + kExample + " --why debug/dept");
+  CHECK(r.code == 1);
+  CHECK(contains(r.err, "did you mean 'debug/depth'?"));
+  CHECK(fxgraph("plan " + kExample + " --why x --json").code == 2);
+}
+
 #endif  // FXGRAPH_CLI

@@ -87,6 +87,44 @@ inline Result<RenderResult> renderChain(const effect::ExpandedChain& expanded, c
   return r;
 }
 
+// Scene buffers given as imports, for effects that read them in tests without a scene: depth as
+// r32f (window depth in channel 0), velocity and normal as rgba32f. Null ones are not set.
+struct SceneImports {
+  const Image* depth = nullptr;
+  const Image* velocity = nullptr;
+  const Image* normal = nullptr;
+};
+
+// Renders `frames` frames of `expanded` in `mode` over scene.color `color` with the scene
+// imports, every frame with the frame inputs `in` (the camera's built-ins, planes and time), and
+// reads back the output and scene.color. A plan, prepare or read-back failure ends the test case.
+inline RenderResult renderWithScene(const effect::ExpandedChain& expanded, const Image& color,
+                                    const SceneImports& scene, effect::PassMode mode,
+                                    const gl::FrameInputs& in = {}, int frames = 1) {
+  glContext();
+  const effect::ExpandedChain chain = effect::withMode(expanded, mode);
+  auto plan = graph::compile(chain.graph, {color.width, color.height});
+  REQUIRE_MESSAGE(plan.ok(), errorText(plan));
+  gl::Executor ex;
+  ex.setImportImage(graph::kSceneColor, color, graph::Format::rgba32f);
+  if (scene.depth) ex.setImportImage(graph::kSceneDepth, *scene.depth, graph::Format::r32f);
+  if (scene.velocity)
+    ex.setImportImage(graph::kSceneVelocity, *scene.velocity, graph::Format::rgba32f);
+  if (scene.normal) ex.setImportImage(graph::kSceneNormal, *scene.normal, graph::Format::rgba32f);
+  const Status st = ex.prepare(plan.value(), chain);
+  REQUIRE_MESSAGE(st.ok(), errorText(st));
+  for (int f = 0; f < frames; ++f) ex.runFrame(in);
+  RenderResult r;
+  auto out = ex.readImage(graph::kOutput);
+  REQUIRE(out.ok());
+  r.output = std::move(out.value());
+  auto sc = ex.readImage(graph::kSceneColor);
+  REQUIRE(sc.ok());
+  r.input = std::move(sc.value());
+  r.passes = ex.passes();
+  return r;
+}
+
 // Largest |a - b| over RGBA, and where.
 struct Diff {
   double maxAbs = 0, maxRel = 0;

@@ -59,14 +59,6 @@ fx::Image depthColumns(int w, int h, const std::function<double(int)>& d) {
 // Renders with scene.color and scene.depth as imports and the camera's clip planes of `p`.
 fx::Image render(const fx::effect::ExpandedChain& expanded, const Scene& s, PassMode mode,
                  const DofParams& p) {
-  fx::test::glContext();
-  const fx::effect::ExpandedChain chain = fx::effect::withMode(expanded, mode);
-  auto plan = fx::graph::compile(chain.graph, {s.color.width, s.color.height});
-  REQUIRE_MESSAGE(plan.ok(), fx::errorText(plan));
-  fx::gl::Executor ex;
-  ex.setImportImage(fx::graph::kSceneColor, s.color, fx::graph::Format::rgba32f);
-  ex.setImportImage(fx::graph::kSceneDepth, s.depth, fx::graph::Format::r32f);
-  REQUIRE(ex.prepare(plan.value(), chain).ok());
   // The camera a scene would set: a glTF perspective camera with the clip planes of `p` at the
   // origin, looking down -z; fx_linear_depth reads fx_proj and fx_far.
   fx::ref::CameraParams camera;
@@ -82,10 +74,7 @@ fx::Image render(const fx::effect::ExpandedChain& expanded, const Scene& s, Pass
   set(fx::ref::inverseProjectionMatrix(camera), in.invProj);
   set(fx::ref::projectionMatrix(camera), in.viewProj);
   set(fx::ref::inverseProjectionMatrix(camera), in.invViewProj);
-  ex.runFrame(in);
-  auto out = ex.readImage(fx::graph::kOutput);
-  REQUIRE(out.ok());
-  return out.value();
+  return fx::test::renderWithScene(expanded, s.color, {&s.depth}, mode, in).output;
 }
 
 template <class Check>

@@ -38,25 +38,9 @@ double edgeTol(double softness, double m) {
 // the executor's default camera planes (0.1, 100) are EdgeParams's.
 fx::test::RenderResult renderWith(const fx::effect::ExpandedChain& expanded, const fx::Image& color,
                                   const fx::Image* depth, const fx::Image* normal, PassMode mode) {
-  fx::test::glContext();
-  const fx::effect::ExpandedChain chain = fx::effect::withMode(expanded, mode);
-  auto plan = fx::graph::compile(chain.graph, {color.width, color.height});
-  REQUIRE_MESSAGE(plan.ok(), fx::errorText(plan));
-  fx::gl::Executor ex;
-  ex.setImportImage(fx::graph::kSceneColor, color, fx::graph::Format::rgba32f);
-  if (depth) ex.setImportImage(fx::graph::kSceneDepth, *depth, fx::graph::Format::r32f);
-  if (normal) ex.setImportImage(fx::graph::kSceneNormal, *normal, fx::graph::Format::rgba32f);
-  REQUIRE(ex.prepare(plan.value(), chain).ok());
-  ex.runFrame({});
-  fx::test::RenderResult r;
-  auto out = ex.readImage(fx::graph::kOutput);
-  REQUIRE(out.ok());
-  r.output = std::move(out.value());
-  auto in = ex.readImage(fx::graph::kSceneColor);
-  REQUIRE(in.ok());
-  r.input = std::move(in.value());
-  r.passes = ex.passes();
-  return r;
+  fx::test::SceneImports scene;
+  scene.depth = depth, scene.normal = normal;
+  return fx::test::renderWithScene(expanded, color, scene, mode);
 }
 
 void checkLuma(const fx::Image& input, const EdgeParams& p, const std::string& what) {

@@ -44,31 +44,13 @@ float windowDepth(double z) {
 // as imports, in `mode`.
 fx::test::RenderResult render(const fx::effect::ExpandedChain& expanded, const Scene& s,
                               PassMode mode, int frames = 1) {
-  fx::test::glContext();
-  const fx::effect::ExpandedChain chain = fx::effect::withMode(expanded, mode);
-  auto plan = fx::graph::compile(chain.graph, {s.color.width, s.color.height});
-  REQUIRE_MESSAGE(plan.ok(), fx::errorText(plan));
-  fx::gl::Executor ex;
-  ex.setImportImage(fx::graph::kSceneColor, s.color, fx::graph::Format::rgba32f);
-  ex.setImportImage(fx::graph::kSceneVelocity, s.velocity, fx::graph::Format::rgba32f);
-  ex.setImportImage(fx::graph::kSceneDepth, s.depth, fx::graph::Format::r32f);
-  REQUIRE_MESSAGE(ex.prepare(plan.value(), chain).ok(), "prepare failed");
   // The camera a scene would set: fx_linear_depth reads the projection (a glTF perspective
   // camera with the planes 0.1 and 100 of windowDepth above), and still, so that the previous
   // frame's matrices are this frame's.
   fx::ref::CameraParams camera;
   camera.aspect = double(s.color.width) / s.color.height;
   const fx::gl::FrameInputs in = fx::test::cameraInputs(camera, camera);
-  for (int f = 0; f < frames; ++f) ex.runFrame(in);
-  fx::test::RenderResult r;
-  auto out = ex.readImage(fx::graph::kOutput);
-  REQUIRE(out.ok());
-  r.output = std::move(out.value());
-  auto sc = ex.readImage(fx::graph::kSceneColor);
-  REQUIRE(sc.ok());
-  r.input = std::move(sc.value());
-  r.passes = ex.passes();
-  return r;
+  return fx::test::renderWithScene(expanded, s.color, {&s.depth, &s.velocity}, mode, in, frames);
 }
 
 // The GPU against the reference in each mode (fp32 intermediates): every pixel that is not

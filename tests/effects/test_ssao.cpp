@@ -129,20 +129,12 @@ const fx::ref::SsaoNoise& blueNoise() {
 // GL order.
 ImageD render(const fx::effect::ExpandedChain& expanded, const Scene& s, const fx::Image& color,
               PassMode mode) {
-  fx::test::glContext();
-  const fx::effect::ExpandedChain chain = fx::effect::withMode(expanded, mode);
-  auto plan = fx::graph::compile(chain.graph, {color.width, color.height});
-  REQUIRE_MESSAGE(plan.ok(), fx::errorText(plan));
-  fx::gl::Executor ex;
-  ex.setImportImage(fx::graph::kSceneColor, color, fx::graph::Format::rgba32f);
-  ex.setImportImage(fx::graph::kSceneDepth, toImage(s.depth), fx::graph::Format::r32f);
-  ex.setImportImage(fx::graph::kSceneNormal, toImage(s.normal), fx::graph::Format::rgba32f);
-  const fx::Status st = ex.prepare(plan.value(), chain);
-  REQUIRE_MESSAGE(st.ok(), fx::errorText(st));
-  ex.runFrame(fx::test::cameraInputs(s.cam, s.cam));
-  auto out = ex.readImage(fx::graph::kOutput);
-  REQUIRE(out.ok());
-  return toGl(out.value());
+  const fx::Image depth = toImage(s.depth), normal = toImage(s.normal);
+  fx::test::SceneImports scene;
+  scene.depth = &depth, scene.normal = &normal;
+  return toGl(
+      fx::test::renderWithScene(expanded, color, scene, mode, fx::test::cameraInputs(s.cam, s.cam))
+          .output);
 }
 
 ImageD renderAo(const SsaoParams& p, const Scene& s, PassMode mode) {

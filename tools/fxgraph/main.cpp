@@ -8,11 +8,8 @@
 namespace {
 
 constexpr fx::cli::RegisterFn kCommands[] = {
-    fx::cli::registerPlan,
-    fx::cli::registerRender,
-    fx::cli::registerValidate,
-    fx::cli::registerBench,
-    fx::cli::registerFrontier,
+    fx::cli::registerPlan,  fx::cli::registerRender,   fx::cli::registerValidate,
+    fx::cli::registerBench, fx::cli::registerFrontier,
 };
 
 }  // namespace

@@ -146,6 +146,12 @@
   X(gl_context_unavailable, "no OpenGL 4.5 core context or window can be created") \
   X(scene_camera_missing, "a camera index names no camera of the scene") \
   X(expand_link_internal, "expansion made a program without its graph pass or output (a bug)") \
+  /* Speed-against-error specs (tools/fxgraph/frontier_spec.cpp, docs/speed-vs-error.md). */ \
+  X(frontier_no_settings, "a frontier spec lists no settings") \
+  X(frontier_duplicate_label, "two settings of a frontier spec share a label") \
+  X(frontier_unknown_setting, "a frontier spec's reference or default names no setting") \
+  X(frontier_unknown_entry, "a setting's params name no entry of the chain") \
+  X(frontier_reference_size, "a reference image's size differs from the size rendered") \
   /* glTF files (engine/scene/gltf*.cpp). */ \
   X(gltf_glb_invalid, "a GLB container is truncated or malformed") \
   X(gltf_version, "a glTF asset's version is not 2.x") \
@@ -168,13 +174,7 @@
   X(gltf_light_invalid, "a light's type or values are invalid") \
   X(gltf_skin_invalid, "a skin's joints or matrices are invalid") \
   X(gltf_animation_invalid, "an animation's samplers or channels are invalid") \
-  X(gltf_load_failed, "the glTF loader failed for another reason") \
-  /* Speed-against-error specs (tools/fxgraph/frontier_spec.cpp, docs/speed-vs-error.md). */ \
-  X(frontier_no_settings, "a frontier spec lists no settings") \
-  X(frontier_duplicate_label, "two settings of a frontier spec share a label") \
-  X(frontier_unknown_setting, "a frontier spec's reference or default names no setting") \
-  X(frontier_unknown_entry, "a setting's params name no entry of the chain") \
-  X(frontier_reference_size, "a reference image's size differs from the size rendered")
+  X(gltf_load_failed, "the glTF loader failed for another reason")
 // clang-format on
 
 namespace fx {

@@ -60,4 +60,14 @@ inline CliRun runCli(const std::string& binary, const std::string& args) {
   return r;
 }
 
+// Whether `part` occurs in `s`: what CLI tests check stdout and stderr with.
+inline bool contains(const std::string& s, const std::string& part) {
+  return s.find(part) != std::string::npos;
+}
+
+#ifdef FXGRAPH_CLI
+// This build's fxgraph binary, run with `args` (shell words).
+inline CliRun fxgraph(const std::string& args) { return runCli(FXGRAPH_CLI, args); }
+#endif
+
 }  // namespace fx::test

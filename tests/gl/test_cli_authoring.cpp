@@ -14,16 +14,11 @@
 
 namespace {
 
-using fx::test::runCli;
+using fx::test::contains;
+using fx::test::fxgraph;
 using fx::test::writeScratch;
 
 const std::string kRepo = FXGRAPH_SOURCE_DIR;
-
-fx::test::CliRun fxgraph(const std::string& args) { return runCli(FXGRAPH_CLI, args); }
-
-bool contains(const std::string& s, const std::string& part) {
-  return s.find(part) != std::string::npos;
-}
 
 std::vector<std::string> lines(const std::string& text) {
   std::vector<std::string> out;

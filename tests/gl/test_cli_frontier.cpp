@@ -12,16 +12,11 @@
 
 namespace {
 
-using fx::test::runCli;
+using fx::test::contains;
+using fx::test::fxgraph;
 using fx::test::writeScratch;
 
 const std::string kRepo = FXGRAPH_SOURCE_DIR;
-
-fx::test::CliRun fxgraph(const std::string& args) { return runCli(FXGRAPH_CLI, args); }
-
-bool contains(const std::string& s, const std::string& part) {
-  return s.find(part) != std::string::npos;
-}
 
 // A spec around an inline chain of one blur; `settings` and `reference` are JSON text.
 std::string spec(const std::string& name, const std::string& outputFormat,

@@ -11,16 +11,11 @@
 
 namespace {
 
-using fx::test::runCli;
+using fx::test::contains;
+using fx::test::fxgraph;
 using fx::test::writeScratch;
 
 const std::string kRepo = FXGRAPH_SOURCE_DIR;
-
-fx::test::CliRun fxgraph(const std::string& args) { return runCli(FXGRAPH_CLI, args); }
-
-bool contains(const std::string& s, const std::string& part) {
-  return s.find(part) != std::string::npos;
-}
 
 std::string negativeChain() {
   return writeScratch("neg.json", R"({"input": ")" + kRepo +

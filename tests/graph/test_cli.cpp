@@ -22,15 +22,12 @@ namespace {
 const std::string kExample = FXGRAPH_SOURCE_DIR "/assets/graphs/example.graph.json";
 
 using fx::test::CliRun;
+using fx::test::contains;
+using fx::test::fxgraph;
 
 const fs::path& scratch() { return fx::test::scratchDir(); }
 std::string write(const std::string& name, const std::string& text) {
   return fx::test::writeScratch(name, text);
-}
-CliRun fxgraph(const std::string& args) { return fx::test::runCli(FXGRAPH_CLI, args); }
-
-bool contains(const std::string& s, const std::string& part) {
-  return s.find(part) != std::string::npos;
 }
 
 }  // namespace

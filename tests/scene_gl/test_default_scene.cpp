@@ -1,6 +1,7 @@
 // The default chain on the default scene (what `make run` renders), HDR emitters in
 // scene.color, and the CLI's scene options.
 #include <algorithm>
+#include <memory>
 #include <regex>
 
 #include "engine/core/image.h"
@@ -24,17 +25,26 @@ std::pair<double, float> above(const fx::Image& img, float level) {
   return {double(n) / double(img.rgba.size() / 4), peak};
 }
 
-}  // namespace
-
-TEST_CASE("scene_gl: the default chain renders the default scene") {
+// Loads the chain at `path` (in the repository) on its own scene, the chain's "scene" and not
+// its "input" image, at 160x90 without timers.
+// The context comes first: a renderer holds GL objects from its construction.
+std::unique_ptr<fx::gl::SceneChainRenderer> loadOnItsScene(const std::string& path) {
   fx::test::glContext();
-  fx::gl::SceneChainRenderer r;
+  auto r = std::make_unique<fx::gl::SceneChainRenderer>();
   fx::gl::SceneRenderSettings s;
   s.render.width = 160;
   s.render.height = 90;
   s.render.timers = false;
-  REQUIRE_MESSAGE(r.load(kRepo + "/assets/chains/default.json", s).ok(), "default chain");
-  REQUIRE(r.scene() != nullptr);  // the chain's "scene", not its "input" image
+  REQUIRE_MESSAGE(r->load(kRepo + "/" + path, s).ok(), path);
+  REQUIRE(r->scene() != nullptr);
+  return r;
+}
+
+}  // namespace
+
+TEST_CASE("scene_gl: the default chain renders the default scene") {
+  const auto owned = loadOnItsScene("assets/chains/default.json");
+  fx::gl::SceneChainRenderer& r = *owned;
   // ssao reads depth and normals, depth_of_field depth, motion_blur velocity and depth: the
   // scene pass renders all four buffers because they are read.
   CHECK(r.plan().sceneBuffers ==
@@ -61,14 +71,8 @@ TEST_CASE("scene_gl: the default chain renders the default scene") {
 TEST_CASE("scene_gl: a chain without the scene-buffer effects renders scene.color only") {
   // assets/chains/bench/post_default.json (bloom, grade, tint, tonemap) reads no depth,
   // normals or velocity, so the scene pass renders none of them on the same scene.
-  fx::test::glContext();
-  fx::gl::SceneChainRenderer r;
-  fx::gl::SceneRenderSettings s;
-  s.render.width = 160;
-  s.render.height = 90;
-  s.render.timers = false;
-  REQUIRE_MESSAGE(r.load(kRepo + "/assets/chains/bench/post_default.json", s).ok(), "post_default");
-  REQUIRE(r.scene() != nullptr);
+  const auto owned = loadOnItsScene("assets/chains/bench/post_default.json");
+  fx::gl::SceneChainRenderer& r = *owned;
   CHECK(r.plan().sceneBuffers == std::vector<std::string>{"scene.color"});
   r.renderFrame(0.0, 1.0 / 60.0);
   CHECK(r.executor().texture("scene.depth") == 0);

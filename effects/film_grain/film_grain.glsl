@@ -37,7 +37,9 @@ vec4 effect(vec2 uv, ivec2 pixel) {
     l = clamp(l, 0.0, 1.0);
     return vec4(c.rgb + amount * 2.0 * sqrt(l * (1.0 - l)) * g, c.a);
   }
+  // Below fp32's smallest normal value, 0.18 / y overflows to Inf, and GPUs that flush
+  // denormals to 0 would see black anyway, so such pixels count as black on every GPU.
   float y = fx_luminance(c.rgb);
-  if (!(y > 0.0) || !fx_is_finite(y)) return c;
+  if (!(y >= 1.17549435e-38) || !fx_is_finite(y)) return c;
   return vec4(c.rgb * max(0.0, 1.0 + amount * sqrt(0.18 / y) * g), c.a);
 }

@@ -48,7 +48,8 @@ inline double grainScale(const GrainParams& p, const Rgb& c) {
     return p.amount * 2.0 * std::sqrt(lc * (1.0 - lc));
   }
   const double y = luminance(c);
-  if (!(y > 0.0) || !std::isfinite(y)) return 0.0;
+  if (!(y >= 1.17549435e-38) || !std::isfinite(y))
+    return 0.0;  // as the shader: denormal Y is black
   return p.amount * std::sqrt(0.18 / y);
 }
 

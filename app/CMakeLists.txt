@@ -1,8 +1,8 @@
 # The viewer. Logic that needs no window (chain edits, parameter widgets, timing, arguments, the
 # reload target on a headless context) is its own library so tests/viewer runs it without a
 # display; the rest draws with ImGui.
-set(FX_VIEWER_LOGIC chain_model.cpp chain_locations.cpp orbit_camera.cpp param_widgets.cpp timing_history.cpp
-                    viewer_args.cpp viewer_apply.cpp)
+set(FX_VIEWER_LOGIC chain_model.cpp chain_locations.cpp entry_costs.cpp orbit_camera.cpp
+                    param_widgets.cpp timing_history.cpp viewer_args.cpp viewer_apply.cpp)
 list(TRANSFORM FX_VIEWER_LOGIC PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/)
 add_library(fx_viewer_logic STATIC ${FX_VIEWER_LOGIC})
 target_include_directories(fx_viewer_logic PUBLIC ${PROJECT_SOURCE_DIR})

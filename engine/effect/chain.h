@@ -54,6 +54,20 @@ struct Chain {
   bool fuse = true;  // "fuse": false turns pointwise fusion off for this chain
 };
 
+// Instance names, as plans, timings and frontier specs show them: an entry's name, else its
+// effect, with "#2", "#3", ... on later uses of the same name. Feed it the enabled entries in
+// chain order, as the expansion does.
+class InstanceNamer {
+ public:
+  [[nodiscard]] std::string next(const std::string& base) {
+    const int n = ++uses_[base];
+    return n == 1 ? base : base + "#" + std::to_string(n);
+  }
+
+ private:
+  std::map<std::string, int> uses_;
+};
+
 // A problem that is not an error: a parameter clamped into its range, for example.
 struct Warning {
   SourceLoc loc;

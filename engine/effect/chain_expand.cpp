@@ -52,7 +52,7 @@ class Expander {
       if (std::find(masks.begin(), masks.end(), m.name) == masks.end()) masks.push_back(m.name);
       out_.chainMasks.push_back(m);
     }
-    std::map<std::string, int> uses;
+    InstanceNamer names;
     std::string current = graph::kSceneColor;
     for (const ChainEntry& entry : chain_.entries) {
       if (!entry.enabled) continue;
@@ -68,9 +68,7 @@ class Expander {
         append(effect.errors());
         continue;
       }
-      const std::string base = entry.name.empty() ? entry.effect : entry.name;
-      const int n = ++uses[base];
-      const std::string instance = n == 1 ? base : base + "#" + std::to_string(n);
+      const std::string instance = names.next(entry.name.empty() ? entry.effect : entry.name);
       const std::string previous = current;
       const size_t firstProgram = out_.programs.size();
       current = expandEffect(*effect.value(), entry, instance, current);

@@ -44,6 +44,9 @@ struct ParamDesc {
   double step = 0.0;  // 0: the UI chooses
   std::string label, description;
   std::vector<std::string> choices;  // enum: the value is the choice's index
+  // A setting that trades speed against accuracy (docs/speed-vs-error.md): the viewer shows its
+  // value next to the effect's measured cost.
+  bool quality = false;
   SourceLoc loc;
 };
 

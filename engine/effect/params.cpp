@@ -16,8 +16,8 @@ namespace {
 const std::vector<std::string_view> kTypeNames = {"float", "int",  "bool",   "enum",   "vec2",
                                                   "vec3",  "vec4", "color3", "color4", "file"};
 
-const std::vector<std::string_view> kParamKeys = {"type", "default", "min",         "max",
-                                                  "step", "label",   "description", "choices"};
+const std::vector<std::string_view> kParamKeys = {
+    "type", "default", "min", "max", "step", "label", "description", "choices", "quality"};
 
 // The test chain_expand.cpp makes to bind a texture as a 3D LUT.
 bool isCubePath(const std::string& path) {
@@ -148,6 +148,7 @@ Result<ParamDesc> parseParamDesc(const json::Node& node, const std::string& base
   d.label = c.take(json::getOr<std::string>(node, "label", d.name)).value_or(d.name);
   d.description = c.take(json::getOr<std::string>(node, "description", "")).value_or("");
   d.step = c.take(json::getOr<double>(node, "step", 0.0)).value_or(0.0);
+  d.quality = c.take(json::getOr<bool>(node, "quality", false)).value_or(false);
 
   if (auto choices = node.find("choices")) {
     if (d.type != ParamType::enum_) {

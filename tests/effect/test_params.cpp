@@ -48,7 +48,8 @@ Result<ParamValue> val(const ParamDesc& desc, const std::string& text) {
 TEST_CASE("params: float with every optional key") {
   const ParamDesc d =
       good(R"({"type": "float", "default": 1.5, "min": 0, "max": 4, "step": 0.1,)"
-           R"( "label": "Threshold", "description": "Luminance above which pixels glow"})");
+           R"( "label": "Threshold", "description": "Luminance above which pixels glow",)"
+           R"( "quality": true})");
   CHECK(d.name == "p");
   CHECK(d.type == ParamType::float_);
   CHECK(d.defaultValue.v[0] == 1.5);
@@ -59,6 +60,7 @@ TEST_CASE("params: float with every optional key") {
   CHECK(d.step == 0.1);
   CHECK(d.label == "Threshold");
   CHECK(d.description == "Luminance above which pixels glow");
+  CHECK(d.quality);
   CHECK(d.loc.file == "fx/dir/p.json");
   CHECK(d.loc.line == 1);
   CHECK(d.loc.col == 2);  // the key
@@ -69,6 +71,7 @@ TEST_CASE("params: defaults of the optional keys") {
   CHECK(d.label == "p");  // the name
   CHECK(d.description.empty());
   CHECK(d.step == 0.0);
+  CHECK_FALSE(d.quality);
   CHECK_FALSE(d.hasMin);
   CHECK_FALSE(d.hasMax);
 }

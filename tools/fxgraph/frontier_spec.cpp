@@ -6,6 +6,7 @@
 
 #include "engine/core/error_ids.h"
 #include "engine/core/json_read.h"
+#include "engine/effect/chain.h"
 #include "engine/effect/compute_shape.h"
 
 namespace fx::cli {
@@ -209,14 +210,11 @@ Result<std::string> settingChainText(const FrontierSpec& spec, const FrontierSet
   if (reference) chain["output_format"] = "rgba32f";
   if (!chain.contains("effects") || !chain["effects"].is_array())
     return makeError(ErrorId::frontier_unknown_entry, setting.loc, "the chain has no effects list");
-  // Instance names as the expansion gives them: the entry's name or effect, "#2" on for repeats.
-  std::map<std::string, int> uses;
+  // Instance names as the expansion gives them (effect::InstanceNamer).
+  effect::InstanceNamer names;
   std::map<std::string, json::Value*> byInstance;
-  for (json::Value& entry : chain["effects"]) {
-    const std::string base = entry.value("name", entry.value("effect", std::string()));
-    const int n = ++uses[base];
-    byInstance[n == 1 ? base : base + "#" + std::to_string(n)] = &entry;
-  }
+  for (json::Value& entry : chain["effects"])
+    byInstance[names.next(entry.value("name", entry.value("effect", std::string())))] = &entry;
   for (const auto& [instance, params] : setting.params.items()) {
     auto it = byInstance.find(instance);
     if (it == byInstance.end())

@@ -1,0 +1,101 @@
+#!/usr/bin/env python3
+"""The report section of docs/speed-vs-error.md from one run of tools/frontier.sh.
+
+    tools/frontier-report.py DIR [--plots REL] [--run TEXT] > section.md
+
+DIR holds the `fxgraph frontier --json` outputs (one NAME.json per spec) and, when
+tools/frontier-plot.py has run, NAME.png beside them. --plots is the plots' folder as the page
+links it (the PNGs are copied there by hand or by the caller); --run is a line naming the
+command, card, date and commit, printed above the summary.
+
+The summary gives, per spec: the default setting, its time and display error; the fastest
+setting within one 8-bit display step of the reference (1/255, the issue's bar); the speed-up
+between them; and whether the default is on the Pareto front.
+"""
+import argparse
+import json
+import pathlib
+
+
+def ms(v):
+    return "-" if v is None else f"{v:.3f}"
+
+
+def num(v, digits=3):
+    if v is None:
+        return "exact"
+    return f"{v:.{digits}g}"
+
+
+def load(d):
+    specs = []
+    for p in sorted(pathlib.Path(d).glob("*.json")):
+        try:
+            specs.append((p.stem, json.loads(p.read_text())))
+        except json.JSONDecodeError:
+            print(f"<!-- {p.name}: not JSON, left out -->")
+    return specs
+
+
+def within_one_step(s):
+    return s.get("max_steps") is not None and s["max_steps"] <= 1 and not s.get("non_finite")
+
+
+def summary_row(name, spec):
+    settings = spec["settings"]
+    default = next((s for s in settings if s.get("default")), settings[0])
+    ok = [s for s in settings if within_one_step(s)]
+    fastest = min(ok, key=lambda s: s["total_ms"]) if ok else None
+    speedup = (f"{default['total_ms'] / fastest['total_ms']:.2f}x"
+               if fastest and fastest["total_ms"] > 0 else "-")
+    return (f"| [{name}](#{name.replace('_', '-')}) | {default['label']} | "
+            f"{ms(default['total_ms'])} | {default['max_steps']} | "
+            f"{fastest['label'] if fastest else 'none'} | "
+            f"{ms(fastest['total_ms']) if fastest else '-'} | {speedup} | "
+            f"{'yes' if default.get('pareto') else 'no'} |")
+
+
+def section(name, spec, plots):
+    out = [f"### {name}", "", spec.get("description", ""), ""]
+    w, h = spec.get("size", ["?", "?"])
+    out.append(f"Reference: {spec['reference']}. Size {w}x{h}, {spec.get('frames', '?')} "
+               f"timed frames, on "
+               f"{spec.get('renderer', '?')}; display error {spec.get('display', '?')}; "
+               f"front by {spec.get('metric', '?')}.")
+    out.append("")
+    if plots:
+        out += [f"![{name}: time against error]({plots}/{name}.png)", ""]
+    out.append("| setting | time ms | max abs | RMSE | PSNR dB | max steps | > 1 step | SSIM "
+               "| front |")
+    out.append("| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | --- |")
+    for s in spec["settings"]:
+        marks = [m for m, on in (("front", s.get("pareto")), ("default", s.get("default")),
+                                 ("reference", s.get("reference"))) if on]
+        out.append(f"| {s['label']} | {ms(s['total_ms'])} | {num(s['max_abs'])} | "
+                   f"{num(s['rmse'])} | {num(s['psnr_db'], 4)} | {s['max_steps']} | "
+                   f"{100 * s['over_one_step']:.1f}% | {s['ssim']:.5f} | {', '.join(marks)} |")
+    out.append("")
+    return "\n".join(out)
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("dir")
+    ap.add_argument("--plots", default="")
+    ap.add_argument("--run", default="")
+    a = ap.parse_args()
+    specs = load(a.dir)
+    if a.run:
+        print(a.run + "\n")
+    print("| spec | default | time ms | its max steps | fastest within 1 step | time ms | "
+          "speed-up | default on the front |")
+    print("| --- | --- | ---: | ---: | --- | ---: | ---: | --- |")
+    for name, spec in specs:
+        print(summary_row(name, spec))
+    print()
+    for name, spec in specs:
+        print(section(name, spec, a.plots))
+
+
+if __name__ == "__main__":
+    main()

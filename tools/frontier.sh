@@ -18,6 +18,9 @@ export LD_LIBRARY_PATH=$PWD/$(dirname "$(dirname "$fx")")/lib${LD_LIBRARY_PATH:+
 out=${OUT:-out/frontier}
 mkdir -p "$out"
 size=${SIZE:+--size $SIZE}
+# The 65^3 LUT of assets/frontier/color_grade.json is 8 MB of text and not committed.
+lut65=assets/luts/generated/grade_look_65.cube
+[ -f "$lut65" ] || /usr/bin/python3 tools/make-luts.py --size 65 > /dev/null || echo "no $lut65"
 for spec in ${SPECS:-assets/frontier/*.json}; do
   name=$(basename "$spec" .json)
   if $fx frontier "$spec" $size --frames "${FRAMES:-30}" --json > "$out/$name.json"; then

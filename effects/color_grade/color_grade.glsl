@@ -2,8 +2,42 @@
 // tests/reference/color_grade.h.
 #include "../common/color.glsl"
 
+// Tetrahedral interpolation (Kasson, Nin, Plouffe, Hafner, "Performing color space conversions
+// with three-dimensional linear interpolation", J. Electronic Imaging 4(3), 1995) at lattice
+// coordinate p in [0, N-1]^3. The cell's diagonal from corner 000 to 111 and the order of the
+// fractional coordinates f1 >= f2 >= f3 (axes a1, a2, a3) pick one of 6 tetrahedra: 000, 000 +
+// a1, 000 + a1 + a2, 111. Its barycentric weights are 1 - f1, f1 - f2, f2 - f3 and f3, so a
+// lattice point (all f 0 or 1) returns its own texel exactly, and an affine LUT is reproduced
+// exactly. Four texelFetches with fp32 weights: no filter precision involved.
+vec3 lut_tetrahedral(vec3 p, float n) {
+  vec3 base = min(floor(p), vec3(n - 2.0));
+  vec3 f = p - base;
+  ivec3 i = ivec3(base);
+  ivec3 a1, a2;  // the first axis, and the first two axes, to step along
+  vec3 w;        // f1, f2, f3
+  if (f.r >= f.g) {
+    if (f.g >= f.b) {
+      a1 = ivec3(1, 0, 0), a2 = ivec3(1, 1, 0), w = f.rgb;
+    } else if (f.r >= f.b) {
+      a1 = ivec3(1, 0, 0), a2 = ivec3(1, 0, 1), w = f.rbg;
+    } else {
+      a1 = ivec3(0, 0, 1), a2 = ivec3(1, 0, 1), w = f.brg;
+    }
+  } else {
+    if (f.b >= f.g) {
+      a1 = ivec3(0, 0, 1), a2 = ivec3(0, 1, 1), w = f.bgr;
+    } else if (f.b >= f.r) {
+      a1 = ivec3(0, 1, 0), a2 = ivec3(0, 1, 1), w = f.gbr;
+    } else {
+      a1 = ivec3(0, 1, 0), a2 = ivec3(1, 1, 0), w = f.grb;
+    }
+  }
+  return (1.0 - w.x) * texelFetch(lut, i, 0).rgb + (w.x - w.y) * texelFetch(lut, i + a1, 0).rgb +
+         (w.y - w.z) * texelFetch(lut, i + a2, 0).rgb + w.z * texelFetch(lut, i + 1, 0).rgb;
+}
+
 // The LUT at `e` (in the LUT's own space). Inside [DOMAIN_MIN, DOMAIN_MAX] this is the trilinear
-// lookup of cube_lut.h's sampleCube: texel centres sit at (i + 0.5) / N. Outside, the LUT is read
+// lookup of cube_lut.h's sampleCube (or the tetrahedral one above): texel centres sit at (i + 0.5) / N. Outside, the LUT is read
 // at the clamped value and the excess is added back, so values beyond the domain (HDR, negatives)
 // keep their distance from it and an identity LUT is an identity everywhere.
 vec3 lut_lookup(vec3 e) {
@@ -11,6 +45,7 @@ vec3 lut_lookup(vec3 e) {
   vec3 inside = clamp(e, lo, hi);
   vec3 t = (inside - lo) / (hi - lo);
   float n = lut_size.x;
+  if (lut_interp == LUT_INTERP_TETRAHEDRAL) return lut_tetrahedral(t * (n - 1.0), n) + (e - inside);
   vec3 coord = (t * (n - 1.0) + 0.5) / n;
   return fx_sample(lut, coord).rgb + (e - inside);
 }

@@ -84,7 +84,7 @@ class Expander {
     fusePointwise(
         out_,
         [this](const PassProgram& p) {
-          auto it = pointwise_.find(p.effect);
+          auto it = pointwise_.find(p.instance);
           return it != pointwise_.end() && it->second;
         },
         options.fuse && chain_.fuse);
@@ -270,12 +270,16 @@ class Expander {
   std::string expandEffect(const EffectDesc& effect, const ChainEntry& entry,
                            const std::string& instance, const std::string& input) {
     addFile(effect.file);
-    pointwise_[effect.name] = effect.footprintBounded && effect.footprint == 0 &&
-                              effect.footprintParam.empty() && effect.passes.size() == 1 &&
-                              effect.passes[0].repeat.empty();
     Instance inst{&effect, &entry, instance, input, {}};
     std::string result = input;
     for (const PassDesc& p : effect.passes) inst.counts[p.output] = repeatCount(inst, p);
+    // Pointwise per instance: passes that this instance's parameters run 0 times do not count,
+    // so an effect whose optional pass is off (tonemap's LUT bake) still fuses.
+    int live = 0;
+    for (const PassDesc& p : effect.passes) live += inst.counts[p.output] > 0;
+    const PassDesc& lastPass = effect.passes.back();
+    pointwise_[instance] = effect.footprintBounded && effect.footprint == 0 &&
+                           effect.footprintParam.empty() && live == 1 && lastPass.repeat.empty();
     for (const PassDesc& p : effect.passes) {
       const long n = inst.counts[p.output];
       if (n > kMaxRepeat) {
@@ -393,7 +397,7 @@ class Expander {
   std::map<std::string, ShaderSource> shaders_;
   std::vector<std::string> pendingHistory_;
   std::string currentOutput_;              // the output of the pass being expanded, for self-reads
-  std::map<std::string, bool> pointwise_;  // effect name -> only pass reads at its own pixel
+  std::map<std::string, bool> pointwise_;  // instance -> its one live pass reads at its pixel
 };
 
 }  // namespace

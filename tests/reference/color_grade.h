@@ -1,5 +1,6 @@
 // Double-precision reference of effects/color_grade, step by step in the order its effect.json
-// documents. The LUT lookup is engine/effect/cube_lut.h's sampleCube.
+// documents. The trilinear LUT lookup is engine/effect/cube_lut.h's sampleCube; the tetrahedral
+// one (lut_interp tetrahedral) is sampleTetrahedral below.
 #pragma once
 
 #include "engine/effect/cube_lut.h"
@@ -12,11 +13,66 @@ struct ColorGradeParams {
   bool lutSrgb = true;  // lut_space: srgb (true) or linear
   double lutStrength = 1.0, contrast = 1.0, brightness = 0.0, saturation = 1.0, hueShift = 0.0;
   Rgb balance = {1.0, 1.0, 1.0};
+  bool tetrahedral = false;  // lut_interp: tetrahedral (true) or trilinear
 };
 
+// Tetrahedral interpolation (Kasson, Nin, Plouffe, Hafner 1995), as color_grade.glsl's
+// lut_tetrahedral: each channel clamped to the domain (NaN as its minimum), lattice coordinate
+// t = (c - min) / (max - min) * (N-1), cell floor(t) (at most N-2), and the tetrahedron of the
+// cell picked by the order of the fractional parts f1 >= f2 >= f3 (ties resolved by the
+// shader's >= comparisons; any order gives the same value at a tie), weights 1 - f1, f1 - f2,
+// f2 - f3, f3 on corners 000, +a1, +a1+a2, 111.
+inline std::array<double, 3> sampleTetrahedral(const effect::CubeLut& lut, double r, double g,
+                                               double b) {
+  const int n = lut.size;
+  int i0[3];
+  double f[3];
+  const double in[3] = {r, g, b};
+  for (int c = 0; c < 3; ++c) {
+    const double lo = lut.domainMin[c], hi = lut.domainMax[c];
+    double t = (in[c] - lo) / (hi - lo);
+    if (!(t > 0.0)) t = 0.0;  // NaN too
+    if (t > 1.0) t = 1.0;
+    t *= n - 1;
+    i0[c] = std::min(int(std::floor(t)), n - 2);
+    f[c] = t - i0[c];
+  }
+  // Axis order by descending fraction, with the shader's tie-breaking (its >= comparisons).
+  int order[3];
+  if (f[0] >= f[1]) {
+    if (f[1] >= f[2])
+      order[0] = 0, order[1] = 1, order[2] = 2;
+    else if (f[0] >= f[2])
+      order[0] = 0, order[1] = 2, order[2] = 1;
+    else
+      order[0] = 2, order[1] = 0, order[2] = 1;
+  } else {
+    if (f[2] >= f[1])
+      order[0] = 2, order[1] = 1, order[2] = 0;
+    else if (f[2] >= f[0])
+      order[0] = 1, order[1] = 2, order[2] = 0;
+    else
+      order[0] = 1, order[1] = 0, order[2] = 2;
+  }
+  int corner[3] = {i0[0], i0[1], i0[2]};
+  std::array<double, 3> out = {0, 0, 0};
+  auto add = [&](double w) {
+    if (w == 0.0) return;
+    const float* v = lut.at(corner[0], corner[1], corner[2]);
+    for (int c = 0; c < 3; ++c) out[size_t(c)] += w * double(v[c]);
+  };
+  add(1.0 - f[order[0]]);
+  for (int k = 0; k < 3; ++k) {
+    ++corner[order[k]];
+    add(f[order[k]] - (k < 2 ? f[order[k + 1]] : 0.0));
+  }
+  return out;
+}
+
 // sampleCube inside the domain; outside, the clamped lookup plus the excess (the shader's rule).
-inline Rgb lutLookup(const effect::CubeLut& lut, const Rgb& e) {
-  const std::array<double, 3> s = effect::sampleCube(lut, e[0], e[1], e[2]);
+inline Rgb lutLookup(const effect::CubeLut& lut, const Rgb& e, bool tetrahedral = false) {
+  const std::array<double, 3> s = tetrahedral ? sampleTetrahedral(lut, e[0], e[1], e[2])
+                                              : effect::sampleCube(lut, e[0], e[1], e[2]);
   Rgb out;
   for (size_t i = 0; i < 3; ++i)
     out[i] = s[i] + (e[i] - std::clamp(e[i], double(lut.domainMin[i]), double(lut.domainMax[i])));
@@ -46,7 +102,7 @@ inline Rgb colorGrade(const ColorGradeParams& p, const float* rgb, double* scale
   track(c);
   if (scale) *scale = big;
   if (p.lutStrength > 0.0) {
-    Rgb g = lutLookup(*p.lut, p.lutSrgb ? srgbEncode(c) : c);
+    Rgb g = lutLookup(*p.lut, p.lutSrgb ? srgbEncode(c) : c, p.tetrahedral);
     if (p.lutSrgb) g = srgbDecode(g);
     for (size_t i = 0; i < 3; ++i) c[i] += (g[i] - c[i]) * p.lutStrength;
   }

@@ -30,6 +30,7 @@ struct TonemapParams {
   double exposure = 0.0;  // stops
   double white = 4.0;
   double hableWhite = 11.2;
+  int lutSize = 0;  // curve: analytic (0) or lut with this many nodes
 };
 
 inline Rgb mul3(const double m[3][3], const Rgb& v) {
@@ -60,9 +61,66 @@ inline constexpr double kAgxOutset[3][3] = {
     {-0.0528968517574562, 1.15190312990417, -0.0989611768448433},
     {-0.0529716355144438, -0.0980434501171241, 1.15107367264116}};
 
+inline double acesHillFit(double c) {  // RRTAndODTFit
+  return (c * (c + 0.0245786) - 0.000090537) / (c * (0.983729 * c + 0.4329510) + 0.238081);
+}
+
+inline double agxSigmoid(double c) {
+  const double minEv = -12.47393, maxEv = 4.026069;
+  c = std::clamp(std::log2(std::max(c, 1e-10)), minEv, maxEv);
+  c = (c - minEv) / (maxEv - minEv);
+  const double c2 = c * c, c4 = c2 * c2;
+  return 15.5 * c4 * c2 - 40.14 * c4 * c + 31.96 * c4 - 6.868 * c2 * c + 0.4298 * c2 + 0.1191 * c -
+         0.00232;
+}
+
+// The per-channel curve that curve "lut" bakes (tonemap_curves.glsl's tm_lut_curve): the
+// operator for the per-channel ones, Hill's fit and AgX's sigmoid between their matrices.
+inline double lutCurve(const TonemapParams& p, double x) {
+  switch (p.op) {
+    case Tonemap::reinhard: return x / (1.0 + x);
+    case Tonemap::reinhard_extended:
+      return std::min(x * (1.0 + x / (p.white * p.white)) / (1.0 + x), 1.0);
+    case Tonemap::aces_narkowicz:
+      return clamp01(x * (2.51 * x + 0.03) / (x * (2.43 * x + 0.59) + 0.14));
+    case Tonemap::aces_hill: return acesHillFit(x);
+    case Tonemap::hable: return clamp01(hableCurve(2.0 * x) / hableCurve(p.hableWhite));
+    case Tonemap::pbr_neutral: return x;  // not per channel: never baked
+    case Tonemap::agx: return agxSigmoid(x);
+  }
+  return x;
+}
+
+// The LUT's domain in stops (tonemap_curves.glsl's TM_LUT_MIN_STOPS, TM_LUT_MAX_STOPS).
+inline constexpr double kLutMinStops = -12.0, kLutMaxStops = 12.0;
+
+// curve "lut" in double precision: p.lutSize nodes at 2^u, u spread evenly over the domain,
+// linear between nodes in u; the last node above the domain; below it, linear in x between the
+// curve at 0 and the first node (tonemap.glsl's tm_lut_at).
+inline double lutAt(const TonemapParams& p, double x) {
+  const double lo = std::exp2(kLutMinStops);
+  if (x < lo) return lutCurve(p, 0.0) + (lutCurve(p, lo) - lutCurve(p, 0.0)) * (x / lo);
+  const int n = p.lutSize;
+  const double t =
+      std::clamp((std::log2(x) - kLutMinStops) / (kLutMaxStops - kLutMinStops), 0.0, 1.0);
+  const double pos = t * (n - 1);
+  const int i = std::min(int(std::floor(pos)), n - 2);
+  const double f = pos - i;
+  auto node = [&](int k) {
+    return lutCurve(p, std::exp2(kLutMinStops + (kLutMaxStops - kLutMinStops) * k / (n - 1)));
+  };
+  return node(i) + (node(i + 1) - node(i)) * f;
+}
+
 // Exposed scene value (>= 0) -> linear display value in [0, 1].
 inline Rgb tonemapCurve(const TonemapParams& p, Rgb x) {
   Rgb y;
+  const bool perChannel =
+      p.op != Tonemap::aces_hill && p.op != Tonemap::agx && p.op != Tonemap::pbr_neutral;
+  if (p.lutSize > 0 && perChannel) {
+    for (size_t i = 0; i < 3; ++i) y[i] = lutAt(p, x[i]);
+    return y;
+  }
   switch (p.op) {
     case Tonemap::reinhard:
       for (size_t i = 0; i < 3; ++i) y[i] = x[i] / (1.0 + x[i]);
@@ -77,8 +135,7 @@ inline Rgb tonemapCurve(const TonemapParams& p, Rgb x) {
       return y;
     case Tonemap::aces_hill: {
       Rgb v = mul3(kAcesIn, x);
-      for (double& c : v)
-        c = (c * (c + 0.0245786) - 0.000090537) / (c * (0.983729 * c + 0.4329510) + 0.238081);
+      for (double& c : v) c = p.lutSize > 0 ? lutAt(p, c) : acesHillFit(c);
       v = mul3(kAcesOut, v);
       for (double& c : v) c = clamp01(c);
       return v;
@@ -100,15 +157,8 @@ inline Rgb tonemapCurve(const TonemapParams& p, Rgb x) {
       return y;
     }
     case Tonemap::agx: {
-      const double minEv = -12.47393, maxEv = 4.026069;
       Rgb v = mul3(kAgxInset, x);
-      for (double& c : v) {
-        c = std::clamp(std::log2(std::max(c, 1e-10)), minEv, maxEv);
-        c = (c - minEv) / (maxEv - minEv);
-        const double c2 = c * c, c4 = c2 * c2;
-        c = 15.5 * c4 * c2 - 40.14 * c4 * c + 31.96 * c4 - 6.868 * c2 * c + 0.4298 * c2 +
-            0.1191 * c - 0.00232;
-      }
+      for (double& c : v) c = p.lutSize > 0 ? lutAt(p, c) : agxSigmoid(c);
       v = mul3(kAgxOutset, v);
       for (double& c : v) c = clamp01(std::pow(std::max(c, 0.0), 2.2));
       return v;

@@ -106,10 +106,19 @@ TEST_CASE("color_grade: tetrahedral lookups match sampleTetrahedral in fp32") {
 }
 
 TEST_CASE("color_grade: tetrahedral is exact at lattice points") {
-  // Every lattice point of the curved LUT (and its corners 0 and N-1, where the cell is the
-  // last one and a fraction is exactly 1): the weights are exactly 0 and 1, so the output is
-  // the file's value itself, bit for bit.
-  const std::string path = curvedLut();
+  // Every lattice point of a curved LUT (corners 0 and N-1 included, where the cell is the last
+  // one and a fraction is exactly 1): the weights are exactly 0 and 1, so the lookup returns the
+  // file's value itself. The grade then mixes it in at strength 1, mix(c, lut, 1), which GPUs
+  // may evaluate as c + (lut - c): exact too when both are multiples of 2^-10 below 4 in
+  // magnitude, as the inputs (multiples of 0.25) and this LUT's values (the curved LUT rounded
+  // to 2^-10) are. So the output must equal the file's value bit for bit.
+  const std::string path =
+      fx::test::writeCube("curved9q", 9, kDmin, kDmax, [](double r, double g, double b) {
+        std::array<double, 3> v = {r * r - 0.3 * g, 0.5 + 0.5 * std::sin(4.0 * g + b),
+                                   b * b * b + 0.2 * r * g};
+        for (double& x : v) x = std::round(x * 1024.0) / 1024.0;
+        return v;
+      });
   const fx::effect::CubeLut lut = loadLut(path);
   const int n = lut.size;
   fx::Image input = fx::test::blankImage(n * n, n);
@@ -127,8 +136,13 @@ TEST_CASE("color_grade: tetrahedral is exact at lattice points") {
     for (int b = 0; b < n; ++b)
       for (int g = 0; g < n; ++g)
         for (int rr = 0; rr < n; ++rr)
-          for (int c = 0; c < 3; ++c)
-            wrong += r.output.pixel(g * n + rr, b)[c] != lut.at(rr, g, b)[c];
+          for (int c = 0; c < 3; ++c) {
+            const float out = r.output.pixel(g * n + rr, b)[c], want = lut.at(rr, g, b)[c];
+            if (out != want && wrong < 5)
+              MESSAGE("lattice point " << rr << " " << g << " " << b << " channel " << c << ": "
+                                       << out << " instead of " << want);
+            wrong += out != want;
+          }
     CHECK_MESSAGE(wrong == 0, fx::test::modeName(mode) << ": " << wrong << " channels off");
   });
 }
@@ -209,7 +223,8 @@ TEST_CASE("color_grade: tetrahedral keeps the hard-input behaviour") {
 
 TEST_CASE("color_grade: the committed grade-look LUTs are the reference's bake") {
   // tools/make-luts.py and this file's bakedLook() compute the same look in double; the files
-  // hold 7 decimals (within 5e-8 of the bake) read into floats (half an ulp, 6e-8 below 2).
+  // hold 7 decimals (within 5e-8 of the bake) read into floats (half an ulp: 2^-24 |v|; the
+  // look's saturated corners reach |v| = 8 in encoded units).
   for (int size : {17, 33}) {
     CAPTURE(size);
     const fx::effect::CubeLut lut =
@@ -221,10 +236,12 @@ TEST_CASE("color_grade: the committed grade-look LUTs are the reference's bake")
         for (int r = 0; r < size; ++r) {
           const double d = size - 1.0;
           const auto v = bakedLook(r / d, g / d, b / d);
-          for (int c = 0; c < 3; ++c)
-            worst = std::max(worst, std::abs(double(lut.at(r, g, b)[c]) - v[size_t(c)]));
+          for (int c = 0; c < 3; ++c) {
+            const double tol = 5e-8 + std::ldexp(std::max(1.0, std::abs(v[size_t(c)])), -24);
+            worst = std::max(worst, std::abs(double(lut.at(r, g, b)[c]) - v[size_t(c)]) / tol);
+          }
         }
-    CHECK_MESSAGE(worst <= 1.1e-7, "largest difference " << worst);
+    CHECK_MESSAGE(worst <= 1.0, "largest difference " << worst << " of the tolerance");
   }
 }
 
@@ -235,10 +252,14 @@ TEST_CASE("color_grade: the LUT's error against the analytic look falls with its
   // 1/(N-1)), so halving h (17 -> 33 -> 65) divides the error by 4 where the look is smooth.
   // It is not smooth everywhere: contrast's power c^1.25 has an unbounded second derivative at
   // black, where the error falls only as h^1.25 (a factor 2.38), and the sRGB pieces meet with
-  // a kink. So the RMSE, dominated by the smooth interior, must fall by at least 3 per halving,
-  // and the maximum by at least 2; an interpolation that is only first-order accurate (a lookup
-  // off by a fraction of a texel) falls by 2 and fails the first. 65 is baked here from the
-  // reference (8 MB of text is not committed; tools/make-luts.py --size 65 writes the same).
+  // a kink (negatives, which saturation 1.3 makes, cross the OETF's linear segment): at a kink
+  // the error is first order, at most h/4 times the jump in slope, and falls by 2. So the RMSE,
+  // dominated by the smooth interior, must fall by at least 3 per halving; an interpolation that
+  // is only first-order accurate everywhere (a lookup off by a fraction of a texel) falls by 2
+  // and fails it. The maximum, over 4096 random pixels near the kinks, must fall by at least
+  // 1.5 (2 in the limit, less when the sample misses the worst point of the finer lattice). 65 is
+  // baked here from the reference (8 MB of text is not committed; tools/make-luts.py --size 65
+  // writes the same).
   const std::string p17 = fx::test::repoPath("assets/luts/grade_look_17.cube");
   const std::string p33 = fx::test::repoPath("assets/luts/grade_look_33.cube");
   const float unitMin[3] = {0, 0, 0}, unitMax[3] = {1, 1, 1};
@@ -270,7 +291,7 @@ TEST_CASE("color_grade: the LUT's error against the analytic look falls with its
               << maxErr[2] << ", rmse " << rmse[0] << " " << rmse[1] << " " << rmse[2]);
       for (int i = 0; i < 2; ++i) {
         CHECK(rmse[i + 1] * 3.0 <= rmse[i]);
-        CHECK(maxErr[i + 1] * 2.0 <= maxErr[i]);
+        CHECK(maxErr[i + 1] * 1.5 <= maxErr[i]);
       }
     });
   }

@@ -146,6 +146,12 @@ double filterBound(const TonemapParams& p) {
   return step / 128.0;
 }
 
+// The GPU's nodes and taps in fp32: the curve values (up to 1.02) from fp32 exp2 and divisions
+// and a lerp of two of them carry a few ulp, 8 ulp at 1 being 1e-6. Aces_hill's output matrix
+// (coefficients up to 1.6 of either sign) turns that into an absolute error of its dark
+// outputs, so it is carried through encodedBound like the other errors of the curve.
+constexpr double kFp32Curve = 1e-6;
+
 const float kInf = std::numeric_limits<float>::infinity();
 const float kNaN = std::numeric_limits<float>::quiet_NaN();
 const float kHard[] = {0.0f, -0.0f, -1.0f, -1e30f, -kInf, 1e-8f, 1e-4f, 0.18f,
@@ -182,9 +188,10 @@ TEST_CASE("tonemap lut: the GPU matches the reference's LUT emulation") {
   // The same LUT, nodes and rules in double (fx::ref::tonemap with lutSize). The GPU's nodes
   // are fp32 exp2 and curve values (~1e-6 relative) and its taps are fp32-weighted on llvmpipe,
   // so into rgba32f the encoded output is within the analytic path's fp32 tolerance, 1e-5
-  // relative to max(|ref|, 0.1). On hardware the filter quantises its weight (q = 2^-7, see
-  // test_color_grade.cpp), moving a tap by q times the step between nodes, carried through the
-  // operator's last steps at the pixel (encodedBound).
+  // relative to max(|ref|, 0.1), plus kFp32Curve carried through the operator's last steps (the
+  // dark outputs of aces_hill's matrix are absolute, not relative, errors). On hardware the
+  // filter quantises its weight (q = 2^-7, see test_color_grade.cpp), moving a tap by q times
+  // the step between nodes, carried through the operator's last steps the same way.
   const fx::Image input = fx::test::logNoiseImage(64, 48, 8, 1e-6, 2e4);
   for (Tonemap op : kBaked)
     for (int n : kSizes) {
@@ -192,14 +199,14 @@ TEST_CASE("tonemap lut: the GPU matches the reference's LUT emulation") {
       const std::string name = tonemapName(op);
       CAPTURE(name);
       CAPTURE(n);
-      const double filter = filterBound(p);
+      const double filter = filterBound(p) + kFp32Curve;
       const auto chain = tonemapChain(p, "rgba32f");
       fx::test::renderEachMode(chain, input, [&](PassMode mode, const RenderResult& r) {
         const auto w =
             fx::test::worstOf(r.output, 3, [&](int x, int y, int c, double g, double* ref) {
               const float* px = r.input.pixel(x, y);
               *ref = fx::ref::tonemap(p, px)[size_t(c)];
-              const double lin = fx::ref::srgbToLinear(*ref);
+              const double lin = fx::srgbToLinear(*ref);
               const double v = p.op == Tonemap::agx ? agxOutset(p, px, c) : 0.0;
               return std::abs(g - *ref) /
                      (1e-5 * std::max(std::abs(*ref), 0.1) + encodedBound(p, filter, lin, v));
@@ -225,7 +232,8 @@ TEST_CASE("tonemap lut: the GPU matches the analytic curve within the derived bo
       const std::string name = tonemapName(op);
       CAPTURE(name);
       CAPTURE(n);
-      const double inside = interpBound(p) + filterBound(p), outside = inside + tailBound(p);
+      const double inside = interpBound(p) + filterBound(p) + kFp32Curve;
+      const double outside = inside + tailBound(p);
       const auto chain = tonemapChain(p, "rgba32f");
       fx::test::renderEachMode(chain, input, [&](PassMode mode, const RenderResult& r) {
         double worst = 0;
@@ -234,7 +242,7 @@ TEST_CASE("tonemap lut: the GPU matches the analytic curve within the derived bo
               const float* px = r.input.pixel(x, y);
               *ref = fx::ref::tonemap(analytic, px)[size_t(c)];
               worst = std::max(worst, std::abs(g - *ref));
-              const double lin = fx::ref::srgbToLinear(*ref);
+              const double lin = fx::srgbToLinear(*ref);
               const double v = p.op == Tonemap::agx ? agxOutset(p, px, c) : 0.0;
               const double e = inDomain(p, px) ? inside : outside;
               return std::abs(g - *ref) /
@@ -293,7 +301,7 @@ TEST_CASE("tonemap lut: NaN, Inf, negatives and 0 are treated as the analytic pa
   }
 }
 
-TEST_CASE("tonemap lut: the bake pass runs only for curve lut; analytic still fuses") {
+TEST_CASE("tonemap lut: the bake pass runs only for curve lut, and analytic still fuses") {
   // 'repeat': 'curve' counts the enum's index: no bake pass for analytic (the effect stays
   // pointwise and fuses into the grade before it), one 4096x1 rgba32f bake for lut.
   for (const char* curve : {"analytic", "lut"}) {

@@ -84,8 +84,9 @@ class Expander {
     fusePointwise(
         out_,
         [this](const PassProgram& p) {
+          // The instance's own pass, not its mask composite (same instance, effect "masked").
           auto it = pointwise_.find(p.instance);
-          return it != pointwise_.end() && it->second;
+          return it != pointwise_.end() && it->second.first == p.effect && it->second.second;
         },
         options.fuse && chain_.fuse);
     if (options.scenePass) addScenePass();
@@ -278,8 +279,10 @@ class Expander {
     int live = 0;
     for (const PassDesc& p : effect.passes) live += inst.counts[p.output] > 0;
     const PassDesc& lastPass = effect.passes.back();
-    pointwise_[instance] = effect.footprintBounded && effect.footprint == 0 &&
-                           effect.footprintParam.empty() && live == 1 && lastPass.repeat.empty();
+    pointwise_[instance].first = effect.name;
+    pointwise_[instance].second = effect.footprintBounded && effect.footprint == 0 &&
+                                  effect.footprintParam.empty() && live == 1 &&
+                                  lastPass.repeat.empty();
     for (const PassDesc& p : effect.passes) {
       const long n = inst.counts[p.output];
       if (n > kMaxRepeat) {
@@ -396,8 +399,9 @@ class Expander {
   Errors errors_;
   std::map<std::string, ShaderSource> shaders_;
   std::vector<std::string> pendingHistory_;
-  std::string currentOutput_;              // the output of the pass being expanded, for self-reads
-  std::map<std::string, bool> pointwise_;  // instance -> its one live pass reads at its pixel
+  std::string currentOutput_;  // the output of the pass being expanded, for self-reads
+  // instance -> (its effect, whether its one live pass reads only at its own pixel)
+  std::map<std::string, std::pair<std::string, bool>> pointwise_;
 };
 
 }  // namespace

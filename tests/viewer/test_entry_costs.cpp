@@ -55,7 +55,8 @@ TEST_CASE("entry costs: rows per entry with quality settings, a fused group, the
   CHECK(rows[2].quality == "samples 5");
   CHECK(rows[2].ms == doctest::Approx(4.0));
   CHECK(rows[3].label == "fxaa + negative + tonemap (fused)");
-  CHECK(rows[3].quality == "fxaa: search_steps 8");
+  // tonemap's quality settings are its curve and LUT size (analytic: no LUT pass, so it fuses).
+  CHECK(rows[3].quality == "fxaa: search_steps 8; tonemap: curve analytic, lut_size 1024");
   CHECK(rows[3].passes == 1);
   double sum = 0;
   int passes = 0;

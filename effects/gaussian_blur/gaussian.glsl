@@ -1,8 +1,60 @@
 // One direction (BLUR_DIR) of the separable Gaussian. gauss_weights[0..gauss_radius] come from
 // the `computed` gaussian uniform, normalised so w[0] + 2 * sum(w[1..r]) = 1. Integer taps through
 // fx_fetch (clamp-to-edge) keep the result equal to the double-precision reference up to fp32
-// rounding; bilinear tap pairs would halve the taps but drift on some GPUs (docs/gl-notes.md).
+// rounding. Other effects borrow this shader with only `src`, BLUR_DIR and `gauss`; they get
+// exactly that. gaussian_blur itself defines GAUSS_QUALITY and adds its quality parameters
+// `taps`, `truncation` and `sigma` (docs/effects/gaussian_blur.md).
+#ifdef GAUSS_QUALITY
+// The radius: gauss_radius = ceil(3 sigma), or for 4sigma ceil(4 sigma) capped at 63 (the
+// identity, radius 0, stays 0).
+int gaussRadius() {
+  if (truncation == TRUNCATION_3SIGMA || gauss_radius == 0) return gauss_radius;
+  return min(63, int(ceil(4.0 * sigma)));
+}
+
+// Tap k's weight on the computed kernel's scale: gauss_weights[k] = exp(-k^2 / (2 sigma^2)) / S
+// with gauss_weights[0] = 1 / S, so a tap past ceil(3 sigma) weighs gauss_weights[0] times its
+// exponential. The callers divide by the sum of the weights they used, which renormalises.
+float gaussWeight(int k) {
+  if (k <= gauss_radius) return gauss_weights[k];
+  return gauss_weights[0] * exp(-0.5 * float(k * k) / (sigma * sigma));
+}
+#endif
+
 vec4 effect(vec2 uv, ivec2 pixel) {
+#ifdef GAUSS_QUALITY
+  if (truncation != TRUNCATION_3SIGMA || taps != TAPS_EXACT) {
+    int radius = gaussRadius();
+    float w0 = gauss_weights[0], wsum = w0;
+    vec4 sum = w0 * fx_fetch(src, pixel);
+#ifndef FX_TILED
+    // Linear taps: the pair k, k + 1 is one bilinear fetch at k + w[k+1] / (w[k] + w[k+1])
+    // texels, weight w[k] + w[k+1]; the last tap of an odd radius pairs with a zero weight and
+    // lands on its texel centre. Shared memory has no bilinear filter, so a tiled pass (below)
+    // sums the integer taps instead: the same sum, from the tile.
+    if (taps == TAPS_LINEAR) {
+      vec2 centre = vec2(pixel) + 0.5;
+      for (int k = 1; k <= radius; k += 2) {
+        float w1 = gaussWeight(k);
+        float w2 = k < radius ? gaussWeight(k + 1) : 0.0;
+        float w = w1 + w2;
+        vec2 d = (float(k) + w2 / w) * vec2(BLUR_DIR);
+        sum += w * (fx_sample(src, (centre - d) * src_size.zw) +
+                    fx_sample(src, (centre + d) * src_size.zw));
+        wsum += 2.0 * w;
+      }
+      return sum / wsum;
+    }
+#endif
+    for (int k = 1; k <= radius; ++k) {
+      float w = gaussWeight(k);
+      ivec2 d = k * BLUR_DIR;
+      sum += w * (fx_fetch(src, pixel - d) + fx_fetch(src, pixel + d));
+      wsum += 2.0 * w;
+    }
+    return sum / wsum;
+  }
+#endif
   vec4 sum = gauss_weights[0] * fx_fetch(src, pixel);
   for (int k = 1; k <= gauss_radius; ++k) {
     ivec2 d = k * BLUR_DIR;

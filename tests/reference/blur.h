@@ -134,6 +134,77 @@ inline ImageD gaussianBlur(const ImageD& in, double sigma, bool fp16 = false) {
   return gaussian1d(store(gaussian1d(in, w, 1, 0), fp16), w, 0, 1);
 }
 
+// gaussian_blur's quality settings (docs/effects/gaussian_blur.md). truncation 4sigma: radius
+// min(63, ceil(4 sigma)), computed like the shader from sigma as a float uniform, weights
+// exp(-k^2 / (2 sigma^2)) renormalised to sum 1. sigma <= 1e-3 stays the identity.
+inline std::vector<double> gaussianWeights4(double sigma) {
+  if (!(sigma > 1e-3)) return {1.0};
+  const float s = float(sigma);
+  const int r = std::min(63, int(std::ceil(4.0f * s)));
+  std::vector<double> w(size_t(r) + 1);
+  double sum = 0.0;
+  for (int k = 0; k <= r; ++k) {
+    w[size_t(k)] = std::exp(-0.5 * k * k / (double(s) * double(s)));
+    sum += (k == 0 ? 1.0 : 2.0) * w[size_t(k)];
+  }
+  for (double& v : w) v /= sum;
+  return w;
+}
+
+// How a bilinear fetch turns its fraction f in [0, 1) into the weight of the second texel (the
+// bloom reference's filter models, tests/reference/bloom.h, have the same shape).
+using TapFilter = double (*)(double);
+inline double exactTapFilter(double f) { return f; }
+// 8 fractional bits, rounded to nearest (NVIDIA keeps 8, the Direct3D minimum; how it rounds is
+// not known, docs/gl-notes.md): the optimistic hardware model.
+inline double roundedTapFilter8(double f) { return std::round(f * 256.0) / 256.0; }
+
+// One direction with linear taps: the centre tap, then per side the pairs (k, k + 1) as one
+// bilinear read at offset o = k + w[k+1] / (w[k] + w[k+1]) with weight w[k] + w[k+1] (the last
+// tap of an odd radius pairs with weight 0). A read between texels a and a + 1 is
+// (1 - f') x[a] + f' x[a + 1] with f' = filter(f), each texel clamped to the edge. With the
+// exact filter this is gaussian1d again; with a quantising one it is what hardware does.
+inline ImageD gaussianLinear1d(const ImageD& in, const std::vector<double>& w, int dx, int dy,
+                               TapFilter filter) {
+  ImageD out(in.width, in.height);
+  const int r = int(w.size()) - 1;
+  for (int y = 0; y < in.height; ++y)
+    for (int x = 0; x < in.width; ++x)
+      for (int c = 0; c < 4; ++c) {
+        double s = w[0] * in.at(x, y, c), wsum = w[0];
+        for (int k = 1; k <= r; k += 2) {
+          const double w1 = w[size_t(k)], w2 = k < r ? w[size_t(k) + 1] : 0.0;
+          const double f = w2 / (w1 + w2);  // the exact fraction past texel k
+          const double pos = filter(f), neg = filter(1 - f);
+          auto tap = [&](int d) { return in.clamped(x + d * dx, y + d * dy, c); };
+          // Positive side: between k (weight 1 - f) and k + 1 (f). Negative side: the fetch is
+          // between -(k + 1) and -k at fraction 1 - f, the weight of -k.
+          s += (w1 + w2) * ((1 - pos) * tap(k) + pos * tap(k + 1));
+          s += (w1 + w2) * (neg * tap(-k) + (1 - neg) * tap(-k - 1));
+          wsum += 2 * (w1 + w2);
+        }
+        out.at(x, y, c) = s / wsum;
+      }
+  return out;
+}
+
+struct GaussianQuality {
+  bool linear = false;         // taps: linear
+  bool fourSigma = false;      // truncation: 4sigma
+  TapFilter filter = nullptr;  // for linear taps: nullptr is the exact filter
+};
+
+// gaussian_blur at a quality setting: h then v, the h store rounded as in gaussianBlur.
+inline ImageD gaussianBlur(const ImageD& in, double sigma, const GaussianQuality& q,
+                           bool fp16 = false) {
+  const std::vector<double> w = q.fourSigma ? gaussianWeights4(sigma) : gaussianWeights(sigma);
+  auto pass = [&](const ImageD& img, int dx, int dy) {
+    if (!q.linear) return gaussian1d(img, w, dx, dy);
+    return gaussianLinear1d(img, w, dx, dy, q.filter ? q.filter : exactTapFilter);
+  };
+  return pass(store(pass(in, 1, 0), fp16), 0, 1);
+}
+
 // ---- box_blur ---------------------------------------------------------------------------------
 
 // Mean of the (2r+1)^2 square around each pixel, clamp-to-edge.

@@ -23,7 +23,30 @@ const ivec2 kTaps[13] = ivec2[13](ivec2(-2, -2), ivec2(0, -2), ivec2(2, -2), ive
                                   ivec2(0, 0), ivec2(2, 0), ivec2(-2, 2), ivec2(0, 2), ivec2(2, 2),
                                   ivec2(-1, -1), ivec2(1, -1), ivec2(-1, 1), ivec2(1, 1));
 
+// quality dual_kawase: the 5-tap downsample of Bjorge, "Bandwidth-Efficient Rendering"
+// (SIGGRAPH 2015): a tap of weight 4 at the corner 2q + 1 the output texel's 2x2 block shares and
+// four of weight 1 at the diagonal corners one input texel away (half an output texel, the
+// "half pixel"), sum / 8. Every tap sits on a corner, a 2x2 mean at weights 1/2. On the first step
+// each tap weighs 1 / (1 + luma) as well, the Karis average applied per tap.
+vec4 dualKawaseDown(ivec2 q) {
+  const vec2 offsets[5] = vec2[5](vec2(0), vec2(-1, -1), vec2(1, -1), vec2(-1, 1), vec2(1, 1));
+  vec2 c = vec2(2 * q + 1);
+  vec4 sum = vec4(0.0);
+  float wsum = 0.0;
+  for (int k = 0; k < 5; ++k) {
+    vec4 t = fx_sample(src, (c + offsets[k]) * src_size.zw);
+    float w = k == 0 ? 4.0 : 1.0;
+    if (fx_iteration == 0) w /= 1.0 + bloom_luma(t.rgb);
+    sum += w * t;
+    wsum += w;
+  }
+  return sum / wsum;
+}
+
 vec4 effect(vec2 uv, ivec2 pixel) {
+  if (quality == QUALITY_DUAL_KAWASE) return dualKawaseDown(pixel);
+  // quality box: the plain 2x2 mean of the block, as texel math; no Karis average (one tap).
+  if (quality == QUALITY_BOX) return boxExact(2 * pixel);
   ivec2 c = 2 * pixel;
   vec4 t[13];
   if (quality == QUALITY_FAST)

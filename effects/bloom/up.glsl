@@ -50,8 +50,25 @@ vec4 tentFast(ivec2 pixel) {
          wy.y * (wx.x * fx_sample(coarse, vec2(px.x, py.y)) + wx.y * fx_sample(coarse, vec2(px.y, py.y)));
 }
 
+// quality dual_kawase: Bjorge's 8-tap upsample. Fine pixel p sits at coarse coordinate
+// (p + 0.5) / 2 (the coarse level's own texel units, so odd fine sizes map as the downsample
+// did); four taps one coarse texel away along the axes weigh 1, four at the half-texel
+// diagonals weigh 2, sum / 12. The fractions are multiples of 1/4, on every filter's grid.
+vec4 dualKawaseUp(ivec2 pixel) {
+  const vec2 offsets[8] = vec2[8](vec2(-1, 0), vec2(1, 0), vec2(0, -1), vec2(0, 1), vec2(-0.5, -0.5),
+                                  vec2(0.5, -0.5), vec2(-0.5, 0.5), vec2(0.5, 0.5));
+  vec2 c = (vec2(pixel) + 0.5) * 0.5;
+  vec4 sum = vec4(0.0);
+  for (int k = 0; k < 8; ++k)
+    sum += (k < 4 ? 1.0 : 2.0) * fx_sample(coarse, (c + offsets[k]) * coarse_size.zw);
+  return sum / 12.0;
+}
+
 vec4 effect(vec2 uv, ivec2 pixel) {
-  vec4 sum = quality == QUALITY_FAST ? tentFast(pixel) : tentExact(pixel);
+  // box reads the tent as texel math, like exact.
+  vec4 sum = quality == QUALITY_FAST          ? tentFast(pixel)
+             : quality == QUALITY_DUAL_KAWASE ? dualKawaseUp(pixel)
+                                              : tentExact(pixel);
   // Every level but the full-resolution one adds its own downsample: up[i] = down[N-2-i] +
   // tent(up[i-1]). The last instance only upsamples (its `fine` is the threshold image).
   if (fx_iteration < fx_iterations - 1) sum += fx_fetch(fine, pixel);

@@ -1,6 +1,6 @@
 // bloom against tests/reference/bloom.h: threshold, 13-tap pyramid with the Karis average,
-// tent upsample, combine, in both qualities (exact texel math and fast bilinear taps); NaN, Inf
-// and huge pixels must not spread.
+// tent upsample, combine, in every quality (exact texel math, fast bilinear taps, dual Kawase's
+// bilinear 5 down and 8 up, the box's 2x2 mean); NaN, Inf and huge pixels must not spread.
 #include "tests/reference/bloom.h"
 
 #include <algorithm>
@@ -24,9 +24,19 @@ using fx::ref::ImageD;
 using fx::test::Diff;
 using fx::test::RenderResult;
 
-const char* const kQualities[] = {"exact", "fast"};
+const char* const kQualities[] = {"exact", "fast", "dual_kawase", "box"};
 
-bool isFast(const std::string& quality) { return quality == "fast"; }
+// The qualities whose taps are hardware bilinear reads, with fastBound's filter error.
+bool isFast(const std::string& quality) { return quality == "fast" || quality == "dual_kawase"; }
+
+// The reference's filters for a quality: exact and fast share Jimenez's (fast differs only in how
+// it reads them).
+BloomParams withPath(BloomParams p, const std::string& quality) {
+  p.path = quality == "dual_kawase" ? fx::ref::BloomPath::dualKawase
+           : quality == "box"       ? fx::ref::BloomPath::box
+                                    : fx::ref::BloomPath::jimenez;
+  return p;
+}
 
 std::string chainFor(const BloomParams& p, const std::string& quality,
                      const std::string& format = "rgba32f") {
@@ -88,7 +98,8 @@ void checkFp32(const fx::Image& input, const BloomParams& p, const std::string& 
   REQUIRE_MESSAGE(chain.ok(), fx::errorText(chain));
   fx::test::renderEachMode(chain.value(), input, [&](PassMode mode, const RenderResult& r) {
     CHECK(r.passes.size() == size_t(2 + 2 * p.levels));
-    const fx::ref::BloomResult ref = fx::ref::bloom(fx::ref::toDouble(r.input), p);
+    const fx::ref::BloomResult ref =
+        fx::ref::bloom(fx::ref::toDouble(r.input), withPath(p, quality));
     const double bound =
         tol + (isFast(quality) ? fastBound(p, ref.largestStored,
                                            filterStep(std::max(input.width, input.height)))
@@ -212,7 +223,8 @@ TEST_CASE("bloom: NaN, Inf, 1e6 and 70000 pixels do not spread") {
             const std::string what =
                 std::string(quality) + " " + variant + " " + fx::test::modeName(mode);
             CAPTURE(what);
-            const fx::ref::BloomResult ref = fx::ref::bloom(fx::ref::toDouble(r.input), p, !fp32);
+            const fx::ref::BloomResult ref =
+                fx::ref::bloom(fx::ref::toDouble(r.input), withPath(p, quality), !fp32);
             CHECK(ref.largestStored <= 65504.0);
             auto isBad = [&](int x, int y) {
               for (const Bad& b : bad)
@@ -284,7 +296,8 @@ TEST_CASE("bloom: native rgba16f pyramid within the fp16 round-toward-zero bound
     REQUIRE(chain.ok());
     const fx::test::RenderOptions how{1, fx::graph::Format::rgba16f};
     fx::test::renderEachMode(chain.value(), input, how, [&](PassMode mode, const RenderResult& r) {
-      const fx::ref::BloomResult ref = fx::ref::bloom(fx::ref::toDouble(r.input), p, true);
+      const fx::ref::BloomResult ref =
+          fx::ref::bloom(fx::ref::toDouble(r.input), withPath(p, quality), true);
       const double tol = fp16Bound(p, ref.largestStored) +
                          (isFast(quality) ? fastBound(p, ref.largestStored, filterStep(96)) : 0.0);
       const Diff d = fx::test::compareRef(r.output, ref.output);
@@ -310,7 +323,8 @@ TEST_CASE("bloom: a 1x1 image of 1e6 saturates every level at 65504, never Inf")
           chainFor(p, quality), fp32 ? fx::test::fp32Options() : fx::effect::ExpandOptions{});
       REQUIRE(chain.ok());
       fx::test::renderEachMode(chain.value(), input, [&](PassMode, const RenderResult& r) {
-        const fx::ref::BloomResult ref = fx::ref::bloom(fx::ref::toDouble(r.input), p, !fp32);
+        const fx::ref::BloomResult ref =
+            fx::ref::bloom(fx::ref::toDouble(r.input), withPath(p, quality), !fp32);
         CHECK(ref.up.back().at(0, 0, 0) == 65504.0);
         const double expected = double(1e6f) + double(0.7f) / 8.0 * 65504.0;
         CHECK(ref.output.at(0, 0, 0) == doctest::Approx(expected).epsilon(1e-12));

@@ -10,9 +10,15 @@
 
 namespace fx::ref {
 
+// The pyramid's filters: Jimenez's 13-tap down and 3x3 tent up (quality exact and fast), Bjorge's
+// dual Kawase 5-tap down and 8-tap up (dual_kawase), or a plain 2x2 mean down and the tent up
+// (box).
+enum class BloomPath { jimenez, dualKawase, box };
+
 struct BloomParams {
   double threshold = 1.0, knee = 0.5, intensity = 0.5;
   int levels = 5;
+  BloomPath path = BloomPath::jimenez;
 };
 
 struct BloomResult {
@@ -127,7 +133,7 @@ inline double bloomTentFast(const ImageD& coarse, int px, int py, int c, BloomFi
 // Tent upsample of `coarse` to `fine`'s size, plus `fine` unless addFine is false; clamped to
 // 65504 like the shader. With a filter, the tent is the fast path's 4 bilinear taps.
 inline ImageD bloomUp(const ImageD& coarse, const ImageD& fine, bool addFine,
-                      BloomFilter filter = nullptr) {
+                      BloomFilter filter = nullptr, bool dualKawase = false) {
   ImageD out(fine.width, fine.height);
   // Fine pixel p is at coarse coordinate (p - 0.5) / 2: i0 = floor((p - 1) / 2), fraction 0.75
   // for even p and 0.25 for odd p; the tent (L(x-1) + 2 L(x) + L(x+1)) / 4 of the bilinear L.
@@ -143,7 +149,9 @@ inline ImageD bloomUp(const ImageD& coarse, const ImageD& fine, bool addFine,
       weights(py, wy);
       for (int c = 0; c < 4; ++c) {
         double s = 0.0;
-        if (filter)
+        if (dualKawase)
+          s = bloomDualKawaseUpAt(coarse, px, py, c, filter ? filter : bloomExactFilter);
+        else if (filter)
           s = bloomTentFast(coarse, px, py, c, filter);
         else
           for (int j = 0; j < 4; ++j)
@@ -156,9 +164,61 @@ inline ImageD bloomUp(const ImageD& coarse, const ImageD& fine, bool addFine,
   return out;
 }
 
+// Dual Kawase (Bjorge, "Bandwidth-Efficient Rendering", SIGGRAPH 2015), in texel units of the
+// level read (centre of texel j at j + 0.5). Down: output q's centre is the corner 2q + 1 its
+// 2x2 block shares; one tap there weighs 4, four at the diagonal corners (+-1, +-1) weigh 1,
+// each tap a bilinear read (a 2x2 mean at a corner), sum / 8. The Karis average of the first
+// step weighs each tap by 1 / (1 + luma) as the 13-tap path weighs its groups.
+inline ImageD bloomDualKawaseDown(const ImageD& in, bool karis, BloomFilter filter) {
+  ImageD out(std::max(1, in.width / 2), std::max(1, in.height / 2));
+  const double dx[5] = {0, -1, 1, -1, 1}, dy[5] = {0, -1, -1, 1, 1};
+  for (int qy = 0; qy < out.height; ++qy)
+    for (int qx = 0; qx < out.width; ++qx) {
+      double t[5][4], w[5] = {4, 1, 1, 1, 1};
+      for (int k = 0; k < 5; ++k)
+        for (int c = 0; c < 4; ++c)
+          t[k][c] = bloomBilinear(in, 2 * qx + 1 + dx[k], 2 * qy + 1 + dy[k], c, filter);
+      if (karis)
+        for (int k = 0; k < 5; ++k) w[k] /= 1.0 + bloomLuma(t[k]);
+      const double wsum = w[0] + w[1] + w[2] + w[3] + w[4];
+      for (int c = 0; c < 4; ++c) {
+        double s = 0.0;
+        for (int k = 0; k < 5; ++k) s += w[k] * t[k][c];
+        out.at(qx, qy, c) = s / wsum;
+      }
+    }
+  return out;
+}
+
+// Up: fine pixel p sits at coarse coordinate (p + 0.5) / 2; taps one coarse texel away along
+// the axes weigh 1, at the four half-texel diagonals 2, sum / 12.
+inline double bloomDualKawaseUpAt(const ImageD& coarse, int px, int py, int c, BloomFilter filter) {
+  const double x = (px + 0.5) / 2, y = (py + 0.5) / 2;
+  const double ox[8] = {-1, 1, 0, 0, -0.5, 0.5, -0.5, 0.5},
+               oy[8] = {0, 0, -1, 1, -0.5, -0.5, 0.5, 0.5};
+  double s = 0.0;
+  for (int k = 0; k < 8; ++k)
+    s += (k < 4 ? 1.0 : 2.0) * bloomBilinear(coarse, x + ox[k], y + oy[k], c, filter);
+  return s / 12.0;
+}
+
+// The plain 2x2 mean: output q is the mean of input texels 2q .. 2q + 1 (clamped), no Karis
+// average (a single tap has nothing to weigh against).
+inline ImageD bloomBoxDown(const ImageD& in) {
+  ImageD out(std::max(1, in.width / 2), std::max(1, in.height / 2));
+  for (int qy = 0; qy < out.height; ++qy)
+    for (int qx = 0; qx < out.width; ++qx)
+      for (int c = 0; c < 4; ++c)
+        out.at(qx, qy, c) =
+            0.25 * (in.clamped(2 * qx, 2 * qy, c) + in.clamped(2 * qx + 1, 2 * qy, c) +
+                    in.clamped(2 * qx, 2 * qy + 1, c) + in.clamped(2 * qx + 1, 2 * qy + 1, c));
+  return out;
+}
+
 // The whole effect. fp16: every intermediate (bright, down[], up[]) truncates to rgba16f; the
 // combine writes the chain output, whose format the caller applies. Parameters go through float
-// like the GPU's uniforms. `filter` models the fast path (see BloomFilter); nullptr is exact.
+// like the GPU's uniforms. `filter` models the fast path's and dual Kawase's bilinear reads (see
+// BloomFilter); nullptr is exact. The box path's tent is the exact one.
 inline BloomResult bloom(const ImageD& input, BloomParams p, bool fp16 = false,
                          BloomFilter filter = nullptr) {
   const double threshold = float(p.threshold), knee = float(p.knee);
@@ -177,13 +237,22 @@ inline BloomResult bloom(const ImageD& input, BloomParams p, bool fp16 = false,
   };
   r.bright = keep(r.bright);
   const int n = p.levels;
-  for (int i = 0; i < n; ++i)
-    r.down.push_back(keep(bloomDown(i == 0 ? r.bright : r.down.back(), i == 0, filter)));
+  const bool dk = p.path == BloomPath::dualKawase;
+  for (int i = 0; i < n; ++i) {
+    const ImageD& src = i == 0 ? r.bright : r.down.back();
+    if (dk)
+      r.down.push_back(keep(bloomDualKawaseDown(src, i == 0, filter ? filter : bloomExactFilter)));
+    else if (p.path == BloomPath::box)
+      r.down.push_back(keep(bloomBoxDown(src)));
+    else
+      r.down.push_back(keep(bloomDown(src, i == 0, filter)));
+  }
   for (int i = 0; i < n; ++i) {
     const ImageD& coarse = i == 0 ? r.down[size_t(n - 1)] : r.up.back();
     const int f = n - 2 - i;
     const ImageD& fine = f >= 0 ? r.down[size_t(f)] : r.bright;
-    r.up.push_back(keep(bloomUp(coarse, fine, i < n - 1, filter)));
+    r.up.push_back(
+        keep(bloomUp(coarse, fine, i < n - 1, p.path == BloomPath::box ? nullptr : filter, dk)));
   }
   const ImageD& b = r.up.back();
   ImageD out(in.width, in.height);

@@ -42,13 +42,10 @@ TEST_CASE("bloom dual_kawase: every tap's fraction is on the 8-bit filter grid")
   }
 }
 
-TEST_CASE(
-    "bloom dual_kawase and box: a flat level stays flat, a single texel spreads symmetrically") {
+TEST_CASE("bloom dual_kawase and box: a constant image gives constant levels") {
   // Weights 4 + 4 * 1 = 8 (down) and 4 * 1 + 4 * 2 = 12 (up) sum to their divisors, and the box
-  // is a mean: a constant pyramid is the constant. A single bright texel at the centre of an
-  // even square spreads the same way to the left and to the right once the pyramid is anchored
-  // at its texel (0, 0): the bloom of texel (x, y) equals that of its mirror across the centre
-  // of the 2x2 block it sits in only for the symmetric filters, so check the constant only.
+  // is a mean, so a constant above the threshold (3 - 1 = 2 passes) stays 2 on every level, the
+  // borders included (clamp-to-edge repeats the constant).
   for (BloomPath path : {BloomPath::dualKawase, BloomPath::box}) {
     BloomParams p{1.0, 0.0, 0.5, 4};
     p.path = path;

@@ -3,29 +3,43 @@
 // fx_fetch (clamp-to-edge) keep the result equal to the double-precision reference up to fp32
 // rounding. Other effects borrow this shader with only `src`, BLUR_DIR and `gauss`; they get
 // exactly that. gaussian_blur itself defines GAUSS_QUALITY and adds its quality parameters
-// `taps`, `truncation` and `sigma` (docs/effects/gaussian_blur.md).
+// `taps`, `truncation` and `sigma` (docs/effects/gaussian_blur.md); its half-resolution passes
+// define GAUSS_HALF as well and read the computed `gauss_half` kernel, of sigma / 2.
+#ifdef GAUSS_HALF
+#define GAUSS_WEIGHTS gauss_half_weights
+#define GAUSS_RADIUS gauss_half_radius
+#define GAUSS_SIGMA (0.5 * sigma)
+#else
+#define GAUSS_WEIGHTS gauss_weights
+#define GAUSS_RADIUS gauss_radius
+#define GAUSS_SIGMA sigma
+#endif
+
 #ifdef GAUSS_QUALITY
-// The radius: gauss_radius = ceil(3 sigma), or for 4sigma ceil(4 sigma) capped at 63 (the
+// The radius: GAUSS_RADIUS = ceil(3 sigma), or for 4sigma ceil(4 sigma) capped at 63 (the
 // identity, radius 0, stays 0).
 int gaussRadius() {
-  if (truncation == TRUNCATION_3SIGMA || gauss_radius == 0) return gauss_radius;
-  return min(63, int(ceil(4.0 * sigma)));
+  if (truncation == TRUNCATION_3SIGMA || GAUSS_RADIUS == 0) return GAUSS_RADIUS;
+  return min(63, int(ceil(4.0 * GAUSS_SIGMA)));
 }
 
-// Tap k's weight on the computed kernel's scale: gauss_weights[k] = exp(-k^2 / (2 sigma^2)) / S
-// with gauss_weights[0] = 1 / S, so a tap past ceil(3 sigma) weighs gauss_weights[0] times its
-// exponential. The callers divide by the sum of the weights they used, which renormalises.
+// Tap k's weight on the computed kernel's scale: w[k] = exp(-k^2 / (2 sigma^2)) / S with
+// w[0] = 1 / S, so a tap past ceil(3 sigma) weighs w[0] times its exponential. The callers
+// divide by the sum of the weights they used, which renormalises.
 float gaussWeight(int k) {
-  if (k <= gauss_radius) return gauss_weights[k];
-  return gauss_weights[0] * exp(-0.5 * float(k * k) / (sigma * sigma));
+  if (k <= GAUSS_RADIUS) return GAUSS_WEIGHTS[k];
+  return GAUSS_WEIGHTS[0] * exp(-0.5 * float(k * k) / (GAUSS_SIGMA * GAUSS_SIGMA));
 }
 #endif
 
 vec4 effect(vec2 uv, ivec2 pixel) {
 #ifdef GAUSS_QUALITY
-  if (truncation != TRUNCATION_3SIGMA || taps != TAPS_EXACT) {
+#ifndef GAUSS_HALF
+  if (truncation != TRUNCATION_3SIGMA || taps != TAPS_EXACT)
+#endif
+  {
     int radius = gaussRadius();
-    float w0 = gauss_weights[0], wsum = w0;
+    float w0 = GAUSS_WEIGHTS[0], wsum = w0;
     vec4 sum = w0 * fx_fetch(src, pixel);
 #ifndef FX_TILED
     // Linear taps: the pair k, k + 1 is one bilinear fetch at k + w[k+1] / (w[k] + w[k+1])

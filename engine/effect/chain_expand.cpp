@@ -153,6 +153,14 @@ class Expander {
   }
 
   long repeatCount(const Instance& inst, const PassDesc& p) {
+    if (!p.whenParam.empty()) {
+      const ParamDesc* param = inst.effect->findParam(p.whenParam);
+      const size_t choice = size_t(paramValueOf(*inst.entry, *param).v[0]);
+      const bool runs = choice < param->choices.size() &&
+                        std::find(p.whenChoices.begin(), p.whenChoices.end(),
+                                  param->choices[choice]) != p.whenChoices.end();
+      if (!runs) return 0;
+    }
     if (p.repeat.empty()) return 1;
     if (const ParamDesc* param = inst.effect->findParam(p.repeat))
       return long(paramValueOf(*inst.entry, *param).v[0]);
@@ -332,7 +340,10 @@ class Expander {
         out_.programs.push_back(std::move(prog));
         result = out_.programs.back().output;
       }
-      if (n <= 0 && &p == &effect.passes.back())
+      // A pass switched off by "when" may be the last: the result is then the last pass that
+      // ran, and some pass must have.
+      const bool ranAny = result != input;
+      if (n <= 0 && &p == &effect.passes.back() && (p.whenParam.empty() || !ranAny))
         errors_.push_back(makeError(ErrorId::effect_repeat_zero, p.loc,
                                     "the last pass of '" + effect.name + "' repeats " +
                                         std::to_string(n) + " times; it must run at least once"));

@@ -111,6 +111,11 @@ struct PassDesc {
   graph::Format format = graph::Format::rgba16f;
   graph::SizeSpec size;  // relative: relativeTo names one of `inputs`' samplers
   std::string repeat;    // empty, or an int parameter (or literal) giving the instance count
+  // "when": {PARAM: CHOICES}: the pass runs only while the enum parameter `whenParam` has one
+  // of `whenChoices` (indices into its choices); otherwise it has no instance, as a repeat of 0.
+  std::string whenParam;
+  std::vector<std::string> whenChoices;
+  SourceLoc whenLoc;
   PassMode mode = PassMode::auto_;
   std::vector<std::pair<std::string, std::string>> defines;  // injected as #define NAME VALUE
   std::optional<PassTile> tile;
@@ -132,6 +137,7 @@ struct ComputedUniform {
   std::string name;  // prefix: gaussian gives NAME_weights[], NAME_radius
   Function function = Function::gaussian;
   std::string sigmaParam;
+  double sigmaScale = 1.0;  // "scale": the kernel's sigma is this times the parameter's value
   SourceLoc loc;
 };
 

@@ -244,6 +244,23 @@ void checkTile(Check& c, const PassDesc& p) {
           "tile radius parameter '" + t.param + "' is not a float or int parameter");
 }
 
+// "when" names an enum parameter and some of its choices.
+void checkWhen(Check& c, const PassDesc& p) {
+  if (p.whenParam.empty()) return;
+  const ParamDesc* param = c.e.findParam(p.whenParam);
+  if (!param || param->type != ParamType::enum_) {
+    c.add(ErrorId::param_enum_choices, p.whenLoc,
+          "pass '" + p.name + "' runs when '" + p.whenParam + "' has some choices, but '" +
+              p.whenParam + "' is not an enum parameter");
+    return;
+  }
+  for (const std::string& choice : p.whenChoices)
+    if (std::find(param->choices.begin(), param->choices.end(), choice) == param->choices.end())
+      c.add(ErrorId::json_unknown_choice, p.whenLoc,
+            "pass '" + p.name + "' runs when '" + p.whenParam + "' is '" + choice +
+                "', which is not one of its choices");
+}
+
 void checkPasses(Check& c) {
   std::set<std::string> passNames;
   for (size_t k = 0; k < c.e.passes.size(); ++k) {
@@ -251,6 +268,7 @@ void checkPasses(Check& c) {
     if (!passNames.insert(p.name).second)
       c.add(ErrorId::effect_duplicate_pass, p.loc, "duplicate pass name '" + p.name + "'");
     checkRepeat(c, p);
+    checkWhen(c, p);
     for (const PassInput& in : p.inputs) {
       checkRef(c, p, k, in.ref);
       for (const InputRef& fb : in.ref.fallback) checkRef(c, p, k, fb);

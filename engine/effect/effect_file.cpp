@@ -22,11 +22,12 @@ namespace fs = std::filesystem;
 
 const std::vector<std::string_view> kEffectKeys = {
     "$schema", "name", "description", "params", "textures", "computed", "passes", "footprint"};
-const std::vector<std::string_view> kPassKeys = {"name", "shader", "inputs", "output",  "format",
-                                                 "size", "repeat", "mode",   "defines", "tile"};
+const std::vector<std::string_view> kPassKeys = {"name",   "shader", "inputs",  "output",
+                                                 "format", "size",   "repeat",  "when",
+                                                 "mode",   "defines", "tile"};
 const std::vector<std::string_view> kInputKeys = {"from", "fallback", "filter", "wrap"};
 const std::vector<std::string_view> kTextureKeys = {"file", "param", "srgb"};
-const std::vector<std::string_view> kComputedKeys = {"function", "sigma"};
+const std::vector<std::string_view> kComputedKeys = {"function", "sigma", "scale"};
 const std::vector<std::string_view> kFootprintKeys = {"pixels", "param", "scale"};
 const std::vector<std::string_view> kTileKeys = {"input", "axes", "radius"};
 const std::vector<std::string_view> kTileAxes = {"x", "y", "xy"};
@@ -126,6 +127,24 @@ void readPixelReach(json::Collector& c, const json::Node& fp, const char* what, 
                                   std::string(what) + " 'scale' must be at least 0"));
 }
 
+// "when": {PARAM: CHOICE or [CHOICES]}: one enum parameter and the choices the pass runs at;
+// effect_check.cpp checks them against the parameter.
+void readWhen(json::Collector& c, const json::Node& node, PassDesc& p) {
+  p.whenLoc = node.loc();
+  if (!c.check(json::expectObject(node))) return;
+  const std::vector<json::Node> members = node.children();
+  if (members.size() != 1) {
+    c.add(json::typeError(node, "an object with one member, {\"PARAM\": CHOICES}"));
+    return;
+  }
+  const json::Node& m = members.front();
+  p.whenParam = m.key();
+  if (m.isString())
+    p.whenChoices = {m.value().get<std::string>()};
+  else
+    p.whenChoices = c.take(json::get<std::vector<std::string>>(m)).value_or({});
+}
+
 // "tile": {"input": SAMPLER, "axes": "x" | "y" | "xy", "radius": {pixels, param, scale}}.
 PassTile readTile(json::Collector& c, const json::Node& node) {
   PassTile t;
@@ -189,6 +208,7 @@ Result<PassDesc> parsePass(const json::Node& node, const std::string& dir) {
     else
       c.add(json::typeError(*r, "an integer or the name of an int parameter"));
   }
+  if (auto w = node.find("when")) readWhen(c, *w, p);
   if (auto m = node.find("mode"))
     if (auto v = c.take(json::getChoice(*m, kModes, "mode"))) p.mode = PassMode(*v);
   if (auto ins = node.find("inputs")) {
@@ -250,6 +270,10 @@ ComputedUniform readComputed(json::Collector& c, const json::Node& u) {
   if (auto f = c.take(json::require(u, "function", what)))
     c.take(json::getChoice(*f, {"gaussian"}, "function"));
   cu.sigmaParam = c.take(json::getRequired<std::string>(u, "sigma", what)).value_or("");
+  cu.sigmaScale = c.take(json::getOr<double>(u, "scale", 1.0)).value_or(1.0);
+  if (!(cu.sigmaScale > 0))
+    c.add(u.find("scale")->error(ErrorId::effect_computed_param,
+                                 what + ": 'scale' must be greater than 0"));
   return cu;
 }
 

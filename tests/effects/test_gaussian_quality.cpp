@@ -1,11 +1,13 @@
-// gaussian_blur's quality settings (taps exact/linear, truncation 3sigma/4sigma) against
-// tests/reference/blur.h, on the GPU in compute (tiled and untiled) and fragment modes.
+// gaussian_blur's quality settings (taps exact/linear, truncation 3sigma/4sigma, resolution
+// full/half) against tests/reference/blur.h, on the GPU in compute (tiled and untiled) and
+// fragment modes.
 #include <cmath>
 #include <limits>
 #include <string>
 
 #include "tests/effects/color_test_util.h"
 #include "tests/effects/effect_harness.h"
+#include "tests/expanded_lookup.h"
 #include "tests/reference/blur.h"
 #include "tests/reference/blur_testing.h"
 
@@ -195,8 +197,12 @@ TEST_CASE(
     "input") {
   // A smooth picture in [0.1, 0.9] (gradients below 0.05 per pixel): the linear taps' fraction
   // error moves a pair by e w |a - b| <= e w 0.05, and the taps past 3 sigma add values close to
-  // the centre's. The references say by how much; each GPU setting must be within 1e-4 plus its
-  // filter bound of its reference, and the reference within 1/255 of exact 4sigma.
+  // the centre's. Half resolution is within 0.4 steps inside, but at the border its clamp
+  // repeats the half image's edge texel, centred one pixel in, where the full blur repeats the
+  // edge pixel itself: numpy puts that at 4.6 steps at a corner, 1.0 at 4 pixels in and 0.43 at
+  // 6, so half resolution is compared 6 pixels in. The references say by how much; each GPU
+  // setting must be within 1e-4 plus its filter bound of its reference's difference, and the
+  // reference within 1/255 of exact 4sigma.
   fx::Image input = fx::test::flatImage(128, 72, 0.0f);
   for (int y = 0; y < input.height; ++y)
     for (int x = 0; x < input.width; ++x)
@@ -209,31 +215,46 @@ TEST_CASE(
   best.fourSigma = true;
   const ImageD exact4 = fx::ref::gaussianBlur(in, sigma, best);
   for (const Setting& s : kSettings) {
+    const int m = s.quality().half ? 6 : 0;
+    auto inside = [&](auto&& value) {
+      double worst = 0.0;
+      for (int y = m; y < in.height - m; ++y)
+        for (int x = m; x < in.width - m; ++x)
+          for (int c = 0; c < 4; ++c)
+            worst = std::max(worst, std::abs(value(x, y, c) - exact4.at(x, y, c)));
+      return worst;
+    };
     const ImageD ref = fx::ref::gaussianBlur(in, sigma, s.quality());
-    double refDiff = 0.0;
-    for (size_t k = 0; k < ref.rgba.size(); ++k)
-      refDiff = std::max(refDiff, std::abs(ref.rgba[k] - exact4.rgba[k]));
+    const double refDiff = inside([&](int x, int y, int c) { return ref.at(x, y, c); });
+    fx::test::reportDiff("gaussian smooth " + s.name() + " reference vs exact/4sigma (steps)",
+                         {refDiff * 255, 0, 0, 0, 0, false});
     CHECK_MESSAGE(refDiff <= 1.0 / 255.0, s.name() << ": " << refDiff * 255 << " steps");
-    forEachPath(
-        chainFor(sigma, s), input,
-        [&](const std::string& how, bool bilinear, const RenderResult& r) {
-          const double tol =
-              1e-4 + (s.quality().linear && bilinear ? linearBound(filterStep(128), 0.1) : 0.0);
-          const Diff d = fx::test::compareRef(r.output, exact4);
-          fx::test::reportDiff("gaussian smooth " + s.name() + " vs exact/4sigma " + how, d);
-          CHECK_MESSAGE(d.maxAbs <= refDiff + tol, s.name() << " " << how << ": " << d.maxAbs);
-          CHECK(d.maxAbs <= 1.0 / 255.0);
-        });
+    forEachPath(chainFor(sigma, s), input,
+                [&](const std::string& how, bool bilinear, const RenderResult& r) {
+                  const double tol =
+                      1e-4 +
+                      (s.quality().linear && bilinear ? linearBound(filterStep(128), 0.1) : 0.0);
+                  const double d =
+                      inside([&](int x, int y, int c) { return double(r.output.pixel(x, y)[c]); });
+                  CHECK_MESSAGE(d <= refDiff + tol, s.name() << " " << how << ": " << d);
+                  CHECK(d <= 1.0 / 255.0);
+                });
   }
 }
 
-TEST_CASE("gaussian_blur quality: sigma 0 and 1e-6 are the identity in every setting") {
-  // Radius 0 in both truncations: the centre weight 1 and a division by 1, both exact.
+TEST_CASE("gaussian_blur quality: sigma 0 and 1e-6 are the identity at full resolution") {
+  // Radius 0 in both truncations: the centre weight 1 and a division by 1, both exact. At half
+  // resolution sigma 0 leaves the downsample and the upsample, which the reference has too
+  // (checked with the other settings above and here at sigma 0).
   const fx::Image input = fx::test::noiseImage(67, 33, 3, -5.0f, 5.0f);
   for (const Setting& s : kSettings)
     for (double sigma : {0.0, 1e-6}) {
       CAPTURE(s.name());
       CAPTURE(sigma);
+      if (s.quality().half) {
+        checkSetting(input, sigma, s);
+        continue;
+      }
       auto chain = fx::test::chainFromText(chainFor(sigma, s), fx::test::fp32Options());
       REQUIRE(chain.ok());
       fx::test::checkIdentity(chain.value(), input);
@@ -245,19 +266,26 @@ TEST_CASE("gaussian_blur quality: NaN and Inf spread over the kernel's square, a
   // non-finite, the (2R+1)^2 square around it, and nothing else. A linear pair whose second
   // texel (weight 0, the last tap of an odd radius) is the bad one may or may not pick it up
   // (hardware filtering of 0 * NaN is not specified), so there the square may be one pixel wider.
+  // At half resolution the bad texel's 2x2 mean is bad, the half blur spreads it R/2 half
+  // texels, and the upsample's taps reach one more: non-finite at the pixel itself, finite
+  // beyond 2 (R_half + slack) + 3 pixels.
   fx::Image input = fx::test::noiseImage(64, 48, 9, 0.0f, 1.0f);
   input.pixel(20, 15)[0] = std::numeric_limits<float>::quiet_NaN();
   input.pixel(45, 30)[1] = std::numeric_limits<float>::infinity();
   const double sigma = 1.5;
   for (const Setting& s : kSettings) {
-    const int radius = int(s.quality().fourSigma ? fx::ref::gaussianWeights4(sigma).size()
-                                                 : fx::ref::gaussianWeights(sigma).size()) -
+    const double kernelSigma = s.quality().half ? sigma / 2 : sigma;
+    const int radius = int(s.quality().fourSigma ? fx::ref::gaussianWeights4(kernelSigma).size()
+                                                 : fx::ref::gaussianWeights(kernelSigma).size()) -
                        1;
     forEachPath(chainFor(sigma, s), input,
                 [&](const std::string& how, bool bilinear, const RenderResult& r) {
                   CAPTURE(s.name());
                   CAPTURE(how);
                   const int slack = s.quality().linear && bilinear ? 1 : 0;
+                  const bool half = s.quality().half;
+                  const int inner = half ? 0 : radius;
+                  const int outer = half ? 2 * (radius + slack) + 3 : radius + slack;
                   auto within = [](int x, int y, int cx, int cy, int d) {
                     return std::abs(x - cx) <= d && std::abs(y - cy) <= d;
                   };
@@ -265,16 +293,42 @@ TEST_CASE("gaussian_blur quality: NaN and Inf spread over the kernel's square, a
                     for (int x = 0; x < input.width; ++x) {
                       const float* p = r.output.pixel(x, y);
                       const bool nanHere = !std::isfinite(p[0]), infHere = !std::isfinite(p[1]);
-                      if (within(x, y, 20, 15, radius))
+                      if (within(x, y, 20, 15, inner))
                         CHECK(nanHere);
-                      else if (!within(x, y, 20, 15, radius + slack))
+                      else if (!within(x, y, 20, 15, outer))
                         CHECK(!nanHere);
-                      if (within(x, y, 45, 30, radius))
+                      if (within(x, y, 45, 30, inner))
                         CHECK(infHere);
-                      else if (!within(x, y, 45, 30, radius + slack))
+                      else if (!within(x, y, 45, 30, outer))
                         CHECK(!infHere);
                       CHECK(std::isfinite(p[2]));
                     }
                 });
+  }
+}
+
+TEST_CASE("gaussian_blur quality: resolution picks the passes (\"when\") and half-size textures") {
+  // full: h and v, as before the setting existed. half: down to floor(size / 2), h_half and
+  // v_half there, up at full size; the kernel of the half passes is sigma / 2.
+  const fx::Image input = fx::test::noiseImage(67, 33, 1);
+  for (const char* resolution : {"full", "half"}) {
+    const Setting s{"exact", "3sigma", resolution};
+    auto chain = fx::test::chainFromText(chainFor(3.0, s), fx::test::fp32Options());
+    REQUIRE_MESSAGE(chain.ok(), fx::errorText(chain));
+    fx::test::renderEachMode(chain.value(), input, [&](PassMode, const RenderResult& r) {
+      std::vector<std::string> names;
+      for (const auto& p : r.passes) names.push_back(p.name);
+      if (s.quality().half)
+        CHECK(names == std::vector<std::string>{"gaussian_blur/down", "gaussian_blur/h_half",
+                                                "gaussian_blur/v_half", "gaussian_blur/up"});
+      else
+        CHECK(names == std::vector<std::string>{"gaussian_blur/h", "gaussian_blur/v"});
+    });
+    if (!s.quality().half) continue;
+    const fx::effect::PassProgram* h = fx::test::findProgram(chain.value(), "gaussian_blur/h_half");
+    REQUIRE(h != nullptr);
+    for (const fx::effect::UniformValue& u : h->uniforms)
+      if (u.name == "gauss_half_radius")
+        CHECK(int(u.v[0]) == int(fx::ref::gaussianWeights(1.5).size()) - 1);
   }
 }

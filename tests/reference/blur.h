@@ -194,9 +194,16 @@ struct GaussianQuality {
   TapFilter filter = nullptr;  // for linear taps: nullptr is the exact filter
 };
 
-// gaussian_blur at a quality setting: h then v, the h store rounded as in gaussianBlur.
+// gaussian_blur at a quality setting: h then v, the h store rounded as in gaussianBlur. Half
+// resolution: down, h and v at sigma / 2, up; the down, h and v stores rounded.
 inline ImageD gaussianBlur(const ImageD& in, double sigma, const GaussianQuality& q,
                            bool fp16 = false) {
+  if (q.half) {
+    GaussianQuality full = q;
+    full.half = false;
+    const ImageD blurred = gaussianBlur(store(gaussianHalfDown(in), fp16), 0.5 * sigma, full, fp16);
+    return gaussianHalfUp(store(blurred, fp16), in.width, in.height);
+  }
   const std::vector<double> w = q.fourSigma ? gaussianWeights4(sigma) : gaussianWeights(sigma);
   auto pass = [&](const ImageD& img, int dx, int dy) {
     if (!q.linear) return gaussian1d(img, w, dx, dy);

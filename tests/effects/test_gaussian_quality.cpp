@@ -4,7 +4,9 @@
 #include <cmath>
 #include <limits>
 #include <string>
+#include <vector>
 
+#include "engine/effect/effect_file.h"
 #include "tests/effects/color_test_util.h"
 #include "tests/effects/effect_harness.h"
 #include "tests/expanded_lookup.h"
@@ -331,4 +333,31 @@ TEST_CASE("gaussian_blur quality: resolution picks the passes (\"when\") and hal
       if (u.name == "gauss_half_radius")
         CHECK(int(u.v[0]) == int(fx::ref::gaussianWeights(1.5).size()) - 1);
   }
+}
+
+TEST_CASE("gaussian_blur quality: \"when\" must name an enum parameter and its choices") {
+  // The errors of the pass key gaussian_blur's resolution relies on, at the `when` value.
+  auto problems = [](const std::string& when) {
+    const std::string text =
+        R"({"params": {"sigma": {"type": "float", "default": 1}, "resolution": {"type": "enum",
+           "choices": ["full", "half"], "default": "full"}},
+           "passes": [{"name": "a", "shader": "half_down.glsl", "when": )" +
+        when + "}]}";
+    auto doc =
+        fx::json::Document::parse(text, fx::test::repoPath("effects/gaussian_blur/when_test.json"));
+    REQUIRE(doc.ok());
+    auto effect = fx::effect::parseEffect(doc.value());
+    if (!effect) return fx::errorText(effect);
+    const fx::Status st = fx::effect::checkEffectReferences(effect.value());
+    return st ? std::string() : fx::errorText(st);
+  };
+  CHECK(problems(R"({"resolution": "half"})").empty());
+  CHECK(problems(R"({"resolution": ["full", "half"]})").empty());
+  CHECK(problems(R"({"sigma": "half"})").find("'sigma' is not an enum parameter") !=
+        std::string::npos);
+  CHECK(problems(R"({"resolution": "quarter"})")
+            .find("runs when 'resolution' is 'quarter', which is not one of its choices") !=
+        std::string::npos);
+  CHECK(problems(R"({"resolution": "half", "sigma": "full"})").find("one member") !=
+        std::string::npos);
 }

@@ -22,8 +22,8 @@ namespace fs = std::filesystem;
 
 const std::vector<std::string_view> kEffectKeys = {
     "$schema", "name", "description", "params", "textures", "computed", "passes", "footprint"};
-const std::vector<std::string_view> kPassKeys = {"name",   "shader", "inputs",  "output",
-                                                 "format", "size",   "repeat",  "when",
+const std::vector<std::string_view> kPassKeys = {"name",   "shader",  "inputs", "output",
+                                                 "format", "size",    "repeat", "when",
                                                  "mode",   "defines", "tile"};
 const std::vector<std::string_view> kInputKeys = {"from", "fallback", "filter", "wrap"};
 const std::vector<std::string_view> kTextureKeys = {"file", "param", "srgb"};

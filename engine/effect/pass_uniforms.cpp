@@ -32,8 +32,7 @@ void addParamUniforms(const EffectDesc& effect, const ChainEntry& entry, PassPro
                                    std::to_string(c));
   }
   for (const ComputedUniform& cu : effect.computed) {
-    const double sigma =
-        cu.sigmaScale * paramValueOf(entry, *effect.findParam(cu.sigmaParam)).v[0];
+    const double sigma = cu.sigmaScale * paramValueOf(entry, *effect.findParam(cu.sigmaParam)).v[0];
     const std::vector<double> w = gaussianWeights(sigma);
     UniformValue weights;
     weights.name = cu.name + "_weights";

@@ -24,22 +24,29 @@ using fx::test::RenderResult;
 struct Setting {
   const char* taps;
   const char* truncation;
+  const char* resolution = "full";
   [[nodiscard]] GaussianQuality quality() const {
     GaussianQuality q;
     q.linear = std::string(taps) == "linear";
     q.fourSigma = std::string(truncation) == "4sigma";
+    q.half = std::string(resolution) == "half";
     return q;
   }
-  [[nodiscard]] std::string name() const { return std::string(taps) + "/" + truncation; }
+  [[nodiscard]] std::string name() const {
+    return std::string(taps) + "/" + truncation + "/" + resolution;
+  }
 };
 
-const Setting kSettings[] = {
-    {"exact", "3sigma"}, {"linear", "3sigma"}, {"exact", "4sigma"}, {"linear", "4sigma"}};
+const Setting kSettings[] = {{"exact", "3sigma"},         {"linear", "3sigma"},
+                             {"exact", "4sigma"},         {"linear", "4sigma"},
+                             {"exact", "3sigma", "half"}, {"linear", "3sigma", "half"},
+                             {"exact", "4sigma", "half"}, {"linear", "4sigma", "half"}};
 
 std::string chainFor(double sigma, const Setting& s) {
   return fx::test::oneEffectChain(
       "gaussian_blur", "\"sigma\": " + fx::test::jsonNumber(sigma) + ", \"taps\": \"" + s.taps +
-                           "\", \"truncation\": \"" + s.truncation + "\"");
+                           "\", \"truncation\": \"" + s.truncation + "\", \"resolution\": \"" +
+                           s.resolution + "\"");
 }
 
 fx::effect::ExpandOptions options(bool tile) {

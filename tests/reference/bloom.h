@@ -130,6 +130,18 @@ inline double bloomTentFast(const ImageD& coarse, int px, int py, int c, BloomFi
   return s;
 }
 
+// Up: fine pixel p sits at coarse coordinate (p + 0.5) / 2; taps one coarse texel away along
+// the axes weigh 1, at the four half-texel diagonals 2, sum / 12.
+inline double bloomDualKawaseUpAt(const ImageD& coarse, int px, int py, int c, BloomFilter filter) {
+  const double x = (px + 0.5) / 2, y = (py + 0.5) / 2;
+  const double ox[8] = {-1, 1, 0, 0, -0.5, 0.5, -0.5, 0.5},
+               oy[8] = {0, 0, -1, 1, -0.5, -0.5, 0.5, 0.5};
+  double s = 0.0;
+  for (int k = 0; k < 8; ++k)
+    s += (k < 4 ? 1.0 : 2.0) * bloomBilinear(coarse, x + ox[k], y + oy[k], c, filter);
+  return s / 12.0;
+}
+
 // Tent upsample of `coarse` to `fine`'s size, plus `fine` unless addFine is false; clamped to
 // 65504 like the shader. With a filter, the tent is the fast path's 4 bilinear taps.
 inline ImageD bloomUp(const ImageD& coarse, const ImageD& fine, bool addFine,
@@ -188,18 +200,6 @@ inline ImageD bloomDualKawaseDown(const ImageD& in, bool karis, BloomFilter filt
       }
     }
   return out;
-}
-
-// Up: fine pixel p sits at coarse coordinate (p + 0.5) / 2; taps one coarse texel away along
-// the axes weigh 1, at the four half-texel diagonals 2, sum / 12.
-inline double bloomDualKawaseUpAt(const ImageD& coarse, int px, int py, int c, BloomFilter filter) {
-  const double x = (px + 0.5) / 2, y = (py + 0.5) / 2;
-  const double ox[8] = {-1, 1, 0, 0, -0.5, 0.5, -0.5, 0.5},
-               oy[8] = {0, 0, -1, 1, -0.5, -0.5, 0.5, 0.5};
-  double s = 0.0;
-  for (int k = 0; k < 8; ++k)
-    s += (k < 4 ? 1.0 : 2.0) * bloomBilinear(coarse, x + ox[k], y + oy[k], c, filter);
-  return s / 12.0;
 }
 
 // The plain 2x2 mean: output q is the mean of input texels 2q .. 2q + 1 (clamped), no Karis

@@ -191,8 +191,39 @@ inline ImageD gaussianLinear1d(const ImageD& in, const std::vector<double>& w, i
 struct GaussianQuality {
   bool linear = false;         // taps: linear
   bool fourSigma = false;      // truncation: 4sigma
+  bool half = false;           // resolution: half
   TapFilter filter = nullptr;  // for linear taps: nullptr is the exact filter
 };
+
+// resolution half, down: texel q is the mean of the 2x2 block at 2q, clamped; sizes halve with
+// floor, at least 1 (the format's size rule).
+inline ImageD gaussianHalfDown(const ImageD& in) {
+  ImageD out(std::max(1, in.width / 2), std::max(1, in.height / 2));
+  for (int y = 0; y < out.height; ++y)
+    for (int x = 0; x < out.width; ++x)
+      for (int c = 0; c < 4; ++c)
+        out.at(x, y, c) =
+            0.25 * (in.clamped(2 * x, 2 * y, c) + in.clamped(2 * x + 1, 2 * y, c) +
+                    in.clamped(2 * x, 2 * y + 1, c) + in.clamped(2 * x + 1, 2 * y + 1, c));
+  return out;
+}
+
+// resolution half, up: full pixel p reads the half image bilinearly at (p + 0.5) / 2 of its
+// texel units (texel j's centre at j + 0.5), each texel clamped to the edge.
+inline ImageD gaussianHalfUp(const ImageD& half, int width, int height) {
+  ImageD out(width, height);
+  for (int y = 0; y < height; ++y)
+    for (int x = 0; x < width; ++x) {
+      const double tx = (x + 0.5) / 2 - 0.5, ty = (y + 0.5) / 2 - 0.5;
+      const int ix = int(std::floor(tx)), iy = int(std::floor(ty));
+      const double fx = tx - ix, fy = ty - iy;
+      for (int c = 0; c < 4; ++c)
+        out.at(x, y, c) =
+            (1 - fy) * ((1 - fx) * half.clamped(ix, iy, c) + fx * half.clamped(ix + 1, iy, c)) +
+            fy * ((1 - fx) * half.clamped(ix, iy + 1, c) + fx * half.clamped(ix + 1, iy + 1, c));
+    }
+  return out;
+}
 
 // gaussian_blur at a quality setting: h then v, the h store rounded as in gaussianBlur. Half
 // resolution: down, h and v at sigma / 2, up; the down, h and v stores rounded.

@@ -2,9 +2,11 @@
 // the `computed` gaussian uniform, normalised so w[0] + 2 * sum(w[1..r]) = 1. Integer taps through
 // fx_fetch (clamp-to-edge) keep the result equal to the double-precision reference up to fp32
 // rounding. Other effects borrow this shader with only `src`, BLUR_DIR and `gauss`; they get
-// exactly that. gaussian_blur itself defines GAUSS_QUALITY and adds its quality parameters
-// `taps`, `truncation` and `sigma` (docs/effects/gaussian_blur.md); its half-resolution passes
-// define GAUSS_HALF as well and read the computed `gauss_half` kernel, of sigma / 2.
+// exactly that. gaussian_blur itself declares the quality parameters `taps`, `truncation` and
+// `sigma` (docs/effects/gaussian_blur.md): their enum constants (TAPS_EXACT, ...) switch the
+// quality code on, so a borrower that declares no `taps` compiles only the plain blur. Its
+// half-resolution passes define GAUSS_HALF and read the computed `gauss_half` kernel, of
+// sigma / 2.
 #ifdef GAUSS_HALF
 #define GAUSS_WEIGHTS gauss_half_weights
 #define GAUSS_RADIUS gauss_half_radius
@@ -15,7 +17,7 @@
 #define GAUSS_SIGMA sigma
 #endif
 
-#ifdef GAUSS_QUALITY
+#ifdef TAPS_EXACT
 // The radius: GAUSS_RADIUS = ceil(3 sigma), or for 4sigma ceil(4 sigma) capped at 63 (the
 // identity, radius 0, stays 0).
 int gaussRadius() {
@@ -33,7 +35,7 @@ float gaussWeight(int k) {
 #endif
 
 vec4 effect(vec2 uv, ivec2 pixel) {
-#ifdef GAUSS_QUALITY
+#ifdef TAPS_EXACT
 #ifndef GAUSS_HALF
   if (truncation != TRUNCATION_3SIGMA || taps != TAPS_EXACT)
 #endif

@@ -142,7 +142,8 @@ void readWhen(json::Collector& c, const json::Node& node, PassDesc& p) {
   if (m.isString())
     p.whenChoices = {m.value().get<std::string>()};
   else
-    p.whenChoices = c.take(json::get<std::vector<std::string>>(m)).value_or({});
+    p.whenChoices =
+        c.take(json::get<std::vector<std::string>>(m)).value_or(std::vector<std::string>{});
 }
 
 // "tile": {"input": SAMPLER, "axes": "x" | "y" | "xy", "radius": {pixels, param, scale}}.

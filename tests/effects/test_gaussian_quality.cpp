@@ -79,19 +79,25 @@ double spreadOf(const ImageD& img) {
   return hi - lo;
 }
 
-// Renders `s` in compute (tiled), compute (untiled) and fragment mode and hands each result to
-// `check(what, linearTapsRan, result)`. Linear taps run where there is no tile: in a tiled pass
-// the integer taps come from shared memory and the sum is the exact one.
+// Renders `s` in compute (tiles allowed), compute (--no-tile) and fragment mode and hands each
+// result to `check(what, linearTapsMayRun, result)`. Linear taps run where a pass is not tiled:
+// in a tiled pass the integer taps come from shared memory and the sum is the exact one. Whether
+// a pass tiles also depends on its apron fitting shared memory (fp32 tiles are twice the size
+// of packed halves), so it is read from the expanded programs.
 template <class Check>
 void forEachPath(const std::string& chainText, const fx::Image& input, Check&& check) {
   for (bool tile : {true, false}) {
     auto chain = fx::test::chainFromText(chainText, options(tile));
     REQUIRE_MESSAGE(chain.ok(), fx::errorText(chain));
+    bool allTiled = true;
+    for (const fx::effect::PassProgram& p :
+         fx::effect::withMode(chain.value(), PassMode::compute).programs)
+      if (p.tile) allTiled = allTiled && p.tile->active;
     fx::test::forEachMode([&](PassMode mode) {
       if (!tile && mode == PassMode::fragment) return;  // fragment passes never tile
       auto r = fx::test::renderChain(chain.value(), input, mode);
       REQUIRE_MESSAGE(r.ok(), fx::errorText(r));
-      const bool bilinear = !(tile && mode == PassMode::compute);
+      const bool bilinear = !(tile && allTiled && mode == PassMode::compute);
       check(fx::test::modeName(mode) + (tile ? "" : " untiled"), bilinear, r.value());
     });
   }
@@ -272,9 +278,11 @@ TEST_CASE("gaussian_blur quality: sigma 0 and 1e-6 are the identity at full reso
 
 TEST_CASE("gaussian_blur quality: NaN and Inf spread over the kernel's square, as exact does") {
   // The blur does not sanitise: a NaN or Inf pixel makes every output whose kernel covers it
-  // non-finite, the (2R+1)^2 square around it, and nothing else. A linear pair whose second
-  // texel (weight 0, the last tap of an odd radius) is the bad one may or may not pick it up
-  // (hardware filtering of 0 * NaN is not specified), so there the square may be one pixel wider.
+  // non-finite, the (2R+1)^2 square around it, and nothing else. A bilinear fetch of linear taps
+  // reads a 2x2 footprint and may give a texel of weight 0 its say (0 * Inf is NaN; whether a
+  // filter skips zero weights is not specified, llvmpipe does not): the last tap of an odd
+  // radius reaches one texel further along the pass, and every fetch one row (h) or column (v)
+  // across it, so with linear taps the square may be up to two pixels wider.
   // At half resolution the bad texel's 2x2 mean is bad, the half blur spreads it R/2 half
   // texels, and the upsample's taps reach one more: non-finite at the pixel itself, finite
   // beyond 2 (R_half + slack) + 3 pixels.
@@ -291,7 +299,7 @@ TEST_CASE("gaussian_blur quality: NaN and Inf spread over the kernel's square, a
                 [&](const std::string& how, bool bilinear, const RenderResult& r) {
                   CAPTURE(s.name());
                   CAPTURE(how);
-                  const int slack = s.quality().linear && bilinear ? 1 : 0;
+                  const int slack = s.quality().linear && bilinear ? 2 : 0;
                   const bool half = s.quality().half;
                   const int inner = half ? 0 : radius;
                   const int outer = half ? 2 * (radius + slack) + 3 : radius + slack;

@@ -230,10 +230,13 @@ inline ImageD gaussianHalfUp(const ImageD& half, int width, int height) {
 inline ImageD gaussianBlur(const ImageD& in, double sigma, const GaussianQuality& q,
                            bool fp16 = false) {
   if (q.half) {
+    // The downsample anchors its 2x2 blocks at GL texel (0, 0), the bottom row, so the work
+    // happens in GL row order (flipY): odd heights drop the image's top row, not its bottom.
     GaussianQuality full = q;
     full.half = false;
-    const ImageD blurred = gaussianBlur(store(gaussianHalfDown(in), fp16), 0.5 * sigma, full, fp16);
-    return gaussianHalfUp(store(blurred, fp16), in.width, in.height);
+    const ImageD down = store(gaussianHalfDown(flipY(in)), fp16);
+    const ImageD blurred = store(gaussianBlur(down, 0.5 * sigma, full, fp16), fp16);
+    return flipY(gaussianHalfUp(blurred, in.width, in.height));
   }
   const std::vector<double> w = q.fourSigma ? gaussianWeights4(sigma) : gaussianWeights(sigma);
   auto pass = [&](const ImageD& img, int dx, int dy) {

@@ -55,13 +55,14 @@ TEST_CASE("cli: a chain's plan draws every mask in one pass and renders scene.de
 
 TEST_CASE("cli: masked passes are bounded by the mask grown by the effect's footprint") {
   const fx::json::Value plan = planJson(kOpenings);
-  // gaussian_blur, sigma 4: footprint ceil(3 * 4) = 12 pixels around the composite's rectangle.
+  // gaussian_blur, sigma 4: footprint 5 + 4 * 4 = 21 pixels around the composite's rectangle (its
+  // widest quality setting, 4sigma at half resolution, reads that far).
   const std::vector<int> comp = rect(pass(plan, "gaussian_blur/composite"));
   CHECK(pass(plan, "gaussian_blur/composite")["mode_reason"] == "stencil-tested composite");
   CHECK(comp[2] - comp[0] > 50);
   for (const char* name : {"gaussian_blur/h", "gaussian_blur/v"})
     CHECK(rect(pass(plan, name)) ==
-          std::vector<int>{comp[0] - 12, comp[1] - 12, comp[2] + 12, comp[3] + 12});
+          std::vector<int>{comp[0] - 21, comp[1] - 21, comp[2] + 21, comp[3] + 21});
   // A point effect (footprint 0) runs on the rectangle itself.
   CHECK(rect(pass(plan, "color_grade/grade")) == rect(pass(plan, "color_grade/composite")));
   // The area's composite is scissored only.

@@ -79,11 +79,11 @@ TEST_CASE("scene_gl: a masked blur runs inside the mask's bounds grown by its fo
   CHECK(visible.y0 - rect.y0 <= 1);
   CHECK(rect.x1 - visible.x1 <= 1);
   CHECK(rect.y1 - visible.y1 <= 1);
-  // ceil(3 sigma) = 9 pixels around it for both blur passes, the rectangle itself for the
-  // composite; the plan shows the same.
+  // gaussian_blur's footprint 5 + 4 sigma = 17 pixels around it for both blur passes, the rectangle
+  // itself for the composite; the plan shows the same.
   fx::graph::Plan plan = masked->r.plan();
   fx::effect::annotateBounds(plan, masked->r.chain().chain(), masked->r.executor().regionRects());
-  const fx::PixelRect grown = fx::growRect(rect, 9, kW, kH);
+  const fx::PixelRect grown = fx::growRect(rect, 17, kW, kH);
   for (const char* pass : {"gaussian_blur/h", "gaussian_blur/v"}) {
     const fx::graph::PlanPass& p = plan.passes.at(size_t(plan.findPass(pass)));
     REQUIRE(p.bounds);

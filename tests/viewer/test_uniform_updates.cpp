@@ -79,7 +79,7 @@ TEST_CASE("uniform updates: masked and area entries keep their structure across 
   // A new sigma scales the footprint: a value the executor takes without a prepare.
   const auto wider = expand(blur(5, window), true);
   CHECK(fx::effect::sameStructure(a, wider));
-  CHECK(wider.regions.at(0).footprint == 15);
+  CHECK(wider.regions.at(0).footprint == 25);  // 5 + 4 sigma
   // So is an area's box; a mask instead of an area is not.
   const auto area = expand(blur(2, R"("area": {"center": [0, 1, -3], "size": 1})"), true);
   const auto moved = expand(blur(2, R"("area": {"center": [1, 1, -3], "size": 2})"), true);

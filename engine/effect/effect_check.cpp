@@ -156,13 +156,11 @@ void checkParamRefs(Check& c) {
 }
 
 void checkRepeat(Check& c, const PassDesc& p) {
-  // An enum counts by its choice's index: a pass that only a later choice needs (tonemap's LUT
-  // bake for curve "lut") runs for that choice and not for choice 0.
-  if (!p.repeat.empty() && !isIntLiteral(p.repeat) && !c.paramOfType(p.repeat, ParamType::int_) &&
-      !c.paramOfType(p.repeat, ParamType::enum_))
+  // A pass that only some choices of an enum need says so with "when" (checkWhen).
+  if (!p.repeat.empty() && !isIntLiteral(p.repeat) && !c.paramOfType(p.repeat, ParamType::int_))
     c.add(ErrorId::effect_repeat_param, p.loc,
           "pass '" + p.name + "' repeats '" + p.repeat +
-              "', which is neither a count nor an int or enum parameter");
+              "', which is neither a count nor an int parameter");
   if (isIntLiteral(p.repeat) && (p.repeat.size() > 6 || std::stol(p.repeat) > kMaxRepeat))
     c.add(ErrorId::effect_repeat_too_many, p.loc,
           "pass '" + p.name + "' repeats " + p.repeat + " times; at most " +

@@ -302,8 +302,8 @@ TEST_CASE("tonemap lut: NaN, Inf, negatives and 0 are treated as the analytic pa
 }
 
 TEST_CASE("tonemap lut: the bake pass runs only for curve lut, and analytic still fuses") {
-  // 'repeat': 'curve' counts the enum's index: no bake pass for analytic (the effect stays
-  // pointwise and fuses into the grade before it), one 4096x1 rgba32f bake for lut.
+  // The bake pass runs "when" curve is lut: none for analytic (the effect stays pointwise and
+  // fuses into the grade before it), one 4096x1 rgba32f bake for lut.
   for (const char* curve : {"analytic", "lut"}) {
     CAPTURE(curve);
     auto chain = fx::test::chainFromText(
@@ -313,7 +313,7 @@ TEST_CASE("tonemap lut: the bake pass runs only for curve lut, and analytic stil
     const bool lut = std::string(curve) == "lut";
     bool bake = false, fused = false;
     for (const auto& pass : chain->graph.passes) {
-      bake |= pass.name == "tonemap/bake[0]";
+      bake |= pass.name == "tonemap/bake";
       fused |= pass.fused.size() == 2;
     }
     CHECK(bake == lut);

@@ -112,8 +112,8 @@ fi
 # the scene pass is listed apart), every quality, and the default chain that uses them.
 if part scenefx; then
   scene=assets/scenes/default.gltf
-  for c in ssao_low ssao_medium ssao_high ssao_ultra dof_low dof_medium dof_high depth_fog \
-    underwater; do
+  for c in ssao_low ssao_medium ssao_high ssao_ultra ssao_medium_half dof_low dof_medium dof_high \
+    depth_fog underwater; do
     bench "scenefx_${c}" assets/chains/bench/$c.json --size 3840x2160 --scene $scene
   done
   for q in low medium high ultra; do

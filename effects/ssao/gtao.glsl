@@ -1,5 +1,5 @@
-// The GTAO estimate (Jimenez et al. 2016, as docs/effects/ssao.md derives it) at full resolution:
-// (visibility in [0, 1], linear view depth) per pixel. Everything is in view space (the camera
+// The GTAO estimate (Jimenez et al. 2016, as docs/effects/ssao.md derives it): (visibility in
+// [0, 1], linear view depth) per pixel, or with SSAO_HALF per texel of a half-resolution image. Everything is in view space (the camera
 // looks down -z); screen +y is up, as uv and view y are.
 #define FX_BLUE_NOISE blue_noise
 #include "../common/camera.glsl"
@@ -76,13 +76,24 @@ vec2 ssao_screen_direction(vec3 pos, vec3 dir) {
 }
 
 vec4 effect(vec2 uv, ivec2 pixel) {
-  float d = fx_fetch(depth, pixel).r;
+#ifdef SSAO_HALF
+  // At half resolution a texel is the exact estimate of the full-resolution pixel at twice its
+  // coordinates (the first of the four it covers), from that pixel's own depth and normal, so
+  // no depth is averaged across an edge. The search still steps in full-resolution pixels; the
+  // blue noise is the texel's.
+  ivec2 at = 2 * pixel;
+  vec2 at_uv = (vec2(at) + 0.5) * depth_size.zw;
+#else
+  ivec2 at = pixel;
+  vec2 at_uv = uv;
+#endif
+  float d = fx_fetch(depth, at).r;
   float z = fx_linear_depth(d);
   vec2 out_z = vec2(1.0, min(z, SSAO_MAX_DEPTH));
   if (fx_is_sky(d)) return vec4(out_z, 0.0, 0.0);
-  vec3 pos = fx_view_position(uv, d);
+  vec3 pos = fx_view_position(at_uv, d);
   vec3 v = ssao_view_vector(pos);
-  vec3 n = ssao_normal(pixel, v);
+  vec3 n = ssao_normal(at, v);
   float rpx = min(ssao_screen_radius(z), float(max_radius_px));
   if (!(rpx >= 1.0)) return vec4(out_z, 0.0, 0.0);
   ivec2 counts = ssao_slices_steps(quality);
@@ -94,7 +105,7 @@ vec4 effect(vec2 uv, ivec2 pixel) {
   // which holds the eye, crosses the screen.
   vec3 t1 = normalize(vec3(v.z, 0.0, -v.x));
   vec3 t2 = cross(v, t1);
-  vec2 centre = vec2(pixel) + 0.5;
+  vec2 centre = vec2(at) + 0.5;
   for (int k = 0; k < counts.x; ++k) {
     float phi = (float(k) + noise.r) * SSAO_PI / float(counts.x);
     vec3 ortho = cos(phi) * t1 + sin(phi) * t2;

@@ -43,7 +43,8 @@ std::string chainFor(const SsaoParams& p, const std::string& view = "ao") {
       "\"radius\": " + std::to_string(p.radius) + ", \"falloff\": " + std::to_string(p.falloff) +
           ", \"strength\": " + std::to_string(p.strength) + ", \"quality\": \"" +
           qualityName(p.slices) + "\", \"max_radius_px\": " + std::to_string(p.maxRadiusPx) +
-          ", \"denoise\": " + std::to_string(p.denoise) + ", \"view\": \"" + view + "\"");
+          ", \"denoise\": " + std::to_string(p.denoise) + ", \"view\": \"" + view +
+          "\", \"resolution\": \"" + (p.half ? "half" : "full") + "\"");
 }
 
 fx::effect::ExpandedChain expand(const SsaoParams& p, const std::string& view = "ao",
@@ -174,6 +175,24 @@ int nonFinite(const ImageD& img) {
 
 bool printErrors() { return std::getenv("FX_EFFECT_ERRORS") != nullptr; }
 
+// Checks that channel 0 of `out` lies within [lo, hi] (channel 0) to `tol` at every pixel,
+// naming the first few that do not, and returns the largest excess.
+double checkWithin(const ImageD& out, const ImageD& lo, const ImageD& hi, double tol) {
+  int bad = 0;
+  double worst = 0.0;
+  for (int y = 0; y < out.height; ++y)
+    for (int x = 0; x < out.width; ++x) {
+      const double g = out.at(x, y, 0);
+      const double e = std::max(lo.at(x, y, 0) - g, g - hi.at(x, y, 0));
+      worst = std::max(worst, e);
+      if (!(e <= tol) && ++bad <= 3)
+        MESSAGE(x << ", " << y << ": gpu " << g << ", reference " << lo.at(x, y, 0) << " .. "
+                  << hi.at(x, y, 0));
+    }
+  CHECK(bad == 0);
+  return worst;
+}
+
 }  // namespace
 
 TEST_CASE("ssao: the GPU is the reference's GTAO estimate, raw and denoised, at every quality") {
@@ -196,23 +215,67 @@ TEST_CASE("ssao: the GPU is the reference's GTAO estimate, raw and denoised, at 
         const fx::ref::SsaoResult ref =
             fx::ref::ssao(scenes[k].cam, scenes[k].depth, scenes[k].normal, p, blueNoise());
         fx::test::forEachMode([&](PassMode mode) {
-          const ImageD out = renderAo(p, scenes[k], mode);
-          int bad = 0;
-          double worst = 0.0;
-          for (int y = 0; y < h; ++y)
-            for (int x = 0; x < w; ++x) {
-              const double g = out.at(x, y, 0);
-              const double e = std::max(ref.lo.at(x, y, 0) - g, g - ref.hi.at(x, y, 0));
-              worst = std::max(worst, e);
-              if (!(e <= 2e-3) && ++bad <= 3)
-                MESSAGE(x << ", " << y << ": gpu " << g << ", reference " << ref.lo.at(x, y, 0)
-                          << " .. " << ref.hi.at(x, y, 0));
-            }
-          CHECK(bad == 0);
+          const double worst = checkWithin(renderAo(p, scenes[k], mode), ref.lo, ref.hi, 2e-3);
           if (printErrors()) MESSAGE(q << " denoise " << denoise << ": worst " << worst);
         });
       }
     }
+}
+
+TEST_CASE(
+    "ssao: half resolution is the reference's half-resolution estimate, denoised, upsampled") {
+  // The same estimator at pixel 2p for every half-resolution texel p, the same denoise on the
+  // half-resolution image, then apply.glsl's depth-aware upsample, all in double precision: the
+  // full-resolution test's 2e-3 covers fp32 and the fp16 depths the weights compare (an fp16
+  // depth is off by 5e-4 relative, 1.2e-2 of the weight's 4% scale: a weight moves by 1%, and
+  // the visibility, an average of values within 1 of each other, by less than that times the
+  // share of taps on the other side of an edge). Sizes are odd so the last column and row of
+  // pixels have no texel of their own.
+  const int w = 97, h = 65;
+  std::vector<Scene> scenes;
+  scenes.push_back(rayCast(perspective(w, h), w, h, {kFloor, groove(0.3)[0], groove(0.3)[1]}));
+  scenes.push_back(rayCast(ortho(w, h), w, h, groove(0.05)));
+  for (const std::string q : {"low", "medium"})
+    for (int denoise : {0, 2}) {
+      SsaoParams p = withQuality(SsaoParams{}, q);
+      p.denoise = denoise, p.radius = 1.5, p.half = true;
+      for (size_t k = 0; k < scenes.size(); ++k) {
+        CAPTURE(q);
+        CAPTURE(denoise);
+        CAPTURE(k);
+        const ImageD ref = fx::ref::ssaoHalfVisibility(scenes[k].cam, scenes[k].depth,
+                                                       scenes[k].normal, p, blueNoise());
+        fx::test::forEachMode([&](PassMode mode) {
+          const double worst = checkWithin(renderAo(p, scenes[k], mode), ref, ref, 2e-3);
+          if (printErrors()) MESSAGE(q << " half, denoise " << denoise << ": worst " << worst);
+        });
+      }
+    }
+}
+
+TEST_CASE("ssao: half resolution stays close to full resolution and keeps planes unoccluded") {
+  // Against full resolution on the groove scene (medium, the default denoise), half resolution
+  // differs where the texels' estimates stand in for their neighbours: a mean error below 0.02
+  // (measured 0.0087 in both modes) and no NaN; on a plane facing the camera both are 1 within the
+  // facing test's bound for 3 slices (3e-4) plus fp32.
+  const int w = 96, h = 64;
+  const Scene groove3 = rayCast(perspective(w, h), w, h, {kFloor, groove(0.3)[0], groove(0.3)[1]});
+  const Scene facing = rayCast(perspective(w, h), w, h, {kFacing});
+  SsaoParams full = SsaoParams{}, half = SsaoParams{};
+  full.radius = half.radius = 1.5;
+  half.half = true;
+  fx::test::forEachMode([&](PassMode mode) {
+    const ImageD a = renderAo(full, groove3, mode), b = renderAo(half, groove3, mode);
+    double sum = 0.0;
+    for (int y = 0; y < h; ++y)
+      for (int x = 0; x < w; ++x) sum += std::abs(a.at(x, y, 0) - b.at(x, y, 0));
+    CHECK(nonFinite(b) == 0);
+    CHECK(sum / (w * h) < 0.02);
+    if (printErrors()) MESSAGE("half against full: mean " << sum / (w * h));
+    const ImageD f = renderAo(half, facing, mode);
+    for (int y = 0; y < h; ++y)
+      for (int x = 0; x < w; ++x) CHECK(std::abs(f.at(x, y, 0) - 1.0) <= 5e-4);
+  });
 }
 
 // The unoccluded visibility of S evenly spaced slices at angle a between normal and view vector,
@@ -390,12 +453,17 @@ TEST_CASE("ssao: 1x1 and odd sizes") {
     CAPTURE(w);
     CAPTURE(h);
     const Scene s = rayCast(perspective(w, h), w, h, {kFacing});
-    fx::test::forEachMode([&](PassMode mode) {
-      const ImageD out = renderAo(SsaoParams{}, s, mode);
-      CHECK(nonFinite(out) == 0);
-      for (int y = 0; y < h; ++y)
-        for (int x = 0; x < w; ++x) CHECK(std::abs(out.at(x, y, 0) - 1.0) <= 5e-3);
-    });
+    for (bool half : {false, true}) {
+      CAPTURE(half);
+      SsaoParams p;
+      p.half = half;
+      fx::test::forEachMode([&](PassMode mode) {
+        const ImageD out = renderAo(p, s, mode);
+        CHECK(nonFinite(out) == 0);
+        for (int y = 0; y < h; ++y)
+          for (int x = 0; x < w; ++x) CHECK(std::abs(out.at(x, y, 0) - 1.0) <= 5e-3);
+      });
+    }
   }
 }
 

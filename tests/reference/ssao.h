@@ -24,6 +24,7 @@ struct SsaoParams {
   int slices = 3, steps = 4;  // quality medium
   int maxRadiusPx = 64;
   int denoise = 3;
+  bool half = false;  // resolution half (ssaoHalfVisibility)
 };
 
 // Four blue-noise values in (0, 1) at GL pixel (x, y): fx_blue_noise.
@@ -112,8 +113,9 @@ inline Vec3 viewNormal(const Ctx& c, int x, int y, const Vec3& v) {
   return scale(nv, 1.0 / len);
 }
 
-// The visibility at GL pixel (x, y) (gtao.glsl's effect).
-inline double pixel(const Ctx& c, const SsaoNoise& noise, int x, int y) {
+// The visibility at GL pixel (x, y) (gtao.glsl's effect), with the blue noise of texel (nx, ny):
+// the pixel's own at full resolution, the half-resolution texel's at half.
+inline double pixel(const Ctx& c, const SsaoNoise& noise, int x, int y, int nx, int ny) {
   const double d = c.depth.at(x, y, 0);
   if (!(d < 1.0)) return 1.0;
   const Vec3 pos = viewPosition(c.cam, (x + 0.5) / c.depth.width, (y + 0.5) / c.depth.height, d);
@@ -124,7 +126,7 @@ inline double pixel(const Ctx& c, const SsaoNoise& noise, int x, int y) {
   const double rpx = std::min(c.p.radius * 0.5 * c.depth.height / (halfHeight(c.cam) * clipW),
                               double(c.p.maxRadiusPx));
   if (!(rpx >= 1.0)) return 1.0;
-  const std::array<double, 4> r = noise(x, y);
+  const std::array<double, 4> r = noise(nx, ny);
   Vec3 t1 = {v[2], 0.0, -v[0]};
   t1 = scale(t1, 1.0 / length(t1));
   const Vec3 t2 = cross(v, t1);
@@ -176,6 +178,29 @@ inline ImageD denoise(const ImageD& in, int radius, int dx, int dy) {
   return out;
 }
 
+// apply.glsl's depth-aware upsample of the half-resolution result `half` (channel 0 visibility,
+// 1 linear depth) to full-resolution pixel (x, y): texel p is pixel 2p, odd pixels lie halfway.
+inline double upsample(const CameraParams& cam, const ImageD& depth, const ImageD& half, int x,
+                       int y) {
+  const double d = depth.at(x, y, 0);
+  if (!(d < 1.0)) return 1.0;
+  const double zc = std::min(linearDepth(cam, d), 65000.0);
+  const int p0x = std::min(x / 2, half.width - 1), p0y = std::min(y / 2, half.height - 1);
+  const int p1x = std::min(p0x + 1, half.width - 1), p1y = std::min(p0y + 1, half.height - 1);
+  const double fx = (x % 2 == 1 && p1x > p0x) ? 0.5 : 0.0;
+  const double fy = (y % 2 == 1 && p1y > p0y) ? 0.5 : 0.0;
+  double sum = 0.0, wsum = 0.0;
+  for (int j = 0; j < 2; ++j)
+    for (int i = 0; i < 2; ++i) {
+      const double b = (i == 0 ? 1.0 - fx : fx) * (j == 0 ? 1.0 - fy : fy);
+      if (b == 0.0) continue;
+      const int tx = i == 0 ? p0x : p1x, ty = j == 0 ? p0y : p1y;
+      const double w = b * depthWeight(zc, half.at(tx, ty, 1));
+      sum += w * half.at(tx, ty, 0), wsum += w;
+    }
+  return wsum > 1e-3 ? sum / wsum : half.at(p0x, p0y, 0);
+}
+
 }  // namespace ssao_detail
 
 // The raw estimate (the gtao pass) as bounds, with the linear depth in channel 1.
@@ -187,12 +212,31 @@ inline SsaoResult ssaoEstimate(const CameraParams& cam, const ImageD& depth, con
   const ssao_detail::Ctx c{cam, depth, normal, p};
   for (int y = 0; y < depth.height; ++y)
     for (int x = 0; x < depth.width; ++x) {
-      const double a = ssao_detail::pixel(c, noise, x, y);
+      const double a = ssao_detail::pixel(c, noise, x, y, x, y);
       const double z = std::min(linearDepth(cam, depth.at(x, y, 0)), 65000.0);
       r.lo.at(x, y, 0) = r.hi.at(x, y, 0) = a;
       r.lo.at(x, y, 1) = r.hi.at(x, y, 1) = z;
     }
   return r;
+}
+
+// resolution half: the estimate of pixel 2p at every texel p of the half-resolution image
+// (max(1, floor(size / 2)) in each axis), denoised there, then upsampled; before `strength`.
+inline ImageD ssaoHalfVisibility(const CameraParams& cam, const ImageD& depth, const ImageD& normal,
+                                 const SsaoParams& p, const SsaoNoise& noise) {
+  ImageD half(std::max(1, depth.width / 2), std::max(1, depth.height / 2));
+  const ssao_detail::Ctx c{cam, depth, normal, p};
+  for (int y = 0; y < half.height; ++y)
+    for (int x = 0; x < half.width; ++x) {
+      half.at(x, y, 0) = ssao_detail::pixel(c, noise, 2 * x, 2 * y, x, y);
+      half.at(x, y, 1) = std::min(linearDepth(cam, depth.at(2 * x, 2 * y, 0)), 65000.0);
+    }
+  half = ssao_detail::denoise(ssao_detail::denoise(half, p.denoise, 1, 0), p.denoise, 0, 1);
+  ImageD full(depth.width, depth.height);
+  for (int y = 0; y < full.height; ++y)
+    for (int x = 0; x < full.width; ++x)
+      full.at(x, y, 0) = ssao_detail::upsample(cam, depth, half, x, y);
+  return full;
 }
 
 // The visibility after the denoise and `strength` (view = ao), as bounds: the denoise is an

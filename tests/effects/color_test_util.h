@@ -3,11 +3,14 @@
 // pixel, test images and .cube files.
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <iterator>
+#include <limits>
 #include <random>
 #include <sstream>
 #include <string>
@@ -124,6 +127,22 @@ inline Image blankImage(int w, int h) {
   img.height = h;
   img.rgba.assign(size_t(w) * size_t(h) * 4, 0.0f);
   return img;
+}
+
+// The colour grade's hard inputs, one column each (NaN, +-Inf, 1e6, fp16 overflow 7e4, 65504,
+// -1e6, 1e-8, 0, 1, -0.3), in three rows: grey, one channel of a colour, and blue and alpha.
+inline Image gradeHardInputs() {
+  const float inf = std::numeric_limits<float>::infinity();
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  const float hard[] = {nan, inf, -inf, 1e6f, 7e4f, 65504.0f, -1e6f, 1e-8f, 0.0f, 1.0f, -0.3f};
+  const int n = int(std::size(hard));
+  Image input = blankImage(n, 3);
+  for (int x = 0; x < n; ++x) {
+    const float v = hard[x];
+    const float rows[3][4] = {{v, v, v, 1}, {v, 0.4f, 0.1f, 1}, {0.7f, 2.0f, v, v}};
+    for (int y = 0; y < 3; ++y) std::copy(rows[y], rows[y] + 4, input.pixel(x, y));
+  }
+  return input;
 }
 
 // Log-uniform magnitudes in [lo, hi] per channel, alpha uniform in [0, 1].

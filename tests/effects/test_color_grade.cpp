@@ -245,16 +245,7 @@ TEST_CASE("color_grade: the defaults are an identity, for HDR values and negativ
 }
 
 TEST_CASE("color_grade: NaN, Inf, 1e6 and fp16 overflow give finite values within 65504") {
-  const float inf = std::numeric_limits<float>::infinity();
-  const float nan = std::numeric_limits<float>::quiet_NaN();
-  const float hard[] = {nan, inf, -inf, 1e6f, 7e4f, 65504.0f, -1e6f, 1e-8f, 0.0f, 1.0f, -0.3f};
-  const int n = int(std::size(hard));
-  fx::Image input = fx::test::blankImage(n, 3);
-  for (int x = 0; x < n; ++x) {
-    const float v = hard[x];
-    const float rows[3][4] = {{v, v, v, 1}, {v, 0.4f, 0.1f, 1}, {0.7f, 2.0f, v, v}};
-    for (int y = 0; y < 3; ++y) std::copy(rows[y], rows[y] + 4, input.pixel(x, y));
-  }
+  const fx::Image input = fx::test::gradeHardInputs();
   const std::string path = fx::test::repoPath("assets/luts/warm_33.cube");
   const fx::effect::CubeLut lut = loadLut(path);
   const std::array<double, 3> bound = lutFilterBound(lut);
@@ -262,7 +253,7 @@ TEST_CASE("color_grade: NaN, Inf, 1e6 and fp16 overflow give finite values withi
   const auto chain = gradeChain(p, path);
   fx::test::renderEachMode(chain, input, [&](PassMode, const RenderResult& r) {
     for (int y = 0; y < 3; ++y)
-      for (int x = 0; x < n; ++x)
+      for (int x = 0; x < input.width; ++x)
         for (int c = 0; c < 3; ++c) {
           const float g = r.output.pixel(x, y)[c];
           CHECK_MESSAGE((std::isfinite(g) && std::abs(g) <= 65504.0f), x << "," << y << ": " << g);

@@ -161,9 +161,9 @@ TEST_CASE("frontier: spec errors name the file, line and column") {
 }
 
 TEST_CASE("frontier: every spec of assets/frontier reads and runs at a small size") {
-  for (const char* name :
-       {"gaussian_blur", "bloom", "post_default_precision", "chromatic_aberration",
-        "depth_of_field", "motion_blur", "fxaa", "ssao", "lens_stars", "tonemap", "tonemap_agx"}) {
+  for (const char* name : {"gaussian_blur", "bloom", "post_default_precision",
+                           "chromatic_aberration", "depth_of_field", "motion_blur", "fxaa", "ssao",
+                           "lens_stars", "tonemap", "tonemap_agx", "kuwahara"}) {
     CAPTURE(name);
     const std::string path = kRepo + "/assets/frontier/" + name + ".json";
     auto r = fxgraph("frontier '" + path + "' --size 32x18 --frames 1 --json");

@@ -40,4 +40,13 @@ struct CubeLut {
 // at (i + 0.5)/N. (GPUs quantise the filter weights, often to 8 bits: tests must allow for it.)
 [[nodiscard]] std::array<double, 3> sampleCube(const CubeLut& lut, double r, double g, double b);
 
+// The lattice cell of a colour, as both GPU lookups find it: each channel clamped to the domain
+// (NaN as its minimum), scaled to t in [0, N-1], the cell's first corner floor(t) (at most N-2,
+// so a cell always has a second corner) and the fraction t - corner.
+struct CubeCell {
+  int corner[3];
+  double frac[3];
+};
+[[nodiscard]] CubeCell cubeCell(const CubeLut& lut, double r, double g, double b);
+
 }  // namespace fx::effect

@@ -19,20 +19,25 @@ Result<CubeLut> loadCube(const std::string& path) {
   return parseCube(text.value(), path);
 }
 
-std::array<double, 3> sampleCube(const CubeLut& lut, double r, double g, double b) {
-  const int n = lut.size;
-  int i0[3];
-  double f[3];
+CubeCell cubeCell(const CubeLut& lut, double r, double g, double b) {
+  CubeCell cell{};
   const double in[3] = {r, g, b};
   for (int c = 0; c < 3; ++c) {
     const double lo = lut.domainMin[c], hi = lut.domainMax[c];
     double t = (in[c] - lo) / (hi - lo);
     if (!(t > 0.0)) t = 0.0;  // NaN too
     if (t > 1.0) t = 1.0;
-    t *= n - 1;
-    i0[c] = std::min(int(std::floor(t)), n - 2);
-    f[c] = t - i0[c];
+    t *= lut.size - 1;
+    cell.corner[c] = std::min(int(std::floor(t)), lut.size - 2);
+    cell.frac[c] = t - cell.corner[c];
   }
+  return cell;
+}
+
+std::array<double, 3> sampleCube(const CubeLut& lut, double r, double g, double b) {
+  const CubeCell cell = cubeCell(lut, r, g, b);
+  const int* i0 = cell.corner;
+  const double* f = cell.frac;
   std::array<double, 3> out = {0, 0, 0};
   for (int corner = 0; corner < 8; ++corner) {
     const int dr = corner & 1, dg = (corner >> 1) & 1, db = (corner >> 2) & 1;

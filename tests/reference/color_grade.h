@@ -17,26 +17,15 @@ struct ColorGradeParams {
 };
 
 // Tetrahedral interpolation (Kasson, Nin, Plouffe, Hafner 1995), as color_grade.glsl's
-// lut_tetrahedral: each channel clamped to the domain (NaN as its minimum), lattice coordinate
-// t = (c - min) / (max - min) * (N-1), cell floor(t) (at most N-2), and the tetrahedron of the
-// cell picked by the order of the fractional parts f1 >= f2 >= f3 (ties resolved by the
-// shader's >= comparisons; any order gives the same value at a tie), weights 1 - f1, f1 - f2,
-// f2 - f3, f3 on corners 000, +a1, +a1+a2, 111.
+// lut_tetrahedral: the lattice cell as engine/effect/cube_lut.h's cubeCell finds it, and the
+// tetrahedron of the cell picked by the order of the fractional parts f1 >= f2 >= f3 (ties
+// resolved by the shader's >= comparisons; any order gives the same value at a tie), with
+// weights 1 - f1, f1 - f2, f2 - f3 and f3 on corners 000, +a1, +a1+a2 and 111.
 inline std::array<double, 3> sampleTetrahedral(const effect::CubeLut& lut, double r, double g,
                                                double b) {
-  const int n = lut.size;
-  int i0[3];
-  double f[3];
-  const double in[3] = {r, g, b};
-  for (int c = 0; c < 3; ++c) {
-    const double lo = lut.domainMin[c], hi = lut.domainMax[c];
-    double t = (in[c] - lo) / (hi - lo);
-    if (!(t > 0.0)) t = 0.0;  // NaN too
-    if (t > 1.0) t = 1.0;
-    t *= n - 1;
-    i0[c] = std::min(int(std::floor(t)), n - 2);
-    f[c] = t - i0[c];
-  }
+  const effect::CubeCell cell = effect::cubeCell(lut, r, g, b);
+  const int* i0 = cell.corner;
+  const double* f = cell.frac;
   // Axis order by descending fraction, with the shader's tie-breaking (its >= comparisons).
   int order[3];
   if (f[0] >= f[1]) {

@@ -145,6 +145,16 @@ inline Image gradeHardInputs() {
   return input;
 }
 
+// Every RGB value of `out` is finite and within fp16's range (|v| <= 65504).
+inline void checkFiniteWithinHalf(const Image& out) {
+  for (int y = 0; y < out.height; ++y)
+    for (int x = 0; x < out.width; ++x)
+      for (int c = 0; c < 3; ++c) {
+        const float g = out.pixel(x, y)[c];
+        CHECK_MESSAGE((std::isfinite(g) && std::abs(g) <= 65504.0f), x << "," << y << ": " << g);
+      }
+}
+
 // Log-uniform magnitudes in [lo, hi] per channel, alpha uniform in [0, 1].
 inline Image logNoiseImage(int w, int h, uint32_t seed, double lo, double hi) {
   Image img = blankImage(w, h);

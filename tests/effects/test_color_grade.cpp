@@ -252,12 +252,7 @@ TEST_CASE("color_grade: NaN, Inf, 1e6 and fp16 overflow give finite values withi
   const ColorGradeParams p = floatParams({&lut, true, 1.0, 2.2, 1.0, 2.0, 30.0, {1.2, 1, 0.7}});
   const auto chain = gradeChain(p, path);
   fx::test::renderEachMode(chain, input, [&](PassMode, const RenderResult& r) {
-    for (int y = 0; y < 3; ++y)
-      for (int x = 0; x < input.width; ++x)
-        for (int c = 0; c < 3; ++c) {
-          const float g = r.output.pixel(x, y)[c];
-          CHECK_MESSAGE((std::isfinite(g) && std::abs(g) <= 65504.0f), x << "," << y << ": " << g);
-        }
+    fx::test::checkFiniteWithinHalf(r.output);
     // Against the reference: fp32 relative to the pixel's scale, plus the LUT filter bound
     // through the EOTF's largest slope inside the domain (2.4 / 1.055).
     const auto w = fx::test::worstOf(r.output, 3, [&](int x, int y, int c, double g, double* ref) {

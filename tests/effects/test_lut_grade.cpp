@@ -195,12 +195,7 @@ TEST_CASE("color_grade: tetrahedral keeps the hard-input behaviour") {
                R"(, "contrast": 2.2, "brightness": 1, "saturation": 2, "hue_shift": 30,)"
                R"( "balance": [1.2, 1, 0.7])");
   fx::test::renderEachMode(chain, input, [&](PassMode, const RenderResult& r) {
-    for (int y = 0; y < 3; ++y)
-      for (int x = 0; x < input.width; ++x)
-        for (int c = 0; c < 3; ++c) {
-          const float g = r.output.pixel(x, y)[c];
-          CHECK_MESSAGE((std::isfinite(g) && std::abs(g) <= 65504.0f), x << "," << y << ": " << g);
-        }
+    fx::test::checkFiniteWithinHalf(r.output);
     const auto w = fx::test::worstOf(r.output, 3, [&](int x, int y, int c, double g, double* ref) {
       double scale = 0;
       *ref = fx::ref::colorGrade(p, r.input.pixel(x, y), &scale)[size_t(c)];

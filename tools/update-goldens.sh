@@ -9,6 +9,8 @@
 #   - exit 1: stderr becomes NAME.err, the exact expected error lines (and NAME.plan.json is removed).
 # Scenarios named error_* must fail and all others must compile; anything else (a usage error, a
 # crash, an error scenario that compiles) stops the script without touching that scenario's goldens.
+# Where NAME.descriptor.plan.json exists, it is regenerated with `--alias descriptor` (create an
+# empty one to add a scenario's descriptor-aliasing plan beside its default one).
 # Goldens whose graph file is gone are deleted.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -48,11 +50,22 @@ for graph in "$dir"/*.graph.json; do
     changed=$((changed + 1))
   fi
   if [[ -e "$old" ]]; then rm "$old"; echo "removed $old"; changed=$((changed + 1)); fi
+  descriptor=$dir/$name.descriptor.plan.json
+  if [[ -e "$descriptor" ]]; then
+    case "$name" in error_*) echo "update-goldens: $name is an error scenario with $descriptor" >&2; exit 1 ;; esac
+    "$fxgraph" plan "$graph" --json --alias descriptor >"$tmp/new"
+    if ! cmp -s "$tmp/new" "$descriptor"; then
+      cp "$tmp/new" "$descriptor"
+      echo "updated $descriptor"
+      changed=$((changed + 1))
+    fi
+  fi
 done
 
 for golden in "$dir"/*.plan.json "$dir"/*.err; do
   [[ -e "$golden" ]] || continue
   base=${golden%.plan.json}
+  base=${base%.descriptor}
   base=${base%.err}
   if [[ ! -e "$base.graph.json" ]]; then rm "$golden"; echo "removed $golden (no graph)"; changed=$((changed + 1)); fi
 done

@@ -79,6 +79,7 @@ Status ChainRenderer::load(effect::ExpandedChain chain, const std::string& chain
     source = image.get();
   }
   graph::CompileOptions compileOptions;
+  compileOptions.alias = settings.alias;
   compileOptions.viewportWidth = settings.width > 0 ? settings.width : source->defaultWidth();
   compileOptions.viewportHeight =
       settings.height > 0 ? settings.height : source->defaultHeight(compileOptions.viewportWidth);

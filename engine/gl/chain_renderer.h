@@ -28,7 +28,8 @@ struct RenderSettings {
   bool fuse = true;                           // false: --no-fuse
   bool tile = true;                           // false: --no-tile
   bool fp32 = false;                          // promote 16-bit float intermediates to 32-bit
-  std::vector<std::string> searchPath;        // empty: effect::defaultEffectPath()
+  graph::AliasStrategy alias = graph::AliasStrategy::viewClass;  // --alias
+  std::vector<std::string> searchPath;  // empty: effect::defaultEffectPath()
   bool timers = true;
   bool copyOnly = false;  // ignore the chain: one compute copy of the input (bench baseline)
   // What gives scene.color (engine/gl/scene: SceneChainRenderer sets its glTF scene). Not

@@ -120,7 +120,8 @@ Status Executor::preparePasses(const graph::Plan& plan, const effect::ExpandedCh
   return Ok{};
 }
 
-// Physical textures: one per plan physical texture (two for history), shared by residents.
+// Physical textures: one storage per plan physical texture (two for history), shared by its
+// residents, each through a view of its own format where it differs from the storage's.
 ResourceTable Executor::allocateTextures(const graph::Plan& plan) {
   pool_.beginPlan();
   ResourceTable table;
@@ -137,6 +138,12 @@ ResourceTable Executor::allocateTextures(const graph::Plan& plan) {
     const graph::PlanResource& res = plan.resources[r];
     if (res.physical >= 0) {
       table.slots[r] = physical[size_t(res.physical)];
+      // View-class aliasing: a resident of another format sees the storage through a view.
+      // History textures are never shared, so only textures[0] can need one.
+      const graph::PhysicalTexture& ph = plan.physical[size_t(res.physical)];
+      if (res.format != ph.format)
+        table.slots[r].textures[0] = pool_.view({ph.format, ph.width, ph.height, ph.mips},
+                                                table.slots[r].textures[0], res.format);
     } else if (res.imported && !res.culled) {
       auto it = imports_.find(res.name);
       table.slots[r].textures[0] = it != imports_.end() && it->second

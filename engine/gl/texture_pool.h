@@ -1,5 +1,8 @@
 // GL textures keyed by descriptor, reused across frames and across plans: a recompiled plan
-// with the same descriptors allocates nothing. Also counts live objects, for leak tests.
+// with the same descriptors allocates nothing. Each texture is immutable storage, so it can also
+// be seen in another format of its view class through a texture view (glTextureView): the
+// executor's view-class aliasing (docs/compiler.md, "View classes"). Views belong to their
+// storage, are made once and deleted with it. Also counts live objects, for leak tests.
 #pragma once
 
 #include <cstdint>
@@ -32,11 +35,15 @@ class TexturePool {
 
   // A texture of `key` not handed out since the last beginPlan(); created when none is free.
   [[nodiscard]] uint32_t acquire(const TextureKey& key);
+  // A view of `storage` (a texture acquire(key) returned since the last beginPlan()) in `format`,
+  // which must be in the view class of key.format; the storage itself when the formats are equal.
+  [[nodiscard]] uint32_t view(const TextureKey& key, uint32_t storage, graph::Format format);
   // Everything handed out becomes free again (call before assigning a new plan's textures).
   void beginPlan();
   // Deletes the textures that the last plan did not take.
   void trim();
 
+  // Storage textures plus their views.
   [[nodiscard]] size_t liveTextures() const;
   [[nodiscard]] uint64_t allocations() const { return allocations_; }
 
@@ -44,7 +51,10 @@ class TexturePool {
   struct Slot {
     uint32_t texture;
     bool used;
+    std::vector<std::pair<graph::Format, uint32_t>> views;  // made by view(), by format
   };
+  static void deleteSlot(const Slot& s);
+
   std::map<TextureKey, std::vector<Slot>> slots_;
   uint64_t allocations_ = 0;
 };

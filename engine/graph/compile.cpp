@@ -97,6 +97,7 @@ Result<Plan> compile(const Graph& graph, const CompileOptions& options) {
 
   detail::cull(s);
   Plan plan;
+  plan.alias = options.alias;
   detail::buildPlan(s, plan);
   plan.outputs = s.outputs;
   detail::describeVersions(s, plan);

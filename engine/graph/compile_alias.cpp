@@ -1,8 +1,11 @@
 // Phase 6, alias: place live virtual resources on physical textures.
 //
-// Two resources may share a texture when their descriptors are equal (format, resolved width and
-// height, mip chain or not) and their lifetimes are disjoint: last_a < first_b, strictly, because a
-// pass never reads and writes one texture. Within each descriptor class this is interval-graph
+// Two resources may share a texture when they are in one class and their lifetimes are disjoint:
+// last_a < first_b, strictly, because a pass never reads and writes one texture. A class is the
+// resolved width and height, mip chain or not, and the format (AliasStrategy::descriptor) or the
+// format's view class (AliasStrategy::viewClass: rgba8, rg16f and r32f are all 32-bit, so one
+// storage serves them through texture views; docs/compiler.md, "View classes"). Within each class
+// this is interval-graph
 // colouring, and the greedy sweep by first use is optimal: walk the resources in order of `first`,
 // free every texture whose resident ended before this one starts, and reuse the free texture with
 // the lowest id, or create one. The number of textures equals the largest number of lifetimes that
@@ -27,8 +30,13 @@ struct DescriptorClass {
   std::priority_queue<int, std::vector<int>, std::greater<>> idle;  // lowest id on top
 };
 
-uint64_t descriptorKey(const PlanResource& r) {
-  return uint64_t(r.mips) << 62 | uint64_t(r.format) << 40 | uint64_t(uint32_t(r.width)) << 20 |
+// Sides are at most 16384 (15 bits), formats and view classes fit in 9 bits. A depth or
+// stencil format is a class of its own under both strategies.
+uint64_t classKey(const PlanResource& r, AliasStrategy alias) {
+  const uint32_t bits = viewClassBits(r.format);
+  const uint64_t format =
+      alias == AliasStrategy::viewClass && bits != 0 ? bits : 0x100u | uint32_t(r.format);
+  return uint64_t(r.mips) << 62 | format << 40 | uint64_t(uint32_t(r.width)) << 20 |
          uint64_t(uint32_t(r.height));
 }
 
@@ -73,15 +81,19 @@ void allocatePhysical(Plan& plan) {
     return tex.id;
   };
 
+  // Bytes alive at each pass, as a difference array over the inclusive lifetimes.
+  std::vector<int64_t> live(plan.passes.size() + 1, 0);
   for (int r : sweep) {
     PlanResource& res = plan.resources[r];
     const uint64_t bytes = textureBytes(res);
     plan.unaliasedBytes += bytes;
+    live[size_t(res.first)] += int64_t(bytes);
+    live[size_t(res.last) + 1] -= int64_t(bytes);
     int id;
     if (res.history) {
       id = create(res, bytes);
     } else {
-      DescriptorClass& cls = classes[descriptorKey(res)];
+      DescriptorClass& cls = classes[classKey(res, plan.alias)];
       while (!cls.busy.empty() && cls.busy.top().first < res.first) {
         cls.idle.push(cls.busy.top().second);
         cls.busy.pop();
@@ -97,6 +109,12 @@ void allocatePhysical(Plan& plan) {
     res.physical = id;
   }
 
+  int64_t alive = 0;
+  for (int64_t delta : live) {
+    alive += delta;
+    plan.peakLiveBytes = std::max(plan.peakLiveBytes, uint64_t(alive));
+  }
+
   // Each texture's residents, by first use: counted first so that each list is allocated once.
   std::vector<int> residents(plan.physical.size(), 0);
   for (int r : sweep) ++residents[size_t(plan.resources[r].physical)];
@@ -104,7 +122,15 @@ void allocatePhysical(Plan& plan) {
     tex.resources.reserve(size_t(residents[size_t(tex.id)]));
     plan.physicalBytes += tex.bytes;
   }
-  for (int r : sweep) plan.physical[size_t(plan.resources[r].physical)].resources.push_back(r);
+  for (int r : sweep) {
+    PhysicalTexture& tex = plan.physical[size_t(plan.resources[r].physical)];
+    tex.resources.push_back(r);
+    // A handful of formats per class at most, so a linear look-up; nothing is allocated for a
+    // texture of one format, the common case.
+    const Format f = plan.resources[r].format;
+    if (f != tex.format && std::find(tex.views.begin(), tex.views.end(), f) == tex.views.end())
+      tex.views.push_back(f);
+  }
 }
 
 }  // namespace fx::graph::detail

@@ -28,6 +28,14 @@ std::optional<Format> parseFormat(std::string_view name) {
 uint32_t bytesPerPixel(Format f) { return kFormats[int(f)].bytes; }
 bool isDepthOrStencil(Format f) { return kFormats[int(f)].depthStencil; }
 
+// Every colour format the graph knows is uncompressed, and GL's classes of uncompressed colour
+// formats are their texel sizes; depth and stencil formats are in no class.
+uint32_t viewClassBits(Format f) { return isDepthOrStencil(f) ? 0 : 8 * bytesPerPixel(f); }
+
+bool sameViewClass(Format a, Format b) {
+  return a == b || (viewClassBits(a) != 0 && viewClassBits(a) == viewClassBits(b));
+}
+
 const std::vector<std::string_view>& allFormatNames() {
   static const std::vector<std::string_view> names = [] {
     std::vector<std::string_view> out;

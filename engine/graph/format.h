@@ -37,6 +37,14 @@ enum class Format : uint8_t { FX_FORMATS(FX_FORMAT_ENUM) };
 [[nodiscard]] uint32_t bytesPerPixel(Format f);
 [[nodiscard]] bool isDepthOrStencil(Format f);
 
+// The GL view-compatibility class of a format (GL 4.5, table 8.22, "Compatible internal formats
+// for TextureView"): its bits per texel for a colour format (128, 96, 64, 48, 32, 24, 16 or 8),
+// 0 for a depth or stencil format, which a view can only show as itself. Storage allocated in
+// one format can be viewed in any other format of its class (docs/compiler.md, "View classes").
+[[nodiscard]] uint32_t viewClassBits(Format f);
+// Formats a and b may share one storage through texture views.
+[[nodiscard]] bool sameViewClass(Format a, Format b);
+
 // Every format name, in enum order; for error suggestions and docs.
 [[nodiscard]] const std::vector<std::string_view>& allFormatNames();
 

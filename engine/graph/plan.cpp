@@ -15,6 +15,16 @@ std::string_view versionHowName(PlanVersion::How how) {
   return "?";
 }
 
+std::string_view aliasStrategyName(AliasStrategy s) {
+  return s == AliasStrategy::descriptor ? "descriptor" : "view-class";
+}
+
+std::optional<AliasStrategy> parseAliasStrategy(std::string_view name) {
+  if (name == "descriptor") return AliasStrategy::descriptor;
+  if (name == "view-class") return AliasStrategy::viewClass;
+  return std::nullopt;
+}
+
 std::string versionLabel(const std::string& name, size_t versions, int v) {
   return versions > 1 && v >= 0 ? name + "@" + std::to_string(v) : name;
 }

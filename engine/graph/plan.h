@@ -75,23 +75,43 @@ struct PlanNote {
   SourceLoc loc;
 };
 
+// How live resources share memory (docs/compiler.md, "Physical allocation").
+enum class AliasStrategy : uint8_t {
+  descriptor,  // equal format and size share one texture
+  viewClass,   // equal view class (format.h) and size share one storage, seen through a view per
+               // format
+};
+
+// "descriptor" or "view-class"; parseAliasStrategy is its inverse.
+[[nodiscard]] std::string_view aliasStrategyName(AliasStrategy s);
+[[nodiscard]] std::optional<AliasStrategy> parseAliasStrategy(std::string_view name);
+
+// One allocation: a texture's immutable storage, and the formats its residents view it in.
 struct PhysicalTexture {
   int id = 0;
-  Format format = Format::rgba16f;
+  Format format = Format::rgba16f;  // the storage's format: its first resident's
   int width = 0, height = 0;
   uint64_t bytes = 0;  // history textures count twice: they are double-buffered
   bool history = false;
   bool mips = false;           // a full mip chain; its bytes count every level
   std::vector<int> resources;  // the virtual resources placed here, by first use
+  // The other formats its residents see it in, by first use: empty unless view-class aliasing
+  // placed several formats of one class here. The executor makes a texture view of the storage
+  // for each.
+  std::vector<Format> views;
 };
 
 struct Plan {
   int width = 0, height = 0;
+  AliasStrategy alias = AliasStrategy::viewClass;  // CompileOptions::alias
   std::vector<PlanPass> passes;         // execution order; culled passes stay in place, flagged
   std::vector<PlanResource> resources;  // Graph::resources first, in order (ResourceId)
   std::vector<PhysicalTexture> physical;
   uint64_t physicalBytes = 0;   // sum over physical
   uint64_t unaliasedBytes = 0;  // what one texture per live non-imported resource would cost
+  // The most bytes of live non-imported resources alive at one pass: the floor that aliasing
+  // memory of any size and format could reach (docs/compiler.md, "Aliasing memory of any size").
+  uint64_t peakLiveBytes = 0;
   // Imported scene buffers (scene.color, scene.depth, ...) that live passes read, sorted by name.
   // The scene pass renders exactly these.
   std::vector<std::string> sceneBuffers;
@@ -107,6 +127,9 @@ struct Plan {
 
 struct CompileOptions {
   int viewportWidth = 0, viewportHeight = 0;  // 0: use the graph's own viewport
+  // View classes never need more memory than descriptors (docs/compiler.md, "View classes"), so
+  // they are the default; `--alias descriptor` compares.
+  AliasStrategy alias = AliasStrategy::viewClass;
 };
 
 // Validate, cull, order, compute lifetimes and allocate physical textures. All problems found by

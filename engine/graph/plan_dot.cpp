@@ -54,7 +54,13 @@ std::string resourceNode(const Plan& plan, size_t i, int v) {
                       std::to_string(r.height);
   if (v >= 0 && size_t(v) < r.versions.size())
     label += "\\n" + std::string(versionHowName(r.versions[size_t(v)].how));
-  if (r.physical >= 0) label += "\\nphysical #" + std::to_string(r.physical);
+  if (r.physical >= 0) {
+    label += "\\nphysical #" + std::to_string(r.physical);
+    // A storage of another format, which this resource sees through a view of its own.
+    const bool viewed = size_t(r.physical) < plan.physical.size() &&
+                        plan.physical[size_t(r.physical)].format != r.format;
+    if (viewed) label += " (" + std::string(formatName(r.format)) + " view)";
+  }
   if (r.imported) label += "\\nimported";
   if (r.history) label += "\\nhistory";
   std::string attrs;
@@ -85,7 +91,8 @@ int madeBy(const Plan& plan, int r, int i) {
 std::string planToDot(const Plan& plan) {
   std::string out = "digraph plan {\n";
   out += "  graph [rankdir=LR, fontname=\"Helvetica\", label=\"plan " + std::to_string(plan.width) +
-         "x" + std::to_string(plan.height) + "\", labelloc=t];\n";
+         "x" + std::to_string(plan.height) + ", aliasing by " +
+         std::string(aliasStrategyName(plan.alias)) + "\", labelloc=t];\n";
   out += "  node [fontname=\"Helvetica\", fontsize=10];\n";
   out += "  edge [fontname=\"Helvetica\", fontsize=9];\n";
   for (size_t i = 0; i < plan.passes.size(); ++i) out += passNode(plan, i);

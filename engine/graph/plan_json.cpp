@@ -46,6 +46,7 @@ json::Value versions(const Plan& plan, const PlanResource& r) {
 json::Value planToJson(const Plan& plan) {
   json::Value out = json::Value::object();
   out["size"] = {plan.width, plan.height};
+  out["alias"] = std::string(aliasStrategyName(plan.alias));
 
   json::Value& passes = out["passes"] = json::Value::array();
   for (const PlanPass& p : plan.passes) {
@@ -103,6 +104,11 @@ json::Value planToJson(const Plan& plan) {
     j["bytes"] = t.bytes;
     j["history"] = t.history;
     if (t.mips) j["mips"] = true;
+    // Only where other formats share the storage through views.
+    if (!t.views.empty()) {
+      json::Value& views = j["views"] = json::Value::array();
+      for (Format f : t.views) views.push_back(std::string(formatName(f)));
+    }
     j["resources"] = names(plan, t.resources);
     physical.push_back(std::move(j));
   }
@@ -110,6 +116,7 @@ json::Value planToJson(const Plan& plan) {
   out["memory"] = json::Value::object();
   out["memory"]["physical_bytes"] = plan.physicalBytes;
   out["memory"]["unaliased_bytes"] = plan.unaliasedBytes;
+  out["memory"]["peak_live_bytes"] = plan.peakLiveBytes;
   out["scene_buffers"] = plan.sceneBuffers;
   if (!plan.notes.empty()) {
     json::Value& notes = out["notes"] = json::Value::array();

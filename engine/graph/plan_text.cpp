@@ -121,14 +121,23 @@ std::string resourcesTable(const Plan& plan) {
   return table(rows);
 }
 
+// The storage's format, and the views of other formats its residents see it through.
+std::string storageAndViews(const PhysicalTexture& t) {
+  std::string out(formatName(t.format));
+  if (t.views.empty()) return out;
+  std::vector<std::string> others;
+  for (Format f : t.views) others.emplace_back(formatName(f));
+  return out + " (" + std::to_string(viewClassBits(t.format)) + "-bit; views " + join(others) + ")";
+}
+
 std::string physicalTable(const Plan& plan) {
-  std::vector<Row> rows = {{"id", "format", "size", "bytes", "resources"}};
+  std::vector<Row> rows = {{"id", "storage", "size", "bytes", "resources"}};
   for (const PhysicalTexture& t : plan.physical) {
     std::string placed = names(plan, t.resources);
     if (t.history) placed += " (history, double-buffered)";
     if (t.mips) placed += " (mip chain)";
-    rows.push_back({"#" + std::to_string(t.id), std::string(formatName(t.format)),
-                    size(t.width, t.height), humanBytes(t.bytes), placed});
+    rows.push_back({"#" + std::to_string(t.id), storageAndViews(t), size(t.width, t.height),
+                    humanBytes(t.bytes), placed});
   }
   return table(rows);
 }
@@ -145,6 +154,8 @@ std::string memoryLine(const Plan& plan) {
       out += ", aliasing saves " + humanBytes(plan.unaliasedBytes - plan.physicalBytes);
     out += ")";
   }
+  if (plan.peakLiveBytes > 0)
+    out += "; at most " + humanBytes(plan.peakLiveBytes) + " alive at once";
   return out + "\n";
 }
 
@@ -173,7 +184,8 @@ std::string planToText(const Plan& plan) {
                     std::to_string(plan.physical.size()) + " physical textures\n";
   out += "\npasses (execution order)\n" + (plan.passes.empty() ? "  (none)\n" : passesTable(plan));
   out += "\nresources\n" + (plan.resources.empty() ? "  (none)\n" : resourcesTable(plan));
-  out += "\nphysical textures\n" + (plan.physical.empty() ? "  (none)\n" : physicalTable(plan));
+  out += "\nphysical textures (aliasing by " + std::string(aliasStrategyName(plan.alias)) + ")\n" +
+         (plan.physical.empty() ? "  (none)\n" : physicalTable(plan));
   out += "\n" + memoryLine(plan);
   out += "scene buffers: " +
          (plan.sceneBuffers.empty() ? std::string("none") : joinNames(plan.sceneBuffers)) + "\n";

@@ -150,34 +150,47 @@ std::string versionsLine(const Plan& plan, const PlanResource& res) {
 // Which resources share r's texture, and why each other one of its descriptor does not.
 std::string aliasLines(const Plan& plan, int r) {
   const PlanResource& res = plan.resources[size_t(r)];
+  const bool viewClass = plan.alias == AliasStrategy::viewClass;
   std::string out = "  physical #" + std::to_string(res.physical);
   int otherDescriptor = 0;
   std::string shared, notShared;
   for (int o = 0; o < int(plan.resources.size()); ++o) {
     const PlanResource& other = plan.resources[size_t(o)];
     if (o == r || other.culled || other.imported) continue;
-    if (other.history || other.format != res.format || other.width != res.width ||
-        other.height != res.height || other.mips != res.mips) {
+    const bool sameClass =
+        viewClass ? sameViewClass(other.format, res.format) : other.format == res.format;
+    if (other.history || !sameClass || other.width != res.width || other.height != res.height ||
+        other.mips != res.mips) {
       ++otherDescriptor;
       continue;
     }
     const std::string who = "  " + q(other.name) + " (" + span(other) + ")";
     if (other.physical == res.physical) {
-      shared += who + " shares it: their lifetimes are disjoint\n";
+      shared += who + " shares it: their lifetimes are disjoint" +
+                (other.format == res.format
+                     ? std::string()
+                     : ", and " + std::string(formatName(other.format)) + " and " +
+                           std::string(formatName(res.format)) + " are both in the " +
+                           std::to_string(viewClassBits(res.format)) +
+                           "-bit view class, so one storage serves both through texture views") +
+                "\n";
     } else if (other.last >= res.first && res.last >= other.first) {
       notShared += who + " does not: both are alive at pass " +
                    std::to_string(std::max(res.first, other.first)) + "\n";
     } else {
       notShared += who + " does not, though disjoint: it went to #" +
                    std::to_string(other.physical) +
-                   ", the lowest free texture of the descriptor when the later one started\n";
+                   ", the lowest free texture of the class when the later one started\n";
     }
   }
   out += shared.empty() ? ", its own\n" : "\n" + shared;
   out += notShared;
   if (otherDescriptor > 0)
     out += "  " + std::to_string(otherDescriptor) +
-           " other live resources have another format, size or history, so they cannot share\n";
+           (viewClass ? " other live resources have another view class, size or history, so they "
+                        "cannot share\n"
+                      : " other live resources have another format, size or history, so they "
+                        "cannot share\n");
   return out;
 }
 

@@ -98,10 +98,12 @@ class GraphBuilder {
 
   [[nodiscard]] const Graph& graph() const { return g_; }
   [[nodiscard]] Graph& graph() { return g_; }
-  [[nodiscard]] Result<Plan> compile(int w = 0, int h = 0) const {
+  [[nodiscard]] Result<Plan> compile(int w = 0, int h = 0,
+                                     AliasStrategy alias = AliasStrategy::viewClass) const {
     CompileOptions o;
     o.viewportWidth = w;
     o.viewportHeight = h;
+    o.alias = alias;
     return fx::graph::compile(g_, o);
   }
   // The line of the *last* element declared with this name.

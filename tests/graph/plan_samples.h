@@ -68,6 +68,7 @@ inline Plan samplePlan() {
   plan.physical = {t0, t1};
   plan.physicalBytes = 36864;
   plan.unaliasedBytes = 45056;
+  plan.peakLiveBytes = 36864;  // half and taa, both alive at pass 1
   plan.sceneBuffers = {"scene.color"};
   return plan;
 }

@@ -83,7 +83,23 @@ TEST_CASE("cli: plan prints a table, JSON or DOT") {
   r = fxgraph("plan " + kExample + " --size 640X360 --dot");
   CHECK(r.code == 0);
   CHECK(r.out.rfind("digraph plan {", 0) == 0);
-  CHECK(contains(r.out, "label=\"plan 640x360\""));
+  CHECK(contains(r.out, "label=\"plan 640x360, aliasing by view-class\""));
+}
+
+TEST_CASE("cli: --alias picks the aliasing strategy") {
+  const std::string chain = FXGRAPH_SOURCE_DIR "/tests/golden/view_class_chain";
+  CliRun r = fxgraph("plan " + chain + ".graph.json --alias descriptor --check " + chain +
+                     ".descriptor.plan.json");
+  CHECK(r.code == 0);
+  r = fxgraph("plan " + chain + ".graph.json --alias view-class --check " + chain + ".plan.json");
+  CHECK(r.code == 0);
+  // The default is view-class, which the descriptor golden does not match.
+  r = fxgraph("plan " + chain + ".graph.json --check " + chain + ".descriptor.plan.json");
+  CHECK(r.code == 1);
+  CHECK(contains(r.out, "alias: expected \"descriptor\", got \"view-class\""));
+  r = fxgraph("plan " + chain + ".graph.json --alias format");
+  CHECK(r.code == 2);
+  CHECK(contains(r.err, "--alias: expected descriptor or view-class, got 'format'"));
 }
 
 TEST_CASE("cli: bad input exits 1 with file:line:col errors") {

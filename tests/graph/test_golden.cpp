@@ -1,7 +1,9 @@
 // Golden regression scenarios: tests/golden/NAME.graph.json compiled and compared with
 // NAME.plan.json (exact JSON equality, a readable diff on failure) or, for error scenarios, with
-// NAME.err (the exact expected error lines). Goldens change only through tools/update-goldens.sh;
-// this test never writes them.
+// NAME.err (the exact expected error lines). Where NAME.descriptor.plan.json exists too, the
+// scenario is also compiled with descriptor aliasing (`--alias descriptor`) and compared with it,
+// so the two strategies' memory sits side by side. Goldens change only through
+// tools/update-goldens.sh; this test never writes them.
 #include <doctest/doctest.h>
 
 #include <algorithm>
@@ -45,11 +47,14 @@ std::vector<std::string> scenarios() {
 }
 
 // Loads and compiles the way `fxgraph plan FILE` does, naming the file by its relative path.
-fx::Result<Plan> compileScenario(const std::string& name) {
+fx::Result<Plan> compileScenario(const std::string& name,
+                                 AliasStrategy alias = AliasStrategy::viewClass) {
   const std::string rel = kDir + "/" + name + ".graph.json";
   fx::Result<Graph> graph = parseGraph(readText(kRoot / rel), rel);
   if (!graph) return graph.errors();
-  return compile(graph.value());
+  CompileOptions options;
+  options.alias = alias;
+  return compile(graph.value(), options);
 }
 
 std::string joined(const std::vector<std::string>& lines) {
@@ -58,12 +63,26 @@ std::string joined(const std::vector<std::string>& lines) {
   return out;
 }
 
+// Compares a compiled plan with the golden plan file `path`; a failed check shows the differences.
+void matchesGolden(const Plan& plan, const fs::path& path) {
+  fx::Result<fx::json::Document> golden = fx::json::Document::parse(readText(path), path.string());
+  if (!golden.ok()) FAIL(fx::formatErrors(golden.errors()));
+  const fx::json::Value& expected = golden->root().value();
+  const fx::json::Value actual = planToJson(plan);
+  if (expected == actual) return;
+  std::vector<std::string> diff = diffPlanJson(expected, actual);
+  if (diff.empty()) diff.push_back("(equal up to key order; regenerate the golden)");
+  FAIL_CHECK("plan differs from " << path.filename() << " in " << diff.size()
+                                  << " place(s); if intended, run tools/update-goldens.sh\n"
+                                  << joined(diff));
+}
+
 }  // namespace
 
 TEST_CASE("golden: every scenario matches its golden") {
   const std::vector<std::string> names = scenarios();
   CHECK(names.size() >= 30);
-  int plans = 0, errors = 0;
+  int plans = 0, errors = 0, descriptorPlans = 0;
   for (const std::string& name : names) {
     CAPTURE(name);
     const fs::path plan = kRoot / kDir / (name + ".plan.json");
@@ -72,6 +91,7 @@ TEST_CASE("golden: every scenario matches its golden") {
     // Exactly one golden, of the kind the name promises.
     REQUIRE(fs::exists(isError ? err : plan));
     REQUIRE_FALSE(fs::exists(isError ? plan : err));
+    if (isError) REQUIRE_FALSE(fs::exists(kRoot / kDir / (name + ".descriptor.plan.json")));
 
     fx::Result<Plan> result = compileScenario(name);
     if (isError) {
@@ -93,20 +113,20 @@ TEST_CASE("golden: every scenario matches its golden") {
       FAIL_CHECK(name << " failed to compile:\n" << fx::formatErrors(result.errors()));
       continue;
     }
-    fx::Result<fx::json::Document> golden =
-        fx::json::Document::parse(readText(plan), plan.string());
-    if (!golden.ok()) FAIL(fx::formatErrors(golden.errors()));
-    const fx::json::Value& expected = golden->root().value();
-    const fx::json::Value actual = planToJson(result.value());
-    if (expected != actual) {
-      std::vector<std::string> diff = diffPlanJson(expected, actual);
-      if (diff.empty()) diff.push_back("(equal up to key order; regenerate the golden)");
-      FAIL_CHECK("plan differs from " << plan.filename() << " in " << diff.size()
-                                      << " place(s); if intended, run tools/update-goldens.sh\n"
-                                      << joined(diff));
+    matchesGolden(result.value(), plan);
+    const fs::path descriptor = kRoot / kDir / (name + ".descriptor.plan.json");
+    if (fs::exists(descriptor)) {
+      ++descriptorPlans;
+      fx::Result<Plan> byDescriptor = compileScenario(name, AliasStrategy::descriptor);
+      REQUIRE(byDescriptor.ok());
+      matchesGolden(byDescriptor.value(), descriptor);
+      // View classes never cost more than descriptors (docs/compiler.md, "View classes").
+      CHECK(result.value().physicalBytes <= byDescriptor.value().physicalBytes);
     }
   }
-  MESSAGE(plans << " plan goldens, " << errors << " error goldens");
+  MESSAGE(plans << " plan goldens (" << descriptorPlans << " also by descriptor), " << errors
+                << " error goldens");
+  CHECK(descriptorPlans >= 3);
   CHECK(plans >= 30);
   CHECK(errors >= 15);
 }

@@ -28,6 +28,7 @@ std::vector<std::string> diff(const Value& expected, const Value& actual) {
 TEST_CASE("plan json: keys, order and names") {
   CHECK(planToJsonText(samplePlan()) == R"({
   "size": [64, 32],
+  "alias": "view-class",
   "passes": [
     {
       "name": "bright",
@@ -147,7 +148,8 @@ TEST_CASE("plan json: keys, order and names") {
   ],
   "memory": {
     "physical_bytes": 36864,
-    "unaliased_bytes": 45056
+    "unaliased_bytes": 45056,
+    "peak_live_bytes": 36864
   },
   "scene_buffers": ["scene.color"]
 }
@@ -157,12 +159,14 @@ TEST_CASE("plan json: keys, order and names") {
 TEST_CASE("plan json: an empty plan and bad indices") {
   CHECK(planToJsonText(Plan{}) == R"({
   "size": [0, 0],
+  "alias": "view-class",
   "passes": [],
   "resources": [],
   "physical": [],
   "memory": {
     "physical_bytes": 0,
-    "unaliased_bytes": 0
+    "unaliased_bytes": 0,
+    "peak_live_bytes": 0
   },
   "scene_buffers": []
 }
@@ -184,7 +188,7 @@ TEST_CASE("plan dot: passes, resources, physical ids, culled and history") {
   const std::string dot = planToDot(samplePlan());
   CHECK(dot.rfind("digraph plan {\n", 0) == 0);
   CHECK(dot.substr(dot.size() - 2) == "}\n");
-  CHECK(dot.find("label=\"plan 64x32\"") != std::string::npos);
+  CHECK(dot.find("label=\"plan 64x32, aliasing by view-class\"") != std::string::npos);
   CHECK(
       dot.find(
           "  p0 [label=\"0: bright\\nfullscreen (bloom)\", shape=box, style=\"rounded,filled\"") !=
@@ -233,12 +237,12 @@ resources
   output       rgba8    64x32  -         1..3      imported
   dead "x"     r8       64x32  -         -         culled
 
-physical textures
-  id  format   size   bytes     resources
+physical textures (aliasing by view-class)
+  id  storage  size   bytes     resources
   #0  rgba16f  32x16  4.0 KiB   half
   #1  rgba16f  64x32  32.0 KiB  taa (history, double-buffered)
 
-memory: 36.0 KiB physical, 44.0 KiB unaliased (ratio 0.82, aliasing saves 8.0 KiB)
+memory: 36.0 KiB physical, 44.0 KiB unaliased (ratio 0.82, aliasing saves 8.0 KiB); at most 36.0 KiB alive at once
 scene buffers: scene.color
 )");
   CHECK(planToText(Plan{}) == R"(plan 0x0: 0 passes (0 culled), 0 resources, 0 physical textures
@@ -249,7 +253,7 @@ passes (execution order)
 resources
   (none)
 
-physical textures
+physical textures (aliasing by view-class)
   (none)
 
 memory: 0 B physical, 0 B unaliased

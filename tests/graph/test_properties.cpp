@@ -14,7 +14,24 @@ using namespace fx::graph;
 
 namespace {
 
-constexpr Format kFormats[] = {Format::rgba16f, Format::rgba8, Format::r16f};
+// Two formats of the 32-bit view class and two of the 16-bit one, so view classes merge them.
+constexpr Format kFormats[] = {Format::rgba16f, Format::rgba8, Format::r16f, Format::r32f,
+                               Format::rg8};
+constexpr int kFormatCount = int(sizeof(kFormats) / sizeof(kFormats[0]));
+
+// The class a resource of `f` allocates in under `alias`, written out by hand from GL's table of
+// view classes (bits per texel) rather than asked of the compiler.
+int aliasClass(Format f, AliasStrategy alias) {
+  if (alias == AliasStrategy::descriptor) return int(f);
+  switch (f) {
+    case Format::rgba16f: return 64;
+    case Format::rgba8:
+    case Format::r32f: return 32;
+    case Format::r16f:
+    case Format::rg8: return 16;
+    default: return 1000 + int(f);
+  }
+}
 constexpr double kScales[] = {1.0, 0.5, 0.25};
 
 // A random valid graph: passes are generated in a topological order (reads only from resources
@@ -33,7 +50,7 @@ Graph randomGraph(uint32_t seed) {
     ResourceDesc r;
     r.name = "h" + std::to_string(h);
     r.history = true;
-    r.format = kFormats[pick(3)];
+    r.format = kFormats[pick(kFormatCount)];
     g.resources.push_back(r);
     histories.push_back(r.name);
   }
@@ -60,7 +77,7 @@ Graph randomGraph(uint32_t seed) {
     for (int i = 0; i < writes; ++i) {
       ResourceDesc r;
       r.name = "r" + std::to_string(resources++);
-      r.format = kFormats[pick(3)];
+      r.format = kFormats[pick(kFormatCount)];
       r.size.scaleX = r.size.scaleY = kScales[pick(3)];
       g.resources.push_back(r);
       pass.writes.push_back(r.name);
@@ -248,8 +265,9 @@ void checkPlan(const Graph& g, const Plan& plan) {
     CHECK((res.physical == -1) == res.imported);
   }
 
-  // Physical textures: equal descriptors, disjoint lifetimes, history alone.
+  // Physical textures: one class, disjoint lifetimes, history alone.
   uint64_t sum = 0;
+  const AliasStrategy alias = plan.alias;
   std::map<std::tuple<int, int, int>, int> texturesPerClass;
   for (const PhysicalTexture& t : plan.physical) {
     sum += t.bytes;
@@ -257,11 +275,14 @@ void checkPlan(const Graph& g, const Plan& plan) {
     if (t.history)
       CHECK(t.resources.size() == 1);
     else
-      texturesPerClass[{int(t.format), t.width, t.height}]++;
+      texturesPerClass[{aliasClass(t.format, alias), t.width, t.height}]++;
+    CHECK(std::count(t.views.begin(), t.views.end(), t.format) == 0);
     for (size_t i = 0; i < t.resources.size(); ++i) {
       const PlanResource& a = plan.resources[size_t(t.resources[i])];
       CHECK(a.physical == t.id);
-      CHECK(a.format == t.format);
+      CHECK(aliasClass(a.format, alias) == aliasClass(t.format, alias));
+      CHECK(std::count(t.views.begin(), t.views.end(), a.format) == (a.format == t.format ? 0 : 1));
+      if (i == 0) CHECK(a.format == t.format);
       CHECK(a.width == t.width);
       CHECK(a.height == t.height);
       CHECK(a.history == t.history);
@@ -274,11 +295,24 @@ void checkPlan(const Graph& g, const Plan& plan) {
   CHECK(sum == plan.physicalBytes);
   CHECK(plan.physicalBytes <= plan.unaliasedBytes);
 
+  // The peak of live bytes: summed pass by pass; no aliasing can go below it.
+  uint64_t peak = 0;
+  for (int i = 0; i < n; ++i) {
+    uint64_t alive = 0;
+    for (const PlanResource& r : plan.resources)
+      if (!r.culled && !r.imported && r.first <= i && i <= r.last)
+        alive +=
+            uint64_t(r.width) * uint64_t(r.height) * bytesPerPixel(r.format) * (r.history ? 2 : 1);
+    peak = std::max(peak, alive);
+  }
+  CHECK(plan.peakLiveBytes == peak);
+  CHECK(plan.peakLiveBytes <= plan.physicalBytes);
+
   // Optimality: per class, textures == the largest number of lifetimes alive at one pass.
   std::map<std::tuple<int, int, int>, std::vector<int>> overlap;
   for (const PlanResource& r : plan.resources) {
     if (r.culled || r.imported || r.history) continue;
-    auto& counts = overlap[{int(r.format), r.width, r.height}];
+    auto& counts = overlap[{aliasClass(r.format, alias), r.width, r.height}];
     counts.resize(size_t(n), 0);
     for (int i = r.first; i <= r.last; ++i) counts[size_t(i)]++;
   }
@@ -299,7 +333,7 @@ void checkPlan(const Graph& g, const Plan& plan) {
 
 TEST_CASE("properties: 2000 random graphs") {
   // The generator must exercise what the checks are about.
-  int culled = 0, live = 0, shared = 0, history = 0, outputs = 0;
+  int culled = 0, live = 0, shared = 0, history = 0, outputs = 0, viewed = 0, fewer = 0;
   for (uint32_t seed = 1; seed <= 2000; ++seed) {
     CAPTURE(seed);
     const Graph g = randomGraph(seed);
@@ -309,19 +343,34 @@ TEST_CASE("properties: 2000 random graphs") {
     auto r2 = compile(g);
     REQUIRE(r2.ok());
     CHECK(signature(r1.value()) == signature(r2.value()));
+    // Descriptor aliasing: the same checks, and never less memory than view classes.
+    CompileOptions byDescriptor;
+    byDescriptor.alias = AliasStrategy::descriptor;
+    auto rd = compile(g, byDescriptor);
+    REQUIRE(rd.ok());
+    checkPlan(g, rd.value());
+    CHECK(r1.value().physical.size() <= rd.value().physical.size());
+    CHECK(r1.value().physicalBytes <= rd.value().physicalBytes);
+    CHECK(rd.value().unaliasedBytes == r1.value().unaliasedBytes);
+    fewer += r1.value().physicalBytes < rd.value().physicalBytes;
     for (const PlanPass& p : r1.value().passes) (p.culled ? culled : live)++;
     for (const PhysicalTexture& t : r1.value().physical) {
       shared += t.resources.size() > 1;
       history += t.history;
+      viewed += !t.views.empty();
     }
+    for (const PhysicalTexture& t : rd.value().physical) CHECK(t.views.empty());
     outputs += !g.outputs.empty();
   }
   MESSAGE("live ", live, ", culled ", culled, ", shared textures ", shared, ", history ", history,
-          ", graphs with outputs ", outputs);
+          ", graphs with outputs ", outputs, ", storages with views ", viewed,
+          ", graphs where view classes save memory ", fewer);
   CHECK(culled > 2000);
   CHECK(live > 2000);
   CHECK(shared > 1000);
   CHECK(history > 500);
+  CHECK(viewed > 500);
+  CHECK(fewer > 300);
 }
 
 TEST_CASE("properties: a back edge makes a cycle, and the reported cycle is real") {

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "engine/core/error.h"
+#include "engine/graph/plan.h"
 
 namespace fx::cli {
 
@@ -44,6 +45,9 @@ CLI::Option* addSizeOption(CLI::App& app, SizeArg& size, const std::string& help
 // --no-fuse: run every pass on its own instead of fusing pointwise runs (docs/compiler.md,
 // "Pointwise fusion"). Every command that expands a chain has it.
 CLI::Option* addNoFuseFlag(CLI::App& app, bool& noFuse);
+// --alias descriptor|view-class: how the compiler lets resources share memory (docs/compiler.md,
+// "View classes"); absent: view-class.
+CLI::Option* addAliasOption(CLI::App& app, graph::AliasStrategy& alias);
 // --no-tile: run tiled passes untiled (docs/compiler.md, "Shared-memory tiling").
 CLI::Option* addNoTileFlag(CLI::App& app, bool& noTile);
 

@@ -32,6 +32,22 @@ CLI::Option* addNoFuseFlag(CLI::App& app, bool& noFuse) {
                       "false in the chain)");
 }
 
+CLI::Option* addAliasOption(CLI::App& app, graph::AliasStrategy& alias) {
+  auto* option = app.add_option_function<std::string>(
+      "--alias",
+      [&alias](const std::string& s) {
+        if (auto parsed = graph::parseAliasStrategy(s)) {
+          alias = *parsed;
+          return;
+        }
+        throw CLI::ValidationError("--alias", "expected descriptor or view-class, got '" + s + "'");
+      },
+      "Memory aliasing: descriptor (equal format and size share a texture) or view-class (formats "
+      "of one GL view class share storage through texture views; the default)");
+  option->type_name("STRATEGY");
+  return option;
+}
+
 CLI::Option* addNoTileFlag(CLI::App& app, bool& noTile) {
   return app.add_flag("--no-tile", noTile,
                       "Run passes that declare a tile without shared memory (texture reads only)");

@@ -14,6 +14,7 @@ gl::RenderSettings GpuArgs::settings() const {
   if (auto shape = effect::parseComputeShape(computeShape)) s.shape = *shape;
   s.fuse = !noFuse;
   s.tile = !noTile;
+  s.alias = alias;
   return s;
 }
 
@@ -33,6 +34,7 @@ void addGpuOptions(CLI::App& app, GpuArgs& args) {
       ->check(CLI::IsMember({"fp16", "fp32"}));
   addNoFuseFlag(app, args.noFuse);
   addNoTileFlag(app, args.noTile);
+  addAliasOption(app, args.alias);
   app.add_option("--compute-shape", args.computeShape,
                  "Workgroup size and pixels per thread of every compute pass, GXxGY[xP], e.g. "
                  "32x8x2 (default " +

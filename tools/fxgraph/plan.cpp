@@ -1,5 +1,5 @@
 // fxgraph plan FILE [--size WxH] [--json|--dot] [--check GOLDEN.json] [--why NAME] [--scene F]
-//               [--camera N] [--time T]
+//               [--camera N] [--time T] [--alias descriptor|view-class]
 //
 // Compiles a raw graph or a chain without GL and prints the plan: a table by default, the plan
 // JSON with --json, Graphviz with --dot. --check compares against a golden plan JSON instead and
@@ -34,12 +34,14 @@ struct PlanArgs {
   double time = 0.0;
   bool noFuse = false;
   bool noTile = false;
+  graph::AliasStrategy alias = graph::AliasStrategy::viewClass;
 };
 
 Result<graph::Plan> planFile(const PlanArgs& args) {
   graph::CompileOptions options;
   options.viewportWidth = args.size.width;
   options.viewportHeight = args.size.height;
+  options.alias = args.alias;
   // Read once: the kind, then the graph or the chain, come from the same document.
   Result<json::Document> doc = json::Document::load(args.file);
   if (!doc) return doc.errors();
@@ -108,6 +110,7 @@ Command registerPlan(CLI::App& root) {
   addSizeOption(*app, args->size, "Viewport size; default: the file's \"viewport\" or 1920x1080");
   addNoFuseFlag(*app, args->noFuse);
   addNoTileFlag(*app, args->noTile);
+  addAliasOption(*app, args->alias);
   auto* json = app->add_flag("--json", args->json, "Print the plan as JSON (the golden format)");
   auto* dot = app->add_flag("--dot", args->dot, "Print the plan as Graphviz DOT");
   auto* golden = app->add_option("--check", args->golden,

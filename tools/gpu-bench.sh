@@ -66,7 +66,7 @@ fi
 # full screen (docs/masks.md), the default chain with its all-compute and all-fragment
 # baselines, and the single-effect workloads.
 if part suite; then
-  for c in openings bench/openings_fullscreen; do
+  for c in openings bench/openings_fullscreen bench/masked6; do
     for size in 1920x1080 3840x2160; do
       bench "$(basename $c)_$size" assets/chains/$c.json --scene assets/scenes/default.gltf \
         --size $size

@@ -54,6 +54,8 @@ class Expander {
     }
     InstanceNamer names;
     std::string current = graph::kSceneColor;
+    const auto lastEnabled = std::find_if(chain_.entries.rbegin(), chain_.entries.rend(),
+                                          [](const ChainEntry& e) { return e.enabled; });
     for (const ChainEntry& entry : chain_.entries) {
       if (!entry.enabled) continue;
       if (!entry.mask.empty()) {
@@ -73,8 +75,9 @@ class Expander {
       const size_t firstProgram = out_.programs.size();
       current = expandEffect(*effect.value(), entry, instance, current);
       if (!entry.mask.empty() || entry.area) {
-        auto masked = addRegionComposite(out_, entry, *effect.value(), instance, firstProgram,
-                                         previous, current, promote(graph::Format::rgba16f));
+        auto masked =
+            addRegionComposite(out_, entry, *effect.value(), instance, firstProgram, previous,
+                               current, promote(graph::Format::rgba16f), &entry == &*lastEnabled);
         if (!masked) append(masked.errors());
         current = masked ? masked.value() : current;
       }

@@ -26,6 +26,15 @@ const char* kCompositeSource =
     "  return fx_masked_read(fx_masked_previous, fx_masked_previous_size, uv, pixel);\n"
     "}\n";
 
+// In place the previous value is already in the output, and the stencil-tested draw writes only
+// inside the region: the program reads the effect's result alone.
+const char* kInPlaceSource =
+    "vec4 effect(vec2 uv, ivec2 pixel) {\n"
+    "  if (ivec2(fx_masked_result_size.xy) == ivec2(fx_resolution))\n"
+    "    return fx_fetch(fx_masked_result, pixel);\n"
+    "  return fx_sample(fx_masked_result, uv);\n"
+    "}\n";
+
 void addResource(graph::Graph& g, const std::string& name, graph::Format format, SourceLoc loc) {
   graph::ResourceDesc r;
   r.name = name;
@@ -100,6 +109,16 @@ Result<int> useMask(ExpandedChain& out, const ChainEntry& entry) {
 
 }  // namespace
 
+bool compositeInPlace(const graph::Graph& g, const std::string& previous, graph::Format format) {
+  const auto r = std::find_if(g.resources.begin(), g.resources.end(),
+                              [&](const graph::ResourceDesc& d) { return d.name == previous; });
+  // An import's contents belong to its owner: scene.color may be the caller's input image,
+  // uploaded once and read again next frame. A history resource is read next frame too.
+  return r != g.resources.end() && !r->imported && !r->history && r->format == format &&
+         r->size.mode == graph::SizeSpec::Mode::viewport && r->size.scaleX == 1.0 &&
+         r->size.scaleY == 1.0;
+}
+
 Status checkMaskName(const ChainEntry& entry, const std::vector<std::string>& masks) {
   if (masks.empty())
     return makeError(
@@ -115,8 +134,9 @@ Status checkMaskName(const ChainEntry& entry, const std::vector<std::string>& ma
 Result<std::string> addRegionComposite(ExpandedChain& out, const ChainEntry& entry,
                                        const EffectDesc& effect, const std::string& instance,
                                        size_t firstProgram, const std::string& previous,
-                                       const std::string& result, graph::Format format) {
+                                       const std::string& result, graph::Format format, bool last) {
   graph::Graph& g = out.graph;
+  const bool inPlace = !last && compositeInPlace(g, previous, format);
   const RegionId id{int32_t(out.regions.size())};
   ExpandedChain::Region region;
   region.instance = instance;
@@ -132,15 +152,17 @@ Result<std::string> addRegionComposite(ExpandedChain& out, const ChainEntry& ent
     region.stencil = value.value();
   }
 
-  const std::string masked = instance + "/masked";
-  addResource(g, masked, format, entry.loc);
+  // In place the composite is the next version of `previous`; else a new resource.
+  const std::string masked = inPlace ? previous : instance + "/masked";
+  if (!inPlace) addResource(g, masked, format, entry.loc);
   graph::PassDesc comp;
   comp.name = instance + "/composite";
   comp.kind = graph::PassKind::masked;
   comp.effect = instance;
-  comp.reads = {previous, result};
+  comp.reads =
+      inPlace ? std::vector<std::string>{result} : std::vector<std::string>{previous, result};
   if (!entry.area) comp.reads.push_back(kMaskStencil);
-  comp.writes = {masked};
+  (inPlace ? comp.modifies : comp.writes) = {masked};
   comp.loc = entry.loc;
   g.passes.push_back(comp);
   out.regions.push_back(std::move(region));
@@ -155,9 +177,10 @@ Result<std::string> addRegionComposite(ExpandedChain& out, const ChainEntry& ent
   prog.region = id;
   prog.composite = true;
   prog.source.files = {kPreludeName, "<fxgraph masked composite>"};
-  prog.source.text = lineDirective(1, 1) + kCompositeSource;
+  prog.source.text = lineDirective(1, 1) + (inPlace ? kInPlaceSource : kCompositeSource);
   for (const auto& [sampler, resource] :
        {std::pair{kMaskedPrevious, previous}, std::pair{kMaskedResult, result}}) {
+    if (inPlace && resource == previous) continue;
     SamplerBinding b;
     b.sampler = sampler;
     b.resource = resource;

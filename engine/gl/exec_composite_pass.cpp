@@ -27,6 +27,9 @@ Result<CompositePass> prepareCompositePass(PrepareContext& c, const graph::PlanP
   for (int r : pass.reads)
     if (c.plan.resources[size_t(r)].format == graph::Format::depth24_stencil8)
       p.stencil = graph::ResourceId{r};
+  // In place (the pass modifies the previous value, docs/masks.md "In place"): the output holds
+  // the previous value already, so there is nothing to copy.
+  if (!pass.modifies.empty()) return p;
 
   auto copy =
       compileProgram(c.programs, prog, effect::PassMode::compute, prog.pass + " (copy)", pass.loc);
@@ -43,31 +46,18 @@ Result<CompositePass> prepareCompositePass(PrepareContext& c, const graph::PlanP
   return p;
 }
 
-// The draw's program and inputs are bound first. The compute twin copies the previous value
-// everywhere; then the fragment program draws the effect's result inside the region's bounds
-// where the stencil holds the mask's value. A full-screen fragment pass is the slow path on GPUs
-// with few raster units (docs/gl-notes.md): this keeps the raster work to the bounds.
+// The draw's program and inputs are bound first. Unless the composite works in place, its
+// compute twin copies the previous value everywhere; then the fragment program draws the effect's
+// result inside the region's bounds where the stencil holds the mask's value. A full-screen
+// fragment pass is the slow path on GPUs with few raster units (docs/gl-notes.md): this keeps the
+// raster work to the bounds.
 void CompositePass::run(const FrameContext& f) const {
   const EffectPass& d = draw;
   const PixelRect rect = f.regions.passRect(d.region, true, d.width, d.height);
   d.bind(f, rect);
   const GLuint prog = d.program->id;
-  const GLuint twin = copy->id;
-  glUseProgram(twin);
-  copyBuiltins.set(twin, f.builtins,
-                   {d.width, d.height, d.iteration, d.iterations, fullRect(d.width, d.height)});
-  glProgramUniform1i(twin, copyInsideLocation, 0);
-  for (size_t b = 0; b < 2 && b < d.inputs.size(); ++b) {
-    if (copySizeLocations[b] < 0 || !d.inputs[b].resource.valid()) continue;
-    const graph::PlanResource& r = f.plan.resources[size_t(d.inputs[b].resource.index)];
-    glProgramUniform4f(twin, copySizeLocations[b], float(r.width), float(r.height),
-                       1.0f / float(r.width), 1.0f / float(r.height));
-  }
   const uint32_t out = f.textures.texture(d.output);
-  glBindImageTexture(0, out, 0, GL_FALSE, 0, GL_WRITE_ONLY, d.imageFormat);
-  glDispatchCompute(GLuint(d.shape.groupsX(d.width)), GLuint(d.shape.groupsY(d.height)), 1);
-  glMemoryBarrier(GL_FRAMEBUFFER_BARRIER_BIT | GL_TEXTURE_FETCH_BARRIER_BIT |
-                  GL_SHADER_IMAGE_ACCESS_BARRIER_BIT | GL_TEXTURE_UPDATE_BARRIER_BIT);
+  if (copy) copyPrevious(f, out);
   glUseProgram(prog);
   if (!rect.empty()) {
     glBindFramebuffer(GL_FRAMEBUFFER, fbo);
@@ -87,6 +77,26 @@ void CompositePass::run(const FrameContext& f) const {
     glStencilMask(0xFF);
   }
   if (d.outputMips) glGenerateTextureMipmap(out);
+}
+
+// The compute twin: the previous value over the whole output, on the draw's texture units.
+void CompositePass::copyPrevious(const FrameContext& f, uint32_t out) const {
+  const EffectPass& d = draw;
+  const GLuint twin = copy->id;
+  glUseProgram(twin);
+  copyBuiltins.set(twin, f.builtins,
+                   {d.width, d.height, d.iteration, d.iterations, fullRect(d.width, d.height)});
+  glProgramUniform1i(twin, copyInsideLocation, 0);
+  for (size_t b = 0; b < 2 && b < d.inputs.size(); ++b) {
+    if (copySizeLocations[b] < 0 || !d.inputs[b].resource.valid()) continue;
+    const graph::PlanResource& r = f.plan.resources[size_t(d.inputs[b].resource.index)];
+    glProgramUniform4f(twin, copySizeLocations[b], float(r.width), float(r.height),
+                       1.0f / float(r.width), 1.0f / float(r.height));
+  }
+  glBindImageTexture(0, out, 0, GL_FALSE, 0, GL_WRITE_ONLY, d.imageFormat);
+  glDispatchCompute(GLuint(d.shape.groupsX(d.width)), GLuint(d.shape.groupsY(d.height)), 1);
+  glMemoryBarrier(GL_FRAMEBUFFER_BARRIER_BIT | GL_TEXTURE_FETCH_BARRIER_BIT |
+                  GL_SHADER_IMAGE_ACCESS_BARRIER_BIT | GL_TEXTURE_UPDATE_BARRIER_BIT);
 }
 
 void linkFramebuffers(PreparedPass& pass, const ResourceTable& textures, const graph::Plan& plan,

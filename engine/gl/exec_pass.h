@@ -6,8 +6,9 @@
 //   scene       ScenePass       the ScenePassRenderer into the scene buffers the plan reads
 //   mask        MaskPass        every mask's triangles into the stencil (mask_pass.h)
 //   fullscreen  EffectPass      an effect shader, compute or fragment, inside its region's bounds
-//   masked      CompositePass   a compute copy of the previous value, then the effect's result
-//                               drawn where the stencil (or an area's scissor) allows
+//   masked      CompositePass   a compute copy of the previous value (none in place: the pass
+//                               modifies it), then the effect's result drawn where the stencil
+//                               (or an area's scissor) allows
 #pragma once
 
 #include <cstdint>
@@ -146,7 +147,8 @@ struct EffectPass {
 struct CompositePass {
   EffectPass draw;  // the fragment program: the effect's result where the stencil allows
   // Its compute twin copies the previous value over the whole output first (fast), so only the
-  // draw inside the bounds is a fragment pass.
+  // draw inside the bounds is a fragment pass. Null in place: the output holds the previous
+  // value already (docs/masks.md, "In place").
   const CachedProgram* copy = nullptr;
   BuiltinLocations copyBuiltins;
   int copySizeLocations[2] = {-1, -1};  // NAME_size of the previous value and the result
@@ -155,6 +157,7 @@ struct CompositePass {
   graph::ResourceId stencil;
   uint32_t fbo = 0;  // output + stencil, set once the plan's textures exist
   void run(const FrameContext& f) const;
+  void copyPrevious(const FrameContext& f, uint32_t out) const;
 };
 
 using PreparedPass = std::variant<ScenePass, MaskPass, EffectPass, CompositePass>;

@@ -7,6 +7,7 @@
 #include "engine/effect/chain_expand.h"
 #include "engine/effect/chain_file.h"
 #include "engine/effect/chain_mask.h"
+#include "engine/graph/plan.h"
 #include "tests/effect/effect_test_util.h"
 #include "tests/expanded_lookup.h"
 
@@ -91,8 +92,93 @@ TEST_CASE(
   int maskPasses = 0;
   for (const graph::PassDesc& p : c.graph.passes) maskPasses += p.kind == graph::PassKind::mask;
   CHECK(maskPasses == 1);
-  CHECK(find(c, "glow#2/composite")->reads ==
-        Names{"glow/masked", "glow#2/combine", "masks/stencil"});
+  // The first composite's previous value is the import scene.color, so it copies into
+  // glow/masked; the second updates glow/masked in place; the last writes the output.
+  CHECK(find(c, "glow/composite")->writes == Names{"glow/masked"});
+  CHECK(find(c, "glow#2/composite")->reads == Names{"glow#2/combine", "masks/stencil"});
+  CHECK(find(c, "glow#2/composite")->modifies == Names{"glow/masked"});
+  CHECK(find(c, "glow#2/composite")->writes.empty());
+  CHECK(find(c, "glow#3/composite")->reads ==
+        Names{"glow/masked", "glow#3/combine", "masks/stencil"});
+  CHECK(find(c, "glow#3/composite")->writes == Names{"output"});
+}
+
+TEST_CASE("chain mask: a composite modifies the previous value in place where that is safe") {
+  auto out = expandText(R"({"effects": [
+    {"effect": "glow"},
+    {"effect": "glow", "mask": "window"},
+    {"effect": "glow", "area": {"center": [1, 2, 3], "size": 0.5}},
+    {"effect": "glow"}]})",
+                        {"window"});
+  REQUIRE(out.ok());
+  const ExpandedChain& c = out.value();
+  // The previous value of both composites is glow/combine, an rgba16f intermediate of the
+  // viewport's size: each composite makes its next version and reads only the effect's result
+  // (and the stencil); no INSTANCE/masked resource exists.
+  const graph::PassDesc& masked = *find(c, "glow#2/composite");
+  CHECK(masked.modifies == Names{"glow/combine"});
+  CHECK(masked.reads == Names{"glow#2/combine", "masks/stencil"});
+  CHECK(masked.writes.empty());
+  const graph::PassDesc& area = *find(c, "glow#3/composite");
+  CHECK(area.modifies == Names{"glow/combine"});
+  CHECK(area.reads == Names{"glow#3/combine"});
+  for (const graph::ResourceDesc& r : c.graph.resources)
+    CHECK(r.name.find("/masked") == std::string::npos);
+  // The effects after a composite read the version it made; the program draws the result
+  // alone.
+  CHECK(find(c, "glow#3/bright")->reads == Names{"glow/combine"});
+  CHECK(find(c, "glow#4/bright")->reads == Names{"glow/combine"});
+  const PassProgram* prog = fx::test::findProgram(c, "glow#2/composite");
+  REQUIRE(prog);
+  CHECK(prog->output == "glow/combine");
+  REQUIRE(prog->samplers.size() == 1);
+  CHECK(prog->samplers[0].sampler == std::string(kMaskedResult));
+  CHECK(prog->samplers[0].resource == "glow#2/combine");
+
+  // Compiled: one resource with three versions, the effect's passes before the composite that
+  // overwrites what they read.
+  auto plan = graph::compile(c.graph, {64, 64});
+  REQUIRE(plan.ok());
+  const int r = plan->findResource("glow/combine");
+  REQUIRE(r >= 0);
+  CHECK(plan->resources[size_t(r)].versions.size() == 3);
+  CHECK(plan->findPass("glow#2/bright") < plan->findPass("glow#2/composite"));
+  CHECK(plan->findPass("glow#2/combine") < plan->findPass("glow#2/composite"));
+  CHECK(plan->findPass("glow#2/composite") < plan->findPass("glow#3/bright"));
+}
+
+TEST_CASE("chain mask: an import, another size or format, or the last entry composite by copy") {
+  // The first entry's previous value is the import scene.color: its contents may be the
+  // caller's input image, read again next frame.
+  graph::Graph g;
+  graph::ResourceDesc half;
+  half.name = "half";
+  half.size.scaleX = half.size.scaleY = 0.5;
+  graph::ResourceDesc eight;
+  eight.name = "eight";
+  eight.format = graph::Format::rgba8;
+  graph::ResourceDesc hist;
+  hist.name = "hist";
+  hist.history = true;
+  graph::ResourceDesc full;
+  full.name = "full";
+  g.resources = {*graph::importedDefault(graph::kSceneColor), half, eight, hist, full};
+  CHECK_FALSE(compositeInPlace(g, graph::kSceneColor, graph::Format::rgba16f));
+  CHECK_FALSE(compositeInPlace(g, "half", graph::Format::rgba16f));
+  CHECK_FALSE(compositeInPlace(g, "eight", graph::Format::rgba16f));
+  CHECK_FALSE(compositeInPlace(g, "hist", graph::Format::rgba16f));
+  CHECK_FALSE(compositeInPlace(g, "full", graph::Format::rgba32f));
+  CHECK_FALSE(compositeInPlace(g, "missing", graph::Format::rgba16f));
+  CHECK(compositeInPlace(g, "full", graph::Format::rgba16f));
+
+  // The last entry, masked after an intermediate: its composite writes the output, not in place.
+  auto out =
+      expandText(R"({"effects": [{"effect": "glow"}, {"effect": "glow", "mask": "w"}]})", {"w"});
+  REQUIRE(out.ok());
+  const graph::PassDesc& comp = *find(out.value(), "glow#2/composite");
+  CHECK(comp.modifies.empty());
+  CHECK(comp.writes == Names{"output"});
+  CHECK(comp.reads == Names{"glow/combine", "glow#2/combine", "masks/stencil"});
 }
 
 TEST_CASE("chain mask: an area entry has a composite and no mask pass") {

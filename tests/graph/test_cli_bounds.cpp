@@ -65,10 +65,12 @@ TEST_CASE("cli: masked passes are bounded by the mask grown by the effect's foot
           std::vector<int>{comp[0] - 21, comp[1] - 21, comp[2] + 21, comp[3] + 21});
   // A point effect (footprint 0) runs on the rectangle itself.
   CHECK(rect(pass(plan, "color_grade/grade")) == rect(pass(plan, "color_grade/composite")));
-  // The area's composite is scissored only.
+  // The area's composite is scissored only: it reads no stencil, only the effect's result, and
+  // updates the previous chain value in place (docs/masks.md, "In place").
   const fx::json::Value& area = pass(plan, "pixelate/composite");
   CHECK(area["mode_reason"] == "scissored composite");
-  CHECK(area["reads"].size() == 2);
+  CHECK(area["reads"] == fx::json::Value::parse(R"(["pixelate/columns"])"));
+  CHECK(area["modifies"].size() == 1);
 }
 
 TEST_CASE("cli: the bounds follow --size, --camera and --time") {

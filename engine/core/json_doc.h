@@ -4,11 +4,13 @@
 //   if (!doc) return doc.errors();  // "file:3:7: error: unexpected '}'; expected a value"
 //   if (auto passes = doc->root().find("passes")) ...  // passes->loc() is the '[' in the file
 //
-// Values are nlohmann::ordered_json, so objects keep the file's key order. Duplicate keys are an
-// error at parse time. Typed getters and key checks that report at a value's location are in
-// json_read.h.
+// Values are nlohmann::basic_json with an object type that keeps the file's key order and finds
+// a key in constant time (json_object_map.h), so loading is linear in the file's size. Duplicate
+// keys are an error at parse time. Typed getters and key checks that report at a value's location
+// are in json_read.h.
 #pragma once
 
+#include <cstdint>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -17,10 +19,11 @@
 #include <vector>
 
 #include "engine/core/error.h"
+#include "engine/core/json_object_map.h"
 
 namespace fx::json {
 
-using Value = nlohmann::ordered_json;
+using Value = nlohmann::basic_json<IndexedMap>;
 
 struct DocumentData;  // text, values and locations; shared by a Document and its Nodes
 
@@ -29,8 +32,10 @@ struct DocumentData;  // text, values and locations; shared by a Document and it
 class Node {
  public:
   [[nodiscard]] const Value& value() const { return *value_; }
-  // RFC 6901 pointer from the root, e.g. "/passes/3/reads/0"; "" for the root.
-  [[nodiscard]] const std::string& pointer() const { return pointer_; }
+  // RFC 6901 pointer from the root, e.g. "/passes/3/reads/0"; "" for the root. Found by a walk
+  // of the document, so it costs O(document): for tests and messages, never per value (nodes do
+  // not carry it, which kept loading a 100,000-pass file from building a string per value).
+  [[nodiscard]] std::string pointer() const;
   // Where the value starts: its first character ('{', '"', a digit, ...).
   [[nodiscard]] SourceLoc loc() const;
   // Where the member's key starts; the value's location for array elements and the root.
@@ -62,12 +67,14 @@ class Node {
 
  private:
   friend class Document;
-  Node(std::shared_ptr<const DocumentData> doc, const Value* value, std::string pointer,
-       std::string key, std::string label);
+  Node(std::shared_ptr<const DocumentData> doc, const Value* value, uint32_t entry, std::string key,
+       std::string label);
+  // The entry (json_build.h) of this node's child `index`.
+  [[nodiscard]] uint32_t childEntry(size_t index) const;
 
   std::shared_ptr<const DocumentData> doc_;
   const Value* value_ = nullptr;
-  std::string pointer_;
+  uint32_t entry_ = 0;  // where the value is in the text
   std::string key_;
   std::string label_;
 };

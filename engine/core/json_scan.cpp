@@ -1,8 +1,6 @@
 #include "engine/core/json_scan.h"
 
 #include <algorithm>
-#include <map>
-#include <nlohmann/json.hpp>
 
 #include "engine/core/error_ids.h"
 
@@ -11,115 +9,17 @@ namespace {
 
 constexpr std::string_view kBom = "\xEF\xBB\xBF";
 
-size_t skipBom(std::string_view text) { return text.substr(0, 3) == kBom ? 3 : 0; }
+}  // namespace
 
-// Index just past the string token starting at `p` (a '"'); the text's end if unterminated.
+size_t skipBom(std::string_view text) {
+  return text.substr(0, kBom.size()) == kBom ? kBom.size() : 0;
+}
+
 size_t skipString(std::string_view text, size_t p) {
   ++p;
   while (p < text.size() && text[p] != '"') p += text[p] == '\\' ? 2 : 1;
   return std::min(p + 1, text.size());
 }
-
-class Scanner {
- public:
-  Scanner(std::string_view text, const std::string& file, LocationMap* out)
-      : text_(text), file_(file), lines_(text), out_(out) {}
-
-  Errors run() {
-    pos_ = skipBom(text_);
-    value("", std::string::npos, 0);
-    return std::move(errors_);
-  }
-
- private:
-  void skipSpace() {
-    while (pos_ < text_.size() && isSpace(text_[pos_])) ++pos_;
-  }
-
-  // `keyOffset` is npos for array elements and the root.
-  void value(const std::string& pointer, size_t keyOffset, int depth) {
-    skipSpace();
-    if (stopped_ || pos_ >= text_.size()) return;
-    const size_t start = pos_;
-    (*out_)[pointer] = {start, keyOffset == std::string::npos ? start : keyOffset};
-    if (depth > kMaxDepth) {
-      errors_.push_back(
-          makeError(ErrorId::json_too_deep, lines_.at(start, file_),
-                    "JSON nesting is deeper than " + std::to_string(kMaxDepth) + " levels"));
-      stopped_ = true;
-      return;
-    }
-    const char c = text_[pos_];
-    if (c == '{') {
-      object(pointer, depth);
-    } else if (c == '[') {
-      array(pointer, depth);
-    } else if (c == '"') {
-      pos_ = skipString(text_, pos_);
-    } else {
-      while (pos_ < text_.size() && !isDelimiter(text_[pos_])) ++pos_;
-    }
-  }
-
-  void object(const std::string& pointer, int depth) {
-    ++pos_;                              // '{'
-    std::map<std::string, size_t> seen;  // key -> offset of its first occurrence
-    while (!stopped_) {
-      skipSpace();
-      if (pos_ >= text_.size() || text_[pos_] == '}') break;
-      const size_t keyStart = pos_;
-      pos_ = skipString(text_, pos_);
-      const std::string key = decodeKey(text_.substr(keyStart, pos_ - keyStart));
-      const auto [it, fresh] = seen.emplace(key, keyStart);
-      if (!fresh) {
-        const SourceLoc first = lines_.at(it->second, file_);
-        errors_.push_back(makeError(ErrorId::json_duplicate_key, lines_.at(keyStart, file_),
-                                    "duplicate key '" + key + "' (first defined at line " +
-                                        std::to_string(first.line) + ", column " +
-                                        std::to_string(first.col) + ")"));
-      }
-      skipSpace();
-      ++pos_;  // ':'
-      value(pointerAppend(pointer, key), keyStart, depth + 1);
-      skipSpace();
-      if (pos_ < text_.size() && text_[pos_] == ',') ++pos_;
-    }
-    ++pos_;  // '}'
-  }
-
-  void array(const std::string& pointer, int depth) {
-    ++pos_;  // '['
-    for (size_t index = 0; !stopped_; ++index) {
-      skipSpace();
-      if (pos_ >= text_.size() || text_[pos_] == ']') break;
-      value(pointerAppend(pointer, index), std::string::npos, depth + 1);
-      skipSpace();
-      if (pos_ < text_.size() && text_[pos_] == ',') ++pos_;
-    }
-    ++pos_;  // ']'
-  }
-
-  // Keys with escapes ("\u00e9", "\/") decode exactly as nlohmann decodes them.
-  static std::string decodeKey(std::string_view quoted) {
-    if (quoted.find('\\') == std::string_view::npos)
-      return std::string(quoted.substr(1, quoted.size() >= 2 ? quoted.size() - 2 : 0));
-    try {
-      return nlohmann::json::parse(quoted).get<std::string>();
-    } catch (const nlohmann::json::exception&) {
-      return std::string(quoted);  // unreachable for validated text
-    }
-  }
-
-  std::string_view text_;
-  const std::string& file_;
-  LineIndex lines_;
-  LocationMap* out_;
-  Errors errors_;
-  size_t pos_ = 0;
-  bool stopped_ = false;
-};
-
-}  // namespace
 
 bool isSpace(char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r'; }
 bool isDelimiter(char c) {
@@ -177,12 +77,6 @@ std::string pointerAppend(const std::string& pointer, std::string_view key) {
 
 std::string pointerAppend(const std::string& pointer, size_t index) {
   return pointer + "/" + std::to_string(index);
-}
-
-Status scanLocations(std::string_view text, const std::string& file, LocationMap* out) {
-  Errors errors = Scanner(text, file, out).run();
-  if (!errors.empty()) return errors;
-  return Ok{};
 }
 
 Status precheckText(std::string_view text, const std::string& file) {

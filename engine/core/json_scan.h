@@ -1,12 +1,10 @@
-// Source positions for JSON text: byte offsets to line:col, and the offset of every value and key
-// by JSON pointer. nlohmann-json validates and builds the values; it keeps no positions, so this
-// scanner walks the same (already valid) text again and records them.
+// Source positions for JSON text: byte offsets to line:col, the checks made before parsing, and
+// the lexing helpers that the document builder (json_build.cpp) and parse errors share.
 #pragma once
 
 #include <cstddef>
 #include <string>
 #include <string_view>
-#include <unordered_map>
 #include <vector>
 
 #include "engine/core/error.h"
@@ -40,29 +38,20 @@ class LineIndex {
 // bracket that goes too deep), so no parser or scanner ever recurses deeper than that.
 [[nodiscard]] Status precheckText(std::string_view text, const std::string& file);
 
-// Byte offsets of one value: where the value starts and, for an object member, where its key's
-// opening quote is (equal to `value` for array elements and the root).
-struct ValueOffsets {
-  size_t value = 0;
-  size_t key = 0;
-};
-
-using LocationMap = std::unordered_map<std::string, ValueOffsets>;
-
 // RFC 6901 pointer building: "~" -> "~0", "/" -> "~1".
 [[nodiscard]] std::string pointerAppend(const std::string& pointer, std::string_view key);
 [[nodiscard]] std::string pointerAppend(const std::string& pointer, size_t index);
 
-// Scans valid JSON `text` and fills `out` with the offsets of every value, keyed by JSON pointer
-// ("" is the root). Reports each duplicate key in an object (nlohmann silently keeps the last)
-// and nesting deeper than kMaxDepth, at their locations in `file`.
+// Values may nest this deep below the root (limits::kJsonDepth).
 inline constexpr int kMaxDepth = limits::kJsonDepth;
-[[nodiscard]] Status scanLocations(std::string_view text, const std::string& file,
-                                   LocationMap* out);
 
 // JSON whitespace, and the characters that end a bare token (a number or a literal).
 [[nodiscard]] bool isSpace(char c);
 [[nodiscard]] bool isDelimiter(char c);
+// 3 when the text starts with a UTF-8 byte order mark (which JSON parsers skip), else 0.
+[[nodiscard]] size_t skipBom(std::string_view text);
+// Index just past the string token that starts at `p` (a '"'); the text's end if unterminated.
+[[nodiscard]] size_t skipString(std::string_view text, size_t p);
 
 // Offset of the first byte of the JSON token containing `offset`, found by lexing from the start.
 // Used to point parse errors at the start of a bad token rather than where the lexer gave up.

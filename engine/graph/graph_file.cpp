@@ -2,7 +2,7 @@
 // against the declared and imported ones, so a typo is reported where it was typed.
 #include "engine/graph/graph_file.h"
 
-#include <algorithm>
+#include <map>
 #include <set>
 
 #include "engine/core/error_ids.h"
@@ -111,6 +111,7 @@ Result<Graph> graphFromDocument(const json::Document& doc) {
   for (const ResourceDesc& r : importedDefaults()) known.insert(r.name);
   if (auto resources = root.find("resources");
       resources && c.check(json::expectObject(*resources))) {
+    declared.reserve(resources->size());
     for (const Node& member : resources->children()) {
       known.insert(member.key());
       if (auto r = detail::readResource(member, c, refs)) declared.push_back(std::move(*r));
@@ -120,6 +121,8 @@ Result<Graph> graphFromDocument(const json::Document& doc) {
   // Imports come first in Graph::resources, in the file's order; a declaration overrides the
   // standard descriptor of a scene buffer. Standard imports used but not listed are added by
   // compile() after the declared resources.
+  std::map<std::string, size_t> declaredAt;  // name -> index in `declared`
+  for (size_t i = 0; i < declared.size(); ++i) declaredAt.emplace(declared[i].name, i);
   std::set<std::string> imported;
   if (auto imports = root.find("imports")) {
     for (auto& [name, element] : readNames(*imports, c)) {
@@ -127,10 +130,8 @@ Result<Graph> graphFromDocument(const json::Document& doc) {
         c.add(element.error(ErrorId::graph_duplicate_import, "duplicate import '" + name + "'"));
         continue;
       }
-      auto decl = std::find_if(declared.begin(), declared.end(),
-                               [&](const ResourceDesc& r) { return r.name == name; });
-      if (decl != declared.end()) {
-        ResourceDesc r = *decl;
+      if (const auto decl = declaredAt.find(name); decl != declaredAt.end()) {
+        ResourceDesc r = declared[decl->second];
         r.imported = true;
         g.resources.push_back(r);
       } else if (const ResourceDesc* standard = importedDefault(name)) {
@@ -147,11 +148,14 @@ Result<Graph> graphFromDocument(const json::Document& doc) {
       }
     }
   }
-  for (const ResourceDesc& r : declared)
-    if (!imported.count(r.name)) g.resources.push_back(r);
+  g.resources.reserve(g.resources.size() + declared.size());
+  for (ResourceDesc& r : declared)
+    if (!imported.count(r.name)) g.resources.push_back(std::move(r));
 
   if (auto passes = c.take(json::require(root, "passes", "graph"));
       passes && c.check(json::expectArray(*passes))) {
+    g.passes.reserve(passes->size());
+    refs.reserve(refs.size() + 2 * passes->size());  // most passes read one name and write one
     for (const Node& node : passes->children())
       if (auto p = readPass(node, c, refs)) g.passes.push_back(std::move(*p));
   }

@@ -1,0 +1,64 @@
+// Loading graph files of 100,000 passes: a document builder and object type with linear cost
+// (docs/benchmarks.md, "Loading large graph files"). Time is measured in the benchmark, never
+// here; these check that such files load and compile, minified (one line) and indented, with
+// locations still exact at the far end.
+#include <doctest/doctest.h>
+
+#include <string>
+
+#include "engine/graph/graph_file.h"
+#include "engine/graph/plan.h"
+
+namespace {
+
+// The graph tools/make-long-graph.py writes: pass i reads t(i-1) and writes t(i), the last one
+// writes "output"; every t(i) is declared under "resources".
+std::string longGraph(int n, bool indented) {
+  const std::string nl = indented ? "\n  " : "", sp = indented ? " " : "";
+  std::string s = "{" + nl + "\"viewport\":" + sp + "[64, 64]," + nl + "\"resources\":" + sp + "{";
+  for (int i = 1; i < n; ++i)
+    s += (i > 1 ? "," : "") + nl + sp + "\"t" + std::to_string(i) + "\":" + sp +
+         "{\"format\":" + sp + "\"rgba16f\"}";
+  s += "}," + nl + "\"passes\":" + sp + "[";
+  for (int i = 1; i <= n; ++i) {
+    const std::string in = i == 1 ? "scene.color" : "t" + std::to_string(i - 1);
+    const std::string out = i == n ? "output" : "t" + std::to_string(i);
+    s += (i > 1 ? "," : "") + nl + sp + "{\"name\":" + sp + "\"p" + std::to_string(i) + "\"," +
+         sp + "\"reads\":" + sp + "[\"" + in + "\"]," + sp + "\"writes\":" + sp + "[\"" + out +
+         "\"]}";
+  }
+  return s + "]," + nl + "\"outputs\":" + sp + "[\"output\"]" + (indented ? "\n" : "") + "}";
+}
+
+void checkLoads(int n, bool indented) {
+  const std::string text = longGraph(n, indented);
+  auto graph = fx::graph::parseGraph(text, "long.graph.json");
+  REQUIRE_MESSAGE(graph.ok(), fx::errorText(graph));
+  REQUIRE(graph->passes.size() == size_t(n));
+  REQUIRE(graph->resources.size() >= size_t(n - 1));
+  // The last pass's location is the '{' that starts it, however far into the line.
+  const fx::SourceLoc last = graph->passes.back().loc;
+  const size_t offset = text.rfind("{\"name\"");
+  const size_t lineStart = text.rfind('\n', offset);
+  CHECK(last.col == int(offset - (lineStart == std::string::npos ? 0 : lineStart + 1)) + 1);
+  auto plan = fx::graph::compile(graph.value());
+  REQUIRE_MESSAGE(plan.ok(), fx::errorText(plan));
+  CHECK(plan->passes.size() == size_t(n));
+}
+
+}  // namespace
+
+TEST_CASE("graph file: 100,000 passes on one line load and compile") { checkLoads(100000, false); }
+
+TEST_CASE("graph file: 100,000 passes indented load and compile") { checkLoads(100000, true); }
+
+TEST_CASE("graph file: a typo in the last of 100,000 passes is reported where it is") {
+  std::string text = longGraph(100000, false);
+  const size_t at = text.rfind("\"reads\"");
+  text.replace(at, 7, "\"raeds\"");
+  auto graph = fx::graph::parseGraph(text, "long.graph.json");
+  REQUIRE_FALSE(graph.ok());
+  CHECK(graph.errors()[0].loc.line == 1);
+  CHECK(graph.errors()[0].loc.col == int(at) + 1);
+  CHECK(graph.errors()[0].message.find("did you mean 'reads'") != std::string::npos);
+}

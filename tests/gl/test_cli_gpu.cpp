@@ -139,4 +139,18 @@ TEST_CASE("cli: bench prints per-pass times, bytes and the copy baseline as JSON
   CHECK(j["runs"][3]["passes"][0]["name"] == "present");
 }
 
+TEST_CASE("cli: render with a directory as the scene is an error at that path, not an exception") {
+  // The scene's file list for hot reload was read with an ifstream, whose read of a directory
+  // threw std::ios_base::failure out of main ("basic_filebuf::underflow ...").
+  const std::string dir = (fx::test::scratchDir() / "scene_dir").string();
+  std::filesystem::create_directories(dir);
+  const std::string png = (fx::test::scratchDir() / "dir_scene.png").string();
+  const auto r = fxgraph("render " + kRepo + "/assets/chains/bench/post_default.json --scene '" +
+                         dir + "' --size 16x16 --out '" + png + "'");
+  CHECK(r.code == 1);
+  CHECK_MESSAGE(contains(r.err, dir + ": error:"), r.err);
+  CHECK_FALSE(contains(r.err, "basic_filebuf"));
+  CHECK_FALSE(std::filesystem::exists(png));
+}
+
 #endif

@@ -3,10 +3,12 @@
 #include <algorithm>
 #include <cctype>
 #include <filesystem>
-#include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "engine/core/file_read.h"
 #include "engine/core/file_watch.h"
+#include "engine/core/json_scan.h"
+#include "engine/core/limits.h"
 
 namespace fx::gl {
 namespace {
@@ -30,8 +32,11 @@ std::string decodeUri(const std::string& uri) {
 
 std::vector<std::string> gltfFiles(const std::string& path) {
   std::vector<std::string> files = {FileWatcher::normalize(path)};
-  std::ifstream in(path, std::ios::binary);
-  const nlohmann::json doc = nlohmann::json::parse(in, nullptr, false);
+  // Read as every other file is (a regular file, within its size), so a directory, a FIFO or a
+  // device given as the scene cannot throw, block or read forever here; the loader reports why.
+  const Result<std::string> text = readRegularFile(path, limits::kGltfBufferBytes, "scene");
+  if (!text || !json::precheckText(text.value(), path)) return files;
+  const nlohmann::json doc = nlohmann::json::parse(text.value(), nullptr, false);
   if (doc.is_discarded() || !doc.is_object()) return files;  // .glb, or broken: the file alone
   const std::filesystem::path dir = std::filesystem::path(path).parent_path();
   for (const char* key : {"buffers", "images"}) {

@@ -28,6 +28,13 @@ inline constexpr size_t kImagePixels = size_t(1) << 26;  // width * height: 1 Gi
 // Textures the graph allocates (engine/graph): a side of any resource or viewport.
 inline constexpr int kTextureSide = 16384;
 
+// GLSL (engine/effect/glsl_source.cpp).
+inline constexpr int kGlslIncludeDepth = 32;               // #include files nested in one another
+inline constexpr size_t kGlslFileBytes = size_t(1) << 20;  // one GLSL file, checked on disk
+// A shader with every #include pasted (a file included twice is pasted twice, so N files that
+// each include the next twice would expand to 2^N pastes), checked before each paste.
+inline constexpr size_t kGlslExpandedBytes = size_t(4) << 20;
+
 // Effects and chains.
 inline constexpr int kLutSizeMin = 2, kLutSizeMax = 256;  // LUT_3D_SIZE of a .cube file
 inline constexpr int kRepeat = 256;                       // repeats of one pass

@@ -18,20 +18,18 @@
 #include <vector>
 
 #include "engine/core/error.h"
+#include "engine/core/limits.h"
 #include "engine/effect/program.h"
 
 namespace fx::effect {
 
 inline constexpr const char* kPreludeName = "<fxgraph prelude>";
 
-// Limits on GLSL sources, each checked before the work it bounds (docs/errors.md, "Limits").
-// #include files nested deeper than this are refused at the #include that goes too deep.
-inline constexpr int kMaxIncludeDepth = 32;
-// One GLSL file, checked against its size on disk before it is read.
-inline constexpr size_t kMaxGlslFileBytes = size_t(1) << 20;
-// A shader with every #include pasted (a file included twice is pasted twice, so N files that
-// each include the next twice would expand to 2^N pastes), checked before each paste.
-inline constexpr size_t kMaxGlslExpandedBytes = size_t(4) << 20;
+// Limits on GLSL sources (defined in engine/core/limits.h, named here as the GLSL readers have
+// always named them), each checked before the work it bounds (docs/errors.md, "Limits").
+inline constexpr int kMaxIncludeDepth = limits::kGlslIncludeDepth;
+inline constexpr size_t kMaxGlslFileBytes = limits::kGlslFileBytes;
+inline constexpr size_t kMaxGlslExpandedBytes = limits::kGlslExpandedBytes;
 
 // "#line L S\n": the next line is line `line` of source string `file`.
 [[nodiscard]] std::string lineDirective(int line, int file);

@@ -62,6 +62,11 @@ inline constexpr int64_t kGltfIndex = 2147483647;                 // any index f
 // and at least this many, so a 1 KB file cannot claim gigabytes.
 inline constexpr size_t kGltfZeroNumbersMin = size_t(1) << 16;
 
+// The text plan (engine/graph/plan_text.cpp): names listed in one cell before "and N more",
+// and the widest a column is padded to.
+inline constexpr size_t kPlanTextListed = 16;
+inline constexpr size_t kPlanTextColumn = 80;
+
 // Error lists: at most this many are printed; a last line says how many were left out.
 inline constexpr size_t kErrorsShown = 100;
 

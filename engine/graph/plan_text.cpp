@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <vector>
 
+#include "engine/core/limits.h"
 #include "engine/core/names.h"
 
 namespace fx::graph {
@@ -11,19 +12,23 @@ namespace {
 
 using Row = std::vector<std::string>;
 
-// Left-aligned columns two spaces apart, indented by two; no trailing spaces.
+// Left-aligned columns two spaces apart, indented by two; no trailing spaces. Columns are padded
+// to their widest cell up to limits::kPlanTextColumn: one long name must not pad every line of
+// a 100,000-row table with as many spaces (a longer cell just pushes its line's next columns).
 std::string table(const std::vector<Row>& rows) {
   std::vector<size_t> widths;
   for (const Row& row : rows) {
     widths.resize(std::max(widths.size(), row.size()));
-    for (size_t i = 0; i < row.size(); ++i) widths[i] = std::max(widths[i], row[i].size());
+    for (size_t i = 0; i < row.size(); ++i)
+      widths[i] = std::max(widths[i], std::min(row[i].size(), limits::kPlanTextColumn));
   }
   std::string out;
   for (const Row& row : rows) {
     std::string line = " ";
     for (size_t i = 0; i < row.size(); ++i) {
       line += " " + row[i];
-      if (i + 1 < row.size()) line += std::string(widths[i] - row[i].size() + 1, ' ');
+      if (i + 1 < row.size())
+        line += std::string(widths[i] - std::min(widths[i], row[i].size()) + 1, ' ');
     }
     while (!line.empty() && line.back() == ' ') line.pop_back();
     out += line + "\n";
@@ -31,8 +36,14 @@ std::string table(const std::vector<Row>& rows) {
   return out;
 }
 
+// At most limits::kPlanTextListed names, then how many more there are: the text plan of a
+// pass with 100,000 inputs grew past 12 GB when every name was listed (and padded).
 std::string join(const std::vector<std::string>& items) {
-  return items.empty() ? "-" : joinNames(items);
+  if (items.empty()) return "-";
+  if (items.size() <= limits::kPlanTextListed) return joinNames(items);
+  const std::vector<std::string> shown(items.begin(), items.begin() + limits::kPlanTextListed);
+  return joinNames(shown) + " and " + std::to_string(items.size() - limits::kPlanTextListed) +
+         " more";
 }
 
 std::string names(const Plan& plan, const std::vector<int>& indices) {

@@ -4,10 +4,12 @@
 // locations still exact at the far end.
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <string>
 
 #include "engine/graph/graph_file.h"
 #include "engine/graph/plan.h"
+#include "engine/graph/plan_text.h"
 
 namespace {
 
@@ -23,9 +25,8 @@ std::string longGraph(int n, bool indented) {
   for (int i = 1; i <= n; ++i) {
     const std::string in = i == 1 ? "scene.color" : "t" + std::to_string(i - 1);
     const std::string out = i == n ? "output" : "t" + std::to_string(i);
-    s += (i > 1 ? "," : "") + nl + sp + "{\"name\":" + sp + "\"p" + std::to_string(i) + "\"," +
-         sp + "\"reads\":" + sp + "[\"" + in + "\"]," + sp + "\"writes\":" + sp + "[\"" + out +
-         "\"]}";
+    s += (i > 1 ? "," : "") + nl + sp + "{\"name\":" + sp + "\"p" + std::to_string(i) + "\"," + sp +
+         "\"reads\":" + sp + "[\"" + in + "\"]," + sp + "\"writes\":" + sp + "[\"" + out + "\"]}";
   }
   return s + "]," + nl + "\"outputs\":" + sp + "[\"output\"]" + (indented ? "\n" : "") + "}";
 }
@@ -61,4 +62,37 @@ TEST_CASE("graph file: a typo in the last of 100,000 passes is reported where it
   CHECK(graph.errors()[0].loc.line == 1);
   CHECK(graph.errors()[0].loc.col == int(at) + 1);
   CHECK(graph.errors()[0].message.find("did you mean 'reads'") != std::string::npos);
+}
+
+TEST_CASE("plan text: a pass reading 100,000 resources lists 16 and counts the rest") {
+  // Before, the reads cell listed every name and the table padded every other row to its width:
+  // the text plan of this graph grew past 12 GB.
+  const int n = 100000;
+  std::string text = R"({"viewport": [64, 64], "resources": {)";
+  for (int i = 0; i < n; ++i)
+    text += (i ? "," : "") + std::string("\"r") + std::to_string(i) + R"(":{"format":"r8"})";
+  text += R"(}, "passes": [)";
+  for (int i = 0; i < n; ++i)
+    text += R"({"name":"w)" + std::to_string(i) + R"(","writes":["r)" + std::to_string(i) + "\"]},";
+  text += R"({"name": "join", "reads": [)";
+  for (int i = 0; i < n; ++i)
+    text += (i ? "," : "") + std::string("\"r") + std::to_string(i) + "\"";
+  text += R"(], "writes": ["output"]}], "outputs": ["output"]})";
+  auto graph = fx::graph::parseGraph(text, "fan_in.graph.json");
+  REQUIRE_MESSAGE(graph.ok(), fx::errorText(graph));
+  auto plan = fx::graph::compile(graph.value());
+  REQUIRE_MESSAGE(plan.ok(), fx::errorText(plan));
+  const std::string out = fx::graph::planToText(plan.value());
+  size_t longest = 0, joinLine = std::string::npos;
+  for (size_t start = 0, end; start < out.size(); start = end + 1) {
+    end = out.find('\n', start);
+    if (end == std::string::npos) end = out.size();
+    longest = std::max(longest, end - start);
+    if (out.compare(start, 8, "  100000") == 0) joinLine = start;
+  }
+  CHECK(longest < 1000);
+  REQUIRE(joinLine != std::string::npos);
+  const std::string line = out.substr(joinLine, out.find('\n', joinLine) - joinLine);
+  CHECK_MESSAGE(line.find("r14, r15 and 99984 more") != std::string::npos, line);
+  CHECK(line.find("r16") == std::string::npos);
 }

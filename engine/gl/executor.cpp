@@ -53,6 +53,10 @@ Status Executor::prepare(const graph::Plan& plan, const effect::ExpandedChain& c
   std::vector<int> planPasses;
   if (Status st = preparePasses(plan, chain, options, &prepared, &info, &planPasses); !st)
     return st;
+  // Compiling is all `validate` asks for: the plan's textures are never allocated, so a pass of
+  // 16384x16384 costs its compile, not gigabytes and seconds of texture storage, and the running
+  // plan (if any) stays as it was.
+  if (options.shadersOnly) return Ok{};
 
   ResourceTable textures = allocateTextures(plan);
   pool_.trim();

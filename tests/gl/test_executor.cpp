@@ -114,3 +114,20 @@ TEST_CASE("a GLSL error in a re-prepare keeps the previous plan running") {
   REQUIRE(out.ok());
   CHECK(out->pixel(0, 0)[0] == doctest::Approx(128.0 / 255.0).epsilon(1e-6));
 }
+
+TEST_CASE("preparing for validate compiles every program and allocates no texture") {
+  // `fxgraph validate` only needs the compile errors; it allocated the plan's textures too, so a
+  // 130-byte effect with a 16384x16384 pass took 19.8 s and 2.1 GB to validate.
+  (void)fx::test::glContext();  // the executor needs a context
+  const fx::effect::ExpandedChain chain = expand(kTwoNegatives);
+  const fx::graph::Plan plan = compiled(chain, 4096, 4096);
+  fx::gl::Executor ex;
+  fx::gl::ExecutorOptions options;
+  options.timers = false;
+  options.shadersOnly = true;
+  REQUIRE(ex.prepare(plan, chain, options).ok());
+  const fx::gl::ExecutorStats stats = ex.stats();
+  CHECK(stats.programCompiles == 2);
+  CHECK(stats.textureAllocations == 0);
+  CHECK(stats.textures == 0);
+}

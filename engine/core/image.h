@@ -40,6 +40,11 @@ inline constexpr int kMaxImageSide = 16384;
 // must match it). Channels become RGBA: grey is replicated, a missing alpha is 1.
 [[nodiscard]] Result<Image> loadImage(const std::string& path, ColorSpace cs);
 
+// The bytes of a .png, .hdr or .pfm file, decoded as loadImage decodes them (the format chosen
+// by `path`'s extension, which only names the source otherwise).
+[[nodiscard]] Result<Image> decodeImage(const std::vector<unsigned char>& bytes,
+                                        const std::string& path, ColorSpace cs);
+
 // PFM from memory ("PF" RGB or "Pf" grey, endianness from the scale's sign); `path` only names
 // the source in errors. loadImage uses it for .pfm files.
 [[nodiscard]] Result<Image> parsePfm(const std::vector<unsigned char>& bytes,

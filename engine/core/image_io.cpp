@@ -100,19 +100,32 @@ Result<Image> decodeHdr(const std::string& path, const std::vector<unsigned char
   return img;
 }
 
-}  // namespace
-
-Result<Image> loadImage(const std::string& path, ColorSpace cs) {
+// The format named by the path's extension, or an error saying which formats there are.
+Result<std::string> imageExtension(const std::string& path) {
   const std::string ext = lowerExtension(path);
   if (ext.empty())
     return fileError(path, "image file has no extension (expected .png, .hdr or .pfm)");
   if (ext != ".png" && ext != ".hdr" && ext != ".pfm")
     return fileError(path, "unsupported image format '" + ext + "' (expected .png, .hdr or .pfm)");
+  return ext;
+}
+
+}  // namespace
+
+Result<Image> decodeImage(const std::vector<unsigned char>& bytes, const std::string& path,
+                          ColorSpace cs) {
+  const Result<std::string> ext = imageExtension(path);
+  if (!ext) return ext.errors();
+  if (ext.value() == ".png") return decodePng(path, bytes, cs);
+  if (ext.value() == ".hdr") return decodeHdr(path, bytes);
+  return parsePfm(bytes, path);
+}
+
+Result<Image> loadImage(const std::string& path, ColorSpace cs) {
+  if (const Result<std::string> ext = imageExtension(path); !ext) return ext.errors();
   auto bytes = detail::readBinaryFile(path, "image file");
   if (!bytes) return bytes.errors();
-  if (ext == ".png") return decodePng(path, bytes.value(), cs);
-  if (ext == ".hdr") return decodeHdr(path, bytes.value());
-  return parsePfm(bytes.value(), path);
+  return decodeImage(bytes.value(), path, cs);
 }
 
 }  // namespace fx

@@ -6,6 +6,7 @@
 #include <set>
 
 #include "engine/core/error_ids.h"
+#include "engine/core/limits.h"
 #include "engine/core/names.h"
 #include "engine/graph/graph_file_internal.h"
 #include "engine/graph/plan.h"
@@ -48,7 +49,37 @@ void readViewport(const Node& node, Graph& g, Collector& c) {
   }
 }
 
-std::optional<PassDesc> readPass(const Node& node, Collector& c, std::vector<NameRef>& refs) {
+// Checks resource names against the known ones: the standard imports and every declared
+// resource, all known once "resources" is read, so a pass's names are checked as they are read
+// (no list of references kept for 100,000 passes). A suggestion ("did you mean") compares the
+// name with every known one, so only the first limits::kErrorsShown unknown names get one: a
+// file of 100,000 typos must not cost 100,000 searches of 100,000 names.
+class NameCheck {
+ public:
+  explicit NameCheck(const std::set<std::string>& known) : known_(known) {}
+
+  // `role` and `list` make the message's start: "pass 'blur'" + " " + "reads".
+  void operator()(const std::string& name, const Node& node, std::string_view role,
+                  std::string_view list, Collector& c) {
+    if (known_.count(name)) return;
+    std::string hint;
+    if (unknown_++ < limits::kErrorsShown) {
+      if (candidates_.empty()) candidates_.assign(known_.begin(), known_.end());
+      hint = didYouMean(name, candidates_);
+    }
+    std::string start(role);
+    if (!list.empty()) start += " " + std::string(list);
+    c.add(node.error(ErrorId::graph_unknown_resource,
+                     start + " unknown resource '" + name + "'" + hint));
+  }
+
+ private:
+  const std::set<std::string>& known_;
+  std::vector<std::string> candidates_;  // the known names, made at the first unknown one
+  size_t unknown_ = 0;
+};
+
+std::optional<PassDesc> readPass(const Node& node, Collector& c, NameCheck& check) {
   if (!node.isObject()) {
     c.add(json::typeError(node, "a pass object"));
     return std::nullopt;
@@ -74,21 +105,12 @@ std::optional<PassDesc> readPass(const Node& node, Collector& c, std::vector<Nam
     const auto list = node.find(key);
     if (!list) continue;
     for (auto& [name, element] : readNames(*list, c)) {
-      refs.push_back({name, element, what + " " + key});
-      names->push_back(name);
+      check(name, element, what, key, c);
+      names->push_back(std::move(name));
     }
   }
   if (c.errors().size() != before) return std::nullopt;
   return p;
-}
-
-// A name that is neither declared nor a standard import: suggest the nearest known one.
-void checkRef(const NameRef& ref, const std::set<std::string>& known, Collector& c) {
-  if (known.count(ref.name)) return;
-  const std::vector<std::string> candidates(known.begin(), known.end());
-  c.add(ref.node.error(
-      ErrorId::graph_unknown_resource,
-      ref.role + " unknown resource '" + ref.name + "'" + didYouMean(ref.name, candidates)));
 }
 
 }  // namespace
@@ -152,12 +174,12 @@ Result<Graph> graphFromDocument(const json::Document& doc) {
   for (ResourceDesc& r : declared)
     if (!imported.count(r.name)) g.resources.push_back(std::move(r));
 
+  NameCheck check(known);
   if (auto passes = c.take(json::require(root, "passes", "graph"));
       passes && c.check(json::expectArray(*passes))) {
     g.passes.reserve(passes->size());
-    refs.reserve(refs.size() + 2 * passes->size());  // most passes read one name and write one
     for (const Node& node : passes->children())
-      if (auto p = readPass(node, c, refs)) g.passes.push_back(std::move(*p));
+      if (auto p = readPass(node, c, check)) g.passes.push_back(std::move(*p));
   }
 
   if (auto outputs = c.take(json::require(root, "outputs", "graph"))) {
@@ -167,12 +189,12 @@ Result<Graph> graphFromDocument(const json::Document& doc) {
         c.add(element.error(ErrorId::graph_duplicate_output, "duplicate output '" + name + "'"));
         continue;
       }
-      refs.push_back({name, element, "'outputs' names"});
+      check(name, element, "'outputs' names", "", c);
       g.outputs.push_back(name);
     }
   }
 
-  for (const NameRef& ref : refs) checkRef(ref, known, c);
+  for (const NameRef& ref : refs) check(ref.name, ref.node, ref.role, "", c);
   if (!c.ok()) return c.release();
   return g;
 }

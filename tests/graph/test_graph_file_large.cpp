@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <string>
 
+#include "engine/core/error_ids.h"
 #include "engine/graph/graph_file.h"
 #include "engine/graph/plan.h"
 #include "engine/graph/plan_text.h"
@@ -95,4 +96,20 @@ TEST_CASE("plan text: a pass reading 100,000 resources lists 16 and counts the r
   const std::string line = out.substr(joinLine, out.find('\n', joinLine) - joinLine);
   CHECK_MESSAGE(line.find("r14, r15 and 99984 more") != std::string::npos, line);
   CHECK(line.find("r16") == std::string::npos);
+}
+
+TEST_CASE("graph file: 100,000 unknown names are reported, the first ones with a suggestion") {
+  // Each unknown name's suggestion searched every known name: 100,000 typos among 100,000
+  // resources were 10^10 comparisons. Only the errors that are printed get one now.
+  std::string text = longGraph(100000, false);
+  for (size_t at = text.find("\"reads\":[\"t"); at != std::string::npos;
+       at = text.find("\"reads\":[\"t", at + 1))
+    text[at + 10] = 'x';
+  auto graph = fx::graph::parseGraph(text, "typos.graph.json");
+  REQUIRE_FALSE(graph.ok());
+  REQUIRE(graph.errors().size() == 99999);
+  CHECK(graph.errors().front().id == fx::ErrorId::graph_unknown_resource);
+  CHECK(graph.errors().front().message ==
+        "pass 'p2' reads unknown resource 'x1'; did you mean 't1'?");
+  CHECK(graph.errors().back().message == "pass 'p100000' reads unknown resource 'x99999'");
 }

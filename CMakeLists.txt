@@ -1,4 +1,9 @@
 cmake_minimum_required(VERSION 3.25)
+# RelWithDebInfo keeps line tables only (-g1): backtraces and profiles still give file:line, and
+# each file compiles about a third faster than with full -g (docs/benchmarks.md, "First build").
+# A Debug build, or -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O2 -g", has the full debug information.
+set(CMAKE_CXX_FLAGS_RELWITHDEBINFO "-O2 -g1 -DNDEBUG" CACHE STRING "Flags of RelWithDebInfo")
+set(CMAKE_C_FLAGS_RELWITHDEBINFO "-O2 -g1 -DNDEBUG" CACHE STRING "Flags of RelWithDebInfo")
 project(fxgraph VERSION 0.1.0 LANGUAGES C CXX)
 
 set(CMAKE_CXX_STANDARD 17)
@@ -42,12 +47,39 @@ endif()
 
 include(cmake/glad.cmake)
 
+# Precompiled headers: nlohmann/json (and tinygltf, doctest) are parsed by most of our files and
+# cost about a quarter of each file's compile time, so every target precompiles them once
+# (docs/benchmarks.md, "First build"). -DFXGRAPH_PCH=OFF compiles without. engine/graph includes
+# no JSON header but its writers, so it precompiles the standard headers alone: the JSON header
+# brings <iomanip>, whose std::quoted argument-dependent lookup would prefer to the compiler's
+# own quoted().
+option(FXGRAPH_PCH "Precompile the heavy library headers once per target" ON)
+set(FX_PCH_STD <algorithm> <cstdint> <functional> <map> <memory> <optional> <string>
+               <string_view> <vector>)
+set(FX_PCH_HEADERS ${FX_PCH_STD} <nlohmann/json.hpp>)
+function(fx_precompile target)
+  if(FXGRAPH_PCH)
+    target_precompile_headers(${target} PRIVATE ${FX_PCH_HEADERS} ${ARGN})
+  endif()
+endfunction()
+function(fx_precompile_std target)
+  if(FXGRAPH_PCH)
+    target_precompile_headers(${target} PRIVATE ${FX_PCH_STD})
+  endif()
+endfunction()
+
 # Helper: a library from every .cpp in a folder (one responsibility per file, no list to maintain).
+# Extra arguments are headers to precompile besides FX_PCH_HEADERS, or STD_PCH for FX_PCH_STD alone.
 function(fx_module name dir)
   file(GLOB srcs CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/${dir}/*.cpp)
   add_library(${name} STATIC ${srcs})
   target_include_directories(${name} PUBLIC ${PROJECT_SOURCE_DIR})
   target_link_libraries(${name} PRIVATE fx_warnings)
+  if(ARGN STREQUAL "STD_PCH")
+    fx_precompile_std(${name})
+  else()
+    fx_precompile(${name} ${ARGN})
+  endif()
 endfunction()
 
 add_subdirectory(engine)

@@ -34,8 +34,8 @@ void GpuBlit::toScreen(uint32_t texture, int width, int height, int screenW, int
   glNamedFramebufferTexture(readFbo_, GL_COLOR_ATTACHMENT0, 0, 0);
 }
 
-uint32_t GpuBlit::toDisplay(uint32_t texture, int width, int height, bool depth) {
-  if (!texture || depth || width <= 0 || height <= 0) return 0;
+uint32_t GpuBlit::toDisplay(uint32_t texture, int width, int height) {
+  if (!texture || width <= 0 || height <= 0) return 0;
   if (width != displayW_ || height != displayH_) {
     if (display_) glDeleteTextures(1, &display_);
     glCreateTextures(GL_TEXTURE_2D, 1, &display_);

@@ -19,8 +19,8 @@ class GpuBlit {
 
   // Draws `texture` over the default framebuffer, centred, keeping its aspect.
   void toScreen(uint32_t texture, int width, int height, int screenW, int screenH);
-  // A displayable copy (linear, RGBA8) of a colour texture; 0 for depth formats.
-  [[nodiscard]] uint32_t toDisplay(uint32_t texture, int width, int height, bool depth);
+  // A displayable copy (linear, RGBA8) of a colour texture (app/buffer_view.h shows the others).
+  [[nodiscard]] uint32_t toDisplay(uint32_t texture, int width, int height);
 
  private:
   uint32_t readFbo_ = 0, drawFbo_ = 0, display_ = 0;

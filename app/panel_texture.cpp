@@ -7,7 +7,8 @@
 
 namespace fx::viewer {
 
-void drawTextureView(ViewerState& s, uint32_t texture, int width, int height) {
+void drawTextureView(ViewerState& s, uint32_t texture, int width, int height,
+                     const std::string& caption) {
   if (s.inspect.empty()) return;
   ImGui::SetNextWindowPos(ImVec2(350, 40), ImGuiCond_FirstUseEver);
   ImGui::SetNextWindowSize(ImVec2(420, 300), ImGuiCond_FirstUseEver);
@@ -24,13 +25,15 @@ void drawTextureView(ViewerState& s, uint32_t texture, int width, int height) {
   }
   if (texture && width > 0 && height > 0) {
     ImGui::Text("%dx%d", width, height);
+    if (!caption.empty()) ImGui::TextWrapped("%s", caption.c_str());
     const ImVec2 avail = ImGui::GetContentRegionAvail();
     const float scale = std::min(avail.x / float(width), avail.y / float(height));
     // GL rows start at the bottom: flip v.
     ImGui::Image(reinterpret_cast<ImTextureID>(uintptr_t(texture)),
                  ImVec2(float(width) * scale, float(height) * scale), ImVec2(0, 1), ImVec2(1, 0));
   } else {
-    ImGui::TextDisabled("not viewable (depth, culled or not yet rendered)");
+    ImGui::TextDisabled("not viewable (culled or not yet rendered)%s%s",
+                        caption.empty() ? "" : ": ", caption.c_str());
   }
   ImGui::End();
   if (!open) s.inspect.clear();

@@ -19,7 +19,9 @@ void drawErrorPanel(ViewerState& s);
 void drawTimePanel(ViewerState& s);
 // Orbit (left drag), pan (right or middle drag), zoom (wheel) where no panel has the mouse.
 void handleCameraMouse(ViewerState& s);
-// `texture` is a displayable copy of s.inspect (0 when it cannot be shown).
-void drawTextureView(ViewerState& s, uint32_t texture, int width, int height);
+// `texture` is a displayable copy of s.inspect (0 when it cannot be shown); `caption` says what
+// its colours mean ("" for a colour resource).
+void drawTextureView(ViewerState& s, uint32_t texture, int width, int height,
+                     const std::string& caption);
 
 }  // namespace fx::viewer

@@ -11,6 +11,7 @@
 #include <cstdio>
 #include <ctime>
 
+#include "app/buffer_view.h"
 #include "app/gpu_blit.h"
 #include "app/panels.h"
 #include "app/viewer_apply.h"
@@ -85,7 +86,35 @@ void update(ViewerState& s, ViewerReload& target, gl::HotReloader& hr, int& appl
   }
 }
 
-void drawUi(ViewerState& s, GpuBlit& blit) {
+// The inspected resource as a displayable texture (0 when it cannot be shown), its size, and
+// what its colours mean.
+struct Inspected {
+  uint32_t texture = 0;
+  int width = 0, height = 0;
+  std::string caption;
+};
+
+Inspected inspect(ViewerState& s, GpuBlit& blit, BufferView& buffers) {
+  Inspected out;
+  const graph::Plan& plan = s.renderer.plan();
+  const int r = plan.findResource(s.inspect);
+  if (r < 0) return out;
+  const graph::PlanResource& res = plan.resources[size_t(r)];
+  const bool depth =
+      res.format == graph::Format::depth32f || res.format == graph::Format::depth24_stencil8;
+  out.width = res.width > 0 ? res.width : plan.width;
+  out.height = res.height > 0 ? res.height : plan.height;
+  const uint32_t texture = s.renderer.executor().texture(s.inspect);
+  const BufferKind kind = bufferKind(res.name, depth);
+  const gl::FrameInputs& camera = s.renderer.lastFrame();
+  out.texture = kind == BufferKind::color
+                    ? blit.toDisplay(texture, out.width, out.height)
+                    : buffers.toDisplay(texture, out.width, out.height, kind, camera);
+  out.caption = buffers.error().empty() ? bufferCaption(kind, camera) : buffers.error();
+  return out;
+}
+
+void drawUi(ViewerState& s, GpuBlit& blit, BufferView& buffers) {
   drawChainPanel(s);
   drawParamsPanel(s);
   drawPlanPanel(s);
@@ -93,19 +122,8 @@ void drawUi(ViewerState& s, GpuBlit& blit) {
   drawTimePanel(s);
   drawErrorPanel(s);
   if (!s.inspect.empty()) {
-    const graph::Plan& plan = s.renderer.plan();
-    const int r = plan.findResource(s.inspect);
-    uint32_t tex = 0;
-    int w = 0, h = 0;
-    if (r >= 0) {
-      const graph::PlanResource& res = plan.resources[size_t(r)];
-      const bool depth =
-          res.format == graph::Format::depth32f || res.format == graph::Format::depth24_stencil8;
-      w = res.width > 0 ? res.width : plan.width;
-      h = res.height > 0 ? res.height : plan.height;
-      tex = blit.toDisplay(s.renderer.executor().texture(s.inspect), w, h, depth);
-    }
-    drawTextureView(s, tex, w, h);
+    const Inspected shown = inspect(s, blit, buffers);
+    drawTextureView(s, shown.texture, shown.width, shown.height, shown.caption);
   }
 }
 
@@ -136,6 +154,7 @@ int runViewer(const ViewerArgs& args) {
   {
     ViewerState s(effect::defaultEffectPath());
     s.chainPath = args.chain;
+    s.showUi = args.showUi;
     s.inspect = args.inspect;
     s.settings.scene = args.scene;
     s.settings.render.width = args.width;
@@ -157,6 +176,7 @@ int runViewer(const ViewerArgs& args) {
     first.ok = loaded.ok();
     reported(s, target, first, msSince(loadStart), "loaded");
     GpuBlit blit;
+    BufferView buffers;
     int applied = s.model.revision();
     Clock::time_point last = Clock::now();
     for (int frame = 0; exitCode == 0 && !window.value()->shouldClose(); ++frame) {
@@ -186,7 +206,7 @@ int runViewer(const ViewerArgs& args) {
       ImGui::NewFrame();
       handleKeys(s, glfw);
       handleCameraMouse(s);
-      if (s.showUi) drawUi(s, blit);
+      if (s.showUi) drawUi(s, blit, buffers);
       ImGui::Render();
       glBindFramebuffer(GL_FRAMEBUFFER, 0);
       glViewport(0, 0, fbw, fbh);

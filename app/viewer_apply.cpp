@@ -60,8 +60,10 @@ Status ViewerReload::render(const gl::ReloadRequest& request, bool* uniformsOnly
 void reported(ViewerState& s, const ViewerReload& target, const gl::HotReloadResult& r, double ms,
               const std::string& what) {
   if (!r.reloaded) return;
+  // The status line starts with the user's chain file: the one the viewer renders and saves.
+  const std::string chain = std::filesystem::path(s.chainPath).filename().string();
   if (!r.ok) {
-    s.status = "reload failed: last good state kept";
+    s.status = chain + ": reload failed: last good state kept";
     return;
   }
   s.errors.clear();
@@ -72,7 +74,7 @@ void reported(ViewerState& s, const ViewerReload& target, const gl::HotReloadRes
   if (name.empty() && !r.changed.empty())
     name = "live reload of " + std::filesystem::path(r.changed.front()).filename().string();
   char text[160];
-  std::snprintf(text, sizeof text, "%s: applied in %.1f ms%s", name.c_str(), ms,
+  std::snprintf(text, sizeof text, "%s, %s: applied in %.1f ms%s", chain.c_str(), name.c_str(), ms,
                 r.uniformsOnly ? " (uniforms only)" : "");
   s.status = text;
 }
@@ -82,7 +84,7 @@ void saveModel(ViewerState& s) {
     for (const Error& e : st.errors()) s.errors.push_back(e.str());
     return;
   }
-  s.status = "saved";
+  s.status = "saved " + std::filesystem::path(s.chainPath).filename().string();
 }
 
 }  // namespace fx::viewer

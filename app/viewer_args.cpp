@@ -7,10 +7,11 @@ namespace fx::viewer {
 
 const char* viewerUsage() {
   return "usage: fxgraph-viewer [CHAIN] [--scene FILE] [--frames N] [--screenshot OUT.png] "
-         "[--size WxH] [--inspect RESOURCE] [--no-fuse]\n"
+         "[--size WxH] [--inspect RESOURCE] [--no-fuse] [--no-ui]\n"
          "  CHAIN defaults to assets/chains/default.json\n"
-         "  keys: F12 screenshot, Space play/pause, F5 reload, Ctrl+S save, Tab hide the UI, Esc "
-         "quit\n";
+         "  --no-ui starts with the panels hidden (for screenshots and recordings)\n"
+         "  keys: F12 screenshot, Space play/pause, F5 reload, Ctrl+S save, Tab hide/show the UI, "
+         "Esc quit\n";
 }
 
 Result<ViewerArgs> parseViewerArgs(int argc, const char* const* argv) {
@@ -23,6 +24,8 @@ Result<ViewerArgs> parseViewerArgs(int argc, const char* const* argv) {
       a.help = true;
     } else if (arg == "--no-fuse") {
       a.fuse = false;
+    } else if (arg == "--no-ui") {
+      a.showUi = false;
     } else if (arg == "--scene" || arg == "--frames" || arg == "--screenshot" || arg == "--size" ||
                arg == "--inspect") {
       const char* v = value(nullptr);

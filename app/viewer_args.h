@@ -14,7 +14,8 @@ struct ViewerArgs {
   std::string screenshot;  // written after the last frame (with --frames) or on exit
   std::string inspect;     // a plan resource to show in the texture view from the start
   int width = 1600, height = 900;
-  bool fuse = true;  // --no-fuse runs every pass on its own
+  bool fuse = true;    // --no-fuse runs every pass on its own
+  bool showUi = true;  // --no-ui starts with the panels hidden; Tab shows them
   bool help = false;
 };
 

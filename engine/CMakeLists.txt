@@ -4,10 +4,12 @@ target_link_libraries(fx_core PUBLIC nlohmann_json::nlohmann_json)
 # stb: headers only (no -lstb); stb_impl.cpp compiles the implementations in, warnings off.
 target_include_directories(fx_core SYSTEM PRIVATE
   $<TARGET_PROPERTY:PkgConfig::STB,INTERFACE_INCLUDE_DIRECTORIES>)
-set_source_files_properties(${PROJECT_SOURCE_DIR}/engine/core/stb_impl.cpp PROPERTIES COMPILE_OPTIONS -w)
+# It defines the stb implementation macros before its includes: no precompiled header first.
+set_source_files_properties(${PROJECT_SOURCE_DIR}/engine/core/stb_impl.cpp PROPERTIES
+  COMPILE_OPTIONS -w SKIP_PRECOMPILE_HEADERS ON)
 
 # engine/graph: the frame-graph compiler. Pure C++: it must never link GL.
-fx_module(fx_graph engine/graph)
+fx_module(fx_graph engine/graph STD_PCH)
 target_link_libraries(fx_graph PUBLIC fx_core)
 
 # engine/effect: effect and chain files, GLSL preprocessing, chain-to-graph expansion. No GL.
@@ -26,7 +28,7 @@ if(FXGRAPH_VIEWER)
 endif()
 
 # engine/scene: glTF 2.0 into a plain scene model; animation and skinning on the CPU. No GL.
-fx_module(fx_scene engine/scene)
+fx_module(fx_scene engine/scene <tiny_gltf.h>)
 target_link_libraries(fx_scene PUBLIC fx_core TinyGLTF::TinyGLTF glm::glm)
 
 # engine/gl/scene: the glTF scene on the GPU (the plan's scene pass). Its own module so fx_gl

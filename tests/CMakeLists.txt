@@ -1,5 +1,10 @@
 include(${doctest_DIR}/doctest.cmake)
 
+# doctest_main.cpp defines doctest's implementation macro before its include: it must not get the
+# precompiled doctest header first.
+set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/doctest_main.cpp PROPERTIES
+  SKIP_PRECOMPILE_HEADERS ON)
+
 # One doctest binary per engine module: tests/<module>/*.cpp -> fx_test_<module>.
 function(fx_test_suite module)
   file(GLOB srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/*.cpp)
@@ -10,6 +15,7 @@ function(fx_test_suite module)
   target_link_libraries(fx_test_${module} PRIVATE doctest::doctest fx_warnings ${ARGN})
   target_include_directories(fx_test_${module} PRIVATE ${PROJECT_SOURCE_DIR})
   target_compile_definitions(fx_test_${module} PRIVATE FXGRAPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  fx_precompile(fx_test_${module} <doctest/doctest.h>)
   if(TARGET fxgraph)
     target_compile_definitions(fx_test_${module} PRIVATE FXGRAPH_CLI="$<TARGET_FILE:fxgraph>")
     add_dependencies(fx_test_${module} fxgraph)
@@ -48,5 +54,15 @@ if(FX_EFFECT_TESTS)
   target_link_libraries(fx_test_effects PRIVATE doctest::doctest fx_warnings fx_gl fx_effect)
   target_include_directories(fx_test_effects PRIVATE ${PROJECT_SOURCE_DIR})
   target_compile_definitions(fx_test_effects PRIVATE FXGRAPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  fx_precompile(fx_test_effects <doctest/doctest.h>)
   doctest_discover_tests(fx_test_effects TEST_PREFIX "effects: " WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+endif()
+
+# The soak's short run (tools/soak): 500 frames of the default scene through every history and
+# scene-buffer effect with NaN and Inf injected every 100th frame; outputs finite after each
+# injection, memory and GL object counts flat.
+if(TARGET soak)
+  add_test(NAME "soak: 500 frames with NaN and Inf injected, finite after, memory and GL objects flat"
+           COMMAND $<TARGET_FILE:soak> --frames 500 --report 100
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 endif()

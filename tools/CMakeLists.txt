@@ -9,9 +9,17 @@ if(FXGRAPH_CLI_SRCS)
   target_link_libraries(fxgraph_plan PUBLIC fx_scene fx_effect fx_graph fx_core CLI11::CLI11
                                      PRIVATE fx_warnings)
   target_compile_definitions(fxgraph_plan PUBLIC FXGRAPH_VERSION="${PROJECT_VERSION}")
+  fx_precompile(fxgraph_plan)
   add_executable(fxgraph ${FXGRAPH_CLI_SRCS})
+  fx_precompile(fxgraph)
   target_link_libraries(fxgraph PRIVATE fxgraph_plan fx_gl_scene fx_gl fx_effect fx_graph fx_core CLI11::CLI11 fx_warnings)
 endif()
+
+# The soak (docs/reliability.md): many frames with faults injected; the suite runs 500 of them.
+add_executable(soak ${CMAKE_CURRENT_SOURCE_DIR}/soak/soak.cpp)
+target_link_libraries(soak PRIVATE fx_gl_scene fx_gl fx_effect fx_core fx_warnings)
+target_compile_definitions(soak PRIVATE FXGRAPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+fx_precompile(soak)
 
 # The copy probe needs only a GL context, so the light GPU build (tools/build-gpu.sh) has it too.
 add_executable(gpu_copy_probe ${CMAKE_CURRENT_SOURCE_DIR}/bench/gpu_copy_probe/gpu_copy_probe.cpp)

@@ -199,34 +199,38 @@ Result<Chain> parseChain(const json::Document& doc, Chain* partial) {
   return chain;
 }
 
-Status resolveChain(Chain& chain, EffectLibrary& library, std::vector<Warning>* warnings) {
+Status resolveEntry(ChainEntry& entry, const std::string& chainDir, EffectLibrary& library,
+                    std::vector<Warning>* warnings) {
+  auto effect =
+      library.find(entry.effect, entry.effectLoc.file.empty() ? entry.loc : entry.effectLoc);
+  if (!effect) return effect.errors();
+  const EffectDesc& desc = *effect.value();
+  std::vector<std::string> names;
+  for (const ParamDesc& p : desc.params) names.push_back(p.name);
   json::Collector c;
-  for (ChainEntry& entry : chain.entries) {
-    auto effect =
-        library.find(entry.effect, entry.effectLoc.file.empty() ? entry.loc : entry.effectLoc);
-    if (!effect) {
-      c.add(effect.errors());
+  for (const json::Node& node : entry.paramNodes) {
+    const ParamDesc* p = desc.findParam(node.key());
+    if (!p) {
+      c.add(node.keyError(ErrorId::param_unknown, "effect '" + desc.name + "' has no parameter '" +
+                                                      node.key() + "'" +
+                                                      didYouMean(node.key(), names)));
       continue;
     }
-    const EffectDesc& desc = *effect.value();
-    std::vector<std::string> names;
-    for (const ParamDesc& p : desc.params) names.push_back(p.name);
-    for (const json::Node& node : entry.paramNodes) {
-      const ParamDesc* p = desc.findParam(node.key());
-      if (!p) {
-        c.add(node.keyError(ErrorId::param_unknown, "effect '" + desc.name +
-                                                        "' has no parameter '" + node.key() + "'" +
-                                                        didYouMean(node.key(), names)));
-        continue;
-      }
-      auto value = c.take(parseParamValue(node, *p, chain.dir));
-      if (!value) continue;
-      if (std::string change = clampParam(*value, *p); !change.empty() && warnings)
-        warnings->push_back({node.loc(), "'" + p->name + "' out of range: " + change});
-      entry.params[p->name] = *value;
-    }
-    entry.paramNodes.clear();
+    auto value = c.take(parseParamValue(node, *p, chainDir));
+    if (!value) continue;
+    if (std::string change = clampParam(*value, *p); !change.empty() && warnings)
+      warnings->push_back({node.loc(), "'" + p->name + "' out of range: " + change});
+    entry.params[p->name] = *value;
   }
+  entry.paramNodes.clear();
+  if (!c.ok()) return c.release();
+  return Ok{};
+}
+
+Status resolveChain(Chain& chain, EffectLibrary& library, std::vector<Warning>* warnings) {
+  json::Collector c;
+  for (ChainEntry& entry : chain.entries)
+    c.check(resolveEntry(entry, chain.dir, library, warnings));
   if (!c.ok()) return c.release();
   return Ok{};
 }

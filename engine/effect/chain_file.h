@@ -14,5 +14,8 @@ namespace fx::effect {
 // types are errors; values out of range are clamped and reported in `warnings`.
 [[nodiscard]] Status resolveChain(Chain& chain, EffectLibrary& library,
                                   std::vector<Warning>* warnings);
+// One entry of resolveChain(), whose file parameters start at `chainDir`.
+[[nodiscard]] Status resolveEntry(ChainEntry& entry, const std::string& chainDir,
+                                  EffectLibrary& library, std::vector<Warning>* warnings);
 
 }  // namespace fx::effect

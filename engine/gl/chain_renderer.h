@@ -75,6 +75,9 @@ class ChainRenderer {
   [[nodiscard]] const effect::ExpandedChain& chain() const { return chain_; }
   [[nodiscard]] const std::vector<effect::Warning>& warnings() const { return chain_.warnings; }
   [[nodiscard]] Executor& executor() { return executor_; }
+  // The inputs of the last frame rendered: its time and the camera the effects saw (the viewer
+  // linearises scene.depth with it).
+  [[nodiscard]] const FrameInputs& lastFrame() const { return frame_; }
   // The running chain's source files (an input image, a scene's files); none before a load.
   [[nodiscard]] std::vector<std::string> sourceFiles() const;
 

@@ -52,8 +52,38 @@ TEST_CASE("cli authoring: validate reports every error of reading and resolving 
             chain + ":5:51: error: expected a number for 'angle', got a string (\"high\")",
             chain + ":6:14: error: unknown effect 'negativ'; did you mean 'negative'? (search "
                     "path: effects)",
+            chain + ": note: the mask and wiring checks left out the 3 effects with errors above",
             chain + ": note: the graph and shader checks did not run because of the errors above"});
   CHECK(contains(r.out, "1 file checked, 4 errors, 1 warning"));
+}
+
+TEST_CASE("cli authoring: plan and render report every stage's errors in one run") {
+  // The issue's broken chain: an unknown key hid the entries' errors, those hid a mask error,
+  // and that a clamp warning. Each command now lists all of them, then what it left out and a
+  // summary line.
+  const std::string chain = writeScratch("all_stages.json", R"({"efects": 1,
+ "effects": [
+  {"effect": "negative", "params": {"amount": 5}},
+  {"effect": "negative", "params": {"amuont": 0.5}},
+  {"effect": "negativ"},
+  {"effect": "posterize", "mask": "nosuch"}
+ ]})");
+  const std::vector<std::string> expected{
+      chain + ":3:47: warning: 'amount' out of range: 5 is above the maximum 1; clamped to 1",
+      chain + ":1:2: error: unknown key 'efects' in chain; did you mean 'effects'?",
+      chain + ":4:37: error: effect 'negative' has no parameter 'amuont'; did you mean 'amount'?",
+      chain + ":5:14: error: unknown effect 'negativ'; did you mean 'negative'? (search path: "
+              "effects)",
+      chain + ":6:40: error: MASK",
+      chain + ": note: the mask and wiring checks left out the 2 effects with errors above",
+      chain + ": note: the graph checks did not run because of the errors above",
+      chain + ": 4 errors, 1 warning"};
+  for (const char* command : {"plan", "render --size 64x36 --out /dev/null"}) {
+    INFO(command);
+    const fx::test::CliRun r = fxgraph(std::string(command) + " '" + chain + "'");
+    CHECK(r.code == 1);
+    CHECK(lines(r.err) == expected);
+  }
 }
 
 TEST_CASE("cli authoring: an array of the wrong length says how long it is") {

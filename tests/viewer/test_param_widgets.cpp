@@ -92,6 +92,9 @@ TEST_CASE("viewer: arguments and timing averages") {
   CHECK(a->height == 540);
   const char* inspect[] = {"v", "--inspect", "bloom/down[1]"};
   CHECK(parseViewerArgs(3, inspect)->inspect == "bloom/down[1]");
+  CHECK(a->showUi);
+  const char* noUi[] = {"v", "--no-ui"};
+  CHECK_FALSE(parseViewerArgs(2, noUi)->showUi);
   const char* bad[] = {"v", "--size", "12"};
   CHECK(!parseViewerArgs(3, bad));
   const char* unknown[] = {"v", "--nope"};

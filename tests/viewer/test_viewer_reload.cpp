@@ -69,6 +69,9 @@ TEST_CASE("viewer reload: model edits, the chain file on disk, errors with the u
     auto r = hr.reloadNow();
     CHECK(r.ok);
     CHECK(r.uniformsOnly);
+    // The status line names the user's chain file, not a copy.
+    fx::viewer::reported(s, target, r, 1.5, "edit");
+    CHECK(s.status == "chain.json, edit: applied in 1.5 ms (uniforms only)");
     v.v[0] = 3;
     REQUIRE(s.model.setParam(0, "levels", v));
     r = hr.reloadNow();

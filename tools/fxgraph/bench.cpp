@@ -23,6 +23,7 @@
 #include "tools/fxgraph/bench_measure.h"
 #include "tools/fxgraph/command.h"
 #include "tools/fxgraph/gpu_args.h"
+#include "tools/fxgraph/plan_input.h"
 
 namespace fx::cli {
 namespace {
@@ -103,14 +104,19 @@ int run(const BenchArgs& args) {
       ss.render.mode = s.mode;
       ss.render.timers = true;
       gl::SceneChainRenderer r;
-      if (Status st = r.load(chain, ss); !st) return reportErrors(st.errors());
+      if (Status st = r.load(chain, ss); !st)
+        return reportChainFailure(effect::ChainSource::file(chain), planScene(scenePath),
+                                  st.errors());
       runs.push_back(measure(
           r.executor(), [&](double t) { r.renderFrame(args.scene.time + t, 1 / 60.0); },
           args.frames, label + " on " + scenePath));
       return int(kOk);
     }
     gl::ChainRenderer r;
-    if (Status st = r.load(chain, s); !st) return reportErrors(st.errors());
+    if (Status st = r.load(chain, s); !st)
+      return s.copyOnly
+                 ? reportErrors(st.errors())
+                 : reportChainFailure(effect::ChainSource::file(chain), planScene(""), st.errors());
     runs.push_back(measure(
         r.executor(), [&](double t) { r.renderFrame(t, 1 / 60.0); }, args.frames, label));
     return int(kOk);

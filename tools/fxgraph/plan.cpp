@@ -83,7 +83,13 @@ int check(const graph::Plan& plan, const PlanArgs& args) {
 
 int run(const PlanArgs& args) {
   Result<graph::Plan> plan = planFile(args);
-  if (!plan) return reportErrors(plan.errors());
+  if (!plan) {
+    Result<json::Document> doc = json::Document::load(args.file);
+    if (doc && detectInputKind(doc.value()) == InputKind::chain)
+      return reportChainFailure(effect::ChainSource::document(doc.value()), planScene(args.scene),
+                                plan.errors());
+    return reportErrors(plan.errors());
+  }
 
   if (!args.golden.empty()) return check(plan.value(), args);
   if (!args.why.empty()) {

@@ -1,10 +1,12 @@
 #include "tools/fxgraph/plan_input.h"
 
+#include <cstdio>
 #include <glm/gtc/type_ptr.hpp>
 
 #include "engine/effect/library.h"
 #include "engine/effect/region_bounds.h"
 #include "engine/scene/scene_camera.h"
+#include "tools/fxgraph/command.h"
 
 namespace fx::cli {
 namespace {
@@ -12,6 +14,10 @@ namespace {
 bool endsWith(const std::string& s, const std::string& suffix) {
   return s.size() >= suffix.size() &&
          s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
+
+std::string countOf(size_t n, const char* what) {
+  return std::to_string(n) + " " + what + (n == 1 ? "" : "s");
 }
 
 }  // namespace
@@ -44,6 +50,41 @@ Result<ChainInput> loadChainInput(const effect::ChainSource& source,
   if (!expanded) return expanded.errors();
   in.chain = std::move(expanded.value());
   return in;
+}
+
+Result<std::vector<std::string>> sceneMaskNames(const std::string& path) {
+  auto scene = scene::loadGltf(path);
+  if (!scene) return scene.errors();
+  std::vector<std::string> names;
+  for (const scene::Mask& m : scene->masks) names.push_back(m.name);
+  return names;
+}
+
+int printReport(const effect::ChainReport& report, const std::string& what) {
+  for (const effect::Warning& w : report.warnings) std::fprintf(stderr, "%s\n", w.str().c_str());
+  std::fputs(formatErrors(report.errors).c_str(), stderr);
+  for (const std::string& n : report.notes) std::fprintf(stderr, "%s\n", n.c_str());
+  std::fprintf(stderr, "%s: %s, %s\n", what.c_str(), countOf(report.errors.size(), "error").c_str(),
+               countOf(report.warnings.size(), "warning").c_str());
+  return report.errors.empty() ? kOk : kBadInput;
+}
+
+std::function<std::string(const effect::Chain&)> planScene(std::string sceneOverride) {
+  return [override = std::move(sceneOverride)](const effect::Chain& chain) {
+    return !override.empty() ? override : chain.scene;
+  };
+}
+
+int reportChainFailure(const effect::ChainSource& source,
+                       const std::function<std::string(const effect::Chain&)>& scenePath,
+                       const Errors& first) {
+  effect::ChainCheckOptions options;
+  options.scenePath = scenePath;
+  options.sceneMasks = sceneMaskNames;
+  effect::ChainReport report = effect::checkChain(source, effect::defaultEffectPath(), options);
+  report.add(first);
+  printReport(report, source.path());
+  return kBadInput;
 }
 
 void defaultSceneSize(const ChainInput& input, int camera, int* width, int* height) {

@@ -1,11 +1,13 @@
 // The files `fxgraph plan` and `fxgraph validate` accept, turned into a Graph without GL.
 #pragma once
 
+#include <functional>
 #include <memory>
 #include <string>
 
 #include "engine/core/error.h"
 #include "engine/core/json_doc.h"
+#include "engine/effect/chain_check.h"
 #include "engine/effect/chain_load.h"
 #include "engine/effect/program.h"
 #include "engine/graph/graph.h"
@@ -31,6 +33,23 @@ struct ChainInput {
 [[nodiscard]] Result<ChainInput> loadChainInput(const effect::ChainSource& source,
                                                 const std::string& sceneOverride = "",
                                                 bool fuse = true, bool tile = true);
+
+// After a failed load of `source` by plan, render or bench: `first`, the load's own errors,
+// together with every error of the chain's stages (effect::checkChain, with the scene that
+// `scenePath` names read on the CPU), its warnings and notes, then a summary line; returns
+// kBadInput.
+[[nodiscard]] int reportChainFailure(
+    const effect::ChainSource& source,
+    const std::function<std::string(const effect::Chain&)>& scenePath, const Errors& first);
+// The scene `plan` reads for a chain: --scene (`sceneOverride`), else the chain's "scene".
+[[nodiscard]] std::function<std::string(const effect::Chain&)> planScene(std::string sceneOverride);
+
+// The chain checks' scene stage: the masks of a glTF scene read on the CPU only.
+[[nodiscard]] Result<std::vector<std::string>> sceneMaskNames(const std::string& path);
+
+// Prints a report: warnings, errors and notes on stderr, then "N errors, W warnings" after
+// `what`; returns kBadInput when it has errors, else kOk.
+int printReport(const effect::ChainReport& report, const std::string& what);
 
 // The default viewport of a chain's plan: render's, 1920 wide at the scene camera's aspect;
 // 0x0 (the graph's own) without a scene.

@@ -14,6 +14,7 @@
 #include "engine/gl/scene/scene_chain_renderer.h"
 #include "tools/fxgraph/command.h"
 #include "tools/fxgraph/gpu_args.h"
+#include "tools/fxgraph/plan_input.h"
 
 namespace fx::cli {
 namespace {
@@ -41,7 +42,9 @@ int run(const RenderArgs& args) {
   if (!context) return reportErrors(context.errors());
   gl::SceneChainRenderer renderer;
   if (Status st = renderer.load(args.chain, args.scene.settings(args.gpu)); !st)
-    return reportErrors(st.errors());
+    return reportChainFailure(
+        effect::ChainSource::file(args.chain),
+        [&](const effect::Chain& chain) { return renderer.wantedScene(chain); }, st.errors());
   for (const auto& w : renderer.warnings()) std::fprintf(stderr, "%s\n", w.str().c_str());
   if (renderer.scene())  // already "file: warning: message"
     for (const std::string& w : renderer.scene()->warnings) std::fprintf(stderr, "%s\n", w.c_str());

@@ -88,48 +88,28 @@ Errors validateEffect(const std::string& path, bool gl) {
   return compileShaders(expanded.value());
 }
 
-// Every error of reading and resolving `doc` (entries that parse are resolved even when others
-// do not), and the resolution's warnings.
-Errors readAndResolve(const json::Document& doc, std::vector<effect::Warning>* warnings) {
-  Errors errors;
-  effect::Chain chain;
-  auto parsed = effect::parseChain(doc, &chain);
-  if (parsed)
-    chain = std::move(parsed.value());
-  else
-    errors = parsed.errors();
-  std::vector<std::string> dirs = chain.effectPath;
-  for (const std::string& d : effect::defaultEffectPath()) dirs.push_back(d);
-  effect::EffectLibrary library(dirs);
-  if (Status st = effect::resolveChain(chain, library, warnings); !st)
-    errors.insert(errors.end(), st.errors().begin(), st.errors().end());
-  return errors;
-}
-
 // What a file's check adds besides its errors: warnings printed, and a note printed after them.
 struct Extra {
   size_t warnings = 0;
-  std::string note;
+  std::vector<std::string> notes;
 };
 
 Errors validateChain(const json::Document& doc, bool gl, bool fuse, Extra& extra) {
   auto in = loadChainInput(effect::ChainSource::document(doc), "", fuse);
   if (!in) {
-    // Loading stops at the first stage with errors; run reading and resolving to the end so
-    // that all their errors and warnings come out in this one run, and say what was left.
-    Errors errors = in.errors();
-    std::vector<effect::Warning> warnings;
-    for (const Error& e : readAndResolve(doc, &warnings)) {
-      bool seen = false;
-      for (const Error& old : errors) seen = seen || old.str() == e.str();
-      if (!seen) errors.push_back(e);
-    }
-    for (const effect::Warning& w : warnings) std::fprintf(stderr, "%s\n", w.str().c_str());
-    extra.warnings += warnings.size();
-    extra.note = doc.file() +
-                 ": note: the graph and shader checks did not run because of the "
-                 "errors above";
-    return errors;
+    // Loading stops at the first stage with errors; the chain checks run every stage that can
+    // run, so that all their errors and warnings come out in this one run, and say what was left.
+    effect::ChainCheckOptions options;
+    options.expand.fuse = fuse;
+    options.sceneMasks = sceneMaskNames;
+    options.laterChecks = "the graph and shader checks";
+    effect::ChainReport report = effect::checkChain(effect::ChainSource::document(doc),
+                                                    effect::defaultEffectPath(), options);
+    report.add(in.errors());
+    for (const effect::Warning& w : report.warnings) std::fprintf(stderr, "%s\n", w.str().c_str());
+    extra.warnings += report.warnings.size();
+    extra.notes = report.notes;
+    return report.errors;
   }
   const effect::ExpandedChain& chain = in->chain;
   for (const effect::Warning& w : chain.warnings) std::fprintf(stderr, "%s\n", w.str().c_str());
@@ -176,7 +156,7 @@ int run(const ValidateArgs& args) {
     problems += errors.size();
     warnings += extra.warnings;
     if (!errors.empty()) reportErrors(errors);
-    if (!extra.note.empty()) std::fprintf(stderr, "%s\n", extra.note.c_str());
+    for (const std::string& note : extra.notes) std::fprintf(stderr, "%s\n", note.c_str());
   }
   std::printf("%zu file%s checked, %zu error%s, %zu warning%s\n", args.files.size(),
               args.files.size() == 1 ? "" : "s", problems, problems == 1 ? "" : "s", warnings,

@@ -53,6 +53,7 @@ class SceneChainRenderer : public ReloadTarget {
 
   [[nodiscard]] ChainRenderer& chain() { return chain_; }
   [[nodiscard]] Executor& executor() { return chain_.executor(); }
+  [[nodiscard]] const FrameInputs& lastFrame() const { return chain_.lastFrame(); }
   [[nodiscard]] int width() const { return chain_.width(); }
   [[nodiscard]] int height() const { return chain_.height(); }
   [[nodiscard]] const graph::Plan& plan() const { return chain_.plan(); }
@@ -65,10 +66,10 @@ class SceneChainRenderer : public ReloadTarget {
   // The files the scene is made of: the glTF and the external buffers and images it names
   // (normalised). Those of the last scene tried, so that a scene broken at start is watched.
   [[nodiscard]] const std::vector<std::string>& sceneFiles() const { return sceneFiles_; }
+  // The scene `chain` renders on under the last load's settings; "" for none (an input image).
+  [[nodiscard]] std::string wantedScene(const effect::Chain& chain) const;
 
  private:
-  // The scene `chain` renders on under the settings; "" for none (an input image).
-  [[nodiscard]] std::string wantedScene(const effect::Chain& chain) const;
   [[nodiscard]] Status load(effect::Chain chain);
   // The glTF at `path` and its renderer; sceneFiles_ are its files, also when it fails.
   [[nodiscard]] Status loadScene(const std::string& path, std::unique_ptr<scene::Scene>* scene,

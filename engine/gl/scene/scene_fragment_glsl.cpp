@@ -1,5 +1,6 @@
-// The scene fragment shader: glTF metallic-roughness with GGX (docs/shading.md), punctual
-// lights, a constant ambient term, emission, alpha modes; optional velocity and normal outputs.
+// The scene fragment shader: glTF metallic-roughness with the BRDF of scene_brdf_glsl.cpp
+// (docs/shading.md), punctual lights, a constant ambient term, emission, alpha modes; optional
+// velocity and normal outputs.
 #include "engine/gl/scene/scene_shaders.h"
 
 namespace fx::gl {
@@ -54,44 +55,6 @@ layout(location = FX_NORMAL_OUT) out vec4 o_normal;
 #endif
 layout(location = 0) out vec4 o_color;
 
-const float PI = 3.14159265358979;
-
-vec2 materialUv(int slot, int set) {
-  vec3 uv = vec3(set == 1 ? v_uv1 : v_uv0, 1.0);
-  return vec2(dot(u_mat.uv_transform[2 * slot].xyz, uv),
-              dot(u_mat.uv_transform[2 * slot + 1].xyz, uv));
-}
-
-// Trowbridge-Reitz (GGX) normal distribution, alpha = roughness^2.
-float distributionGgx(float NdotH, float a) {
-  float a2 = a * a;
-  float d = NdotH * NdotH * (a2 - 1.0) + 1.0;
-  return a2 / (PI * d * d);
-}
-
-// Smith height-correlated visibility, G / (4 NdotL NdotV) folded in (Heitz 2014).
-float visibilitySmithGgx(float NdotV, float NdotL, float a) {
-  float a2 = a * a;
-  float gv = NdotL * sqrt(NdotV * NdotV * (1.0 - a2) + a2);
-  float gl = NdotV * sqrt(NdotL * NdotL * (1.0 - a2) + a2);
-  return 0.5 / max(gv + gl, 1e-7);
-}
-
-vec3 fresnelSchlick(vec3 f0, float VdotH) {
-  return f0 + (1.0 - f0) * pow(1.0 - VdotH, 5.0);
-}
-
-// Split-sum environment BRDF for a constant environment (Karis, "Physically based shading on
-// mobile"): what the ambient term reflects specularly, so metals are not black without IBL.
-vec3 environmentBrdf(vec3 f0, float roughness, float NdotV) {
-  const vec4 c0 = vec4(-1.0, -0.0275, -0.572, 0.022);
-  const vec4 c1 = vec4(1.0, 0.0425, 1.04, -0.04);
-  vec4 r = roughness * c0 + c1;
-  float a004 = min(r.x * r.x, exp2(-9.28 * NdotV)) * r.x + r.y;
-  vec2 ab = vec2(-1.04, 1.04) * a004 + r.zw;
-  return f0 * ab.x + ab.y;
-}
-
 vec3 shadeLight(Light light, vec3 N, vec3 V, vec3 diffuse, vec3 f0, float a) {
   vec3 L;
   float attenuation = 1.0;
@@ -114,16 +77,8 @@ vec3 shadeLight(Light light, vec3 N, vec3 V, vec3 diffuse, vec3 f0, float a) {
       attenuation *= s * s;
     }
   }
-  float NdotL = dot(N, L);
-  if (NdotL <= 0.0 || attenuation <= 0.0) return vec3(0.0);
-  vec3 H = normalize(L + V);
-  float NdotV = max(dot(N, V), 1e-4);
-  float NdotH = max(dot(N, H), 0.0);
-  float VdotH = max(dot(V, H), 0.0);
-  vec3 F = fresnelSchlick(f0, VdotH);
-  vec3 specular = F * distributionGgx(NdotH, a) * visibilitySmithGgx(NdotV, NdotL, a);
-  vec3 lambert = (1.0 - F) * diffuse / PI;
-  return (lambert + specular) * light.color.rgb * (attenuation * NdotL);
+  if (!(attenuation > 0.0)) return vec3(0.0);
+  return fx_brdf(N, V, L, diffuse, f0, a) * light.color.rgb * attenuation;
 }
 
 // The shading normal: the interpolated normal perturbed by the tangent-space normal map
@@ -179,8 +134,8 @@ void main() {
     metallic *= mrTex.b;
   }
   metallic = clamp(metallic, 0.0, 1.0);
-  roughness = clamp(roughness, 0.03, 1.0);  // a perfect mirror has no highlight from a point
-  float a = roughness * roughness;
+  roughness = clamp(roughness, 0.03, 1.0);  // as fx_alpha has it, for the ambient term too
+  float a = fx_alpha(roughness);
 
   vec3 N = shadingNormal(uvSet.z >= 0, normalTex, pbr.z, duv, dp);
   vec3 V = u_camera.w > 0.5 ? normalize(u_camera.xyz - v_world) : u_camera.xyz;
@@ -218,7 +173,7 @@ std::string sceneFragmentSource(const SceneShaderOptions& options) {
     s += "#define FX_VELOCITY " + std::to_string(options.velocityLocation()) + "\n";
   if (options.normal)
     s += "#define FX_NORMAL_OUT " + std::to_string(options.normalLocation()) + "\n";
-  return s + kFragment;
+  return s + sceneBrdfSource() + kFragment;
 }
 
 }  // namespace fx::gl

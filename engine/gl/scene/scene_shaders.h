@@ -22,5 +22,8 @@ inline constexpr int kLightsBinding = 2;
 
 [[nodiscard]] std::string sceneVertexSource(const SceneShaderOptions& options);
 [[nodiscard]] std::string sceneFragmentSource(const SceneShaderOptions& options);
+// The BRDF functions the fragment shader is built on (fx_alpha, fx_brdf, environmentBrdf), no
+// #version line: tests compile them into a compute shader of their own.
+[[nodiscard]] const char* sceneBrdfSource();
 
 }  // namespace fx::gl

@@ -90,11 +90,3 @@ endif()
 if(FXGRAPH_TESTS)
   add_subdirectory(tests)
 endif()
-
-# What `make run` builds: the programs tools/run-main.sh runs, not the test suite or benches, so a
-# first build shows a picture without compiling the tests (docs/benchmarks.md, "First build").
-add_custom_target(fx_run_targets)
-add_dependencies(fx_run_targets fxgraph)
-if(FXGRAPH_VIEWER)
-  add_dependencies(fx_run_targets fxgraph-viewer)
-endif()

@@ -20,9 +20,10 @@ configure: deps
 build: configure
 	@cmake --build $(BUILD) -j$(JOBS)
 
-# Only what run-main.sh runs is built here (the fx_run_targets target); `make test` builds the rest.
+# Only what run-main.sh runs is built here: the fxgraph CLI, and the viewer only where a display
+# can show it; `make test` builds the rest (docs/benchmarks.md, "First build").
 run: configure
-	@cmake --build $(BUILD) -j$(JOBS) --target fx_run_targets
+	@cmake --build $(BUILD) -j$(JOBS) --target fxgraph $(if $(DISPLAY),fxgraph-viewer,)
 	@tools/run-main.sh $(BUILD)
 
 test: format-check build

@@ -8,6 +8,7 @@
 #ifdef FXGRAPH_CLI
 
 #include <sstream>
+#include <utility>
 #include <vector>
 
 #include "tests/cli_runner.h"
@@ -68,21 +69,29 @@ TEST_CASE("cli authoring: plan and render report every stage's errors in one run
   {"effect": "negativ"},
   {"effect": "posterize", "mask": "nosuch"}
  ]})");
-  const std::vector<std::string> expected{
-      chain + ":3:47: warning: 'amount' out of range: 5 is above the maximum 1; clamped to 1",
-      chain + ":1:2: error: unknown key 'efects' in chain; did you mean 'effects'?",
-      chain + ":4:37: error: effect 'negative' has no parameter 'amuont'; did you mean 'amount'?",
-      chain + ":5:14: error: unknown effect 'negativ'; did you mean 'negative'? (search path: "
-              "effects)",
-      chain + ":6:40: error: MASK",
-      chain + ": note: the mask and wiring checks left out the 2 effects with errors above",
-      chain + ": note: the graph checks did not run because of the errors above",
-      chain + ": 4 errors, 1 warning"};
-  for (const char* command : {"plan", "render --size 64x36 --out /dev/null"}) {
+  // plan reads no scene for a chain without one; render renders it on the default scene, so the
+  // mask error lists that scene's masks.
+  const std::pair<const char*, std::string> commands[] = {
+      {"plan", "unknown mask 'nosuch': neither the chain nor the scene declares masks"},
+      {"render --size 64x36 --out /dev/null",
+       "unknown mask 'nosuch' (the masks: 'window', 'circle', 'triangle', 'lshape')"}};
+  for (const auto& [command, maskError] : commands) {
     INFO(command);
     const fx::test::CliRun r = fxgraph(std::string(command) + " '" + chain + "'");
     CHECK(r.code == 1);
-    CHECK(lines(r.err) == expected);
+    CHECK(lines(r.err) ==
+          std::vector<std::string>{
+              chain + ":3:47: warning: 'amount' out of range: 5 is above the maximum 1; clamped "
+                      "to 1",
+              chain + ":1:2: error: unknown key 'efects' in chain; did you mean 'effects'?",
+              chain + ":4:37: error: effect 'negative' has no parameter 'amuont'; did you mean "
+                      "'amount'?",
+              chain + ":5:14: error: unknown effect 'negativ'; did you mean 'negative'? (search "
+                      "path: effects)",
+              chain + ":6:35: error: " + maskError,
+              chain + ": note: the mask and wiring checks left out the 2 effects with errors above",
+              chain + ": note: the graph checks did not run because of the errors above",
+              chain + ": 4 errors, 1 warning"});
   }
 }
 

@@ -55,6 +55,12 @@ layout(location = FX_NORMAL_OUT) out vec4 o_normal;
 #endif
 layout(location = 0) out vec4 o_color;
 
+vec2 materialUv(int slot, int set) {
+  vec3 uv = vec3(set == 1 ? v_uv1 : v_uv0, 1.0);
+  return vec2(dot(u_mat.uv_transform[2 * slot].xyz, uv),
+              dot(u_mat.uv_transform[2 * slot + 1].xyz, uv));
+}
+
 vec3 shadeLight(Light light, vec3 N, vec3 V, vec3 diffuse, vec3 f0, float a) {
   vec3 L;
   float attenuation = 1.0;

@@ -29,6 +29,9 @@ vec4 effect(vec2 uv, ivec2 pixel) {
   float half_diagonal = 0.5 * length(fx_resolution);
   vec2 r = vec2(pixel) + 0.5 - c;
   r *= 1.0 + distortion * dot(r, r) / (half_diagonal * half_diagonal);  // barrel distortion
+  // Without dispersion every sample reads the same point: read it once, with weight exactly 1,
+  // so that amount 0 (and no distortion) returns the input bit for bit (docs/reliability.md).
+  if (amount == 0.0) return vec4(ca_read(c + r), fx_fetch(src, pixel).a);
   vec3 total = vec3(0.0);
   for (int i = 0; i < samples; ++i) total += ca_response(ca_position(i));
   vec3 sum = vec3(0.0);

@@ -5,6 +5,8 @@
 // depth_of_field, motion_blur and motion_blur_feedback are identities only through their own
 // scene data, so they are checked with a still, in-focus scene.
 #include <cmath>
+#include <cstdio>
+#include <string>
 
 #include "tests/effects/effect_harness.h"
 
@@ -25,6 +27,13 @@ fx::Image hardInput() {
     for (int x = 0; x < img.width; ++x)
       for (int c = 0; c < 4; ++c) img.pixel(x, y)[c] = values[(x + y) % 4][c];
   return img;
+}
+
+// A float as C's %a prints it: every bit shows.
+std::string hex(float v) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%a", double(v));
+  return text;
 }
 
 struct Neutral {
@@ -69,7 +78,7 @@ TEST_CASE("neutral identity: every effect with a neutral setting returns its inp
   fx::effect::ExpandOptions options;
   options.fp32 = true;
   for (const Neutral& n : kNeutral) {
-    INFO("effect: " << n.effect << " " << n.params);
+    INFO("effect: " << std::string(n.effect) << " " << std::string(n.params));
     auto chain = fx::test::chainFromText(std::string(R"({"effects": [{"effect": ")") + n.effect +
                                              R"(", "params": )" + n.params +
                                              R"(}], "output_format": "rgba32f"})",
@@ -84,8 +93,8 @@ TEST_CASE("neutral identity: every effect with a neutral setting returns its inp
         for (int x = 0; x < r.output.width; ++x)
           for (int c = 0; c < 4; ++c)
             if (!(r.output.pixel(x, y)[c] == input.pixel(x, y)[c]) && differ++ < 3)
-              MESSAGE("pixel ", x, ",", y, " channel ", c, ": ", r.output.pixel(x, y)[c],
-                      " instead of ", input.pixel(x, y)[c]);
+              MESSAGE("pixel ", x, ",", y, " channel ", c, ": ", hex(r.output.pixel(x, y)[c]),
+                      " instead of ", hex(input.pixel(x, y)[c]));
       CHECK(differ == 0);
     });
   }

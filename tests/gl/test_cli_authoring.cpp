@@ -71,13 +71,13 @@ TEST_CASE("cli authoring: plan and render report every stage's errors in one run
  ]})");
   // plan reads no scene for a chain without one; render renders it on the default scene, so the
   // mask error lists that scene's masks.
-  const std::pair<const char*, std::string> commands[] = {
+  const std::pair<std::string, std::string> commands[] = {
       {"plan", "unknown mask 'nosuch': neither the chain nor the scene declares masks"},
-      {"render --size 64x36 --out /dev/null",
+      {"render --size 64x36 --out '" + (fx::test::scratchDir() / "all_stages.png").string() + "'",
        "unknown mask 'nosuch' (the masks: 'window', 'circle', 'triangle', 'lshape')"}};
   for (const auto& [command, maskError] : commands) {
     INFO(command);
-    const fx::test::CliRun r = fxgraph(std::string(command) + " '" + chain + "'");
+    const fx::test::CliRun r = fxgraph(command + " '" + chain + "'");
     CHECK(r.code == 1);
     CHECK(lines(r.err) ==
           std::vector<std::string>{

@@ -76,7 +76,8 @@ TEST_CASE("cli: masks and areas on an input image, without a scene, are errors a
   CHECK(r.code == 1);
   CHECK(r.err == area +
                      ":2:14: error: the area of 'negative' needs a scene: pass --scene or set "
-                     "\"scene\" in the chain\n");
+                     "\"scene\" in the chain\n" +
+                     area + ": 1 error, 0 warnings\n");
   const std::string mask = writeScratch("mask_image.json", R"({"input": ")" + image + R"(",
  "masks": {"q": {"polygons": [[[0, 0, 0], [1, 0, 0], [1, 1, 0]]]}},
  "effects": [{"effect": "negative", "mask": "q"}]})");
@@ -84,7 +85,8 @@ TEST_CASE("cli: masks and areas on an input image, without a scene, are errors a
   CHECK(r.code == 1);
   CHECK(r.err == mask +
                      ":3:14: error: the masks of this chain need a scene: pass --scene or set "
-                     "\"scene\" in the chain\n");
+                     "\"scene\" in the chain\n" +
+                     mask + ": 1 error, 0 warnings\n");
 }
 
 TEST_CASE("cli: render reports bad input with a location and wrong usage with exit 2") {

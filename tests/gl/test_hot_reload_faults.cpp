@@ -104,7 +104,8 @@ TEST_CASE("hot reload faults: the last good state renders through every fault, t
   SUBCASE("a shader replaced by a directory") {
     fs::remove(f.glsl());
     fs::create_directories(f.glsl() / "inside");
-    f.expectKept(f.glsl(), 0.5f);
+    // The effect's "shader" value names a file that is not one: the error is at that value.
+    f.expectKept(f.dir / "effects/a/effect.json", 0.5f);
     fs::remove_all(f.glsl());
     write(f.glsl(), shader("0.5"));
     f.expectRecovered(0.75f);

@@ -61,7 +61,8 @@ TEST_CASE("scene reads: fxgraph render on an input image refuses a chain that re
                      "--scene or set \"scene\" in the chain\n" +
                      file +
                      ":2:14: error: 'edge' reads scene.normal, which only a scene renders: pass "
-                     "--scene or set \"scene\" in the chain\n");
+                     "--scene or set \"scene\" in the chain\n" +
+                     file + ": 2 errors, 0 warnings\n");
   // The same chain with the default scene renders.
   const auto ok =
       fx::test::runCli(FXGRAPH_CLI, "render '" + file + "' --scene '" + kRepo +

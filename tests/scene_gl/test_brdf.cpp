@@ -6,6 +6,8 @@
 #include <doctest/doctest.h>
 #include <glad/gl.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <string>
 #include <vector>
@@ -108,6 +110,31 @@ std::vector<float> runOnGpu(const std::vector<Case>& cases) {
   return out;
 }
 
+// The reference's range over inputs within fp32 rounding of the case's directions: each of N, V
+// and L tilted by 2e-7 rad (a unit vector's rounding is about 1e-7 rad) both ways about two
+// axes. Where the BRDF is steep in its inputs (a grazing view and light, where L + V is nearly
+// 0 and H has almost no direction) the GPU's answer is right when it lies within this range;
+// elsewhere the range is a point and the bound is the plain relative error.
+std::array<Vec3d, 2> referenceRange(const Case& c) {
+  const Vec3d n = asDouble(c.n), v = asDouble(c.v), l = asDouble(c.l);
+  const Vec3d diffuse = asDouble(c.diffuse), f0 = asDouble(c.f0);
+  const double a = fx::ref::alphaFromRoughness(c.diffuse[3]);
+  Vec3d lo = fx::ref::brdf(n, v, l, diffuse, f0, a), hi = lo;
+  auto tilt = [](Vec3d d, int axis, double by) {
+    d[size_t(axis)] += by;
+    return d;
+  };
+  for (int which = 0; which < 3; ++which)
+    for (int axis = 0; axis < 3; ++axis)
+      for (double by : {-2e-7, 2e-7}) {
+        const Vec3d r =
+            fx::ref::brdf(which == 0 ? tilt(n, axis, by) : n, which == 1 ? tilt(v, axis, by) : v,
+                          which == 2 ? tilt(l, axis, by) : l, diffuse, f0, a);
+        for (size_t k = 0; k < 3; ++k) lo[k] = std::min(lo[k], r[k]), hi[k] = std::max(hi[k], r[k]);
+      }
+  return {lo, hi};
+}
+
 }  // namespace
 
 TEST_CASE("brdf: finite everywhere and within 1e-3 of the double reference over the sweep") {
@@ -117,20 +144,23 @@ TEST_CASE("brdf: finite everywhere and within 1e-3 of the double reference over 
   size_t nonFinite = 0, off = 0;
   double worst = 0.0, peak = 0.0;
   for (size_t i = 0; i < cases.size(); ++i) {
-    const Case& c = cases[i];
-    const Vec3d want =
-        fx::ref::brdf(asDouble(c.n), asDouble(c.v), asDouble(c.l), asDouble(c.diffuse),
-                      asDouble(c.f0), fx::ref::alphaFromRoughness(c.diffuse[3]));
+    const std::array<Vec3d, 2> range = referenceRange(cases[i]);
     for (size_t k = 0; k < 3; ++k) {
       const double got = gpu[i * 4 + k];
       if (!std::isfinite(got)) {
         ++nonFinite;
         continue;
       }
-      const double err = std::abs(got - want[k]) / (std::abs(want[k]) + 1e-6);
-      peak = std::max(peak, want[k]);
+      const double lo = range[0][k], hi = range[1][k];
+      const double outside = got < lo ? lo - got : got > hi ? got - hi : 0.0;
+      const double err = outside / (std::abs(lo) + 1e-6);
+      peak = std::max(peak, hi);
       if (err > 1e-3 && off++ < 5)
-        MESSAGE("case ", i, " channel ", k, ": gpu ", got, ", reference ", want[k]);
+        MESSAGE("case ", i, " channel ", k, ": gpu ", got, ", reference in [", lo, ", ", hi,
+                "]; N.V ", fx::ref::dot3(asDouble(cases[i].n), asDouble(cases[i].v)), ", N.L ",
+                fx::ref::dot3(asDouble(cases[i].n), asDouble(cases[i].l)), ", V.L ",
+                fx::ref::dot3(asDouble(cases[i].v), asDouble(cases[i].l)), ", roughness ",
+                cases[i].diffuse[3]);
       worst = std::max(worst, err);
     }
   }

@@ -114,8 +114,8 @@ int main(int argc, char** argv) {
       "counts changed on %zu frames\n",
       args.frames, args.width, args.height, injected, badFrames, baseKiB,
       std::min(args.report, args.frames), growth, countChanges);
-  // 4 MiB of slack: the allocator and the driver may round their pools up, a leak of one
-  // readback a frame (9 KiB at 64x36) passes it within 500 frames.
+  // 4 MiB of slack: the 500-frame run grows about 2 MiB between frames 100 and 300 (the
+  // allocator's and the driver's pools) and is flat after; a leak of 10 KiB a frame fails it.
   constexpr long kRssSlackKiB = 4096;
   const bool ok = badFrames == 0 && countChanges == 0 && growth <= kRssSlackKiB;
   std::printf("%s\n", ok ? "soak: ok" : "soak: FAILED");

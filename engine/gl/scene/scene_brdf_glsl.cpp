@@ -21,10 +21,15 @@ float fx_alpha(float roughness) {
 // and alpha small (a light at the eye over a surface facing it): in fp32 it keeps no correct
 // digit there, and an N.H rounded above 1 makes it 0 or negative. |N x H|^2 is 1 - (N.H)^2
 // computed without the cancellation, and the sum can't be 0 for unit N and H.
+// A half vector below the surface (N.H <= 0, possible only for a viewer behind it) counts as
+// N.H = 0, as the textbook form's clamp has it: |N x H|^2 is then 1, which is also its limit as
+// N.H falls to 0, so D stays continuous there.
 float distributionGgx(vec3 N, vec3 H, float a) {
   vec3 NxH = cross(N, H);
-  float NdotH = max(dot(N, H), 0.0);
-  float k = a / max(dot(NxH, NxH) + (NdotH * a) * (NdotH * a), 1e-30);
+  float NdotH = dot(N, H);
+  float s = NdotH > 0.0 ? dot(NxH, NxH) : 1.0;
+  NdotH = max(NdotH, 0.0);
+  float k = a / max(s + (NdotH * a) * (NdotH * a), 1e-30);
   return k * k / PI;
 }
 

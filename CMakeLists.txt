@@ -49,10 +49,10 @@ include(cmake/glad.cmake)
 
 # Precompiled headers: nlohmann/json (and tinygltf, doctest) are parsed by most of our files and
 # cost about a quarter of each file's compile time, so every target precompiles them once
-# (docs/benchmarks.md, "First build"). -DFXGRAPH_PCH=OFF compiles without. engine/graph includes
-# no JSON header but its writers, so it precompiles the standard headers alone: the JSON header
-# brings <iomanip>, whose std::quoted argument-dependent lookup would prefer to the compiler's
-# own quoted().
+# (docs/benchmarks.md, "First build"). -DFXGRAPH_PCH=OFF compiles without. Of engine/graph only
+# the plan writers include the JSON header, so fx_graph precompiles the standard headers alone:
+# the JSON header brings <iomanip>, and std::quoted, which argument-dependent lookup finds for a
+# std::string, would then win over the compiler's own quoted().
 option(FXGRAPH_PCH "Precompile the heavy library headers once per target" ON)
 set(FX_PCH_STD <algorithm> <cstdint> <functional> <map> <memory> <optional> <string>
                <string_view> <vector>)

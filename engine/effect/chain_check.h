@@ -34,7 +34,7 @@ struct ChainReport {
 using SceneMasksReader = std::function<Result<std::vector<std::string>>(const std::string& path)>;
 
 struct ChainCheckOptions {
-  ExpandOptions expand;         // scenePass and masks are set from the scene found here
+  ExpandOptions expand;  // scenePass and masks are set from the scene found here
   // The scene the command would render the chain with (--scene, the chain's "scene", a default
   // scene); unset: the chain's "scene".
   std::function<std::string(const Chain&)> scenePath;

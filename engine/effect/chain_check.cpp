@@ -10,12 +10,8 @@
 namespace fx::effect {
 
 void ChainReport::add(const Errors& more) {
-  for (const Error& e : more) {
-    const std::string text = e.str();
-    const bool seen = std::any_of(errors.begin(), errors.end(),
-                                  [&](const Error& old) { return old.str() == text; });
-    if (!seen) errors.push_back(e);
-  }
+  for (const Error& e : more)
+    if (texts_.insert(e.str()).second) errors.push_back(e);
 }
 
 namespace {

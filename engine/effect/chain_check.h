@@ -10,6 +10,7 @@
 
 #include <functional>
 #include <string>
+#include <unordered_set>
 #include <vector>
 
 #include "engine/core/error.h"
@@ -26,6 +27,9 @@ struct ChainReport {
 
   // Appends the errors whose text is not listed yet.
   void add(const Errors& more);
+
+ private:
+  std::unordered_set<std::string> texts_;  // of `errors`: one lookup per add, not a scan
 };
 
 // Loads the chain's scene (a resolved path) and gives its mask names, for the mask checks; the

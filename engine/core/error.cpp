@@ -102,4 +102,14 @@ std::string formatErrors(const Errors& errors) {
   return out;
 }
 
+Errors atNamingSite(Errors errors, const std::string& path, const SourceLoc& namedAt) {
+  if (namedAt.file.empty()) return errors;
+  for (Error& e : errors) {
+    if (e.loc.file != path || e.loc.line != 0) continue;
+    e.message = quoteValue(path) + ": " + e.message;
+    e.loc = namedAt;
+  }
+  return errors;
+}
+
 }  // namespace fx

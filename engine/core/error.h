@@ -40,6 +40,11 @@ using Errors = std::vector<Error>;
 
 [[nodiscard]] std::string formatErrors(const Errors& errors);
 
+// Errors about the file `path` as a whole (it can't be opened, is not a regular file, is too
+// large: no line) are moved to `namedAt`, the place in a user's file that names it, with the path
+// leading the message; errors at a line of the file itself keep their location.
+[[nodiscard]] Errors atNamingSite(Errors errors, const std::string& path, const SourceLoc& namedAt);
+
 // Either a value or the errors that prevented it. Small on purpose: ok(), value(), errors().
 template <class T>
 class [[nodiscard]] Result {

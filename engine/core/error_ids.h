@@ -152,6 +152,7 @@
   X(exec_scene_buffer_needs_scene, "a pass reads scene.depth, scene.velocity or scene.normal and there is no scene") \
   X(exec_no_input, "a chain has neither a scene nor an input image") \
   X(exec_unknown_resource, "a read-back names a resource the plan lacks or did not allocate") \
+  X(exec_out_of_memory, "the GL driver cannot allocate a texture the plan needs") \
   X(texture_load_failed, "an effect's texture cannot be loaded") \
   X(image_decode_failed, "an image file cannot be decoded") \
   X(gpu_upload_failed, "uploading data to the GPU failed") \

@@ -36,14 +36,24 @@ enum class ColorSpace : uint8_t {
 // The largest width or height any reader or writer accepts.
 inline constexpr int kMaxImageSide = 16384;
 
+// A size to resample to while decoding; {0, 0} keeps the stored size.
+struct ImageSize {
+  int width = 0, height = 0;
+};
+
 // Loads .png, .hdr or .pfm (chosen by the extension, case-insensitive; the file's signature
 // must match it). Channels become RGBA: grey is replicated, a missing alpha is 1.
-[[nodiscard]] Result<Image> loadImage(const std::string& path, ColorSpace cs);
+// With `resampleTo`, the result is resampled as resizeBilinear would resample the stored-size
+// image (the same floats), but a PNG's samples are converted only at the new size: a large
+// file costs its decoded integers and the result, not floats at its own size.
+[[nodiscard]] Result<Image> loadImage(const std::string& path, ColorSpace cs,
+                                      ImageSize resampleTo = {});
 
 // The bytes of a .png, .hdr or .pfm file, decoded as loadImage decodes them (the format chosen
 // by `path`'s extension, which only names the source otherwise).
 [[nodiscard]] Result<Image> decodeImage(const std::vector<unsigned char>& bytes,
-                                        const std::string& path, ColorSpace cs);
+                                        const std::string& path, ColorSpace cs,
+                                        ImageSize resampleTo = {});
 
 // PFM from memory ("PF" RGB or "Pf" grey, endianness from the scale's sign); `path` only names
 // the source in errors. loadImage uses it for .pfm files.

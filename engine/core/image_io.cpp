@@ -9,6 +9,7 @@
 
 #include "engine/core/image.h"
 #include "engine/core/image_file.h"
+#include "engine/core/image_resize.h"
 #include "engine/core/srgb.h"
 
 namespace fx {
@@ -49,15 +50,28 @@ Status checkHeader(const std::string& path, const std::vector<unsigned char>& by
   return detail::checkClaimedSize(path, format, w, h);
 }
 
-// Stored integers -> floats: value / maxValue, through the sRGB EOTF when asked (RGB only).
+bool resamples(ImageSize to, int w, int h) {
+  return to.width > 0 && to.height > 0 && (to.width != w || to.height != h);
+}
+
+// Stored integers -> floats: value / maxValue, through the sRGB EOTF when asked (RGB only),
+// converted at the stored size or, resampling, only the texels each output texel reads.
 template <class T>
-Image integersToImage(const T* px, int w, int h, double maxValue, ColorSpace cs) {
+Image integersToImage(const T* px, int w, int h, double maxValue, ColorSpace cs, ImageSize to) {
   // One table entry per stored value: exact double maths, rounded once to float.
   std::vector<float> toFloat(size_t(maxValue) + 1), alpha(size_t(maxValue) + 1);
   for (size_t i = 0; i < toFloat.size(); ++i) {
     const double v = double(i) / maxValue;
     alpha[i] = float(v);
     toFloat[i] = float(cs == ColorSpace::srgb_to_linear ? srgbToLinear(v) : v);
+  }
+  if (resamples(to, w, h)) {
+    float texel[4];
+    return resampleBilinear(w, h, to.width, to.height, [&](int x, int y) {
+      const T* s = px + (size_t(y) * size_t(w) + size_t(x)) * 4;
+      for (int c = 0; c < 4; ++c) texel[c] = (c == 3 ? alpha : toFloat)[s[c]];
+      return texel;
+    });
   }
   Image img;
   img.width = w;
@@ -68,7 +82,7 @@ Image integersToImage(const T* px, int w, int h, double maxValue, ColorSpace cs)
 }
 
 Result<Image> decodePng(const std::string& path, const std::vector<unsigned char>& bytes,
-                        ColorSpace cs) {
+                        ColorSpace cs, ImageSize to) {
   if (!startsWith(bytes, "\x89PNG\r\n\x1a\n", 8))
     return fileError(path, "not a PNG file (bad signature)");
   if (Status s = checkHeader(path, bytes, "PNG"); !s) return s.errors();
@@ -79,11 +93,11 @@ Result<Image> decodePng(const std::string& path, const std::vector<unsigned char
     std::unique_ptr<stbi_us, StbFree> px(
         stbi_load_16_from_memory(bytes.data(), len, &w, &h, &comp, 4));
     if (!px) return fileError(path, "corrupt PNG file: " + stbReason());
-    return integersToImage(px.get(), w, h, 65535.0, cs);
+    return integersToImage(px.get(), w, h, 65535.0, cs, to);
   }
   std::unique_ptr<stbi_uc, StbFree> px(stbi_load_from_memory(bytes.data(), len, &w, &h, &comp, 4));
   if (!px) return fileError(path, "corrupt PNG file: " + stbReason());
-  return integersToImage(px.get(), w, h, 255.0, cs);
+  return integersToImage(px.get(), w, h, 255.0, cs, to);
 }
 
 Result<Image> decodeHdr(const std::string& path, const std::vector<unsigned char>& bytes) {
@@ -113,19 +127,22 @@ Result<std::string> imageExtension(const std::string& path) {
 }  // namespace
 
 Result<Image> decodeImage(const std::vector<unsigned char>& bytes, const std::string& path,
-                          ColorSpace cs) {
+                          ColorSpace cs, ImageSize resampleTo) {
   const Result<std::string> ext = imageExtension(path);
   if (!ext) return ext.errors();
-  if (ext.value() == ".png") return decodePng(path, bytes, cs);
-  if (ext.value() == ".hdr") return decodeHdr(path, bytes);
-  return parsePfm(bytes, path);
+  if (ext.value() == ".png") return decodePng(path, bytes, cs, resampleTo);
+  // HDR and PFM are floats as stored: their decoders allocate them at the stored size anyway.
+  Result<Image> img = ext.value() == ".hdr" ? decodeHdr(path, bytes) : parsePfm(bytes, path);
+  if (img && resamples(resampleTo, img->width, img->height))
+    return resizeBilinear(img.value(), resampleTo.width, resampleTo.height);
+  return img;
 }
 
-Result<Image> loadImage(const std::string& path, ColorSpace cs) {
+Result<Image> loadImage(const std::string& path, ColorSpace cs, ImageSize resampleTo) {
   if (const Result<std::string> ext = imageExtension(path); !ext) return ext.errors();
   auto bytes = detail::readBinaryFile(path, "image file");
   if (!bytes) return bytes.errors();
-  return decodeImage(bytes.value(), path, cs);
+  return decodeImage(bytes.value(), path, cs, resampleTo);
 }
 
 }  // namespace fx

@@ -34,6 +34,9 @@ struct ChainEntry {
   std::string name;    // instance name; "" means the effect name (then "#2", "#3" for repeats)
   // Overrides by parameter name, clamped into range by resolveChain().
   std::map<std::string, ParamValue> params;
+  // Where each override's value is written, for errors about what it names (a LUT file that
+  // can't be opened is reported here, not only at the file).
+  std::map<std::string, SourceLoc> paramLocs;
   std::vector<json::Node> paramNodes;  // "params" members as written, until resolveChain()
   bool enabled = true;
   std::string mask;               // a mask of the scene or of the chain; "" is full screen

@@ -220,9 +220,15 @@ class Expander {
     for (const TextureDesc& t : inst.effect->textures) {
       if (t.name != ref.name) continue;
       std::string path = t.file;
-      if (!t.param.empty()) path = paramValueOf(*inst.entry, *inst.effect->findParam(t.param)).path;
-      TextureAsset asset{path, path.size() > 5 && path.substr(path.size() - 5) == ".cube",
-                         out->filter, out->wrap, t.srgb};
+      SourceLoc namedAt = t.loc;
+      if (!t.param.empty()) {
+        path = paramValueOf(*inst.entry, *inst.effect->findParam(t.param)).path;
+        if (auto it = inst.entry->paramLocs.find(t.param); it != inst.entry->paramLocs.end())
+          namedAt = it->second;
+      }
+      TextureAsset asset{path,        path.size() > 5 && path.substr(path.size() - 5) == ".cube",
+                         out->filter, out->wrap,
+                         t.srgb,      namedAt};
       out->is3d = asset.lut3d;
       for (size_t k = 0; k < out_.textures.size(); ++k)
         if (out_.textures[k] == asset) return out->texture = int(k), true;

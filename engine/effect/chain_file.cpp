@@ -221,6 +221,7 @@ Status resolveEntry(ChainEntry& entry, const std::string& chainDir, EffectLibrar
     if (std::string change = clampParam(*value, *p); !change.empty() && warnings)
       warnings->push_back({node.loc(), "'" + p->name + "' out of range: " + change});
     entry.params[p->name] = *value;
+    entry.paramLocs[p->name] = node.loc();
   }
   entry.paramNodes.clear();
   if (!c.ok()) return c.release();

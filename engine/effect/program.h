@@ -98,6 +98,10 @@ struct TextureAsset {
   Filter filter = Filter::linear;
   Wrap wrap = Wrap::clamp;
   bool srgb = false;
+  // Where the file is named: the chain entry's parameter value, else the effect file's texture
+  // declaration. Errors about the file as a whole are reported there (atNamingSite). Not part
+  // of the texture's identity: two entries naming one file share one texture.
+  SourceLoc namedAt;
 
   bool operator==(const TextureAsset& o) const {
     return path == o.path && lut3d == o.lut3d && filter == o.filter && wrap == o.wrap &&

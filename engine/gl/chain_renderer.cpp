@@ -20,7 +20,9 @@ Result<std::unique_ptr<ImageSource>> inputImage(const RenderSettings& settings,
     return makeError(ErrorId::exec_no_input, {chainPath, 0, 0},
                      "no scene and no input image: pass --scene or --input, or set "
                      "\"scene\" or \"input\" in the chain");
-  return ImageSource::load(path, format);
+  // A render size given with both sides is the size the image is resampled to at every prepare,
+  // so it is resampled as it is decoded: a large file never becomes floats at its own size.
+  return ImageSource::load(path, format, {settings.width, settings.height});
 }
 
 }  // namespace

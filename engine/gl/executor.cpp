@@ -5,6 +5,8 @@
 
 #include <glad/gl.h>
 
+#include <cstdio>
+
 #include "engine/gl/gl_format.h"
 #include "engine/gl/texture_upload.h"
 
@@ -59,6 +61,10 @@ Status Executor::prepare(const graph::Plan& plan, const effect::ExpandedChain& c
   if (options.shadersOnly) return Ok{};
 
   ResourceTable textures = allocateTextures(plan);
+  if (std::optional<TextureKey> failed = pool_.failure()) {
+    pool_.abortPlan();
+    return outOfMemory(plan, *failed);
+  }
   pool_.trim();
   programs_.trimUnused();
   assets_.trimUnused();
@@ -78,6 +84,33 @@ Status Executor::prepare(const graph::Plan& plan, const effect::ExpandedChain& c
   timersOn_ = options.timers;
   if (timersOn_) timers_.reset(int(prepared_.size()));
   return Ok{};
+}
+
+// The error for a texture the driver could not create: the first resource placed in it, with
+// the texture's size, format and bytes.
+Error Executor::outOfMemory(const graph::Plan& plan, const TextureKey& key) {
+  const graph::PlanResource* named = nullptr;
+  for (const graph::PhysicalTexture& ph : plan.physical)
+    if (ph.format == key.format && ph.width == key.width && ph.height == key.height &&
+        ph.mips == key.mips && !ph.resources.empty()) {
+      named = &plan.resources[size_t(ph.resources.front())];
+      break;
+    }
+  for (const graph::PlanResource& r : plan.resources)
+    if (!named && r.imported && r.format == key.format && r.width == key.width &&
+        r.height == key.height)
+      named = &r;
+  const double mib =
+      double(uint64_t(key.width) * uint64_t(key.height) * graph::bytesPerPixel(key.format)) /
+      double(1 << 20);
+  char size[64];
+  std::snprintf(size, sizeof size, "%.0f MiB%s", mib, key.mips ? " and its mip levels" : "");
+  return makeError(ErrorId::exec_out_of_memory, named ? named->loc : SourceLoc{},
+                   "the GL driver cannot allocate a " + std::to_string(key.width) + "x" +
+                       std::to_string(key.height) + " " +
+                       std::string(graph::formatName(key.format)) + " texture (" + size + ")" +
+                       (named ? " for '" + named->name + "'" : "") +
+                       "; the previous plan, if any, keeps running");
 }
 
 // One prepared pass per live plan pass, of the type its kind runs as (exec_pass.h).
@@ -137,6 +170,7 @@ ResourceTable Executor::allocateTextures(const graph::Plan& plan) {
     physical[k].history = ph.history;
     physical[k].textures[0] = pool_.acquire(key);
     if (ph.history) physical[k].textures[1] = pool_.acquire(key);
+    if (pool_.failure()) return table;  // prepare() gives the plan up
   }
   for (size_t r = 0; r < plan.resources.size(); ++r) {
     const graph::PlanResource& res = plan.resources[r];

@@ -127,6 +127,7 @@ class Executor {
                                      std::vector<PreparedPass>* passes, std::vector<PassInfo>* info,
                                      std::vector<int>* planPasses);
   [[nodiscard]] ResourceTable allocateTextures(const graph::Plan& plan);
+  [[nodiscard]] static Error outOfMemory(const graph::Plan& plan, const TextureKey& key);
   void keepFramebuffers();
   void updateRegions(const FrameInputs& inputs);
   [[nodiscard]] uint32_t framebufferFor(uint32_t texture, graph::Format format);

@@ -79,7 +79,8 @@ Status HotReloader::invalidateTextures(const std::vector<std::string>& changed, 
       readable = img.errors();
     }
     if (!readable) {
-      errors.insert(errors.end(), readable.errors().begin(), readable.errors().end());
+      const Errors located = atNamingSite(readable.errors(), t.path, t.namedAt);
+      errors.insert(errors.end(), located.begin(), located.end());
       continue;
     }
     paths.push_back(t.path);

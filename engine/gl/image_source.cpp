@@ -6,8 +6,8 @@
 namespace fx::gl {
 
 Result<std::unique_ptr<ImageSource>> ImageSource::load(const std::string& path,
-                                                       graph::Format format) {
-  Result<Image> image = loadImage(path, ColorSpace::srgb_to_linear);
+                                                       graph::Format format, ImageSize size) {
+  Result<Image> image = loadImage(path, ColorSpace::srgb_to_linear, size);
   if (!image) return image.errors();
   return std::make_unique<ImageSource>(std::move(image.value()), path, format);
 }

@@ -19,9 +19,11 @@ class ImageSource final : public SceneSource {
   // Pixels held in memory (`path` ""), or those of the file `path`. `format`: the texture's.
   ImageSource(Image image, std::string path, graph::Format format)
       : image_(std::move(image)), path_(std::move(path)), format_(format) {}
-  // Reads an image file (PNG, HDR, PFM) into linear values.
+  // Reads an image file (PNG, HDR, PFM) into linear values; with `size`, resampled to it as the
+  // file is decoded (the render size, when the caller knows it: loadImage says why).
   [[nodiscard]] static Result<std::unique_ptr<ImageSource>> load(const std::string& path,
-                                                                 graph::Format format);
+                                                                 graph::Format format,
+                                                                 ImageSize size = {});
 
   [[nodiscard]] int defaultWidth() const override { return image_.width; }
   [[nodiscard]] int defaultHeight(int) const override { return image_.height; }

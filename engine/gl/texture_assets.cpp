@@ -44,12 +44,12 @@ Result<uint32_t> TextureAssets::get(const effect::TextureAsset& asset) {
   if (asset.lut3d) {
     LutDomain domain;
     auto lut = createLut(asset.path, &domain);
-    if (!lut) return lut.errors();
+    if (!lut) return atNamingSite(lut.errors(), asset.path, asset.namedAt);
     tex = lut.value();
     domains_[tex] = domain;
   } else {
     auto image = loadImage(asset.path, asset.srgb ? ColorSpace::srgb_to_linear : ColorSpace::raw);
-    if (!image) return image.errors();
+    if (!image) return atNamingSite(image.errors(), asset.path, asset.namedAt);
     const int levels = mips ? mipLevels(image->width, image->height) : 1;
     tex = createTexture(image.value(), graph::Format::rgba16f, levels);
   }

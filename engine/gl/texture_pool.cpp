@@ -43,13 +43,23 @@ uint32_t TexturePool::acquire(const TextureKey& key) {
       s.used = true;
       return s.texture;
     }
+  // Earlier errors are the debug output's to report; only this allocation's is asked for.
+  while (glGetError() != GL_NO_ERROR) {
+  }
   GLuint tex = 0;
   glCreateTextures(GL_TEXTURE_2D, 1, &tex);
   glTextureStorage2D(tex, key.mips ? mipLevels(key.width, key.height) : 1,
                      glFormat(key.format).internalFormat, key.width, key.height);
+  if (glGetError() != GL_NO_ERROR) {
+    glDeleteTextures(1, &tex);
+    if (!failure_) failure_ = key;
+    return 0;
+  }
   setSampling(tex);
   ++allocations_;
-  list.push_back({tex, true, {}});
+  Slot slot{tex, true, {}};
+  slot.fresh = true;
+  list.push_back(std::move(slot));
   return tex;
 }
 
@@ -75,8 +85,34 @@ uint32_t TexturePool::view(const TextureKey& key, uint32_t storage, graph::Forma
 }
 
 void TexturePool::beginPlan() {
+  failure_.reset();
   for (auto& [key, list] : slots_)
-    for (Slot& s : list) s.used = false;
+    for (Slot& s : list) {
+      s.usedBefore = s.used;
+      s.used = s.fresh = false;
+      s.viewsBefore = s.views.size();
+    }
+}
+
+void TexturePool::abortPlan() {
+  for (auto it = slots_.begin(); it != slots_.end();) {
+    std::vector<Slot>& list = it->second;
+    for (Slot& s : list) {
+      if (s.fresh) {
+        deleteSlot(s);
+        continue;
+      }
+      // Views made for the aborted plan go too; the running plan's stay.
+      for (size_t v = s.viewsBefore; v < s.views.size(); ++v)
+        glDeleteTextures(1, &s.views[v].second);
+      s.views.resize(s.viewsBefore);
+      s.used = s.usedBefore;
+    }
+    list.erase(std::remove_if(list.begin(), list.end(), [](const Slot& s) { return s.fresh; }),
+               list.end());
+    it = list.empty() ? slots_.erase(it) : std::next(it);
+  }
+  failure_.reset();
 }
 
 void TexturePool::trim() {

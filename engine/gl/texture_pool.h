@@ -7,6 +7,7 @@
 
 #include <cstdint>
 #include <map>
+#include <optional>
 #include <tuple>
 #include <vector>
 
@@ -34,12 +35,19 @@ class TexturePool {
   ~TexturePool();
 
   // A texture of `key` not handed out since the last beginPlan(); created when none is free.
+  // 0 when the driver cannot create it (GL_OUT_OF_MEMORY): failure() then says which, and the
+  // caller gives up the plan with abortPlan().
   [[nodiscard]] uint32_t acquire(const TextureKey& key);
   // A view of `storage` (a texture acquire(key) returned since the last beginPlan()) in `format`,
   // which must be in the view class of key.format; the storage itself when the formats are equal.
   [[nodiscard]] uint32_t view(const TextureKey& key, uint32_t storage, graph::Format format);
   // Everything handed out becomes free again (call before assigning a new plan's textures).
   void beginPlan();
+  // The first texture that could not be created since beginPlan(), if any.
+  [[nodiscard]] std::optional<TextureKey> failure() const { return failure_; }
+  // Undoes everything since beginPlan(): the textures it created are deleted and the running
+  // plan's are handed out to it again, so a plan that can't be allocated leaves it running.
+  void abortPlan();
   // Deletes the textures that the last plan did not take.
   void trim();
 
@@ -52,11 +60,15 @@ class TexturePool {
     uint32_t texture;
     bool used;
     std::vector<std::pair<graph::Format, uint32_t>> views;  // made by view(), by format
+    bool usedBefore = false;  // `used` at the last beginPlan(), for abortPlan()
+    bool fresh = false;       // created since the last beginPlan()
+    size_t viewsBefore = 0;   // views at the last beginPlan()
   };
   static void deleteSlot(const Slot& s);
 
   std::map<TextureKey, std::vector<Slot>> slots_;
   uint64_t allocations_ = 0;
+  std::optional<TextureKey> failure_;
 };
 
 }  // namespace fx::gl

@@ -76,6 +76,9 @@ struct Context {
 // Every index and count field of the JSON (material, mesh, accessor, bufferView, children, ...
 // and byteOffset, count) is an integer from 0 to limits::kGltfIndex (gltf_index_invalid).
 void checkIndexFields(json::Collector& c, const json::Node& root);
+// The members of each object the loader reads: JSON types, required members, string values the
+// specification allows, and each index below the length of its array (gltf_schema.cpp).
+void checkSchema(json::Collector& c, const json::Node& root);
 
 // A URI's target inside `root`, decoded as tinygltf decodes it; an error message otherwise.
 // Returns "" (and no error) for data: URIs.

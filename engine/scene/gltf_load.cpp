@@ -81,8 +81,8 @@ Result<Scene> load(const std::string& path, const LoadOptions& options) {
     for (const std::string& e : lines(err))
       errors.push_back(makeError(ErrorId::gltf_load_failed, SourceLoc{path}, e));
     if (errors.empty())
-      errors.push_back(
-          makeError(ErrorId::gltf_load_failed, SourceLoc{path}, "tinygltf failed to load"));
+      errors.push_back(makeError(ErrorId::gltf_load_failed, SourceLoc{path},
+                                 "tinygltf could not load the file and gave no reason"));
     return errors;
   }
   ctx.model = &model;

@@ -292,6 +292,8 @@ Status precheck(const Context& ctx) {
   if (!c.ok()) return c.release();
   checkIndexFields(c, root);
   if (!c.ok()) return c.release();
+  checkSchema(c, root);
+  if (!c.ok()) return c.release();
   const std::vector<int64_t> bufferBytes = checkBuffers(c, ctx, root);
   const size_t viewCount = checkViews(c, root, bufferBytes);
   checkImages(c, ctx, root, viewCount);

@@ -35,7 +35,7 @@ TEST_CASE("bad input: absurd counts and out-of-range references") {
       {"view_past_buffer", [](nlohmann::json& g) { g["bufferViews"][0]["byteLength"] = 4000; },
        "/bufferViews/0", "gltf_view_past_buffer"},
       {"view_no_buffer", [](nlohmann::json& g) { g["bufferViews"][0]["buffer"] = 2; },
-       "/bufferViews/0/buffer", "json_out_of_range"},
+       "/bufferViews/0/buffer", "gltf_missing_object"},
       {"node_cycle",
        [](nlohmann::json& g) {
          g["nodes"] = {{{"children", {1}}}, {{"children", {0}}}};

@@ -7,6 +7,7 @@
 #include <cstring>
 #include <memory>
 
+#include "engine/core/error_text.h"
 #include "engine/core/image.h"
 #include "engine/core/image_file.h"
 #include "engine/core/image_resize.h"
@@ -50,6 +51,26 @@ Status checkHeader(const std::string& path, const std::vector<unsigned char>& by
   return detail::checkClaimedSize(path, format, w, h);
 }
 
+// A PNG's chunks, walked before stb_image sees the file: each chunk's length must fit in the
+// file. stb_image grows its buffer for the image data to the length a chunk claims, so an 80-byte
+// file whose IDAT claims 2^30 bytes made it allocate 2 GiB (fuzz_image, docs/reliability.md).
+Status checkPngChunks(const std::string& path, const std::vector<unsigned char>& bytes) {
+  size_t at = 8;  // after the signature
+  while (at + 12 <= bytes.size()) {
+    const uint32_t length = uint32_t(bytes[at]) << 24 | uint32_t(bytes[at + 1]) << 16 |
+                            uint32_t(bytes[at + 2]) << 8 | uint32_t(bytes[at + 3]);
+    const std::string type(reinterpret_cast<const char*>(&bytes[at + 4]), 4);
+    if (length > bytes.size() - at - 12)
+      return fileError(path, "corrupt PNG file: chunk " + quoteValue(type) + " at byte " +
+                                 std::to_string(at) + " claims " + std::to_string(length) +
+                                 " bytes, past the end of the file (" +
+                                 std::to_string(bytes.size()) + " bytes)");
+    if (type == "IEND") return Ok{};
+    at += 12 + size_t(length);
+  }
+  return fileError(path, "corrupt PNG file: it ends before its IEND chunk");
+}
+
 bool resamples(ImageSize to, int w, int h) {
   return to.width > 0 && to.height > 0 && (to.width != w || to.height != h);
 }
@@ -86,6 +107,7 @@ Result<Image> decodePng(const std::string& path, const std::vector<unsigned char
   if (!startsWith(bytes, "\x89PNG\r\n\x1a\n", 8))
     return fileError(path, "not a PNG file (bad signature)");
   if (Status s = checkHeader(path, bytes, "PNG"); !s) return s.errors();
+  if (Status s = checkPngChunks(path, bytes); !s) return s.errors();
   int w = 0, h = 0, comp = 0;
   const int len = int(bytes.size());
   // Four channels requested: stb expands grey to RGB and fills a missing alpha with the maximum.

@@ -130,6 +130,31 @@ TEST_CASE("limits: a path name longer than 255 bytes or a path over 4096 is an e
   CHECK(checkPathLimits(std::string(255, 'b') + "/" + std::string(255, 'c')).ok());
 }
 
+TEST_CASE("limits: a PNG chunk claiming more bytes than the file has is refused before decoding") {
+  // fuzz_image's finding: a 2x1 16-bit grey PNG whose IDAT claims 2^30 bytes made stb_image grow
+  // its buffer for the image data to 2 GiB for a file of 80 bytes.
+  auto bytes = test::makePng(2, 1, 16, 0, {1, 2});
+  const size_t idat = 8 + 25;  // the signature, then IHDR's 12 + 13 bytes
+  REQUIRE(std::string(reinterpret_cast<const char*>(&bytes[idat + 4]), 4) == "IDAT");
+  bytes[idat] = 0x40;
+  bytes[idat + 1] = bytes[idat + 2] = bytes[idat + 3] = 0;
+  const std::string path = scratchPath("huge_chunk.png");
+  test::writeBytes(path, bytes);
+  auto r = loadImage(path, ColorSpace::raw);
+  REQUIRE_FALSE(r.ok());
+  CHECK(r.error().str() == path +
+                               ": error: corrupt PNG file: chunk 'IDAT' at byte 33 claims "
+                               "1073741824 bytes, past the end of the file (" +
+                               std::to_string(bytes.size()) + " bytes)");
+  // A PNG cut before its IEND chunk is refused too; the untouched file still loads.
+  const auto good = test::makePng(2, 1, 16, 0, {1, 2});
+  test::writeBytes(path, std::vector<unsigned char>(good.begin(), good.end() - 12));
+  CHECK(loadImage(path, ColorSpace::raw).error().message ==
+        "corrupt PNG file: it ends before its IEND chunk");
+  test::writeBytes(path, good);
+  CHECK(loadImage(path, ColorSpace::raw).ok());
+}
+
 TEST_CASE("limits: an image header claiming more pixels than the budget is refused") {
   // A 1x1 PNG whose IHDR is patched to 16384x16384 (stb does not check the CRC): 2^28 pixels,
   // 4 GiB as floats, from a file of 70 bytes.

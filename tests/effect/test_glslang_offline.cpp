@@ -43,8 +43,12 @@ void checkChain(const std::string& text) {
     std::string tag = prog.pass;
     for (char& c : tag)
       if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
-    for (auto [mode, stage] : {std::pair{fx::effect::PassMode::compute, "comp"},
-                               std::pair{fx::effect::PassMode::fragment, "frag"}}) {
+    // Not a structured binding: doctest's message captures `stage` in a lambda, which clang
+    // refuses for a binding before C++20 (the sanitizer build is clang).
+    for (const auto& modeStage : {std::pair{fx::effect::PassMode::compute, "comp"},
+                                  std::pair{fx::effect::PassMode::fragment, "frag"}}) {
+      const fx::effect::PassMode mode = modeStage.first;
+      const char* stage = modeStage.second;
       const std::string log = glslang(fx::effect::wrapShader(prog, mode), stage, tag);
       CHECK_MESSAGE(log.empty(), prog.pass << " (" << stage << "):\n" << log);
     }

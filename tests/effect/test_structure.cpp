@@ -166,7 +166,9 @@ const std::vector<Edit> kValues = {
 TEST_CASE("structure: every structural field is seen") {
   const ExpandedChain a = base();
   CHECK(sameStructure(a, a));
-  for (const auto& [what, edit] : kStructural) {
+  for (const auto& item : kStructural) {
+    const auto& what = std::get<0>(item);
+    const auto& edit = std::get<1>(item);
     ExpandedChain b = a;
     edit(b);
     CHECK_MESSAGE(!sameStructure(a, b), what);
@@ -175,7 +177,9 @@ TEST_CASE("structure: every structural field is seen") {
 
 TEST_CASE("structure: values are not structure") {
   const ExpandedChain a = base();
-  for (const auto& [what, edit] : kValues) {
+  for (const auto& item : kValues) {
+    const auto& what = std::get<0>(item);
+    const auto& edit = std::get<1>(item);
     ExpandedChain b = a;
     edit(b);
     CHECK_MESSAGE(sameStructure(a, b), what);

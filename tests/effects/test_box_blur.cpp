@@ -22,7 +22,9 @@ std::string chainFor(int radius, int iterations, const std::string& format = "rg
 TEST_CASE("box_blur: k iterations match the reference in both modes (fp32, 1e-4 absolute)") {
   // fp32 sums of at most 49 taps per pass, three passes: a few 1e-7 for values in [-1, 2).
   const fx::Image input = fx::test::noiseImage(96, 80, 21, -1.0f, 2.0f);
-  for (auto [radius, iterations] : {std::pair{1, 1}, {1, 3}, {3, 2}}) {
+  for (const auto& item : {std::pair{1, 1}, {1, 3}, {3, 2}}) {
+    const auto& radius = std::get<0>(item);
+    const auto& iterations = std::get<1>(item);
     auto chain = fx::test::chainFromText(chainFor(radius, iterations), fx::test::fp32Options());
     REQUIRE_MESSAGE(chain.ok(), fx::errorText(chain));
     // One pass per iteration, each reading the previous one (the first reads the input).
@@ -52,7 +54,9 @@ TEST_CASE("box_blur: radius 0 is the identity, exactly") {
 
 TEST_CASE("box_blur: 1x1 and odd sizes (clamp-to-edge)") {
   // Radius 4 on a 3x5 image: every square reaches past the borders on all sides.
-  for (auto [w, h] : {std::pair{1, 1}, {3, 5}, {67, 33}}) {
+  for (const auto& item : {std::pair{1, 1}, {3, 5}, {67, 33}}) {
+    const auto& w = std::get<0>(item);
+    const auto& h = std::get<1>(item);
     const fx::Image input = fx::test::noiseImage(w, h, uint32_t(w + 7 * h), 0.0f, 1.0f);
     auto chain = fx::test::chainFromText(chainFor(4, 2), fx::test::fp32Options());
     REQUIRE(chain.ok());

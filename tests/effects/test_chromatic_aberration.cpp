@@ -154,7 +154,9 @@ TEST_CASE("chromatic_aberration: NaN, +-Inf, 1e6, negatives and alpha 0 stay fin
 }
 
 TEST_CASE("chromatic_aberration: 1x1 and odd sizes, footprint unbounded") {
-  for (auto [w, h] : {std::pair{1, 1}, std::pair{37, 19}, std::pair{2, 129}}) {
+  for (const auto& item : {std::pair{1, 1}, std::pair{37, 19}, std::pair{2, 129}}) {
+    const auto& w = std::get<0>(item);
+    const auto& h = std::get<1>(item);
     CAPTURE(w);
     CAPTURE(h);
     checkAgainstReference({0.08, 6, 0.2, 0.5, 0.5}, fx::test::noiseImage(w, h, 74, 0.0f, 1.0f), 1.0,

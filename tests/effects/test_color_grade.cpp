@@ -274,7 +274,9 @@ TEST_CASE("color_grade: 1x1 and odd sizes") {
   const ColorGradeParams p = floatParams({&lut, false, 0.8, 1.1, 0.0, 1.2, -20.0, {1, 1, 1}});
   const auto chain = gradeChain(p, path);
   const std::array<double, 3> bound = lutFilterBound(lut);
-  for (auto [w, h] : {std::pair{1, 1}, std::pair{37, 19}, std::pair{255, 3}}) {
+  for (const auto& item : {std::pair{1, 1}, std::pair{37, 19}, std::pair{255, 3}}) {
+    const auto& w = std::get<0>(item);
+    const auto& h = std::get<1>(item);
     const fx::Image input = gradeInput(w, h, 21, 0.0f, 1.2f);
     CAPTURE(w);
     CAPTURE(h);

@@ -42,7 +42,9 @@ bool sameBits(const fx::Image& a, const fx::Image& b) {
 TEST_CASE("every compute shape renders the default shape's bits, odd sizes and 1x1 included") {
   const ComputeShape shapes[] = {{16, 16, 1}, {32, 8, 1}, {32, 8, 2}, {16, 16, 4},
                                  {64, 4, 3},  {1, 1, 1},  {7, 5, 8}};
-  for (auto [w, h] : {std::pair{67, 45}, std::pair{1, 1}, std::pair{130, 3}}) {
+  for (const auto& item : {std::pair{67, 45}, std::pair{1, 1}, std::pair{130, 3}}) {
+    const auto& w = std::get<0>(item);
+    const auto& h = std::get<1>(item);
     const fx::Image input = fx::test::noiseImage(w, h, 11, 0.0f, 4.0f);
     const fx::Image expected = render(fx::effect::kDefaultComputeShape, input);
     for (const ComputeShape& s : shapes) {

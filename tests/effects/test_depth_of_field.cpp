@@ -298,7 +298,9 @@ TEST_CASE("depth_of_field: 1x1 and odd sizes blur a uniform colour to itself") {
   // the colour to fp32 rounding (1e-5 relative for means of at most 121 samples, and the near
   // layer's premultiplied blend), with no NaN, whatever the size's halving and tiling does.
   const DofParams p = layers();
-  for (auto [w, h] : {std::pair{1, 1}, {1, 3}, {3, 1}, {2, 2}, {37, 23}, {5, 64}, {130, 7}}) {
+  for (const auto& item : {std::pair{1, 1}, {1, 3}, {3, 1}, {2, 2}, {37, 23}, {5, 64}, {130, 7}}) {
+    const auto& w = std::get<0>(item);
+    const auto& h = std::get<1>(item);
     Scene s{flatImage(w, h, 0.5f, 0.25f, 2.0f, 1.0f), fx::test::noiseImage(w, h, 11)};
     CAPTURE(w);
     CAPTURE(h);

@@ -270,7 +270,9 @@ TEST_CASE("film_grain: NaN, +-Inf, 1e6, negatives and alpha 0, and amount 0 is t
 }
 
 TEST_CASE("film_grain: 1x1 and odd sizes, footprint 0") {
-  for (auto [w, h] : {std::pair{1, 1}, std::pair{37, 19}, std::pair{2, 129}}) {
+  for (const auto& item : {std::pair{1, 1}, std::pair{37, 19}, std::pair{2, 129}}) {
+    const auto& w = std::get<0>(item);
+    const auto& h = std::get<1>(item);
     CAPTURE(w);
     CAPTURE(h);
     checkAgainstReference({0.2, 1.7, false, 4}, fx::test::noiseImage(w, h, 64, 0.0f, 2.0f), 2);

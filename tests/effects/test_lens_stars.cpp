@@ -185,7 +185,9 @@ TEST_CASE("lens_stars: NaN and Inf are contained; nothing bright or intensity 0 
 
 TEST_CASE("lens_stars: 1x1 and odd sizes match the reference") {
   // As the reference test; the half- and quarter-resolution images floor at 1 pixel.
-  for (auto [w, h] : {std::pair{1, 1}, {1, 3}, {3, 1}, {2, 2}, {37, 23}, {5, 64}, {129, 7}}) {
+  for (const auto& item : {std::pair{1, 1}, {1, 3}, {3, 1}, {2, 2}, {37, 23}, {5, 64}, {129, 7}}) {
+    const auto& w = std::get<0>(item);
+    const auto& h = std::get<1>(item);
     CAPTURE(w);
     CAPTURE(h);
     fx::Image in = fx::test::noiseImage(w, h, 9, 0.0f, 6.0f);

@@ -135,7 +135,9 @@ TEST_CASE("motion_blur_feedback: NaN, Inf, 1e6 and 70000 do not poison the accum
 }
 
 TEST_CASE("motion_blur_feedback: blend 0 copies, the first frame is the input, 1x1 and odd sizes") {
-  for (auto [w, h] : {std::pair{1, 1}, std::pair{37, 19}}) {
+  for (const auto& item : {std::pair{1, 1}, std::pair{37, 19}}) {
+    const auto& w = std::get<0>(item);
+    const auto& h = std::get<1>(item);
     const std::vector<fx::Image> inputs = frames(w, h, 3, -1.0f, 2.0f);
     for (double blend : {0.0, 0.5}) {
       const double b = double(float(blend));

@@ -202,7 +202,9 @@ TEST_CASE("posterize: NaN, +-Inf, 1e6, negatives and alpha 0") {
 }
 
 TEST_CASE("posterize: 1x1 and odd sizes, the Bayer matrix and Oklab (CPU), footprint 0") {
-  for (auto [w, h] : {std::pair{1, 1}, std::pair{37, 19}, std::pair{3, 101}}) {
+  for (const auto& item : {std::pair{1, 1}, std::pair{37, 19}, std::pair{3, 101}}) {
+    const auto& w = std::get<0>(item);
+    const auto& h = std::get<1>(item);
     CAPTURE(w);
     CAPTURE(h);
     const fx::Image input = fx::test::noiseImage(w, h, 54, 0.0f, 1.0f);

@@ -449,7 +449,9 @@ TEST_CASE("ssao: NaN, Inf and extreme depths and normals stay finite; bad colour
 TEST_CASE("ssao: 1x1 and odd sizes") {
   // A plane facing the camera: 1 within the facing test's 5e-3, with no NaN, however the
   // samples clamp at the borders.
-  for (auto [w, h] : {std::pair{1, 1}, {1, 3}, {3, 1}, {2, 2}, {37, 23}, {5, 64}, {130, 7}}) {
+  for (const auto& item : {std::pair{1, 1}, {1, 3}, {3, 1}, {2, 2}, {37, 23}, {5, 64}, {130, 7}}) {
+    const auto& w = std::get<0>(item);
+    const auto& h = std::get<1>(item);
     CAPTURE(w);
     CAPTURE(h);
     const Scene s = rayCast(perspective(w, h), w, h, {kFacing});

@@ -102,7 +102,10 @@ TEST_CASE("tiling: the plan says which passes run tiled, with what shape, and wh
 }
 
 TEST_CASE("tiling: tiled blurs render the untiled bits at odd sizes, radius 0 and the largest") {
-  for (auto [w, h] : {std::pair{67, 45}, std::pair{1, 1}, std::pair{130, 3}, std::pair{5, 90}}) {
+  for (const auto& item :
+       {std::pair{67, 45}, std::pair{1, 1}, std::pair{130, 3}, std::pair{5, 90}}) {
+    const auto& w = std::get<0>(item);
+    const auto& h = std::get<1>(item);
     const fx::Image input = fx::test::noiseImage(w, h, 21, -1.0f, 4.0f);
     for (const char* sigma : {"0.0", "2.0", "20.0"}) {
       INFO("gaussian sigma " << sigma << " at " << w << "x" << h);

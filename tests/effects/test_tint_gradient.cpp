@@ -113,7 +113,9 @@ TEST_CASE("tint_gradient: grey colours (HSL saturation 0) give no NaN and match 
 
 TEST_CASE("tint_gradient: 1x1 and odd sizes") {
   const TintParams p{{0.9, 0.5, 0.2}, {0.1, 0.6, 0.9}, 33.0, 20.0, 1.0};
-  for (auto [w, h] : {std::pair{1, 1}, std::pair{37, 19}, std::pair{2, 129}}) {
+  for (const auto& item : {std::pair{1, 1}, std::pair{37, 19}, std::pair{2, 129}}) {
+    const auto& w = std::get<0>(item);
+    const auto& h = std::get<1>(item);
     CAPTURE(w);
     CAPTURE(h);
     checkFrames(p, fx::test::noiseImage(w, h, 33, 0.0f, 1.0f), 3, 1e-5);

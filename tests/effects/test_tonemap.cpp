@@ -193,7 +193,9 @@ TEST_CASE("tonemap: monotonic on a grey ramp from 1e-8 to 1e4, and per channel f
 }
 
 TEST_CASE("tonemap: 1x1 and odd sizes") {
-  for (auto [w, h] : {std::pair{1, 1}, std::pair{37, 19}, std::pair{3, 200}}) {
+  for (const auto& item : {std::pair{1, 1}, std::pair{37, 19}, std::pair{3, 200}}) {
+    const auto& w = std::get<0>(item);
+    const auto& h = std::get<1>(item);
     const fx::Image input = fx::test::logNoiseImage(w, h, 11, 1e-3, 1e2);
     const fx::ref::TonemapParams p = floatParams({Tonemap::agx, 1.0, 4.0, 11.2});
     const auto chain = tonemapChain(p, "rgba8");

@@ -150,7 +150,10 @@ TEST_CASE("vignette: NaN, +-Inf, 1e6, negatives and alpha 0") {
 }
 
 TEST_CASE("vignette: 1x1 and odd sizes, strength 0 is the identity, footprint 0") {
-  for (auto [w, h] : {std::pair{1, 1}, std::pair{37, 19}, std::pair{2, 129}, std::pair{129, 2}}) {
+  for (const auto& item :
+       {std::pair{1, 1}, std::pair{37, 19}, std::pair{2, 129}, std::pair{129, 2}}) {
+    const auto& w = std::get<0>(item);
+    const auto& h = std::get<1>(item);
     CAPTURE(w);
     CAPTURE(h);
     const fx::Image input = fx::test::noiseImage(w, h, 43, -1.0f, 4.0f);

@@ -75,7 +75,9 @@ TEST_CASE("cli authoring: plan and render report every stage's errors in one run
       {"plan", "unknown mask 'nosuch': neither the chain nor the scene declares masks"},
       {"render --size 64x36 --out '" + (fx::test::scratchDir() / "all_stages.png").string() + "'",
        "unknown mask 'nosuch' (the masks: 'window', 'circle', 'triangle', 'lshape')"}};
-  for (const auto& [command, maskError] : commands) {
+  for (const auto& item : commands) {
+    const auto& command = std::get<0>(item);
+    const auto& maskError = std::get<1>(item);
     INFO(command);
     const fx::test::CliRun r = fxgraph(command + " '" + chain + "'");
     CHECK(r.code == 1);

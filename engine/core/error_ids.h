@@ -66,6 +66,11 @@
   X(graph_modify_history, "a pass modifies a history resource") \
   X(graph_modify_unwritten, "a pass modifies a resource that no pass writes and that is not imported") \
   X(graph_why_unknown, "plan --why names neither a pass nor a resource of the plan") \
+  X(graph_subresource_none, "a name addresses a mip level or array layer of a texture that declares none") \
+  X(graph_subresource_index, "a mip level or array layer index is outside the texture's declared count") \
+  X(graph_subresource_mixed, "a texture is written whole by one pass and per level or layer by another") \
+  X(graph_subresource_count, "a texture declares more mip levels than its size has, or a count out of range") \
+  X(graph_subresource_kind, "an imported, history or mipmapped resource declares levels or layers") \
   /* Effect files (engine/effect/effect_file.cpp, effect_check.cpp). */ \
   X(effect_unknown, "a chain names an effect the library does not have") \
   X(effect_name_mismatch, "an effect's name differs from its folder") \

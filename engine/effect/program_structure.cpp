@@ -19,7 +19,7 @@ static_assert(sizeof(UniformValue) == 80, "UniformValue changed: update structur
 static_assert(sizeof(ExpandedChain::Region) == 104, "Region changed: update structureKey()");
 static_assert(sizeof(ExpandedChain) == 368, "ExpandedChain changed: update structureKey()");
 static_assert(sizeof(graph::PassDesc) == 312, "PassDesc changed: update structureKey()");
-static_assert(sizeof(graph::ResourceDesc) == 192, "ResourceDesc changed: update structureKey()");
+static_assert(sizeof(graph::ResourceDesc) == 200, "ResourceDesc changed: update structureKey()");
 #endif
 
 // Length-prefixed fields, so that no two different structures write the same key.
@@ -59,7 +59,7 @@ void writeGraph(Key& k, const graph::Graph& g) {
   k << g.outputs << g.resources.size();
   for (const graph::ResourceDesc& r : g.resources)
     k << r.name << r.format << r.size.mode << r.size.scaleX << r.size.scaleY << r.size.width
-      << r.size.height << r.size.relativeTo << r.history << r.imported << r.mips;
+      << r.size.height << r.size.relativeTo << r.history << r.imported << r.mips << r.levels << r.layers;
   k << g.passes.size();
   for (const graph::PassDesc& p : g.passes)
     k << p.name << p.kind << p.effect << p.reads << p.writes << p.modifies << p.sideEffect << p.mode

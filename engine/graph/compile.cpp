@@ -27,7 +27,24 @@ void buildPlan(CompileState& s, Plan& plan) {
     res.mips = desc.mips && !desc.imported;
     res.culled = !s.resourceLive[r];
     res.loc = desc.loc;
+    if (!s.subresourced) continue;
+    if (s.firstLeaf[size_t(r)] >= 0) {
+      res.levels = desc.levels;
+      res.layers = desc.layers;
+      res.firstChild = s.firstLeaf[size_t(r)];
+    }
+    if (const int t = s.parentOf[size_t(r)]; t >= 0) {
+      const int k = r - s.firstLeaf[size_t(t)];
+      res.parent = t;
+      res.mip = k % s.resources[size_t(t)]->levels;
+      res.layer = k / s.resources[size_t(t)]->levels;
+    }
   }
+  // The plan shows a pass's lists as written: a texture named whole stays one name.
+  auto asWritten = [&](std::vector<std::vector<int>>& written, std::vector<int>& lists, int p) {
+    if (!written.empty() && !written[size_t(p)].empty()) return std::move(written[size_t(p)]);
+    return std::move(lists);
+  };
   plan.passes.reserve(s.order.size());
   for (int p : s.order) {
     const PassDesc& desc = s.graph->passes[p];
@@ -35,9 +52,9 @@ void buildPlan(CompileState& s, Plan& plan) {
     pass.name = desc.name;
     pass.effect = desc.effect;
     pass.kind = desc.kind;
-    pass.reads = std::move(s.passReads[p]);
-    pass.writes = std::move(s.passWrites[p]);
-    pass.modifies = std::move(s.passModifies[p]);
+    pass.reads = asWritten(s.writtenReads, s.passReads[p], p);
+    pass.writes = asWritten(s.writtenWrites, s.passWrites[p], p);
+    pass.modifies = asWritten(s.writtenModifies, s.passModifies[p], p);
     pass.culled = !s.passLive[p];
     pass.sideEffect = desc.sideEffect;
     pass.mode = desc.mode;
@@ -102,7 +119,9 @@ Result<Plan> compile(const Graph& graph, const CompileOptions& options) {
   plan.outputs = s.outputs;
   detail::describeVersions(s, plan);
   detail::computeLifetimes(s, plan);
+  if (s.subresourced) detail::spanLeaves(plan);
   detail::allocatePhysical(plan);
+  if (s.subresourced) detail::placeLeaves(plan);
   plan.sceneBuffers = detail::sceneBuffers(plan);
   detail::addNotes(s, plan);
   return plan;

@@ -30,22 +30,27 @@ struct DescriptorClass {
   std::priority_queue<int, std::vector<int>, std::greater<>> idle;  // lowest id on top
 };
 
-// Sides are at most 16384 (15 bits), formats and view classes fit in 9 bits. A depth or
-// stencil format is a class of its own under both strategies.
+// Sides are at most 16384 (15 bits each), formats and view classes fit in 9 bits, declared
+// levels in 4 (at most 15) and layers less one in 11 (at most 2048). A depth or stencil format
+// is a class of its own under both strategies.
 uint64_t classKey(const PlanResource& r, AliasStrategy alias) {
   const uint32_t bits = viewClassBits(r.format);
   const uint64_t format =
       alias == AliasStrategy::viewClass && bits != 0 ? bits : 0x100u | uint32_t(r.format);
-  return uint64_t(r.mips) << 62 | format << 40 | uint64_t(uint32_t(r.width)) << 20 |
-         uint64_t(uint32_t(r.height));
+  return uint64_t(r.mips) << 62 | uint64_t(r.layers - 1) << 43 | uint64_t(r.levels) << 39 |
+         format << 30 | uint64_t(uint32_t(r.width)) << 15 | uint64_t(uint32_t(r.height));
 }
 
+// A full mip chain for `mips`, else the declared levels, times the layers: each level and layer
+// counted once.
 uint64_t textureBytes(const PlanResource& r) {
   uint64_t bytes = 0;
+  int level = 0;
   for (int w = r.width, h = r.height;; w = std::max(1, w / 2), h = std::max(1, h / 2)) {
     bytes += uint64_t(w) * uint64_t(h) * bytesPerPixel(r.format);
-    if (!r.mips || (w == 1 && h == 1)) break;
+    if (r.mips ? (w == 1 && h == 1) : ++level >= r.levels) break;
   }
+  bytes *= uint64_t(r.layers);
   return r.history ? 2 * bytes : bytes;
 }
 
@@ -53,7 +58,10 @@ uint64_t textureBytes(const PlanResource& r) {
 // on `first` (a pass index), which is stable.
 std::vector<int> sweepOrder(const Plan& plan) {
   std::vector<int> start(plan.passes.size() + 1, 0);
-  auto allocated = [](const PlanResource& res) { return !res.culled && !res.imported; };
+  // A level or layer is placed with its texture (placeLeaves), not on its own.
+  auto allocated = [](const PlanResource& res) {
+    return !res.culled && !res.imported && res.parent < 0;
+  };
   for (const PlanResource& res : plan.resources)
     if (allocated(res)) ++start[size_t(res.first) + 1];
   for (size_t i = 1; i < start.size(); ++i) start[i] += start[i - 1];
@@ -77,6 +85,8 @@ void allocatePhysical(Plan& plan) {
     tex.height = res.height;
     tex.history = res.history;
     tex.mips = res.mips;
+    tex.levels = res.levels;
+    tex.layers = res.layers;
     tex.bytes = bytes;
     return tex.id;
   };

@@ -43,6 +43,11 @@ void cull(CompileState& s) {
     for (int r : s.passWrites[p]) s.resourceLive[r] = 1;
     for (int r : s.passModifies[p]) s.resourceLive[r] = 1;
   }
+  // A texture with levels or layers is live when one of them is: the phases name only those.
+  if (s.subresourced)
+    for (int r = 0; r < s.resourceCount(); ++r)
+      for (int k = 0; k < s.leafCount(r); ++k)
+        s.resourceLive[r] |= s.resourceLive[size_t(s.firstLeaf[size_t(r)] + k)];
 }
 
 }  // namespace fx::graph::detail

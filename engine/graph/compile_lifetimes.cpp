@@ -22,10 +22,16 @@ void computeLifetimes(const CompileState& s, Plan& plan) {
     if (pass.culled) continue;
     if (firstLive < 0) firstLive = i;
     lastLive = i;
-    auto touch = [&](int r) {
-      PlanResource& res = plan.resources[r];
+    auto touchOne = [&](PlanResource& res) {
       if (res.first < 0) res.first = i;
       res.last = i;
+    };
+    // A texture named whole uses each of its levels and layers (spanLeaves then spans them).
+    auto touch = [&](int r) {
+      PlanResource& res = plan.resources[r];
+      touchOne(res);
+      for (int k = 0; k < res.childCount(); ++k)
+        touchOne(plan.resources[size_t(res.firstChild + k)]);
     };
     for (int r : pass.reads) touch(r);
     for (int r : pass.writes) touch(r);

@@ -160,6 +160,7 @@ void resolveSizes(CompileState& s) {
     if (!resolver.specValid(r)) resolver.mark[r] = Mark::failed;
   for (int r = 0; r < n; ++r)
     if (resolver.mark[r] == Mark::unvisited) resolver.resolve(r);
+  checkLevelCounts(s);
 }
 
 }  // namespace fx::graph::detail

@@ -17,6 +17,7 @@
 #pragma once
 
 #include <algorithm>
+#include <deque>
 #include <string_view>
 #include <vector>
 
@@ -41,6 +42,18 @@ struct CompileState {
   std::vector<std::vector<int>> passReads, passWrites, passModifies;
   std::vector<int> writer;   // per resource: declaration index of its `writes` pass, -1 for none
   std::vector<int> outputs;  // resource indices of Graph::outputs that exist
+
+  // subresources (compile_subresources.cpp), only where some texture declares levels or layers
+  // above 1 (`subresourced`). Its leaves follow every other resource in `resources`; their
+  // descriptors live in `leaves` (a deque: the resource table keeps pointers and the name table
+  // views of their names). The phases see a pass that names such a texture whole as naming each
+  // of its leaves; written* keep the pass's lists as written (empty where they are the same),
+  // which is what the plan shows.
+  bool subresourced = false;
+  std::deque<ResourceDesc> leaves;
+  std::vector<int> firstLeaf;  // per resource: its first leaf, -1 for none
+  std::vector<int> parentOf;   // per resource: a leaf's texture, -1 for none
+  std::vector<std::vector<int>> writtenReads, writtenWrites, writtenModifies;
 
   // versions: per resource, the passes that make versions 1, 2, ... in declaration order: its
   // modifiers, and for an import also its writer (version 0 of an import is its incoming
@@ -85,6 +98,10 @@ struct CompileState {
     return !versioned || later[size_t(r)].empty() ? writer[size_t(r)] : later[size_t(r)].back();
   }
 
+  [[nodiscard]] int leafCount(int r) const {
+    const ResourceDesc& res = *resources[size_t(r)];
+    return subresourced && firstLeaf[size_t(r)] >= 0 ? res.levels * res.layers : 0;
+  }
   [[nodiscard]] int passCount() const { return int(graph->passes.size()); }
   [[nodiscard]] int resourceCount() const { return int(resources.size()); }
   void error(ErrorId id, const SourceLoc& loc, std::string message) {
@@ -94,6 +111,16 @@ struct CompileState {
 
 // Each returns nothing: problems go to state.errors.
 void validate(CompileState& state);
+// Subresources, called by validate and resolveSizes (compile_subresources.cpp): the leaves join
+// the resource table; a pass's lists name leaves where it names a texture whole; a name that
+// looks like a leaf but is none gets its own error; level counts are checked against sizes.
+void declareLeaves(CompileState& state);
+void expandWholeAccess(CompileState& state, int pass);
+bool reportUnknownLeaf(CompileState& state, const PassDesc& pass, const char* verb,
+                       const std::string& name);
+void checkLevelCounts(CompileState& state);
+// A pass that writes a leaf while another writes its texture whole: true when reported.
+bool reportMixedWriters(CompileState& state, int pass, int otherWriter, int leaf);
 void findVersions(CompileState& state);
 void resolveSizes(CompileState& state);
 void orderPasses(CompileState& state);
@@ -104,6 +131,10 @@ void cull(CompileState& state);
 // plan's.
 void buildPlan(CompileState& state, Plan& plan);
 void computeLifetimes(const CompileState& state, Plan& plan);
+// A texture with leaves: its lifetime spans theirs (after computeLifetimes), and its leaves share
+// its physical texture (after allocatePhysical).
+void spanLeaves(Plan& plan);
+void placeLeaves(Plan& plan);
 void allocatePhysical(Plan& plan);
 // PlanResource::versions, where versions matter, and Plan::notes.
 void describeVersions(const CompileState& state, Plan& plan);

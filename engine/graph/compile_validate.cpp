@@ -101,6 +101,7 @@ void lookUpNames(CompileState& s) {
     s.resourceIndex.insert(r.name, int(s.resources.size()));
     s.resources.push_back(&r);
   }
+  declareLeaves(s);
 }
 
 // Finishes one pass's read or write list in place: a name that was not declared is a standard
@@ -111,8 +112,9 @@ void resolveList(CompileState& s, const PassDesc& p, const std::vector<std::stri
   for (size_t i = 0; i < names.size(); ++i) {
     const int r = ids[i] >= 0 ? ids[i] : s.resourceIndex.find(names[i]);
     if (r < 0) {
-      s.error(ErrorId::graph_undeclared_resource, p.loc,
-              "pass " + quoted(p.name) + " " + verb + " undeclared resource " + quoted(names[i]));
+      if (!reportUnknownLeaf(s, p, verb, names[i]))
+        s.error(ErrorId::graph_undeclared_resource, p.loc,
+                "pass " + quoted(p.name) + " " + verb + " undeclared resource " + quoted(names[i]));
       continue;
     }
     if (std::find(ids.begin(), ids.begin() + kept, r) != ids.begin() + kept) {
@@ -177,10 +179,9 @@ void declarePasses(CompileState& s) {
 
     resolveList(s, pass, pass.reads, s.passReads[p], "reads");
     resolveList(s, pass, pass.writes, s.passWrites[p], "writes");
-    if (!pass.modifies.empty()) {
-      resolveList(s, pass, pass.modifies, s.passModifies[p], "modifies");
-      checkModifies(s, p);
-    }
+    if (!pass.modifies.empty()) resolveList(s, pass, pass.modifies, s.passModifies[p], "modifies");
+    expandWholeAccess(s, p);
+    if (!pass.modifies.empty()) checkModifies(s, p);
     if (pass.writes.empty() && pass.modifies.empty() && !pass.sideEffect)
       s.error(ErrorId::graph_no_writes, pass.loc,
               "pass " + quoted(pass.name) +
@@ -193,6 +194,7 @@ void declarePasses(CompileState& s) {
       const ResourceDesc& res = *s.resources[r];
       if (res.imported && s.writer[r] < 0) s.readBeforeWriter[r] = readSoFar[r];
       if (s.writer[r] >= 0) {
+        if (reportMixedWriters(s, p, s.writer[r], r)) continue;
         s.error(ErrorId::graph_two_writers, pass.loc,
                 "resource " + quoted(res.name) + " is written by both " +
                     quoted(g.passes[s.writer[r]].name) + " and " + quoted(pass.name) +
@@ -240,11 +242,16 @@ void checkOutputs(CompileState& s) {
               "output " + quoted(name) + " is not a declared resource");
       continue;
     }
-    if (std::find(s.outputs.begin(), s.outputs.end(), r) != s.outputs.end()) continue;
-    s.outputs.push_back(r);
-    if (s.writer[r] < 0 && !s.resources[r]->imported)
-      s.error(ErrorId::graph_output_never_written, s.resources[r]->loc,
-              "output " + quoted(name) + " is never written");
+    // A texture with levels or layers is an output through each of them.
+    const int leaves = s.leafCount(r);
+    for (int k = 0; k < std::max(1, leaves); ++k) {
+      const int o = leaves ? s.firstLeaf[size_t(r)] + k : r;
+      if (std::find(s.outputs.begin(), s.outputs.end(), o) != s.outputs.end()) continue;
+      s.outputs.push_back(o);
+      if (s.writer[o] < 0 && !s.resources[o]->imported)
+        s.error(ErrorId::graph_output_never_written, s.resources[o]->loc,
+                "output " + quoted(s.resources[o]->name) + " is never written");
+    }
   }
 }
 

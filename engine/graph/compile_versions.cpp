@@ -67,12 +67,21 @@ void describeVersions(const CompileState& s, Plan& plan) {
       versions[v].writer = s.position[size_t(p)];
     }
   }
-  for (int i = 0; i < int(plan.passes.size()); ++i)
-    for (int r : plan.passes[size_t(i)].reads)
-      if (!plan.resources[size_t(r)].versions.empty())
+  auto addReader = [&](int r, int i) {
+    if (plan.resources[size_t(r)].versions.empty()) return;
+    std::vector<int>& readers =
         plan.resources[size_t(r)]
             .versions[size_t(s.versionSeenBy(r, plan.passes[size_t(i)].declIndex))]
-            .readers.push_back(i);
+            .readers;
+    if (readers.empty() || readers.back() != i) readers.push_back(i);
+  };
+  for (int i = 0; i < int(plan.passes.size()); ++i)
+    for (int r : plan.passes[size_t(i)].reads) {
+      addReader(r, i);
+      // A texture read whole reads each of its levels and layers.
+      const PlanResource& res = plan.resources[size_t(r)];
+      for (int k = 0; k < res.childCount(); ++k) addReader(res.firstChild + k, i);
+    }
   // One version worth showing only when something modifies the resource or reads an import's
   // incoming contents that this frame overwrites; otherwise the plan stays as it was.
   for (int r = 0; r < s.resourceCount(); ++r) {

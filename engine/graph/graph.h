@@ -63,6 +63,11 @@ struct ResourceDesc {
   bool history = false;   // read in frame N+1 as written in frame N; never aliased
   bool imported = false;  // owned outside the graph (scene buffers, output); never allocated
   bool mips = false;      // read with mipmap filtering: a full mip chain, rebuilt after each write
+  // Subresources (engine/graph/subresource.h): above 1, the texture has this many mip levels or
+  // array layers, and passes address each as a resource of its own (`name.mip[k]`,
+  // `name.layer[j]`) as well as the texture whole (`name`).
+  int levels = 1;
+  int layers = 1;
   SourceLoc loc;
 };
 

@@ -10,6 +10,7 @@
 #include "engine/core/names.h"
 #include "engine/graph/graph_file_internal.h"
 #include "engine/graph/plan.h"
+#include "engine/graph/subresource.h"
 
 namespace fx::graph {
 namespace {
@@ -54,27 +55,42 @@ void readViewport(const Node& node, Graph& g, Collector& c) {
 // (no list of references kept for 100,000 passes). A suggestion ("did you mean") compares the
 // name with every known one, so only the first limits::kErrorsShown unknown names get one: a
 // file of 100,000 typos must not cost 100,000 searches of 100,000 names.
+//
+// A name of a level or layer (`pyramid.mip[2]`, engine/graph/subresource.h) of a known texture
+// is checked against the counts the texture declares, in `counts` (textures without levels or
+// layers are absent): a bad index or a texture without levels is reported at the name.
 class NameCheck {
  public:
-  explicit NameCheck(const std::set<std::string>& known) : known_(known) {}
+  using Counts = std::map<std::string, std::pair<int, int>, std::less<>>;  // (levels, layers)
+  NameCheck(const std::set<std::string>& known, const Counts& counts)
+      : known_(known), counts_(counts) {}
 
   // `role` and `list` make the message's start: "pass 'blur'" + " " + "reads".
   void operator()(const std::string& name, const Node& node, std::string_view role,
                   std::string_view list, Collector& c) {
     if (known_.count(name)) return;
+    std::string start(role);
+    if (!list.empty()) start += " " + std::string(list);
+    if (const auto leaf = parseSubresourceName(name);
+        leaf && known_.count(std::string(leaf->base))) {
+      const auto it = counts_.find(leaf->base);
+      const auto [levels, layers] = it == counts_.end() ? std::pair{1, 1} : it->second;
+      if (auto problem = leafProblem(*leaf, levels, layers))
+        c.add(node.error(problem->id, start + " '" + name + "', but " + problem->text));
+      return;
+    }
     std::string hint;
     if (unknown_++ < limits::kErrorsShown) {
       if (candidates_.empty()) candidates_.assign(known_.begin(), known_.end());
       hint = didYouMean(name, candidates_);
     }
-    std::string start(role);
-    if (!list.empty()) start += " " + std::string(list);
     c.add(node.error(ErrorId::graph_unknown_resource,
                      start + " unknown resource '" + name + "'" + hint));
   }
 
  private:
   const std::set<std::string>& known_;
+  const Counts& counts_;
   std::vector<std::string> candidates_;  // the known names, made at the first unknown one
   size_t unknown_ = 0;
 };
@@ -174,7 +190,10 @@ Result<Graph> graphFromDocument(const json::Document& doc) {
   for (ResourceDesc& r : declared)
     if (!imported.count(r.name)) g.resources.push_back(std::move(r));
 
-  NameCheck check(known);
+  NameCheck::Counts counts;
+  for (const ResourceDesc& r : declared)
+    if (r.levels > 1 || r.layers > 1) counts.emplace(r.name, std::pair{r.levels, r.layers});
+  NameCheck check(known, counts);
   if (auto passes = c.take(json::require(root, "passes", "graph"));
       passes && c.check(json::expectArray(*passes))) {
     g.passes.reserve(passes->size());

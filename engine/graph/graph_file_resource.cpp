@@ -1,11 +1,13 @@
 // Resource descriptors of a graph file:
 //   "bright": {"format": "rgba16f", "size": {"scale": 0.5}, "history": false}
+//   "pyramid": {"format": "rgba16f", "size": {"scale": 0.5}, "levels": 6}
 #include <string_view>
 
 #include "engine/core/error_ids.h"
 #include "engine/graph/graph_file_internal.h"
 #include "engine/graph/plan.h"
 #include "engine/graph/size_read.h"
+#include "engine/graph/subresource.h"
 
 namespace fx::graph::detail {
 namespace {
@@ -13,7 +15,8 @@ namespace {
 using json::Collector;
 using json::Node;
 
-const std::vector<std::string_view> kResourceKeys = {"format", "size", "history"};
+const std::vector<std::string_view> kResourceKeys = {"format", "size", "history", "levels",
+                                                     "layers"};
 
 }  // namespace
 
@@ -45,6 +48,11 @@ std::optional<ResourceDesc> readResource(const Node& member, Collector& c,
     }
   }
   if (auto history = c.take(json::getOr(member, "history", false))) r.history = *history;
+  // Subresources: the compiler checks the level count against the resolved size.
+  if (auto levels = member.find("levels"))
+    if (auto n = c.take(json::getInt(*levels, 1, kMaxTextureLevels))) r.levels = *n;
+  if (auto layers = member.find("layers"))
+    if (auto n = c.take(json::getInt(*layers, 1, kMaxTextureLayers))) r.layers = *n;
   if (c.errors().size() != before) return std::nullopt;
   return r;
 }

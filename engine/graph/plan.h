@@ -61,6 +61,15 @@ struct PlanResource {
   bool imported = false;
   bool culled = false;  // no live pass reads or writes it
   bool mips = false;    // a full mip chain (ResourceDesc::mips)
+  // Subresources (engine/graph/subresource.h). A texture with levels or layers above 1 is
+  // allocated once; its leaves (one per level and layer, layer-major) follow every other
+  // resource in Plan::resources, from `firstChild`, each with `parent`, `mip` and `layer` set.
+  // A leaf shares its texture's physical id; the texture's lifetime spans all its leaves.
+  int levels = 1, layers = 1;
+  int firstChild = -1;  // the texture's first leaf; -1 for a resource without subresources
+  int parent = -1;      // a leaf's texture; -1 otherwise
+  int mip = 0, layer = 0;
+  [[nodiscard]] int childCount() const { return firstChild < 0 ? 0 : levels * layers; }
   // Filled only where versions matter: a resource some pass modifies, or an import written this
   // frame whose incoming contents a pass reads. Empty otherwise (one version, nothing to show).
   std::vector<PlanVersion> versions;
@@ -94,6 +103,7 @@ struct PhysicalTexture {
   uint64_t bytes = 0;  // history textures count twice: they are double-buffered
   bool history = false;
   bool mips = false;           // a full mip chain; its bytes count every level
+  int levels = 1, layers = 1;  // declared subresources; bytes count each level of each layer
   std::vector<int> resources;  // the virtual resources placed here, by first use
   // The other formats its residents see it in, by first use: empty unless view-class aliasing
   // placed several formats of one class here. The executor makes a texture view of the storage

@@ -191,7 +191,7 @@ Result<Graph> graphFromDocument(const json::Document& doc) {
     if (!imported.count(r.name)) g.resources.push_back(std::move(r));
 
   NameCheck::Counts counts;
-  for (const ResourceDesc& r : declared)
+  for (const ResourceDesc& r : g.resources)
     if (r.levels > 1 || r.layers > 1) counts.emplace(r.name, std::pair{r.levels, r.layers});
   NameCheck check(known, counts);
   if (auto passes = c.take(json::require(root, "passes", "graph"));

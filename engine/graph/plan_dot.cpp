@@ -76,6 +76,15 @@ std::string resourceNode(const Plan& plan, size_t i, int v) {
          "];\n";
 }
 
+// Resource i's node, or one node per version where it has several.
+std::string resourceNodes(const Plan& plan, size_t i) {
+  const size_t n = plan.resources[i].versions.size();
+  if (n < 2) return resourceNode(plan, i, -1);
+  std::string out;
+  for (size_t v = 0; v < n; ++v) out += resourceNode(plan, i, int(v));
+  return out;
+}
+
 bool validResource(const Plan& plan, int r) { return r >= 0 && r < int(plan.resources.size()); }
 
 // The version of r that pass i writes; 0 where r has one version.
@@ -97,9 +106,18 @@ std::string planToDot(const Plan& plan) {
   out += "  edge [fontname=\"Helvetica\", fontsize=9];\n";
   for (size_t i = 0; i < plan.passes.size(); ++i) out += passNode(plan, i);
   for (size_t i = 0; i < plan.resources.size(); ++i) {
-    const size_t n = plan.resources[i].versions.size();
-    if (n < 2) out += resourceNode(plan, i, -1);
-    for (size_t v = 0; n > 1 && v < n; ++v) out += resourceNode(plan, i, int(v));
+    const PlanResource& r = plan.resources[i];
+    if (r.parent >= 0) continue;  // drawn in its texture's cluster
+    if (r.childCount() == 0) {
+      out += resourceNodes(plan, i);
+      continue;
+    }
+    // A texture with levels or layers: a box around the texture (read whole) and its leaves.
+    out += "  subgraph cluster_r" + std::to_string(i) + " {\n    label=\"" + escape(r.name) + ": " +
+           std::to_string(r.childCount()) + " subresources\", style=rounded, color=grey40;\n";
+    out += resourceNodes(plan, i);
+    for (int k = 0; k < r.childCount(); ++k) out += resourceNodes(plan, size_t(r.firstChild + k));
+    out += "  }\n";
   }
   for (size_t i = 0; i < plan.passes.size(); ++i) {
     const PlanPass& p = plan.passes[i];

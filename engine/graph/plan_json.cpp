@@ -41,6 +41,47 @@ json::Value versions(const Plan& plan, const PlanResource& r) {
   return out;
 }
 
+// {"name": "pyramid.mip[2]", "mip": 2, "width": ..., "first": ..., "culled": ...}: a level or
+// layer, listed under its texture (format, physical texture and flags are the texture's).
+json::Value leaf(const Plan& plan, const PlanResource& r) {
+  json::Value j = json::Value::object();
+  j["name"] = r.name;
+  const PlanResource& tex = plan.resources[size_t(r.parent)];
+  if (tex.layers > 1) j["layer"] = r.layer;
+  if (tex.levels > 1) j["mip"] = r.mip;
+  j["width"] = r.width;
+  j["height"] = r.height;
+  j["first"] = r.first;
+  j["last"] = r.last;
+  j["culled"] = r.culled;
+  if (!r.versions.empty()) j["versions"] = versions(plan, r);
+  return j;
+}
+
+json::Value resource(const Plan& plan, const PlanResource& r) {
+  json::Value j = json::Value::object();
+  j["name"] = r.name;
+  j["format"] = std::string(formatName(r.format));
+  j["width"] = r.width;
+  j["height"] = r.height;
+  if (r.physical >= 0) j["physical"] = r.physical;
+  j["first"] = r.first;
+  j["last"] = r.last;
+  j["history"] = r.history;
+  if (r.mips) j["mips"] = true;  // chains only; absent keeps older goldens valid
+  j["imported"] = r.imported;
+  j["culled"] = r.culled;
+  if (!r.versions.empty()) j["versions"] = versions(plan, r);
+  if (r.childCount() > 0) {  // absent, as levels and layers, for a texture without them
+    if (r.levels > 1) j["levels"] = r.levels;
+    if (r.layers > 1) j["layers"] = r.layers;
+    json::Value& leaves = j["subresources"] = json::Value::array();
+    for (int k = 0; k < r.childCount(); ++k)
+      leaves.push_back(leaf(plan, plan.resources[size_t(r.firstChild + k)]));
+  }
+  return j;
+}
+
 }  // namespace
 
 json::Value planToJson(const Plan& plan) {
@@ -77,22 +118,8 @@ json::Value planToJson(const Plan& plan) {
   }
 
   json::Value& resources = out["resources"] = json::Value::array();
-  for (const PlanResource& r : plan.resources) {
-    json::Value j = json::Value::object();
-    j["name"] = r.name;
-    j["format"] = std::string(formatName(r.format));
-    j["width"] = r.width;
-    j["height"] = r.height;
-    if (r.physical >= 0) j["physical"] = r.physical;
-    j["first"] = r.first;
-    j["last"] = r.last;
-    j["history"] = r.history;
-    if (r.mips) j["mips"] = true;  // chains only; absent keeps older goldens valid
-    j["imported"] = r.imported;
-    j["culled"] = r.culled;
-    if (!r.versions.empty()) j["versions"] = versions(plan, r);
-    resources.push_back(std::move(j));
-  }
+  for (const PlanResource& r : plan.resources)
+    if (r.parent < 0) resources.push_back(resource(plan, r));
 
   json::Value& physical = out["physical"] = json::Value::array();
   for (const PhysicalTexture& t : plan.physical) {
@@ -104,6 +131,8 @@ json::Value planToJson(const Plan& plan) {
     j["bytes"] = t.bytes;
     j["history"] = t.history;
     if (t.mips) j["mips"] = true;
+    if (t.levels > 1) j["levels"] = t.levels;
+    if (t.layers > 1) j["layers"] = t.layers;
     // Only where other formats share the storage through views.
     if (!t.views.empty()) {
       json::Value& views = j["views"] = json::Value::array();

@@ -114,20 +114,38 @@ std::string passesTable(const Plan& plan) {
   return table(rows);
 }
 
+// "6 levels", "4 layers", "4 layers of 6 levels".
+std::string subresourceCounts(int levels, int layers) {
+  const std::string lv = std::to_string(levels) + " levels";
+  if (layers <= 1) return lv;
+  const std::string ly = std::to_string(layers) + " layers";
+  return levels <= 1 ? ly : ly + " of " + lv;
+}
+
+void resourceRow(const PlanResource& r, bool leaf, std::vector<Row>& rows) {
+  std::vector<std::string> notes;
+  if (r.imported) notes.push_back("imported");
+  if (r.history) notes.push_back("history");
+  if (r.mips) notes.push_back("mips");
+  if (r.childCount() > 0) notes.push_back(subresourceCounts(r.levels, r.layers));
+  if (r.culled) notes.push_back("culled");
+  if (r.versions.size() > 1) notes.push_back(std::to_string(r.versions.size()) + " versions");
+  const std::string lifetime =
+      r.first < 0 ? "-" : std::to_string(r.first) + ".." + std::to_string(r.last);
+  // A level or layer sits indented under its texture, whose format and texture it shares.
+  std::string physical = r.physical >= 0 ? "#" + std::to_string(r.physical) : "-";
+  if (leaf) physical.clear();
+  rows.push_back({leaf ? "  " + r.name : r.name, leaf ? "" : std::string(formatName(r.format)),
+                  size(r.width, r.height), physical, lifetime, notes.empty() ? "" : join(notes)});
+}
+
 std::string resourcesTable(const Plan& plan) {
   std::vector<Row> rows = {{"resource", "format", "size", "physical", "lifetime", "notes"}};
   for (const PlanResource& r : plan.resources) {
-    std::vector<std::string> notes;
-    if (r.imported) notes.push_back("imported");
-    if (r.history) notes.push_back("history");
-    if (r.mips) notes.push_back("mips");
-    if (r.culled) notes.push_back("culled");
-    if (r.versions.size() > 1) notes.push_back(std::to_string(r.versions.size()) + " versions");
-    const std::string lifetime =
-        r.first < 0 ? "-" : std::to_string(r.first) + ".." + std::to_string(r.last);
-    rows.push_back({r.name, std::string(formatName(r.format)), size(r.width, r.height),
-                    r.physical >= 0 ? "#" + std::to_string(r.physical) : "-", lifetime,
-                    notes.empty() ? "" : join(notes)});
+    if (r.parent >= 0) continue;
+    resourceRow(r, false, rows);
+    for (int k = 0; k < r.childCount(); ++k)
+      resourceRow(plan.resources[size_t(r.firstChild + k)], true, rows);
   }
   return table(rows);
 }
@@ -147,6 +165,7 @@ std::string physicalTable(const Plan& plan) {
     std::string placed = names(plan, t.resources);
     if (t.history) placed += " (history, double-buffered)";
     if (t.mips) placed += " (mip chain)";
+    if (t.levels > 1 || t.layers > 1) placed += " (" + subresourceCounts(t.levels, t.layers) + ")";
     rows.push_back({"#" + std::to_string(t.id), storageAndViews(t), size(t.width, t.height),
                     humanBytes(t.bytes), placed});
   }
@@ -187,11 +206,12 @@ std::string humanBytes(uint64_t bytes) {
 }
 
 std::string planToText(const Plan& plan) {
-  int culled = 0;
+  int culled = 0, leaves = 0;
   for (const PlanPass& p : plan.passes) culled += p.culled ? 1 : 0;
+  for (const PlanResource& r : plan.resources) leaves += r.parent >= 0 ? 1 : 0;
   std::string out = "plan " + size(plan.width, plan.height) + ": " +
                     std::to_string(plan.passes.size()) + " passes (" + std::to_string(culled) +
-                    " culled), " + std::to_string(plan.resources.size()) + " resources, " +
+                    " culled), " + std::to_string(plan.resources.size() - size_t(leaves)) + " resources, " +
                     std::to_string(plan.physical.size()) + " physical textures\n";
   out += "\npasses (execution order)\n" + (plan.passes.empty() ? "  (none)\n" : passesTable(plan));
   out += "\nresources\n" + (plan.resources.empty() ? "  (none)\n" : resourcesTable(plan));

@@ -38,8 +38,11 @@ std::vector<int> readersOf(const Plan& plan, int r, int i) {
   const PlanResource& res = plan.resources[size_t(r)];
   std::vector<int> out;
   if (res.versions.empty()) {
+    // A pass that reads a level's texture whole reads the level too.
     for (int p = 0; p < int(plan.passes.size()); ++p)
-      if (p != i && contains(plan.passes[size_t(p)].reads, r)) out.push_back(p);
+      if (p != i && (contains(plan.passes[size_t(p)].reads, r) ||
+                     (res.parent >= 0 && contains(plan.passes[size_t(p)].reads, res.parent))))
+        out.push_back(p);
     return out;
   }
   const size_t v = size_t(madeBy(plan, r, i));
@@ -49,9 +52,16 @@ std::vector<int> readersOf(const Plan& plan, int r, int i) {
   return out;
 }
 
-std::vector<int> writtenBy(const PlanPass& p) {
-  std::vector<int> out = p.writes;
-  out.insert(out.end(), p.modifies.begin(), p.modifies.end());
+// What pass p writes or modifies; a texture written whole as each of its levels and layers,
+// which are what readers read.
+std::vector<int> writtenBy(const Plan& plan, const PlanPass& p) {
+  std::vector<int> out;
+  for (const std::vector<int>* list : {&p.writes, &p.modifies})
+    for (int r : *list) {
+      const PlanResource& res = plan.resources[size_t(r)];
+      if (res.childCount() == 0) out.push_back(r);
+      for (int k = 0; k < res.childCount(); ++k) out.push_back(res.firstChild + k);
+    }
   return out;
 }
 
@@ -63,7 +73,7 @@ std::string label(const Plan& plan, int r, int i) {
 // Lines under a culled pass: for each thing it writes, who reads it, down to "read by no pass".
 void culledReasons(const Plan& plan, int i, int depth, std::vector<char>& seen, std::string& out) {
   const std::string pad(size_t(2 * depth + 2), ' ');
-  for (int r : writtenBy(plan.passes[size_t(i)])) {
+  for (int r : writtenBy(plan, plan.passes[size_t(i)])) {
     const PlanResource& res = plan.resources[size_t(r)];
     const std::vector<int> readers = readersOf(plan, r, i);
     if (readers.empty()) {
@@ -95,7 +105,7 @@ void keptReasons(const Plan& plan, int i, int depth, std::vector<char>& seen, st
     out += pad + "it is a side effect\n";
     return;
   }
-  for (int r : writtenBy(pass)) {
+  for (int r : writtenBy(plan, pass)) {
     const PlanResource& res = plan.resources[size_t(r)];
     const bool last = res.versions.empty() || res.versions.back().writer == i;
     if (last && contains(plan.outputs, r)) {
@@ -103,7 +113,7 @@ void keptReasons(const Plan& plan, int i, int depth, std::vector<char>& seen, st
       return;
     }
   }
-  for (int r : writtenBy(pass))
+  for (int r : writtenBy(plan, pass))
     for (int p : readersOf(plan, r, i)) {
       if (plan.passes[size_t(p)].culled || seen[size_t(p)]) continue;
       seen[size_t(p)] = 1;
@@ -156,11 +166,11 @@ std::string aliasLines(const Plan& plan, int r) {
   std::string shared, notShared;
   for (int o = 0; o < int(plan.resources.size()); ++o) {
     const PlanResource& other = plan.resources[size_t(o)];
-    if (o == r || other.culled || other.imported) continue;
+    if (o == r || other.culled || other.imported || other.parent >= 0) continue;
     const bool sameClass =
         viewClass ? sameViewClass(other.format, res.format) : other.format == res.format;
     if (other.history || !sameClass || other.width != res.width || other.height != res.height ||
-        other.mips != res.mips) {
+        other.mips != res.mips || other.levels != res.levels || other.layers != res.layers) {
       ++otherDescriptor;
       continue;
     }
@@ -187,10 +197,10 @@ std::string aliasLines(const Plan& plan, int r) {
   out += notShared;
   if (otherDescriptor > 0)
     out += "  " + std::to_string(otherDescriptor) +
-           (viewClass ? " other live resources have another view class, size or history, so they "
-                        "cannot share\n"
-                      : " other live resources have another format, size or history, so they "
-                        "cannot share\n");
+           (viewClass ? " other live resources have another view class, size, level count or "
+                        "history, so they cannot share\n"
+                      : " other live resources have another format, size, level count or "
+                        "history, so they cannot share\n");
   return out;
 }
 
@@ -202,7 +212,7 @@ std::string explainResource(const Plan& plan, int r) {
     out += " is culled: no live pass reads or writes it\n";
     std::vector<char> seen(plan.passes.size(), 0);
     for (int p = 0; p < int(plan.passes.size()); ++p)
-      if (contains(writtenBy(plan.passes[size_t(p)]), r)) {
+      if (contains(writtenBy(plan, plan.passes[size_t(p)]), r)) {
         seen[size_t(p)] = 1;
         out += "  written by " + passRef(plan, p) + ", which is culled:\n";
         culledReasons(plan, p, 1, seen, out);
@@ -216,6 +226,21 @@ std::string explainResource(const Plan& plan, int r) {
   if (res.history)
     return out + "  history: read next frame, so it has its own double-buffered texture #" +
            std::to_string(res.physical) + ", shared with nothing\n";
+  if (res.parent >= 0) {
+    const PlanResource& tex = plan.resources[size_t(res.parent)];
+    return out + "  a subresource of " + q(tex.name) + " (" + span(tex) +
+           "), placed with its texture on physical #" + std::to_string(res.physical) +
+           "; see --why " + tex.name + "\n";
+  }
+  if (res.childCount() > 0) {
+    std::vector<std::string> leaves;
+    for (int k = 0; k < res.childCount(); ++k) {
+      const PlanResource& leaf = plan.resources[size_t(res.firstChild + k)];
+      leaves.push_back(q(leaf.name) + (leaf.culled ? " culled" : " " + span(leaf)));
+    }
+    out += "  " + std::to_string(leaves.size()) +
+           " subresources, one texture spanning their lifetimes: " + joinNames(leaves) + "\n";
+  }
   return out + aliasLines(plan, r);
 }
 

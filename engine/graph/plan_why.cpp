@@ -169,6 +169,7 @@ std::string aliasLines(const Plan& plan, int r) {
     if (o == r || other.culled || other.imported || other.parent >= 0) continue;
     const bool sameClass =
         viewClass ? sameViewClass(other.format, res.format) : other.format == res.format;
+    // A texture's size includes its level and layer counts.
     if (other.history || !sameClass || other.width != res.width || other.height != res.height ||
         other.mips != res.mips || other.levels != res.levels || other.layers != res.layers) {
       ++otherDescriptor;
@@ -197,10 +198,10 @@ std::string aliasLines(const Plan& plan, int r) {
   out += notShared;
   if (otherDescriptor > 0)
     out += "  " + std::to_string(otherDescriptor) +
-           (viewClass ? " other live resources have another view class, size, level count or "
-                        "history, so they cannot share\n"
-                      : " other live resources have another format, size, level count or "
-                        "history, so they cannot share\n");
+           (viewClass ? " other live resources have another view class, size or history, so they "
+                        "cannot share\n"
+                      : " other live resources have another format, size or history, so they "
+                        "cannot share\n");
   return out;
 }
 

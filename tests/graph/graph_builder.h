@@ -59,6 +59,15 @@ class GraphBuilder {
     add(name, f).imported = true;
     return *this;
   }
+  // Mip levels and array layers of the resource declared last (engine/graph/subresource.h).
+  GraphBuilder& levels(int n) {
+    g_.resources.back().levels = n;
+    return *this;
+  }
+  GraphBuilder& layers(int n) {
+    g_.resources.back().layers = n;
+    return *this;
+  }
   // Declares the standard imports explicitly (the compiler would also add them on use).
   GraphBuilder& standardImports() {
     for (ResourceDesc r : importedDefaults()) {

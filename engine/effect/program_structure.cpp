@@ -59,7 +59,8 @@ void writeGraph(Key& k, const graph::Graph& g) {
   k << g.outputs << g.resources.size();
   for (const graph::ResourceDesc& r : g.resources)
     k << r.name << r.format << r.size.mode << r.size.scaleX << r.size.scaleY << r.size.width
-      << r.size.height << r.size.relativeTo << r.history << r.imported << r.mips << r.levels << r.layers;
+      << r.size.height << r.size.relativeTo << r.history << r.imported << r.mips << r.levels
+      << r.layers;
   k << g.passes.size();
   for (const graph::PassDesc& p : g.passes)
     k << p.name << p.kind << p.effect << p.reads << p.writes << p.modifies << p.sideEffect << p.mode

@@ -2,7 +2,8 @@
 //
 // Two resources may share a texture when they are in one class and their lifetimes are disjoint:
 // last_a < first_b, strictly, because a pass never reads and writes one texture. A class is the
-// resolved width and height, mip chain or not, and the format (AliasStrategy::descriptor) or the
+// resolved width and height, mip chain or not, declared level and layer counts, and the format
+// (AliasStrategy::descriptor) or the
 // format's view class (AliasStrategy::viewClass: rgba8, rg16f and r32f are all 32-bit, so one
 // storage serves them through texture views; docs/compiler.md, "View classes"). Within each class
 // this is interval-graph
@@ -11,7 +12,8 @@
 // the lowest id, or create one. The number of textures equals the largest number of lifetimes that
 // overlap at one pass, so a chain of full-screen effects ping-pongs between 2 textures.
 //
-// Imported resources are never allocated. History resources get a texture each, never shared,
+// Imported resources are never allocated, nor are the levels and layers of a texture: the texture
+// is, and its leaves go with it (placeLeaves). History resources get a texture each, never shared,
 // flagged history, counting its bytes twice (read last frame's, write this frame's). Physical ids
 // are in order of creation from 0, and each texture lists its residents by first use.
 #include <algorithm>
@@ -44,14 +46,16 @@ uint64_t classKey(const PlanResource& r, AliasStrategy alias) {
 // A full mip chain for `mips`, else the declared levels, times the layers: each level and layer
 // counted once.
 uint64_t textureBytes(const PlanResource& r) {
+  const uint64_t history = r.history ? 2 : 1;
+  if (!r.mips && r.levels == 1 && r.layers == 1)  // the common case
+    return history * uint64_t(r.width) * uint64_t(r.height) * bytesPerPixel(r.format);
   uint64_t bytes = 0;
   int level = 0;
   for (int w = r.width, h = r.height;; w = std::max(1, w / 2), h = std::max(1, h / 2)) {
     bytes += uint64_t(w) * uint64_t(h) * bytesPerPixel(r.format);
     if (r.mips ? (w == 1 && h == 1) : ++level >= r.levels) break;
   }
-  bytes *= uint64_t(r.layers);
-  return r.history ? 2 * bytes : bytes;
+  return history * bytes * uint64_t(r.layers);
 }
 
 // The live non-imported resources in order of first use, ties in index order: a counting sort

@@ -4,6 +4,7 @@
 // reads what earlier phases left here and adds its own results, like Filament's frame graph:
 //
 //   validate   compile_validate.cpp   names -> indices, structural checks       (collects errors)
+//              compile_subresources.cpp  the leaves of textures with levels or layers
 //   versions   compile_versions.cpp   the passes that make each resource's versions (errors)
 //   sizes      compile_sizes.cpp      resolve every resource's width x height   (collects errors)
 //   order      compile_order.cpp      dependency edges, topological order, cycles (collects errors)

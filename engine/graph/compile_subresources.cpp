@@ -17,11 +17,12 @@ namespace {
 // A declared count the compiler can allocate, else the reason it cannot.
 bool countsValid(CompileState& s, const ResourceDesc& r) {
   if (r.imported || r.history || r.mips) {
-    s.error(ErrorId::graph_subresource_kind, r.loc,
-            "resource " + quoted(r.name) + " declares levels or layers but is " +
-                (r.imported  ? "imported, and imports are allocated outside the graph"
-                 : r.history ? "history, whose two textures are last frame's and this frame's"
-                             : "a mipmapped chain input, whose levels are rebuilt after each write"));
+    s.error(
+        ErrorId::graph_subresource_kind, r.loc,
+        "resource " + quoted(r.name) + " declares levels or layers but is " +
+            (r.imported  ? "imported, and imports are allocated outside the graph"
+             : r.history ? "history, whose two textures are last frame's and this frame's"
+                         : "a mipmapped chain input, whose levels are rebuilt after each write"));
     return false;
   }
   if (r.levels >= 1 && r.levels <= kMaxTextureLevels && r.layers >= 1 &&
@@ -110,9 +111,9 @@ bool reportUnknownLeaf(CompileState& s, const PassDesc& pass, const char* verb,
   if (base < 0) return false;
   const ResourceDesc& tex = *s.resources[size_t(base)];
   if (std::optional<LeafProblem> problem = leafProblem(*leaf, tex.levels, tex.layers))
-    s.error(problem->id, pass.loc,
-            "pass " + quoted(pass.name) + " " + verb + " " + quoted(name) + ", but " +
-                problem->text);
+    s.error(
+        problem->id, pass.loc,
+        "pass " + quoted(pass.name) + " " + verb + " " + quoted(name) + ", but " + problem->text);
   return true;  // else a leaf of a texture whose counts were reported as invalid
 }
 
@@ -132,8 +133,8 @@ bool reportMixedWriters(CompileState& s, int p, int other, int leaf) {
   const std::string wholeWriter = quoted(s.graph->passes[size_t(wholeThere ? other : p)].name);
   const std::string levelWriter = quoted(s.graph->passes[size_t(wholeThere ? p : other)].name);
   s.error(ErrorId::graph_subresource_mixed, here.loc,
-          "texture " + quoted(name) + " is written whole by " + wholeWriter +
-              " and in part by " + levelWriter + " (" + quoted(s.resources[size_t(leaf)]->name) +
+          "texture " + quoted(name) + " is written whole by " + wholeWriter + " and in part by " +
+              levelWriter + " (" + quoted(s.resources[size_t(leaf)]->name) +
               "), and nothing orders the two writes; if " + levelWriter +
               " updates a level after the whole texture is written, list the level in its "
               "\"modifies\"");

@@ -211,8 +211,8 @@ std::string planToText(const Plan& plan) {
   for (const PlanResource& r : plan.resources) leaves += r.parent >= 0 ? 1 : 0;
   std::string out = "plan " + size(plan.width, plan.height) + ": " +
                     std::to_string(plan.passes.size()) + " passes (" + std::to_string(culled) +
-                    " culled), " + std::to_string(plan.resources.size() - size_t(leaves)) + " resources, " +
-                    std::to_string(plan.physical.size()) + " physical textures\n";
+                    " culled), " + std::to_string(plan.resources.size() - size_t(leaves)) +
+                    " resources, " + std::to_string(plan.physical.size()) + " physical textures\n";
   out += "\npasses (execution order)\n" + (plan.passes.empty() ? "  (none)\n" : passesTable(plan));
   out += "\nresources\n" + (plan.resources.empty() ? "  (none)\n" : resourcesTable(plan));
   out += "\nphysical textures (aliasing by " + std::string(aliasStrategyName(plan.alias)) + ")\n" +

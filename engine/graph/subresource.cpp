@@ -46,8 +46,9 @@ std::string subresourceName(std::string_view base, int levels, int layers, int l
 std::optional<LeafProblem> leafProblem(const SubresourceName& leaf, int levels, int layers) {
   const std::string base = "'" + std::string(leaf.base) + "'";
   auto none = [&](const char* what, const char* key) {
-    return LeafProblem{ErrorId::graph_subresource_none,
-                       base + " declares no " + what + "; give it \"" + key + "\": N to address them"};
+    return LeafProblem{
+        ErrorId::graph_subresource_none,
+        base + " declares no " + what + "; give it \"" + key + "\": N to address them"};
   };
   if (leaf.mip >= 0 && levels <= 1) return none("mip levels", "levels");
   if (leaf.layer >= 0 && layers <= 1) return none("array layers", "layers");

@@ -154,6 +154,9 @@ inline std::vector<std::string> passOrder(const Plan& p) {
   for (const PlanPass& pass : p.passes) out.push_back(pass.name);
   return out;
 }
+inline bool hasText(const std::string& text, const std::string& part) {
+  return text.find(part) != std::string::npos;
+}
 inline std::vector<std::string> errorStrings(const Result<Plan>& r) {
   std::vector<std::string> out;
   if (!r.ok())

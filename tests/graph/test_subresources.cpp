@@ -11,16 +11,12 @@
 #include "tests/error_id_lists.h"
 #include "tests/graph/graph_builder.h"
 
+using fx::test::errorIds;
 using namespace fx::graph;
 using namespace fx::graph::test;
 using Lines = std::vector<std::string>;
-using fx::test::errorIds;
 
 namespace {
-
-bool has(const std::string& text, const std::string& part) {
-  return text.find(part) != std::string::npos;
-}
 
 // A 4-level pyramid written level by level from the one above, then read back up into `lit`.
 GraphBuilder pyramid() {
@@ -162,9 +158,9 @@ TEST_CASE("subresources: plan text, JSON and DOT show levels under their texture
   auto r = pyramid().compile(1920, 1080);
   REQUIRE(r.ok());
   const std::string text = planToText(r.value());
-  CHECK(has(text, "  pyr           rgba16f  960x540    #0        0..4      4 levels\n"));
-  CHECK(has(text, "    pyr.mip[3]           120x67"));
-  CHECK(has(text, "pyr (4 levels)"));
+  CHECK(hasText(text, "  pyr           rgba16f  960x540    #0        0..4      4 levels\n"));
+  CHECK(hasText(text, "    pyr.mip[3]           120x67"));
+  CHECK(hasText(text, "pyr (4 levels)"));
   const auto json = planToJson(r.value());
   bool leafAtTop = false;
   for (const auto& res : json["resources"]) leafAtTop |= res["name"] == "pyr.mip[0]";
@@ -178,8 +174,8 @@ TEST_CASE("subresources: plan text, JSON and DOT show levels under their texture
   CHECK(pyr["subresources"][2]["width"] == 240);
   CHECK(json["physical"][0]["levels"] == 4);
   const std::string dot = planToDot(r.value());
-  CHECK(has(dot, "subgraph cluster_r0 {"));
-  CHECK(has(dot, "label=\"pyr: 4 subresources\""));
+  CHECK(hasText(dot, "subgraph cluster_r0 {"));
+  CHECK(hasText(dot, "label=\"pyr: 4 subresources\""));
 }
 
 TEST_CASE("subresources: each error has its id and the location of the pass or resource") {
@@ -197,17 +193,16 @@ TEST_CASE("subresources: each error has its id and the location of the pass or r
   b.output(kOutput);
   auto r = b.compile(1920, 1080);
   REQUIRE_FALSE(r.ok());
-  CHECK(errorIds(r) == Lines{b.at("h") + "graph_subresource_kind",
-                             b.at("big") + "graph_subresource_count",
-                             b.at("none") + "graph_subresource_none",
-                             b.at("index") + "graph_subresource_index",
-                             b.at("index") + "graph_subresource_index",
-                             b.at("whole") + "graph_subresource_mixed"});
+  CHECK(errorIds(r) ==
+        Lines{b.at("h") + "graph_subresource_kind", b.at("big") + "graph_subresource_count",
+              b.at("none") + "graph_subresource_none", b.at("index") + "graph_subresource_index",
+              b.at("index") + "graph_subresource_index",
+              b.at("whole") + "graph_subresource_mixed"});
   const Lines messages = errorStrings(r);
-  CHECK(has(messages[2], "pass 'none' reads 'plain.mip[1]', but 'plain' declares no mip levels"));
-  CHECK(has(messages[3], "'pyr' has 3 mip levels (0 to 2), not 3"));
-  CHECK(has(messages[5], "texture 'arr' is written whole by 'whole' and in part by 'p0'"));
-  CHECK(has(messages[5], "\"modifies\""));
+  CHECK(hasText(messages[2], "pass 'none' reads 'plain.mip[1]', but 'plain' declares no mip levels"));
+  CHECK(hasText(messages[3], "'pyr' has 3 mip levels (0 to 2), not 3"));
+  CHECK(hasText(messages[5], "texture 'arr' is written whole by 'whole' and in part by 'p0'"));
+  CHECK(hasText(messages[5], "\"modifies\""));
 }
 
 TEST_CASE("subresources: a texture written whole, then a level modified, is ordered") {

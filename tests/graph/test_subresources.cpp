@@ -199,7 +199,8 @@ TEST_CASE("subresources: each error has its id and the location of the pass or r
               b.at("index") + "graph_subresource_index",
               b.at("whole") + "graph_subresource_mixed"});
   const Lines messages = errorStrings(r);
-  CHECK(hasText(messages[2], "pass 'none' reads 'plain.mip[1]', but 'plain' declares no mip levels"));
+  CHECK(
+      hasText(messages[2], "pass 'none' reads 'plain.mip[1]', but 'plain' declares no mip levels"));
   CHECK(hasText(messages[3], "'pyr' has 3 mip levels (0 to 2), not 3"));
   CHECK(hasText(messages[5], "texture 'arr' is written whole by 'whole' and in part by 'p0'"));
   CHECK(hasText(messages[5], "\"modifies\""));

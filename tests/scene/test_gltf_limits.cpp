@@ -33,7 +33,9 @@ TEST_CASE("gltf limits: index fields must be integers from 0 to 2^31 - 1") {
     CAPTURE(value);
     const std::string path = triangleWith("index.gltf", [&](nlohmann::json& g) {
       g["meshes"][0]["primitives"][0]["material"] = nlohmann::json::parse(value);
-      g["materials"] = {nlohmann::json::object()};
+      // json::array: a braced list of one element is an array for GCC but the element itself
+      // for clang (nlohmann's initializer-list rule), and the schema check refuses an object.
+      g["materials"] = nlohmann::json::array({nlohmann::json::object()});
     });
     CHECK(idsOf(path) ==
           Lines{loc(path, "/meshes/0/primitives/0/material") + ": gltf_index_invalid"});

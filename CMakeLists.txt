@@ -46,6 +46,7 @@ if(FXGRAPH_WERROR)
 endif()
 
 include(cmake/glad.cmake)
+include(cmake/reliability.cmake)
 
 # Precompiled headers: nlohmann/json (and tinygltf, doctest) are parsed by most of our files and
 # cost about a quarter of each file's compile time, so every target precompiles them once

@@ -6,7 +6,7 @@ BUILD ?= build
 JOBS ?= $(shell nproc)
 CMAKE_FLAGS ?=
 
-.PHONY: all deps configure build run test format-check bench format clean
+.PHONY: all deps configure build run test sanitize-test format-check bench format clean
 
 all: build
 
@@ -28,6 +28,14 @@ run: configure
 
 test: format-check build
 	@ctest --test-dir $(BUILD) --output-on-failure -j$(JOBS)
+
+# A second build, in $(SAN_BUILD), with clang++, AddressSanitizer (leaks checked) and
+# UndefinedBehaviorSanitizer: the suites without GL, the GL smoke and effect tests on llvmpipe,
+# then each libFuzzer harness for 30 s on its committed corpus (docs/reliability.md). Not yet
+# part of `make test`: its time on a clean clone is still to be measured against CI's limit.
+SAN_BUILD ?= build-san
+sanitize-test: deps
+	@tools/sanitize-test.sh $(SAN_BUILD) $(JOBS)
 
 bench: build
 	@$(BUILD)/tools/graph_compile_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true

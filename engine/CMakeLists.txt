@@ -7,6 +7,13 @@ target_include_directories(fx_core SYSTEM PRIVATE
 # It defines the stb implementation macros before its includes: no precompiled header first.
 set_source_files_properties(${PROJECT_SOURCE_DIR}/engine/core/stb_impl.cpp PROPERTIES
   COMPILE_OPTIONS -w SKIP_PRECOMPILE_HEADERS ON)
+# Under the sanitizers (cmake/reliability.cmake): stb_image copies a zero-length IDAT chunk with
+# memcpy(NULL, p, 0), undefined by the letter of the C standard and harmless in practice
+# (fuzz_image found it, docs/reliability.md). That one check is off for stb's code alone.
+if(FXGRAPH_SANITIZE OR FXGRAPH_FUZZ)
+  set_property(SOURCE ${PROJECT_SOURCE_DIR}/engine/core/stb_impl.cpp APPEND PROPERTY
+    COMPILE_OPTIONS -fno-sanitize=nonnull-attribute)
+endif()
 
 # engine/graph: the frame-graph compiler. Pure C++: it must never link GL.
 fx_module(fx_graph engine/graph STD_PCH)

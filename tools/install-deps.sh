@@ -6,6 +6,8 @@ set -euo pipefail
 packages=(
   # toolchain
   g++ cmake ninja-build pkg-config clang-format
+  # the sanitizer build and the libFuzzer harnesses of `make test` (tools/sanitize-test.sh)
+  clang libclang-rt-14-dev
   # libraries (all found by CMake; nothing is vendored or downloaded)
   libglfw3-dev libglm-dev nlohmann-json3-dev libtinygltf-dev libstb-dev libimgui-dev
   doctest-dev libcli11-dev libbenchmark-dev python3-glad

@@ -14,7 +14,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
-SECONDS_EACH=${1:-60}
+SECONDS_EACH=${1:-60}  # or "configure": make the build folder and stop (sanitize-test.sh)
 shift || true
 ALL=(graph effect chain glsl cube image gltf)
 HARNESSES=("$@")
@@ -28,11 +28,16 @@ if command -v ccache > /dev/null; then
   launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache -DCMAKE_C_COMPILER_LAUNCHER=ccache -DFXGRAPH_PCH=OFF)
 fi
 if [ ! -f "$BUILD/CMakeCache.txt" ]; then
+  # Warnings are errors in the normal build (GCC); clang's own extra warnings are not made fatal
+  # here, so this build checks behaviour, not a second compiler's style. FXGRAPH_FUZZ turns the
+  # sanitizers on too; FUZZ_TESTS=ON adds the test suites (sanitize-test.sh runs them).
   cmake -S . -B "$BUILD" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
     -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ "${launcher[@]}" \
-    -DFXGRAPH_FUZZ=ON -DFXGRAPH_WERROR=OFF -DFXGRAPH_TESTS=OFF -DFXGRAPH_BENCH=OFF \
-    -DFXGRAPH_VIEWER=OFF > "$BUILD.configure.log" 2>&1 || { cat "$BUILD.configure.log"; exit 1; }
+    -DFXGRAPH_FUZZ=ON -DFXGRAPH_WERROR=OFF -DFXGRAPH_TESTS="${FUZZ_TESTS:-OFF}" \
+    -DFXGRAPH_BENCH=OFF -DFXGRAPH_VIEWER=OFF > "$BUILD.configure.log" 2>&1 ||
+    { cat "$BUILD.configure.log"; exit 1; }
 fi
+[ "$SECONDS_EACH" != configure ] || exit 0
 targets=()
 for h in "${HARNESSES[@]}"; do targets+=("fuzz_$h"); done
 nice -n 5 cmake --build "$BUILD" -j"$JOBS" --target "${targets[@]}"

@@ -16,19 +16,8 @@ BUILD=${1:-build-san}
 JOBS=${2:-$(nproc)}
 FUZZ_SECONDS=${FUZZ_SECONDS:-30}
 
-launcher=()
-if command -v ccache > /dev/null; then
-  # ccache does not cache precompiled headers' users reliably: without it (CI) they stay on.
-  launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache -DCMAKE_C_COMPILER_LAUNCHER=ccache -DFXGRAPH_PCH=OFF)
-fi
-if [ ! -f "$BUILD/CMakeCache.txt" ]; then
-  # Warnings are errors in the normal build (GCC); clang's own extra warnings are not made
-  # fatal here, so this build checks behaviour, not a second compiler's style.
-  cmake -S . -B "$BUILD" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-    -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ "${launcher[@]}" \
-    -DFXGRAPH_SANITIZE=ON -DFXGRAPH_FUZZ=ON -DFXGRAPH_WERROR=OFF -DFXGRAPH_BENCH=OFF \
-    -DFXGRAPH_VIEWER=OFF > "$BUILD.configure.log" 2>&1 || { cat "$BUILD.configure.log"; exit 1; }
-fi
+# The same build folder as the fuzzing build, with the test suites added.
+FUZZ_BUILD=$BUILD FUZZ_TESTS=ON tools/fuzz.sh configure
 cmake --build "$BUILD" -j"$JOBS" --target fx_test_core fx_test_graph fx_test_effect fx_test_scene \
   fx_test_gl fx_test_effects fxgraph fx_fuzz
 

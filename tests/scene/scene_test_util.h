@@ -153,6 +153,16 @@ inline std::string assetDir() {
   return std::filesystem::weakly_canonical(dir).string();
 }
 
+// The triangle file with `edit` applied, written as NAME in the bad-input folder.
+template <class Edit>
+std::string triangleWith(const std::string& name, Edit edit) {
+  BufferBuilder b;
+  nlohmann::json g = triangleGltf(b);
+  b.finish(g);
+  edit(g);
+  return writeFile(assetDir() + "/" + name, g.dump(1));
+}
+
 // The errors of loading `path` as "file:line:col: id" (tests/error_id_lists.h).
 inline std::vector<std::string> idsOf(const std::string& path) {
   return fx::test::errorIds(loadGltf(path));

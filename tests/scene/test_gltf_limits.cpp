@@ -13,16 +13,6 @@ namespace {
 
 using Lines = std::vector<std::string>;
 
-// The triangle file with `edit` applied, written as NAME in the bad-input folder.
-template <class Edit>
-std::string triangleWith(const std::string& name, Edit edit) {
-  BufferBuilder b;
-  nlohmann::json g = triangleGltf(b);
-  b.finish(g);
-  edit(g);
-  return writeFile(assetDir() + "/" + name, g.dump(1));
-}
-
 }  // namespace
 
 TEST_CASE("gltf limits: index fields must be integers from 0 to 2^31 - 1") {

@@ -16,15 +16,6 @@ namespace {
 
 using Lines = std::vector<std::string>;
 
-template <class Edit>
-std::string triangleWith(const std::string& name, Edit edit) {
-  BufferBuilder b;
-  nlohmann::json g = triangleGltf(b);
-  b.finish(g);
-  edit(g);
-  return writeFile(assetDir() + "/" + name, g.dump(1));
-}
-
 // An animation of node 0 whose sampler reads accessor 0 twice: enough for the channel checks.
 void addAnimation(nlohmann::json& g) {
   g["animations"] = {

@@ -43,8 +43,9 @@ uint32_t TexturePool::acquire(const TextureKey& key) {
       s.used = true;
       return s.texture;
     }
-  // Earlier errors are the debug output's to report; only this allocation's is asked for.
-  while (glGetError() != GL_NO_ERROR) {
+  // Earlier errors are the debug output's to report; only this allocation's is asked for. The
+  // drain is bounded: a lost context may report an error on every call.
+  for (int i = 0; i < 16 && glGetError() != GL_NO_ERROR; ++i) {
   }
   GLuint tex = 0;
   glCreateTextures(GL_TEXTURE_2D, 1, &tex);

@@ -34,7 +34,8 @@ test: format-check build
 # then each libFuzzer harness for 30 s on its committed corpus (docs/reliability.md). Not yet
 # part of `make test`: its time on a clean clone is still to be measured against CI's limit.
 SAN_BUILD ?= build-san
-sanitize-test: deps
+sanitize-test:
+	@tools/install-deps.sh sanitize
 	@tools/sanitize-test.sh $(SAN_BUILD) $(JOBS)
 
 bench: build

@@ -13,6 +13,7 @@
 # docs/reliability.md, "Fuzzing", has the runs made so far.
 set -euo pipefail
 cd "$(dirname "$0")/.."
+tools/install-deps.sh sanitize  # clang and libFuzzer; quick when present
 
 SECONDS_EACH=${1:-60}  # or "configure": make the build folder and stop (sanitize-test.sh)
 shift || true

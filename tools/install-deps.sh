@@ -1,13 +1,13 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages fxgraph needs, only those missing. Idempotent and quick when
 # everything is present: it asks dpkg first and runs apt-get only for what is absent.
+#   tools/install-deps.sh            what `make run` and `make test` need
+#   tools/install-deps.sh sanitize   also clang and its runtimes, for `make sanitize-test`
 set -euo pipefail
 
 packages=(
   # toolchain
   g++ cmake ninja-build pkg-config clang-format
-  # the sanitizer build and the libFuzzer harnesses of `make test` (tools/sanitize-test.sh)
-  clang libclang-rt-14-dev
   # libraries (all found by CMake; nothing is vendored or downloaded)
   libglfw3-dev libglm-dev nlohmann-json3-dev libtinygltf-dev libstb-dev libimgui-dev
   doctest-dev libcli11-dev libbenchmark-dev python3-glad
@@ -18,6 +18,8 @@ packages=(
   # the viewer tests open real windows under Xvfb
   xvfb xauth x11-utils
 )
+# The sanitizer build and the libFuzzer harnesses (tools/sanitize-test.sh, tools/fuzz.sh) only.
+[ "${1:-}" != sanitize ] || packages+=(clang libclang-rt-14-dev)
 
 missing=()
 for p in "${packages[@]}"; do

@@ -14,16 +14,13 @@ namespace {
 // nlohmann's exception id for a number that does not fit a double ("number overflow").
 constexpr int kNumberOverflow = 406;
 
-// The SAX handler. Every event follows a token nlohmann has checked, so the cursor can step over
-// that token without checking it again: separators (whitespace, ',' and ':') first, then the
-// token itself.
+// The SAX handler; the cursor (json_scan.h) gives each value's offset.
 class Builder {
  public:
   using string_t = Value::string_t;
 
   Builder(std::string_view text, const std::string& file, Built* out)
-      : text_(text), file_(file), out_(out) {
-    pos_ = skipBom(text);
+      : text_(text), file_(file), out_(out), cursor_(text) {
     levels_.resize(1);
   }
 
@@ -34,7 +31,7 @@ class Builder {
   bool number_float(Value::number_float_t n, const string_t& /*text*/) { return scalar(n); }
   bool string(string_t& s) {
     if (!insert(std::move(s))) return false;
-    pos_ = skipString(text_, pos_);
+    cursor_.skipString();
     return true;
   }
   bool binary(Value::binary_t& /*bytes*/) { return false; }  // JSON text has no binary values
@@ -44,9 +41,8 @@ class Builder {
   bool end_array() { return close(); }
 
   bool key(string_t& k) {
-    skipSeparators();
-    keyOffset_ = uint32_t(pos_);
-    pos_ = skipString(text_, pos_);
+    keyOffset_ = uint32_t(cursor_.next());
+    cursor_.skipString();
     auto& members = stack_.back()->get_ref<Value::object_t&>();
     if (const auto it = members.find(k); it != members.end()) {
       duplicate(size_t(it - members.begin()), k);
@@ -60,8 +56,8 @@ class Builder {
   bool parse_error(size_t position, const std::string& token,
                    const nlohmann::detail::exception& e) {
     if (e.id == kNumberOverflow) {
-      skipSeparators();  // the cursor is at the number: its event never came
-      syntax_ = makeError(ErrorId::json_number_range, lines().at(pos_, file_),
+      // The cursor is at the number: its event never came.
+      syntax_ = makeError(ErrorId::json_number_range, lines().at(cursor_.next(), file_),
                           "number " + token + " is out of range for a double");
     } else {
       syntax_ = parseErrorAt(text_, file_, position > 0 ? position - 1 : 0, e.what());
@@ -81,12 +77,6 @@ class Builder {
   }
 
  private:
-  void skipSeparators() {
-    while (pos_ < text_.size() &&
-           (isSpace(text_[pos_]) || text_[pos_] == ',' || text_[pos_] == ':'))
-      ++pos_;
-  }
-
   const LineIndex& lines() {
     if (!lines_) lines_.emplace(text_);
     return *lines_;
@@ -96,16 +86,16 @@ class Builder {
   // key came last), records its offsets and returns it; nullptr (with an error) when too deep.
   template <class V>
   Value* insert(V&& v) {
-    skipSeparators();
+    const size_t pos = cursor_.next();
     const size_t depth = stack_.size();
     if (depth > size_t(kMaxDepth)) {
       errors_.push_back(
-          makeError(ErrorId::json_too_deep, lines().at(pos_, file_),
+          makeError(ErrorId::json_too_deep, lines().at(pos, file_),
                     "JSON nesting is deeper than " + std::to_string(kMaxDepth) + " levels"));
       return nullptr;
     }
     const bool inArray = depth == 0 || stack_.back()->is_array();
-    levels_[depth].push_back(Entry{uint32_t(pos_), inArray ? uint32_t(pos_) : keyOffset_, 0});
+    levels_[depth].push_back(Entry{uint32_t(pos), inArray ? uint32_t(pos) : keyOffset_, 0});
     if (depth == 0) {
       out_->root = Value(std::forward<V>(v));
       return &out_->root;
@@ -122,14 +112,14 @@ class Builder {
   template <class V>
   bool scalar(V v) {
     if (!insert(v)) return false;
-    while (pos_ < text_.size() && !isDelimiter(text_[pos_])) ++pos_;
+    cursor_.skipScalar();
     return true;
   }
 
   bool open(Value::value_t type) {
     Value* v = insert(Value(type));
     if (!v) return false;
-    ++pos_;  // '{' or '['
+    cursor_.skipBracket();  // '{' or '['
     stack_.push_back(v);
     if (levels_.size() <= stack_.size()) {
       levels_.resize(stack_.size() + 1);
@@ -142,8 +132,7 @@ class Builder {
 
   // The container's children entries become one block, which its own entry points at.
   bool close() {
-    skipSeparators();
-    ++pos_;  // '}' or ']'
+    cursor_.close();
     const size_t depth = stack_.size();
     std::vector<Entry>& block = levels_[depth];
     levels_[depth - 1].back().children = uint32_t(out_->entries.size());
@@ -170,7 +159,7 @@ class Builder {
   std::string_view text_;
   const std::string& file_;
   Built* out_;
-  size_t pos_ = 0;
+  TokenCursor cursor_;
   std::optional<LineIndex> lines_;  // only for errors
   std::vector<Value*> stack_;       // the open objects and arrays
   Value* member_ = nullptr;         // where the value of the last key goes

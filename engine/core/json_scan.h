@@ -53,6 +53,39 @@ inline constexpr int kMaxDepth = limits::kJsonDepth;
 // Index just past the string token that starts at `p` (a '"'); the text's end if unterminated.
 [[nodiscard]] size_t skipString(std::string_view text, size_t p);
 
+// Follows the events of nlohmann's SAX parser through the text they come from, so that a handler
+// knows where each value and key starts (the parser itself reports no positions). Every event
+// follows a token the parser has already checked, so the cursor steps over that token without
+// checking it again: first the separators before it (whitespace, ',' and ':'), then the token.
+class TokenCursor {
+ public:
+  explicit TokenCursor(std::string_view text) : text_(text), pos_(skipBom(text)) {}
+
+  // Steps over the separators and returns where the next token starts.
+  size_t next() {
+    while (pos_ < text_.size() &&
+           (isSpace(text_[pos_]) || text_[pos_] == ',' || text_[pos_] == ':'))
+      ++pos_;
+    return pos_;
+  }
+  // Step over the token at the cursor (next() has been called): a string or key, a number or a
+  // literal, or one bracket.
+  void skipString() { pos_ = json::skipString(text_, pos_); }
+  void skipScalar() {
+    while (pos_ < text_.size() && !isDelimiter(text_[pos_])) ++pos_;
+  }
+  void skipBracket() { ++pos_; }
+  // Steps over the separators and the closing bracket of an object or array.
+  void close() {
+    next();
+    ++pos_;
+  }
+
+ private:
+  std::string_view text_;
+  size_t pos_;
+};
+
 // Offset of the first byte of the JSON token containing `offset`, found by lexing from the start.
 // Used to point parse errors at the start of a bad token rather than where the lexer gave up.
 [[nodiscard]] size_t tokenStart(std::string_view text, size_t offset);

@@ -219,15 +219,16 @@ Result<Graph> graphFromDocument(const json::Document& doc) {
 }
 
 Result<Graph> parseGraph(const std::string& text, const std::string& file) {
+  if (std::optional<Graph> fast = readGraphFast(text, file)) return std::move(*fast);
   Result<json::Document> doc = json::Document::parse(text, file);
   if (!doc) return doc.errors();
   return graphFromDocument(doc.value());
 }
 
 Result<Graph> loadGraphFile(const std::string& path) {
-  Result<json::Document> doc = json::Document::load(path);
-  if (!doc) return doc.errors();
-  return graphFromDocument(doc.value());
+  Result<std::string> text = json::readTextFile(path);
+  if (!text) return text.errors();
+  return parseGraph(text.value(), path);
 }
 
 Result<Plan> compileGraphFile(const std::string& path, const CompileOptions& options) {

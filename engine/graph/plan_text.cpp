@@ -22,16 +22,24 @@ std::string table(const std::vector<Row>& rows) {
     for (size_t i = 0; i < row.size(); ++i)
       widths[i] = std::max(widths[i], std::min(row[i].size(), limits::kPlanTextColumn));
   }
-  std::string out;
+  // Written straight into one string reserved at its final size: a 100,000-row table is 10 MB.
+  size_t size = 0;
   for (const Row& row : rows) {
-    std::string line = " ";
+    size += 2 + row.size();
+    for (size_t i = 0; i < row.size(); ++i) size += std::max(widths[i], row[i].size()) + 1;
+  }
+  std::string out;
+  out.reserve(size);
+  for (const Row& row : rows) {
+    const size_t start = out.size();
+    out += ' ';
     for (size_t i = 0; i < row.size(); ++i) {
-      line += " " + row[i];
-      if (i + 1 < row.size())
-        line += std::string(widths[i] - std::min(widths[i], row[i].size()) + 1, ' ');
+      out += ' ';
+      out += row[i];
+      if (i + 1 < row.size()) out.append(widths[i] - std::min(widths[i], row[i].size()) + 1, ' ');
     }
-    while (!line.empty() && line.back() == ' ') line.pop_back();
-    out += line + "\n";
+    while (out.size() > start && out.back() == ' ') out.pop_back();
+    out += '\n';
   }
   return out;
 }
@@ -213,10 +221,15 @@ std::string planToText(const Plan& plan) {
                     std::to_string(plan.passes.size()) + " passes (" + std::to_string(culled) +
                     " culled), " + std::to_string(plan.resources.size() - size_t(leaves)) +
                     " resources, " + std::to_string(plan.physical.size()) + " physical textures\n";
-  out += "\npasses (execution order)\n" + (plan.passes.empty() ? "  (none)\n" : passesTable(plan));
-  out += "\nresources\n" + (plan.resources.empty() ? "  (none)\n" : resourcesTable(plan));
-  out += "\nphysical textures (aliasing by " + std::string(aliasStrategyName(plan.alias)) + ")\n" +
-         (plan.physical.empty() ? "  (none)\n" : physicalTable(plan));
+  // Each table is appended, never concatenated first: a table may be megabytes.
+  const auto section = [&](const std::string& title, bool empty, auto table) {
+    out += "\n" + title + "\n";
+    out += empty ? "  (none)\n" : table(plan);
+  };
+  section("passes (execution order)", plan.passes.empty(), passesTable);
+  section("resources", plan.resources.empty(), resourcesTable);
+  section("physical textures (aliasing by " + std::string(aliasStrategyName(plan.alias)) + ")",
+          plan.physical.empty(), physicalTable);
   out += "\n" + memoryLine(plan);
   out += "scene buffers: " +
          (plan.sceneBuffers.empty() ? std::string("none") : joinNames(plan.sceneBuffers)) + "\n";

@@ -42,8 +42,15 @@ Result<graph::Plan> planFile(const PlanArgs& args) {
   options.viewportWidth = args.size.width;
   options.viewportHeight = args.size.height;
   options.alias = args.alias;
-  // Read once: the kind, then the graph or the chain, come from the same document.
-  Result<json::Document> doc = json::Document::load(args.file);
+  // Read once. A valid graph file is read without a document (graph::readGraphFast: a
+  // 100,000-pass file in a fraction of the time); a chain, or a graph with an error, through one,
+  // from which come the kind and then the graph or the chain.
+  Result<std::string> text = json::readTextFile(args.file);
+  if (!text) return text.errors();
+  if (!namedAsChain(args.file))
+    if (std::optional<graph::Graph> graph = graph::readGraphFast(text.value(), args.file))
+      return graph::compile(*graph, options);
+  Result<json::Document> doc = json::Document::parse(std::move(text).value(), args.file);
   if (!doc) return doc.errors();
   if (detectInputKind(doc.value()) == InputKind::graph) {
     Result<graph::Graph> graph = graph::graphFromDocument(doc.value());

@@ -11,19 +11,20 @@
 namespace fx::cli {
 namespace {
 
-bool endsWith(const std::string& s, const std::string& suffix) {
-  return s.size() >= suffix.size() &&
-         s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
-}
-
 std::string countOf(size_t n, const char* what) {
   return std::to_string(n) + " " + what + (n == 1 ? "" : "s");
 }
 
 }  // namespace
 
+bool namedAsChain(const std::string& path) {
+  const std::string suffix = ".chain.json";
+  return path.size() >= suffix.size() &&
+         path.compare(path.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
+
 InputKind detectInputKind(const json::Document& doc) {
-  if (endsWith(doc.file(), ".chain.json")) return InputKind::chain;
+  if (namedAsChain(doc.file())) return InputKind::chain;
   const json::Node root = doc.root();
   if (root.find("effects") && !root.find("passes")) return InputKind::chain;
   return InputKind::graph;

@@ -22,6 +22,8 @@ enum class InputKind { graph, chain };
 // graph, so a broken graph still gets the graph loader's errors. A `.chain.json` name also means
 // a chain.
 [[nodiscard]] InputKind detectInputKind(const json::Document& doc);
+// A file named *.chain.json is a chain whatever it holds.
+[[nodiscard]] bool namedAsChain(const std::string& path);
 
 // A chain expanded as `render` expands it: with its scene's pass and masks when it has a scene
 // (`sceneOverride`, else the chain's "scene"), the scene loaded on the CPU only. The chain is

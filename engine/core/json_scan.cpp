@@ -34,6 +34,7 @@ bool startsCodePoint(char c) { return (static_cast<unsigned char>(c) & 0xC0) != 
 }  // namespace
 
 LineIndex::LineIndex(std::string_view text) : text_(text) {
+  lineStarts_.reserve(size_t(std::count(text.begin(), text.end(), '\n')) + 1);
   lineStarts_.push_back(0);
   blockCodePoints_.reserve(text.size() / kBlock + 1);
   size_t codePoints = 0;
@@ -60,6 +61,21 @@ SourceLoc LineIndex::at(size_t offset, const std::string& file) const {
   if (line == 1) start = std::min(offset, skipBom(text_));
   const size_t col = 1 + codePointsBefore(offset) - codePointsBefore(start);
   return SourceLoc{file, int(line), int(col)};
+}
+
+LineCounter::LineCounter(std::string_view text) : text_(text), offset_(skipBom(text)) {}
+
+SourceLoc LineCounter::at(size_t offset, const std::string& file) {
+  offset = std::min(offset, text_.size());
+  for (; offset_ < offset; ++offset_) {
+    if (text_[offset_] == '\n') {
+      ++line_;
+      col_ = 1;
+    } else if (startsCodePoint(text_[offset_])) {
+      ++col_;
+    }
+  }
+  return SourceLoc{file, line_, col_};
 }
 
 std::string pointerAppend(const std::string& pointer, std::string_view key) {

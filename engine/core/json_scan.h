@@ -32,6 +32,21 @@ class LineIndex {
   std::vector<size_t> blockCodePoints_;  // code points before each kBlock-byte block
 };
 
+// The same line and column as LineIndex, for offsets visited in increasing order: each look-up
+// counts from the previous one, so all of them together cost one pass over the text and no table.
+// For a reader that needs each value's location as it meets it (engine/graph/graph_file_fast.cpp).
+class LineCounter {
+ public:
+  explicit LineCounter(std::string_view text);
+  // `offset` must be at least every offset asked before.
+  [[nodiscard]] SourceLoc at(size_t offset, const std::string& file);
+
+ private:
+  std::string_view text_;
+  size_t offset_;  // where line_ and col_ are
+  int line_ = 1, col_ = 1;
+};
+
 // The checks made on JSON text before it is parsed: at most limits::kJsonBytes long (else
 // json_too_large), no NUL byte (json_nul_byte; nlohmann would end the document there and ignore
 // the rest), and objects and arrays nested at most kMaxDepth + 1 deep (json_too_deep, at the

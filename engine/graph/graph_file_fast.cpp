@@ -91,7 +91,7 @@ Field lookUp(const FieldName (&table)[N], std::string_view key) {
 // A name in "imports" with where it is written (a standard import's descriptor is located there).
 struct ImportName {
   std::string name;
-  size_t offset;
+  SourceLoc loc;
 };
 
 // What the events build: the parts of the Graph in the file's order, before they are joined.
@@ -112,8 +112,8 @@ class FastReader {
  public:
   using string_t = Value::string_t;
 
-  FastReader(std::string_view text, const std::string& file, const json::LineIndex& lines)
-      : cursor_(text), file_(file), lines_(lines) {}
+  FastReader(std::string_view text, const std::string& file)
+      : cursor_(text), file_(file), lines_(text) {}
 
   bool null() { return false; }
   bool binary(Value::binary_t& /*bytes*/) { return false; }
@@ -156,11 +156,12 @@ class FastReader {
     return true;
   }
   [[nodiscard]] Scope top() const { return stack_.back().scope; }
-  [[nodiscard]] SourceLoc locAt(size_t offset) const { return lines_.at(offset, file_); }
+  // Values are met in the text's order, so their locations are counted as the reader goes.
+  [[nodiscard]] SourceLoc locAt(size_t offset) { return lines_.at(offset, file_); }
 
   json::TokenCursor cursor_;
   const std::string& file_;
-  const json::LineIndex& lines_;
+  json::LineCounter lines_;
   std::vector<Open> stack_;
   Field field_ = Field::none;
   std::vector<std::string>* names_ = nullptr;  // the pass's list an open "names" array fills
@@ -227,7 +228,7 @@ bool FastReader::string(string_t& s) {
       return false;
     }
     case Scope::names: names_->push_back(std::move(s)); return true;
-    case Scope::imports: parts.imports.push_back({std::move(s), at}); return true;
+    case Scope::imports: parts.imports.push_back({std::move(s), locAt(at)}); return true;
     case Scope::outputs: parts.outputs.push_back(std::move(s)); return true;
     default: return false;
   }
@@ -322,7 +323,7 @@ bool FastReader::close() {
 // Joins the parts as graphFromDocument does: imports first, in the file's order, then the other
 // declared resources; every name a pass or "outputs" uses is a known resource or a valid level
 // or layer of one. Nullopt where the general reader would report an error.
-std::optional<Graph> join(Parts& parts, const std::string& file, const json::LineIndex& lines) {
+std::optional<Graph> join(Parts& parts, const std::string& file) {
   Graph g;
   g.file = file;
   if (parts.viewportCount == 2) {
@@ -341,7 +342,7 @@ std::optional<Graph> join(Parts& parts, const std::string& file, const json::Lin
       front.back().imported = true;
     } else if (const ResourceDesc* standard = importedDefault(i.name)) {
       front.push_back(*standard);
-      front.back().loc = lines.at(i.offset, file);
+      front.back().loc = i.loc;
     } else {
       return std::nullopt;
     }
@@ -379,8 +380,7 @@ std::optional<Graph> join(Parts& parts, const std::string& file, const json::Lin
 
 std::optional<Graph> readGraphFast(std::string_view text, const std::string& file) {
   if (!json::precheckText(text, file)) return std::nullopt;
-  const json::LineIndex lines(text);
-  FastReader reader(text, file, lines);
+  FastReader reader(text, file);
   // Every pass and every resource is an object, so the file's '{' count bounds both lists.
   // Reserving that much costs address space only (pages are touched when used) and spares the
   // copies and first touches of growing lists of 200-300-byte entries (a third of the load).
@@ -390,7 +390,7 @@ std::optional<Graph> readGraphFast(std::string_view text, const std::string& fil
   reader.parts.declaredNames.reserve(objects);
   if (!Value::sax_parse(text.data(), text.data() + text.size(), &reader)) return std::nullopt;
   if (!reader.parts.hasPasses || !reader.parts.hasOutputs) return std::nullopt;
-  return join(reader.parts, file, lines);
+  return join(reader.parts, file);
 }
 
 }  // namespace fx::graph

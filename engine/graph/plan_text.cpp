@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <initializer_list>
+#include <numeric>
+#include <string_view>
 #include <vector>
 
 #include "engine/core/limits.h"
@@ -10,39 +13,60 @@
 namespace fx::graph {
 namespace {
 
-using Row = std::vector<std::string>;
-
 // Left-aligned columns two spaces apart, indented by two; no trailing spaces. Columns are padded
 // to their widest cell up to limits::kPlanTextColumn: one long name must not pad every line of
 // a 100,000-row table with as many spaces (a longer cell just pushes its line's next columns).
-std::string table(const std::vector<Row>& rows) {
-  std::vector<size_t> widths;
-  for (const Row& row : rows) {
-    widths.resize(std::max(widths.size(), row.size()));
-    for (size_t i = 0; i < row.size(); ++i)
-      widths[i] = std::max(widths[i], std::min(row[i].size(), limits::kPlanTextColumn));
+//
+// The cells are kept end to end in one string (a 100,000-pass plan has 700,000 of them; as a
+// string each, they took three times the memory of the text) and the text is written into one
+// string reserved at its final size.
+class Table {
+ public:
+  explicit Table(std::initializer_list<std::string_view> header) : columns_(header.size()) {
+    add(header);
   }
-  // Written straight into one string reserved at its final size: a 100,000-row table is 10 MB.
-  size_t size = 0;
-  for (const Row& row : rows) {
-    size += 2 + row.size();
-    for (size_t i = 0; i < row.size(); ++i) size += std::max(widths[i], row[i].size()) + 1;
-  }
-  std::string out;
-  out.reserve(size);
-  for (const Row& row : rows) {
-    const size_t start = out.size();
-    out += ' ';
-    for (size_t i = 0; i < row.size(); ++i) {
-      out += ' ';
-      out += row[i];
-      if (i + 1 < row.size()) out.append(widths[i] - std::min(widths[i], row[i].size()) + 1, ' ');
+  // One row of exactly as many cells as the header.
+  void add(std::initializer_list<std::string_view> row) {
+    for (std::string_view cell : row) {
+      cells_ += cell;
+      ends_.push_back(cells_.size());
     }
-    while (out.size() > start && out.back() == ' ') out.pop_back();
-    out += '\n';
   }
-  return out;
-}
+
+  [[nodiscard]] std::string text() const {
+    std::vector<size_t> widths(columns_, 0);
+    for (size_t c = 0; c < ends_.size(); ++c)
+      widths[c % columns_] =
+          std::max(widths[c % columns_], std::min(cell(c).size(), limits::kPlanTextColumn));
+    std::string out;
+    out.reserve(cells_.size() + (ends_.size() / columns_) * 3 +
+                std::accumulate(widths.begin(), widths.end(), size_t(0)) * ends_.size() / columns_);
+    for (size_t c = 0; c < ends_.size(); ++c) {
+      const size_t column = c % columns_;
+      const std::string_view v = cell(c);
+      if (column == 0) out += ' ';
+      out += ' ';
+      out += v;
+      if (column + 1 < columns_) {
+        out.append(widths[column] - std::min(widths[column], v.size()) + 1, ' ');
+      } else {
+        while (!out.empty() && out.back() == ' ') out.pop_back();
+        out += '\n';
+      }
+    }
+    return out;
+  }
+
+ private:
+  [[nodiscard]] std::string_view cell(size_t c) const {
+    const size_t begin = c == 0 ? 0 : ends_[c - 1];
+    return std::string_view(cells_).substr(begin, ends_[c] - begin);
+  }
+
+  size_t columns_;
+  std::string cells_;
+  std::vector<size_t> ends_;  // where each cell ends in cells_, row by row
+};
 
 // At most limits::kPlanTextListed names, then how many more there are: the text plan of a
 // pass with 100,000 inputs grew past 12 GB when every name was listed (and padded).
@@ -93,7 +117,7 @@ void versioned(const Plan& plan, int pass, const std::vector<int>& indices, char
 std::string size(int w, int h) { return std::to_string(w) + "x" + std::to_string(h); }
 
 std::string passesTable(const Plan& plan) {
-  std::vector<Row> rows = {{"#", "pass", "kind", "effect", "reads", "writes", "status"}};
+  Table table({"#", "pass", "kind", "effect", "reads", "writes", "status"});
   for (size_t i = 0; i < plan.passes.size(); ++i) {
     const PlanPass& p = plan.passes[i];
     std::vector<std::string> status;
@@ -115,11 +139,10 @@ std::string passesTable(const Plan& plan) {
     versioned(plan, int(i), p.reads, 'r', reads);
     versioned(plan, int(i), p.writes, 'w', writes);
     versioned(plan, int(i), p.modifies, 'm', writes);
-    rows.push_back({std::to_string(i), p.name, std::string(passKindName(p.kind)),
-                    p.effect.empty() ? "-" : p.effect, join(reads), join(writes),
-                    status.empty() ? "" : join(status)});
+    table.add({std::to_string(i), p.name, passKindName(p.kind), p.effect.empty() ? "-" : p.effect,
+               join(reads), join(writes), status.empty() ? "" : join(status)});
   }
-  return table(rows);
+  return table.text();
 }
 
 // "6 levels", "4 layers", "4 layers of 6 levels".
@@ -130,7 +153,7 @@ std::string subresourceCounts(int levels, int layers) {
   return levels <= 1 ? ly : ly + " of " + lv;
 }
 
-void resourceRow(const PlanResource& r, bool leaf, std::vector<Row>& rows) {
+void resourceRow(const PlanResource& r, bool leaf, Table& table) {
   std::vector<std::string> notes;
   if (r.imported) notes.push_back("imported");
   if (r.history) notes.push_back("history");
@@ -143,19 +166,19 @@ void resourceRow(const PlanResource& r, bool leaf, std::vector<Row>& rows) {
   // A level or layer sits indented under its texture, whose format and texture it shares.
   std::string physical = r.physical >= 0 ? "#" + std::to_string(r.physical) : "-";
   if (leaf) physical.clear();
-  rows.push_back({leaf ? "  " + r.name : r.name, leaf ? "" : std::string(formatName(r.format)),
-                  size(r.width, r.height), physical, lifetime, notes.empty() ? "" : join(notes)});
+  table.add({leaf ? "  " + r.name : r.name, leaf ? "" : formatName(r.format),
+             size(r.width, r.height), physical, lifetime, notes.empty() ? "" : join(notes)});
 }
 
 std::string resourcesTable(const Plan& plan) {
-  std::vector<Row> rows = {{"resource", "format", "size", "physical", "lifetime", "notes"}};
+  Table table({"resource", "format", "size", "physical", "lifetime", "notes"});
   for (const PlanResource& r : plan.resources) {
     if (r.parent >= 0) continue;
-    resourceRow(r, false, rows);
+    resourceRow(r, false, table);
     for (int k = 0; k < r.childCount(); ++k)
-      resourceRow(plan.resources[size_t(r.firstChild + k)], true, rows);
+      resourceRow(plan.resources[size_t(r.firstChild + k)], true, table);
   }
-  return table(rows);
+  return table.text();
 }
 
 // The storage's format, and the views of other formats its residents see it through.
@@ -168,16 +191,16 @@ std::string storageAndViews(const PhysicalTexture& t) {
 }
 
 std::string physicalTable(const Plan& plan) {
-  std::vector<Row> rows = {{"id", "storage", "size", "bytes", "resources"}};
+  Table table({"id", "storage", "size", "bytes", "resources"});
   for (const PhysicalTexture& t : plan.physical) {
     std::string placed = names(plan, t.resources);
     if (t.history) placed += " (history, double-buffered)";
     if (t.mips) placed += " (mip chain)";
     if (t.levels > 1 || t.layers > 1) placed += " (" + subresourceCounts(t.levels, t.layers) + ")";
-    rows.push_back({"#" + std::to_string(t.id), storageAndViews(t), size(t.width, t.height),
-                    humanBytes(t.bytes), placed});
+    table.add({"#" + std::to_string(t.id), storageAndViews(t), size(t.width, t.height),
+               humanBytes(t.bytes), placed});
   }
-  return table(rows);
+  return table.text();
 }
 
 std::string memoryLine(const Plan& plan) {

@@ -83,11 +83,22 @@ function(fx_module name dir)
   endif()
 endfunction()
 
+# Unity builds: the engine's, the tools' and the viewer's files are compiled eight to a
+# translation unit, so the headers they share (nlohmann/json's templates above all) are parsed
+# and instantiated once per eight files instead of once per file; a first `make run` builds a
+# third less (docs/benchmarks.md, "First build"). Files of one module therefore must not define
+# two different functions of one name, even in anonymous namespaces. The tests are not combined:
+# their files repeat helper names. -DFXGRAPH_UNITY=OFF compiles file by file (quicker
+# incremental builds while editing one file).
+option(FXGRAPH_UNITY "Compile the engine, tools and viewer as unity builds" ON)
+set(CMAKE_UNITY_BUILD ${FXGRAPH_UNITY})
+set(CMAKE_UNITY_BUILD_BATCH_SIZE 8)
 add_subdirectory(engine)
 add_subdirectory(tools)
 if(FXGRAPH_VIEWER)
   add_subdirectory(app)
 endif()
+set(CMAKE_UNITY_BUILD OFF)
 if(FXGRAPH_TESTS)
   add_subdirectory(tests)
 endif()

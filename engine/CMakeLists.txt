@@ -4,9 +4,10 @@ target_link_libraries(fx_core PUBLIC nlohmann_json::nlohmann_json)
 # stb: headers only (no -lstb); stb_impl.cpp compiles the implementations in, warnings off.
 target_include_directories(fx_core SYSTEM PRIVATE
   $<TARGET_PROPERTY:PkgConfig::STB,INTERFACE_INCLUDE_DIRECTORIES>)
-# It defines the stb implementation macros before its includes: no precompiled header first.
+# It defines the stb implementation macros before its includes: no precompiled header first,
+# and no other file before it in a unity build.
 set_source_files_properties(${PROJECT_SOURCE_DIR}/engine/core/stb_impl.cpp PROPERTIES
-  COMPILE_OPTIONS -w SKIP_PRECOMPILE_HEADERS ON)
+  COMPILE_OPTIONS -w SKIP_PRECOMPILE_HEADERS ON SKIP_UNITY_BUILD_INCLUSION ON)
 # Under the sanitizers (cmake/reliability.cmake): stb_image copies a zero-length IDAT chunk with
 # memcpy(NULL, p, 0), undefined by the letter of the C standard and harmless in practice
 # (fuzz_image found it, docs/reliability.md). That one check is off for stb's code alone.

@@ -29,6 +29,13 @@ std::string versionLabel(const std::string& name, size_t versions, int v) {
   return versions > 1 && v >= 0 ? name + "@" + std::to_string(v) : name;
 }
 
+int versionMadeBy(const Plan& plan, int r, int i) {
+  const std::vector<PlanVersion>& versions = plan.resources[size_t(r)].versions;
+  for (size_t v = 0; v < versions.size(); ++v)
+    if (versions[v].writer == i) return int(v);
+  return 0;
+}
+
 int Plan::findResource(const std::string& name) const {
   for (int i = 0; i < int(resources.size()); ++i)
     if (resources[i].name == name) return i;

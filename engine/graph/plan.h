@@ -51,6 +51,7 @@ struct PlanVersion {
 // "name@v" for a resource with several versions (the plan's text and DOT), else "name".
 [[nodiscard]] std::string versionLabel(const std::string& name, size_t versions, int v);
 
+
 struct PlanResource {
   std::string name;
   Format format = Format::rgba16f;
@@ -134,6 +135,10 @@ struct Plan {
   // it does neither or r has no versions.
   [[nodiscard]] int versionReadBy(int r, int pass) const;
 };
+
+// The version of resource r (an index into Plan::resources) that pass i (into Plan::passes) made
+// by writing or modifying it; 0 where r has one version or i made none.
+[[nodiscard]] int versionMadeBy(const Plan& plan, int r, int i);
 
 struct CompileOptions {
   int viewportWidth = 0, viewportHeight = 0;  // 0: use the graph's own viewport

@@ -87,14 +87,6 @@ std::string resourceNodes(const Plan& plan, size_t i) {
 
 bool validResource(const Plan& plan, int r) { return r >= 0 && r < int(plan.resources.size()); }
 
-// The version of r that pass i writes; 0 where r has one version.
-int madeBy(const Plan& plan, int r, int i) {
-  const std::vector<PlanVersion>& versions = plan.resources[size_t(r)].versions;
-  for (size_t v = 0; v < versions.size(); ++v)
-    if (versions[v].writer == i) return int(v);
-  return 0;
-}
-
 }  // namespace
 
 std::string planToDot(const Plan& plan) {
@@ -132,13 +124,13 @@ std::string planToDot(const Plan& plan) {
     }
     for (int r : p.writes) {
       if (!validResource(plan, r)) continue;
-      out += "  " + pass + " -> " + nodeId(plan, r, madeBy(plan, r, int(i))) +
+      out += "  " + pass + " -> " + nodeId(plan, r, versionMadeBy(plan, r, int(i))) +
              (p.culled ? " [color=grey60];\n" : ";\n");
     }
     // A modifier reads one version and writes the next, in place.
     for (int r : p.modifies) {
       if (!validResource(plan, r)) continue;
-      const int made = madeBy(plan, r, int(i));
+      const int made = versionMadeBy(plan, r, int(i));
       out +=
           "  " + nodeId(plan, r, made - 1) + " -> " + pass + " [label=\"modifies\"" + grey + "];\n";
       out += "  " + pass + " -> " + nodeId(plan, r, made) + " [style=bold" + grey + "];\n";

@@ -12,7 +12,7 @@ std::string resourceName(const Plan& plan, int index) {
   return plan.resources[size_t(index)].name;
 }
 
-json::Value names(const Plan& plan, const std::vector<int>& indices) {
+json::Value nameArray(const Plan& plan, const std::vector<int>& indices) {
   json::Value out = json::Value::array();
   for (int i : indices) out.push_back(resourceName(plan, i));
   return out;
@@ -95,9 +95,9 @@ json::Value planToJson(const Plan& plan) {
     j["name"] = p.name;
     j["effect"] = p.effect;
     j["kind"] = std::string(passKindName(p.kind));
-    j["reads"] = names(plan, p.reads);
-    j["writes"] = names(plan, p.writes);
-    if (!p.modifies.empty()) j["modifies"] = names(plan, p.modifies);  // absent: older goldens
+    j["reads"] = nameArray(plan, p.reads);
+    j["writes"] = nameArray(plan, p.writes);
+    if (!p.modifies.empty()) j["modifies"] = nameArray(plan, p.modifies);  // absent: older goldens
     j["culled"] = p.culled;
     j["side_effect"] = p.sideEffect;
     // Chains only: raw graphs carry no mode.
@@ -138,7 +138,7 @@ json::Value planToJson(const Plan& plan) {
       json::Value& views = j["views"] = json::Value::array();
       for (Format f : t.views) views.push_back(std::string(formatName(f)));
     }
-    j["resources"] = names(plan, t.resources);
+    j["resources"] = nameArray(plan, t.resources);
     physical.push_back(std::move(j));
   }
 

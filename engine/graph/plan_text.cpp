@@ -78,7 +78,7 @@ std::string join(const std::vector<std::string>& items) {
          " more";
 }
 
-std::string names(const Plan& plan, const std::vector<int>& indices) {
+std::string nameList(const Plan& plan, const std::vector<int>& indices) {
   std::vector<std::string> out;
   for (int i : indices)
     out.push_back(i >= 0 && i < int(plan.resources.size()) ? plan.resources[size_t(i)].name : "?");
@@ -193,7 +193,7 @@ std::string storageAndViews(const PhysicalTexture& t) {
 std::string physicalTable(const Plan& plan) {
   Table table({"id", "storage", "size", "bytes", "resources"});
   for (const PhysicalTexture& t : plan.physical) {
-    std::string placed = names(plan, t.resources);
+    std::string placed = nameList(plan, t.resources);
     if (t.history) placed += " (history, double-buffered)";
     if (t.mips) placed += " (mip chain)";
     if (t.levels > 1 || t.layers > 1) placed += " (" + subresourceCounts(t.levels, t.layers) + ")";

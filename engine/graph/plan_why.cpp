@@ -25,14 +25,6 @@ bool contains(const std::vector<int>& v, int x) {
   return std::find(v.begin(), v.end(), x) != v.end();
 }
 
-// The version of r that pass i made; 0 where r has one version.
-int madeBy(const Plan& plan, int r, int i) {
-  const std::vector<PlanVersion>& versions = plan.resources[size_t(r)].versions;
-  for (size_t v = 1; v < versions.size(); ++v)
-    if (versions[v].writer == i) return int(v);
-  return 0;
-}
-
 // The passes other than i that read or modify the version of r that pass i made.
 std::vector<int> readersOf(const Plan& plan, int r, int i) {
   const PlanResource& res = plan.resources[size_t(r)];
@@ -45,7 +37,7 @@ std::vector<int> readersOf(const Plan& plan, int r, int i) {
         out.push_back(p);
     return out;
   }
-  const size_t v = size_t(madeBy(plan, r, i));
+  const size_t v = size_t(versionMadeBy(plan, r, i));
   out = res.versions[v].readers;
   if (v + 1 < res.versions.size() && res.versions[v + 1].how == PlanVersion::How::modify)
     out.push_back(res.versions[v + 1].writer);
@@ -67,7 +59,7 @@ std::vector<int> writtenBy(const Plan& plan, const PlanPass& p) {
 
 std::string label(const Plan& plan, int r, int i) {
   const PlanResource& res = plan.resources[size_t(r)];
-  return q(versionLabel(res.name, res.versions.size(), madeBy(plan, r, i)));
+  return q(versionLabel(res.name, res.versions.size(), versionMadeBy(plan, r, i)));
 }
 
 // Lines under a culled pass: for each thing it writes, who reads it, down to "read by no pass".
@@ -78,7 +70,7 @@ void culledReasons(const Plan& plan, int i, int depth, std::vector<char>& seen, 
     const std::vector<int> readers = readersOf(plan, r, i);
     if (readers.empty()) {
       std::string why = pad + label(plan, r, i) + " is read by no pass";
-      const size_t v = size_t(madeBy(plan, r, i));
+      const size_t v = size_t(versionMadeBy(plan, r, i));
       if (v + 1 < res.versions.size())
         why += " before " + passRef(plan, res.versions[v + 1].writer) + " overwrites it";
       else if (res.imported && !contains(plan.outputs, r))

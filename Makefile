@@ -1,7 +1,8 @@
 # The two commands of the README:
 #   make run    installs missing packages, builds the programs it runs, and does the main job
 #   make test   installs missing packages, checks formatting, builds with warnings as errors,
-#               runs the whole suite
+#               runs the whole suite, then the sanitizer build and its runs (SANITIZE=0 skips
+#               them)
 BUILD ?= build
 JOBS ?= $(shell nproc)
 CMAKE_FLAGS ?=
@@ -26,13 +27,16 @@ run: configure
 	@cmake --build $(BUILD) -j$(JOBS) --target fxgraph $(if $(DISPLAY),fxgraph-viewer,)
 	@tools/run-main.sh $(BUILD)
 
+# The suite first, so its failures show before the sanitizer build's half hour on a clean clone
+# (docs/reliability.md, "Sanitizers", has the times).
+SANITIZE ?= 1
 test: format-check build
 	@ctest --test-dir $(BUILD) --output-on-failure -j$(JOBS)
+	@if [ "$(SANITIZE)" != 0 ]; then $(MAKE) --no-print-directory sanitize-test; fi
 
 # A second build, in $(SAN_BUILD), with clang++, AddressSanitizer (leaks checked) and
 # UndefinedBehaviorSanitizer: the suites without GL, the GL smoke and effect tests on llvmpipe,
-# then each libFuzzer harness for 30 s on its committed corpus (docs/reliability.md). Not yet
-# part of `make test`: its time on a clean clone is still to be measured against CI's limit.
+# then each libFuzzer harness for 30 s on its committed corpus (docs/reliability.md).
 SAN_BUILD ?= build-san
 sanitize-test:
 	@tools/install-deps.sh sanitize

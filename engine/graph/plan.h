@@ -51,7 +51,6 @@ struct PlanVersion {
 // "name@v" for a resource with several versions (the plan's text and DOT), else "name".
 [[nodiscard]] std::string versionLabel(const std::string& name, size_t versions, int v);
 
-
 struct PlanResource {
   std::string name;
   Format format = Format::rgba16f;

@@ -6,6 +6,7 @@
 
 #include "engine/effect/chain_tile.h"
 #include "engine/effect/glsl_wrap.h"
+#include "engine/graph/subresource.h"
 
 namespace fx::effect {
 
@@ -18,7 +19,8 @@ Status linkChain(ExpandedChain& chain) {
   for (size_t p = 0; p < g.passes.size(); ++p) passes.emplace(g.passes[p].name, int32_t(p));
   auto resource = [&](const std::string& name) {
     auto it = resources.find(name);
-    return graph::ResourceId{it != resources.end() ? it->second : -1};
+    // A mip level or layer (chain_levels.h) is a resource of the plan, not of the graph.
+    return it != resources.end() ? graph::ResourceId{it->second} : graph::leafResourceId(g, name);
   };
   Errors errors;
   chain.passPrograms.assign(g.passes.size(), ProgramId{});

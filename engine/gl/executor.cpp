@@ -92,7 +92,8 @@ Error Executor::outOfMemory(const graph::Plan& plan, const TextureKey& key) {
   const graph::PlanResource* named = nullptr;
   for (const graph::PhysicalTexture& ph : plan.physical)
     if (ph.format == key.format && ph.width == key.width && ph.height == key.height &&
-        ph.mips == key.mips && !ph.resources.empty()) {
+        ph.mips == key.mips && ph.levels == key.levels && ph.layers == key.layers &&
+        !ph.resources.empty()) {
       named = &plan.resources[size_t(ph.resources.front())];
       break;
     }
@@ -166,7 +167,7 @@ ResourceTable Executor::allocateTextures(const graph::Plan& plan) {
   std::vector<ResourceTable::Slot> physical(plan.physical.size());
   for (size_t k = 0; k < plan.physical.size(); ++k) {
     const graph::PhysicalTexture& ph = plan.physical[k];
-    const TextureKey key{ph.format, ph.width, ph.height, ph.mips};
+    const TextureKey key{ph.format, ph.width, ph.height, ph.mips, ph.levels, ph.layers};
     physical[k].history = ph.history;
     physical[k].textures[0] = pool_.acquire(key);
     if (ph.history) physical[k].textures[1] = pool_.acquire(key);
@@ -179,9 +180,14 @@ ResourceTable Executor::allocateTextures(const graph::Plan& plan) {
       // View-class aliasing: a resident of another format sees the storage through a view.
       // History textures are never shared, so only textures[0] can need one.
       const graph::PhysicalTexture& ph = plan.physical[size_t(res.physical)];
-      if (res.format != ph.format)
-        table.slots[r].textures[0] = pool_.view({ph.format, ph.width, ph.height, ph.mips},
-                                                table.slots[r].textures[0], res.format);
+      const TextureKey key{ph.format, ph.width, ph.height, ph.mips, ph.levels, ph.layers};
+      // A mip level or array layer (engine/graph/subresource.h) binds a view of itself alone:
+      // a pass samples, renders into or stores to exactly that level.
+      if (res.parent >= 0)
+        table.slots[r].textures[0] =
+            pool_.levelView(key, table.slots[r].textures[0], res.format, res.mip, res.layer);
+      else if (res.format != ph.format)
+        table.slots[r].textures[0] = pool_.view(key, table.slots[r].textures[0], res.format);
     } else if (res.imported && !res.culled) {
       auto it = imports_.find(res.name);
       table.slots[r].textures[0] = it != imports_.end() && it->second

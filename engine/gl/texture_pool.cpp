@@ -17,11 +17,19 @@ void setSampling(GLuint tex) {
   glTextureParameteri(tex, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
 }
 
+int levelCount(const TextureKey& key) {
+  return key.mips ? mipLevels(key.width, key.height) : key.levels;
+}
+
+GLenum targetOf(const TextureKey& key) {
+  return key.layers > 1 ? GL_TEXTURE_2D_ARRAY : GL_TEXTURE_2D;
+}
+
 }  // namespace
 
 void TexturePool::deleteSlot(const Slot& s) {
   // Views first: each holds a reference to the storage.
-  for (const auto& [format, view] : s.views) glDeleteTextures(1, &view);
+  for (const View& v : s.views) glDeleteTextures(1, &v.texture);
   glDeleteTextures(1, &s.texture);
 }
 
@@ -48,9 +56,13 @@ uint32_t TexturePool::acquire(const TextureKey& key) {
   for (int i = 0; i < 16 && glGetError() != GL_NO_ERROR; ++i) {
   }
   GLuint tex = 0;
-  glCreateTextures(GL_TEXTURE_2D, 1, &tex);
-  glTextureStorage2D(tex, key.mips ? mipLevels(key.width, key.height) : 1,
-                     glFormat(key.format).internalFormat, key.width, key.height);
+  glCreateTextures(targetOf(key), 1, &tex);
+  if (key.layers > 1)
+    glTextureStorage3D(tex, levelCount(key), glFormat(key.format).internalFormat, key.width,
+                       key.height, key.layers);
+  else
+    glTextureStorage2D(tex, levelCount(key), glFormat(key.format).internalFormat, key.width,
+                       key.height);
   if (glGetError() != GL_NO_ERROR) {
     glDeleteTextures(1, &tex);
     if (!failure_) failure_ = key;
@@ -66,20 +78,35 @@ uint32_t TexturePool::acquire(const TextureKey& key) {
 
 uint32_t TexturePool::view(const TextureKey& key, uint32_t storage, graph::Format format) {
   if (format == key.format) return storage;
+  return viewOf(key, storage, format, -1, -1);
+}
+
+uint32_t TexturePool::levelView(const TextureKey& key, uint32_t storage, graph::Format format,
+                                int mip, int layer) {
+  return viewOf(key, storage, format, mip, layer);
+}
+
+uint32_t TexturePool::viewOf(const TextureKey& key, uint32_t storage, graph::Format format, int mip,
+                             int layer) {
   auto list = slots_.find(key);
   if (list == slots_.end()) return 0;
   for (Slot& s : list->second) {
     if (s.texture != storage) continue;
-    for (const auto& [f, view] : s.views)
-      if (f == format) return view;
+    for (const View& v : s.views)
+      if (v.format == format && v.mip == mip && v.layer == layer) return v.texture;
     // glTextureView needs a name that has never been bound, hence glGenTextures rather than
-    // glCreateTextures. The view shares the storage's memory: it allocates nothing.
+    // glCreateTextures. The view shares the storage's memory: it allocates nothing. The whole
+    // storage keeps its target and every level and layer; one level of one layer is a 2D view.
     GLuint view = 0;
     glGenTextures(1, &view);
-    glTextureView(view, GL_TEXTURE_2D, storage, glFormat(format).internalFormat, 0,
-                  key.mips ? mipLevels(key.width, key.height) : 1, 0, 1);
+    const GLenum internal = glFormat(format).internalFormat;
+    if (mip < 0)
+      glTextureView(view, targetOf(key), storage, internal, 0, GLuint(levelCount(key)), 0,
+                    GLuint(key.layers));
+    else
+      glTextureView(view, GL_TEXTURE_2D, storage, internal, GLuint(mip), 1, GLuint(layer), 1);
     setSampling(view);
-    s.views.emplace_back(format, view);
+    s.views.push_back({format, mip, layer, view});
     return view;
   }
   return 0;
@@ -105,7 +132,7 @@ void TexturePool::abortPlan() {
       }
       // Views made for the aborted plan go too; the running plan's stay.
       for (size_t v = s.viewsBefore; v < s.views.size(); ++v)
-        glDeleteTextures(1, &s.views[v].second);
+        glDeleteTextures(1, &s.views[v].texture);
       s.views.resize(s.viewsBefore);
       s.used = s.usedBefore;
     }

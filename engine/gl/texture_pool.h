@@ -19,8 +19,11 @@ struct TextureKey {
   graph::Format format;
   int width, height;
   bool mips = false;  // a full mip chain
+  // Declared subresources (engine/graph/subresource.h): above 1 layer the storage is a 2D array.
+  int levels = 1, layers = 1;
   bool operator<(const TextureKey& o) const {
-    return std::tie(format, width, height, mips) < std::tie(o.format, o.width, o.height, o.mips);
+    return std::tie(format, width, height, mips, levels, layers) <
+           std::tie(o.format, o.width, o.height, o.mips, o.levels, o.layers);
   }
 };
 
@@ -41,6 +44,11 @@ class TexturePool {
   // A view of `storage` (a texture acquire(key) returned since the last beginPlan()) in `format`,
   // which must be in the view class of key.format; the storage itself when the formats are equal.
   [[nodiscard]] uint32_t view(const TextureKey& key, uint32_t storage, graph::Format format);
+  // A 2D view of one mip level of one layer of `storage`, in `format` (of key.format's view
+  // class): what a pass that reads or writes that level binds, so it samples, renders into or
+  // stores to that level alone, and textureSize() is the level's. Made once, like view().
+  [[nodiscard]] uint32_t levelView(const TextureKey& key, uint32_t storage, graph::Format format,
+                                   int mip, int layer);
   // Everything handed out becomes free again (call before assigning a new plan's textures).
   void beginPlan();
   // The first texture that could not be created since beginPlan(), if any.
@@ -56,10 +64,17 @@ class TexturePool {
   [[nodiscard]] uint64_t allocations() const { return allocations_; }
 
  private:
+  struct View {
+    graph::Format format;
+    int mip, layer;  // -1, -1: the whole storage (view()); else one level of one layer
+    uint32_t texture;
+  };
+  [[nodiscard]] uint32_t viewOf(const TextureKey& key, uint32_t storage, graph::Format format,
+                                int mip, int layer);
   struct Slot {
     uint32_t texture;
     bool used;
-    std::vector<std::pair<graph::Format, uint32_t>> views;  // made by view(), by format
+    std::vector<View> views;  // made by view() and levelView()
     bool usedBefore = false;  // `used` at the last beginPlan(), for abortPlan()
     bool fresh = false;       // created since the last beginPlan()
     size_t viewsBefore = 0;   // views at the last beginPlan()

@@ -45,7 +45,8 @@ struct CompileState {
   std::vector<int> outputs;  // resource indices of Graph::outputs that exist
 
   // subresources (compile_subresources.cpp), only where some texture declares levels or layers
-  // above 1 (`subresourced`). Its leaves follow every other resource in `resources`; their
+  // above 1 (`subresourced`). Its leaves follow the declared resources in `resources`, before
+  // the implicit imports (graph::leafResourceId relies on it); their
   // descriptors live in `leaves` (a deque: the resource table keeps pointers and the name table
   // views of their names). The phases see a pass that names such a texture whole as naming each
   // of its leaves; written* keep the pass's lists as written (empty where they are the same),

@@ -14,7 +14,7 @@
 namespace fx::graph::detail {
 namespace {
 
-// A declared count the compiler can allocate, else the reason it cannot.
+// A declared count the compiler can allocate (graph::hasLeaves), else the reason it cannot.
 bool countsValid(CompileState& s, const ResourceDesc& r) {
   if (r.imported || r.history || r.mips) {
     s.error(
@@ -27,7 +27,7 @@ bool countsValid(CompileState& s, const ResourceDesc& r) {
   }
   if (r.levels >= 1 && r.levels <= kMaxTextureLevels && r.layers >= 1 &&
       r.layers <= kMaxTextureLayers)
-    return true;
+    return hasLeaves(r);
   s.error(ErrorId::graph_subresource_count, r.loc,
           "resource " + quoted(r.name) + " declares " + std::to_string(r.levels) + " levels and " +
               std::to_string(r.layers) + " layers; levels must be 1 to " +

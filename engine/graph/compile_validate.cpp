@@ -94,6 +94,9 @@ void lookUpNames(CompileState& s) {
   for (const std::string& name : g.outputs)
     if (s.resourceIndex.find(name) < 0) note(name);
 
+  // Leaves come right after the declared resources, so that their indices depend on the graph
+  // alone (graph::leafResourceId) and not on which standard imports it uses.
+  declareLeaves(s);
   s.implicitImports.reserve(defaults.size());  // pointers into it are kept below
   for (size_t i = 0; i < defaults.size(); ++i)
     if (used[i]) s.implicitImports.push_back(defaults[i]);
@@ -101,7 +104,10 @@ void lookUpNames(CompileState& s) {
     s.resourceIndex.insert(r.name, int(s.resources.size()));
     s.resources.push_back(&r);
   }
-  declareLeaves(s);
+  if (s.subresourced) {
+    s.firstLeaf.resize(s.resources.size(), -1);
+    s.parentOf.resize(s.resources.size(), -1);
+  }
 }
 
 // Finishes one pass's read or write list in place: a name that was not declared is a standard

@@ -62,8 +62,9 @@ struct PlanResource {
   bool culled = false;  // no live pass reads or writes it
   bool mips = false;    // a full mip chain (ResourceDesc::mips)
   // Subresources (engine/graph/subresource.h). A texture with levels or layers above 1 is
-  // allocated once; its leaves (one per level and layer, layer-major) follow every other
-  // resource in Plan::resources, from `firstChild`, each with `parent`, `mip` and `layer` set.
+  // allocated once; its leaves (one per level and layer, layer-major) follow Graph::resources in
+  // Plan::resources (before any standard import the compiler adds), from `firstChild`, each
+  // with `parent`, `mip` and `layer` set.
   // A leaf shares its texture's physical id; the texture's lifetime spans all its leaves.
   int levels = 1, layers = 1;
   int firstChild = -1;  // the texture's first leaf; -1 for a resource without subresources

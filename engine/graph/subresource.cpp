@@ -67,6 +67,26 @@ std::optional<LeafProblem> leafProblem(const SubresourceName& leaf, int levels, 
   return std::nullopt;
 }
 
+bool hasLeaves(const ResourceDesc& r) {
+  return (r.levels > 1 || r.layers > 1) && !r.imported && !r.history && !r.mips && r.levels >= 1 &&
+         r.levels <= kMaxTextureLevels && r.layers >= 1 && r.layers <= kMaxTextureLayers;
+}
+
+ResourceId leafResourceId(const Graph& g, std::string_view name) {
+  const std::optional<SubresourceName> leaf = parseSubresourceName(name);
+  if (!leaf) return {};
+  int index = int(g.resources.size());
+  for (const ResourceDesc& r : g.resources) {
+    if (!hasLeaves(r) || r.name.empty()) continue;
+    if (r.name == leaf->base) {
+      if (leafProblem(*leaf, r.levels, r.layers)) return {};
+      return ResourceId{index + std::max(0, leaf->layer) * r.levels + std::max(0, leaf->mip)};
+    }
+    index += r.levels * r.layers;
+  }
+  return {};
+}
+
 int fullMipLevels(int width, int height) {
   int levels = 1;
   for (int s = std::max(width, height); s > 1; s /= 2) ++levels;

@@ -12,6 +12,7 @@
 #include <string_view>
 
 #include "engine/core/error_ids.h"
+#include "engine/graph/graph.h"
 
 namespace fx::graph {
 
@@ -40,6 +41,15 @@ struct LeafProblem {
 };
 [[nodiscard]] std::optional<LeafProblem> leafProblem(const SubresourceName& leaf, int levels,
                                                      int layers);
+
+// Whether the compiler gives `r` leaves: levels or layers above 1, counts in range, and neither
+// imported, history nor mipmapped (the compiler reports those).
+[[nodiscard]] bool hasLeaves(const ResourceDesc& r);
+
+// The ResourceId that compile() gives the leaf `name` of a texture of `g`, for those that join
+// by id before compiling (effect::linkChain): the leaves follow Graph::resources, texture by
+// texture in declaration order, each layer-major. Invalid when `name` is no leaf of `g`.
+[[nodiscard]] ResourceId leafResourceId(const Graph& g, std::string_view name);
 
 // Mip levels of a full chain for a width x height texture: down to 1x1, floor and at least 1.
 [[nodiscard]] int fullMipLevels(int width, int height);

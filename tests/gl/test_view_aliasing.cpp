@@ -13,6 +13,7 @@
 #include "engine/gl/executor.h"
 #include "engine/graph/plan.h"
 #include "tests/gl/gl_test_context.h"
+#include "tests/gl/gl_test_image.h"
 
 namespace {
 
@@ -40,19 +41,12 @@ fx::graph::Plan compiled(const fx::effect::ExpandedChain& chain, AliasStrategy a
 // Values from -1 to 2 that differ in every channel of every pixel, so each format's rounding
 // and clamping shows.
 fx::Image pattern(int w, int h) {
-  fx::Image img;
-  img.width = w;
-  img.height = h;
-  img.rgba.resize(size_t(w) * size_t(h) * 4);
-  for (int y = 0; y < h; ++y)
-    for (int x = 0; x < w; ++x) {
-      float* p = img.pixel(x, y);
-      p[0] = 1.5f * std::sin(0.37f * float(x) + 0.11f * float(y)) + 0.5f;
-      p[1] = float(x) / float(w - 1) * 2.0f;
-      p[2] = float(y) / float(h - 1) * 3.0f - 1.0f;
-      p[3] = 1.0f;
-    }
-  return img;
+  return fx::test::generatedImage(w, h, [&](int x, int y, float* p) {
+    p[0] = 1.5f * std::sin(0.37f * float(x) + 0.11f * float(y)) + 0.5f;
+    p[1] = float(x) / float(w - 1) * 2.0f;
+    p[2] = float(y) / float(h - 1) * 3.0f - 1.0f;
+    p[3] = 1.0f;
+  });
 }
 
 struct Rendered {

@@ -6,7 +6,7 @@
 # are printed last.
 #   FRAMES=60 bash tools/gpu-bench.sh                 the whole suite
 #   FX=other/tools/fxgraph bash tools/gpu-bench.sh    the same with another build (a baseline)
-#   ONLY=probe|sweep|fusion|suite|tiling|effects|scenefx bash tools/gpu-bench.sh   one part
+#   ONLY=probe|sweep|fusion|suite|tiling|levels|effects|scenefx bash tools/gpu-bench.sh   one part
 set -uo pipefail
 for f in .gl/*.deb; do dpkg -x "$f" /; done
 ldconfig
@@ -92,6 +92,17 @@ if part tiling; then
   for shape in ${TILE_SHAPES:-32x8x4 32x8x2 32x8 16x16 16x16x2 64x4x2 32x4x4 16x32 8x32x2}; do
     bench "tiling_gaussian_${shape}" assets/chains/bench/gaussian_sigma4.json --size 3840x2160 \
       --compute-shape "$shape"
+  done
+fi
+
+# 8. Textures of levels: bloom's pyramids as two textures of levels (the default) against one
+# texture per level (--no-levels), at both sizes and in every quality.
+if part levels; then
+  for c in bloom bloom_exact bloom_box bloom_dual_kawase; do
+    for size in 3840x2160 1920x1080; do
+      bench "levels_${c}_levels_$size" assets/chains/bench/$c.json --size $size
+      bench "levels_${c}_separate_$size" assets/chains/bench/$c.json --size $size --no-levels
+    done
   done
 fi
 

@@ -11,7 +11,8 @@
 # crash, an error scenario that compiles) stops the script without touching that scenario's goldens.
 # Where NAME.descriptor.plan.json exists, it is regenerated with `--alias descriptor` (create an
 # empty one to add a scenario's descriptor-aliasing plan beside its default one).
-# Goldens whose graph file is gone are deleted.
+# Goldens whose graph file is gone are deleted. Chains under tests/golden/chains/ give their plans
+# the same way (NAME.chain.json -> NAME.plan.json).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -59,6 +60,20 @@ for graph in "$dir"/*.graph.json; do
       echo "updated $descriptor"
       changed=$((changed + 1))
     fi
+  fi
+done
+
+# Chains: tests/golden/chains/NAME.chain.json gives NAME.plan.json, the plan of the chain as
+# expanded with the effects of effects/ (tests/effect/test_chain_levels.cpp reads it).
+for chain in "$dir"/chains/*.chain.json; do
+  [[ -e "$chain" ]] || continue
+  count=$((count + 1))
+  new=${chain%.chain.json}.plan.json
+  "$fxgraph" plan "$chain" --json >"$tmp/new"
+  if ! cmp -s "$tmp/new" "$new" 2>/dev/null; then
+    cp "$tmp/new" "$new"
+    echo "updated $new"
+    changed=$((changed + 1))
   fi
 done
 

@@ -103,6 +103,12 @@
   X(effect_size_of_texture, "a relative size names a texture sampler") \
   X(effect_tile_input, "a tiled pass names a sampler that is not one of its inputs") \
   X(effect_tile_param, "a tile radius names a parameter that is not a float or int") \
+  X(effect_level_malformed, "a pass's level is not TEXTURE.mip[EXPR] with a plain texture name") \
+  X(effect_level_clash, "a texture of levels has the name of a pass output") \
+  X(effect_level_use, "a level is the effect's result, or is read as history or with mipmap filtering") \
+  X(effect_level_format, "the passes that write the levels of one texture differ in format") \
+  X(effect_level_index, "a level index is out of range, written twice, or leaves a level unwritten") \
+  X(effect_level_size, "a level's size is not half the level above it at every viewport size") \
   /* Parameters (engine/effect/params.cpp). */ \
   X(param_unknown, "a chain sets a parameter its effect does not have") \
   X(param_empty_path, "a file parameter is an empty path") \

@@ -8,6 +8,7 @@
 #include "engine/effect/chain_annotate.h"
 #include "engine/effect/chain_file.h"
 #include "engine/effect/chain_fuse.h"
+#include "engine/effect/chain_levels.h"
 #include "engine/effect/chain_mask.h"
 #include "engine/effect/chain_tile.h"
 #include "engine/effect/glsl_source.h"
@@ -38,6 +39,7 @@ class Expander {
 
   Result<ExpandedChain> run(const ExpandOptions& options) {
     fp32_ = options.fp32;
+    levels_ = options.levels;
     out_.graph.file = chain_.file;
     out_.files.push_back(chain_.file);
     importResource(graph::kSceneColor);
@@ -300,6 +302,7 @@ class Expander {
     pointwise_[instance].second = effect.footprintBounded && effect.footprint == 0 &&
                                   effect.footprintParam.empty() && live == 1 &&
                                   lastPass.repeat.empty();
+    std::vector<LevelWrite> levelWrites;
     for (const PassDesc& p : effect.passes) {
       const long n = inst.counts[p.output];
       if (n > kMaxRepeat) {
@@ -341,6 +344,10 @@ class Expander {
           prog.samplers.push_back(b);
         }
         gp.writes.push_back(prog.output);
+        if (!p.levelTexture.empty())
+          levelWrites.push_back({instance + "/" + p.levelTexture,
+                                 evalIndexExpr(p.levelIndex, i, n, nullptr).value_or(-1),
+                                 prog.output, p.levelLoc});
         graph::ResourceDesc res = outputResource(p, prog);
         addParamUniforms(*inst.effect, *inst.entry, prog);
         if (p.tile) addProgramTile(*inst.effect, *inst.entry, *p.tile, prog);
@@ -361,6 +368,8 @@ class Expander {
     for (const std::string& name : pendingHistory_)
       if (graph::ResourceDesc* r = findResource(name)) r->history = true;
     pendingHistory_.clear();
+    if (levels_ && errors_.empty())
+      if (Status st = packLevels(out_, levelWrites, result); !st) append(st.errors());
     return result;
   }
 
@@ -413,6 +422,7 @@ class Expander {
   }
 
   bool fp32_ = false;
+  bool levels_ = true;
   const Chain& chain_;
   EffectLibrary& library_;
   ExpandedChain out_;

@@ -8,6 +8,7 @@
 #include "engine/effect/glsl_source.h"
 #include "engine/effect/pass_uniforms.h"
 #include "engine/graph/plan.h"
+#include "engine/graph/subresource.h"
 
 namespace fx::effect {
 namespace {
@@ -60,7 +61,14 @@ bool imageOfScreen(const graph::Graph& g, std::string name) {
   for (size_t hops = 0; hops <= g.resources.size(); ++hops) {
     const auto r = std::find_if(g.resources.begin(), g.resources.end(),
                                 [&](const graph::ResourceDesc& d) { return d.name == name; });
-    if (r == g.resources.end()) return false;
+    if (r == g.resources.end()) {
+      // A mip level (chain_levels.h) is sized from its texture: an image of the screen if that
+      // is, only smaller.
+      const auto leaf = graph::parseSubresourceName(name);
+      if (!leaf) return false;
+      name = std::string(leaf->base);
+      continue;
+    }
     if (r->size.mode == graph::SizeSpec::Mode::viewport) return true;
     if (r->size.mode == graph::SizeSpec::Mode::absolute) return false;
     name = r->size.relativeTo;

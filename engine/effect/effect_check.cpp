@@ -259,6 +259,51 @@ void checkWhen(Check& c, const PassDesc& p) {
                 "', which is not one of its choices");
 }
 
+// Textures of levels ("level": "TEXTURE.mip[EXPR]"): a plain name of its own, one format, and
+// outputs that stay inside the effect as this frame's values (docs/effect-format.md, "textures
+// of levels"). Indices and sizes are checked when the chain expands (chain_levels.cpp).
+void checkLevels(Check& c) {
+  std::map<std::string, const PassDesc*> first;  // texture -> the first pass writing a level
+  std::set<std::string> levelOutputs;
+  for (const PassDesc& p : c.e.passes) {
+    if (p.levelTexture.empty()) continue;
+    levelOutputs.insert(p.output);
+    if (!isPlainName(p.levelTexture)) {
+      c.add(ErrorId::effect_level_malformed, p.levelLoc,
+            "texture name '" + p.levelTexture + "' may contain only letters, digits, '_' and '-'");
+      continue;
+    }
+    if (c.outputs.count(p.levelTexture))
+      c.add(ErrorId::effect_level_clash, p.levelLoc,
+            "texture of levels '" + p.levelTexture +
+                "' has the name of a pass output; name it "
+                "apart (for example '" +
+                p.levelTexture + "_levels')");
+    if (&p == &c.e.passes.back())
+      c.add(ErrorId::effect_level_use, p.levelLoc,
+            "pass '" + p.name +
+                "' writes a level, but it is the effect's last pass, whose "
+                "output is the effect's result");
+    auto [it, fresh] = first.emplace(p.levelTexture, &p);
+    if (!fresh && it->second->format != p.format)
+      c.add(ErrorId::effect_level_format, p.levelLoc,
+            "pass '" + p.name + "' writes a level of '" + p.levelTexture + "' in " +
+                std::string(graph::formatName(p.format)) + ", pass '" + it->second->name + "' in " +
+                std::string(graph::formatName(it->second->format)) +
+                "; the levels of one texture share its format");
+  }
+  for (const PassDesc& p : c.e.passes)
+    for (const PassInput& in : p.inputs)
+      if (levelOutputs.count(in.ref.name) &&
+          (in.ref.kind == SourceKind::history ||
+           (in.ref.kind == SourceKind::intermediate && in.filter == Filter::mipmap)))
+        c.add(ErrorId::effect_level_use, in.loc,
+              "'" + in.ref.name + "' is a mip level, which is " +
+                  (in.ref.kind == SourceKind::history ? "not kept for the next frame"
+                                                      : "not mipmapped itself") +
+                  "; read it as this frame's value with 'nearest' or 'linear'");
+}
+
 void checkPasses(Check& c) {
   std::set<std::string> passNames;
   for (size_t k = 0; k < c.e.passes.size(); ++k) {
@@ -284,6 +329,7 @@ Status checkEffectReferences(const EffectDesc& e) {
   checkNames(c);
   checkParamRefs(c);
   checkPasses(c);
+  checkLevels(c);
   if (!c.errors.empty()) return c.errors;
   return Ok{};
 }

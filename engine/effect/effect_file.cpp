@@ -24,7 +24,7 @@ const std::vector<std::string_view> kEffectKeys = {
     "$schema", "name", "description", "params", "textures", "computed", "passes", "footprint"};
 const std::vector<std::string_view> kPassKeys = {"name",   "shader",  "inputs", "output",
                                                  "format", "size",    "repeat", "when",
-                                                 "mode",   "defines", "tile"};
+                                                 "mode",   "defines", "tile",   "level"};
 const std::vector<std::string_view> kInputKeys = {"from", "fallback", "filter", "wrap"};
 const std::vector<std::string_view> kTextureKeys = {"file", "param", "srgb"};
 const std::vector<std::string_view> kComputedKeys = {"function", "sigma", "scale"};
@@ -166,6 +166,29 @@ PassTile readTile(json::Collector& c, const json::Node& node) {
   return t;
 }
 
+// "level": "TEXTURE.mip[EXPR]": the texture's name (checked with the other names in
+// effect_check.cpp) and an index expression, parsed here as an input's index is.
+void readLevel(json::Collector& c, const json::Node& node, PassDesc& p) {
+  const std::optional<std::string> text = c.take(json::get<std::string>(node));
+  if (!text) return;
+  p.levelLoc = node.loc();
+  const std::string& s = *text;
+  const size_t dot = s.find(".mip[");
+  if (dot == std::string::npos || dot == 0 || s.back() != ']') {
+    c.add(node.error(
+        ErrorId::effect_level_malformed,
+        "malformed level '" + s + "'; expected TEXTURE.mip[EXPR], e.g. 'pyramid.mip[i+1]'"));
+    return;
+  }
+  p.levelTexture = s.substr(0, dot);
+  p.levelIndex = s.substr(dot + 5, s.size() - dot - 6);
+  std::string why;
+  bool tooDeep = false;
+  if (!evalIndexExpr(p.levelIndex, 0, 1, &why, &tooDeep))
+    c.add(node.error(tooDeep ? ErrorId::effect_index_too_deep : ErrorId::effect_bad_index,
+                     "bad index in level '" + s + "': " + why));
+}
+
 Result<PassDesc> parsePass(const json::Node& node, const std::string& dir) {
   PassDesc p;
   p.loc = node.loc();
@@ -218,6 +241,7 @@ Result<PassDesc> parsePass(const json::Node& node, const std::string& dir) {
         if (auto v = c.take(parseInput(in))) p.inputs.push_back(*v);
   }
   if (auto t = node.find("tile")) p.tile = readTile(c, *t);
+  if (auto l = node.find("level")) readLevel(c, *l, p);
   if (auto defs = node.find("defines")) {
     if (c.check(json::expectObject(*defs)))
       for (const json::Node& d : defs->children()) {

@@ -35,6 +35,7 @@ Result<effect::ExpandedChain> ChainRenderer::expand(effect::Chain chain,
   options.shape = settings.shape;
   options.fuse = settings.fuse;
   options.tile = settings.tile;
+  options.levels = settings.levels;
   if (ScenePassRenderer* pass = settings.scene ? settings.scene->scenePass() : nullptr) {
     options.scenePass = true;
     options.masks = pass->maskNames();

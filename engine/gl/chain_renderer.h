@@ -27,6 +27,7 @@ struct RenderSettings {
   std::optional<effect::ComputeShape> shape;  // --compute-shape; unset: each pass's default
   bool fuse = true;                           // false: --no-fuse
   bool tile = true;                           // false: --no-tile
+  bool levels = true;                         // false: --no-levels
   bool fp32 = false;                          // promote 16-bit float intermediates to 32-bit
   graph::AliasStrategy alias = graph::AliasStrategy::viewClass;  // --alias
   std::vector<std::string> searchPath;  // empty: effect::defaultEffectPath()

@@ -7,9 +7,18 @@
 #include <tuple>
 
 #include "engine/graph/compile_state.h"
+#include "engine/graph/subresource.h"
 
 namespace fx::graph {
 namespace detail {
+
+// The levels texture `r` allocates: its declared ones, or for a texture whose levels may pass
+// its size's full mip chain, those of the chain (checkLevelCounts reports the others).
+int storedLevels(const CompileState& s, int r) {
+  const ResourceDesc& desc = *s.resources[size_t(r)];
+  if (!desc.levelsPastChain || desc.layers > 1) return desc.levels;
+  return std::min(desc.levels, fullMipLevels(s.width[size_t(r)], s.height[size_t(r)]));
+}
 
 void buildPlan(CompileState& s, Plan& plan) {
   plan.width = s.viewportWidth;
@@ -29,15 +38,20 @@ void buildPlan(CompileState& s, Plan& plan) {
     res.loc = desc.loc;
     if (!s.subresourced) continue;
     if (s.firstLeaf[size_t(r)] >= 0) {
-      res.levels = desc.levels;
+      res.levels = std::min(desc.levels, storedLevels(s, r));
       res.layers = desc.layers;
       res.firstChild = s.firstLeaf[size_t(r)];
     }
     if (const int t = s.parentOf[size_t(r)]; t >= 0) {
       const int k = r - s.firstLeaf[size_t(t)];
-      res.parent = t;
-      res.mip = k % s.resources[size_t(t)]->levels;
-      res.layer = k / s.resources[size_t(t)]->levels;
+      const int levels = s.resources[size_t(t)]->levels;
+      // A level past the texture's stored ones (ResourceDesc::levelsPastChain) is a resource of
+      // its own.
+      if (k % levels < storedLevels(s, t)) {
+        res.parent = t;
+        res.mip = k % levels;
+        res.layer = k / levels;
+      }
     }
   }
   // The plan shows a pass's lists as written: a texture named whole stays one name.

@@ -147,7 +147,7 @@ void checkLevelCounts(CompileState& s) {
     if (s.firstLeaf[size_t(r)] < 0 || s.width[size_t(r)] == 0) continue;
     const ResourceDesc& tex = *s.resources[size_t(r)];
     const int full = fullMipLevels(s.width[size_t(r)], s.height[size_t(r)]);
-    if (tex.levels > full)
+    if (tex.levels > full && (!tex.levelsPastChain || tex.layers > 1))
       s.error(ErrorId::graph_subresource_count, tex.loc,
               "resource " + quoted(tex.name) + " declares " + std::to_string(tex.levels) +
                   " mip levels, but its size " + std::to_string(s.width[size_t(r)]) + "x" +

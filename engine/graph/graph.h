@@ -68,6 +68,12 @@ struct ResourceDesc {
   // `name.layer[j]`) as well as the texture whole (`name`).
   int levels = 1;
   int layers = 1;
+  // Levels past the full mip chain of the size this resource resolves to (a texture of levels
+  // declared where the size is not known yet: a chain's, engine/effect/chain_levels.h) are
+  // textures of their own, 1x1 like the last level, instead of an error. The compiler keeps
+  // the texture to the levels its size has; the resources of the levels past it stay where
+  // they are, with their names, as ordinary resources. Not part of the graph file format.
+  bool levelsPastChain = false;
   SourceLoc loc;
 };
 

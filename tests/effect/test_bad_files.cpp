@@ -67,6 +67,19 @@ const std::vector<Bad> kBadEffects = {
       "@bad/glsl_names/effect.json:11:68: effect_glsl_name"}},
     // a repeated output's history without an index
     {"history_repeated", {"@bad/history_repeated/effect.json:6:80: effect_repeated_no_index"}},
+    // a level that is not TEXTURE.mip[EXPR], and one whose index does not parse
+    {"level_syntax",
+     {"@bad/level_syntax/effect.json:4:48: effect_level_malformed",
+      "@bad/level_syntax/effect.json:5:48: effect_bad_index"}},
+    // levels of one texture in two formats, a texture named like an output, a level read as
+    // history and with mipmap filtering, a texture name with a space, a level on the last pass
+    {"level_use",
+     {"@bad/level_use/effect.json:5:69: effect_level_format",
+      "@bad/level_use/effect.json:7:48: effect_level_clash",
+      "@bad/level_use/effect.json:8:48: effect_level_malformed",
+      "@bad/level_use/effect.json:10:48: effect_level_use",
+      "@bad/level_use/effect.json:7:71: effect_level_use",
+      "@bad/level_use/effect.json:9:17: effect_level_use"}},
     // an index expression that does not parse
     {"index_syntax", {"@bad/index_syntax/effect.json:5:33: effect_bad_index"}},
     // inputs of the wrong type or without from
@@ -150,8 +163,9 @@ const std::vector<Bad> kBadEffects = {
 };
 
 // Effects that load, and fail only when a chain expands them (their GLSL, their indices).
-const std::vector<std::string> kExpandOnly = {"include_cycle", "include_missing", "no_fallback",
-                                              "self_forward",  "unbounded_count", "version_line"};
+const std::vector<std::string> kExpandOnly = {"include_cycle", "include_missing", "level_expand",
+                                              "no_fallback",   "self_forward",    "unbounded_count",
+                                              "version_line"};
 
 // Chains, expanded against the fixture effects and the bad effects above.
 const std::vector<Bad> kBadChains = {
@@ -173,6 +187,14 @@ const std::vector<Bad> kBadChains = {
       "@bad/instance_name.chain.json:4:32: chain_instance_name"}},
     // malformed JSON: a missing comma
     {"malformed.chain.json", {"@bad/malformed.chain.json:4:23: json_syntax"}},
+    // levels checked at expansion: a gap (levels 0, 1 and 3), a level above 15, a level not
+    // half the one above, a level written twice, a level that is the effect's result
+    {"level_expand.chain.json",
+     {"@bad/level_expand/effect.json:5:48: effect_level_index",
+      "@bad/level_expand/effect.json:8:48: effect_level_index",
+      "@bad/level_expand/effect.json:10:73: effect_level_size",
+      "@bad/level_expand/effect.json:13:48: effect_level_index",
+      "@bad/level_expand/effect.json:13:48: effect_level_use"}},
     // an index out of range without a fallback
     {"no_fallback.chain.json", {"@bad/no_fallback/effect.json:4:73: effect_index_out_of_range"}},
     // a repeated pass reading its own later iteration, once per iteration
@@ -257,6 +279,22 @@ const std::vector<Bad> kFullMessages = {
     {"unknown_effect.chain.json",
      {"@bad/unknown_effect.chain.json:4:16: error: unknown effect 'glwo'; did you mean 'glow'? "
       "(search path: @fixtures/effects, @bad)"}},
+    // levels checked at expansion: a gap (levels 0, 1 and 3), a level above 15, a level not
+    // half the one above, a level written twice, a level that is the effect's result
+    {"level_expand.chain.json",
+     {"@bad/level_expand/effect.json:5:48: error: level 2 of 'level_expand/gap' is written by no "
+      "pass; its levels 0 to 3 must all be written",
+      "@bad/level_expand/effect.json:8:48: error: 'level_expand/c' as level 16 of "
+      "'level_expand/far': levels are 0 to 14",
+      "@bad/level_expand/effect.json:10:73: error: 'level_expand/e' as level 1 of "
+      "'level_expand/quarter' is not the size of level 0 ('level_expand/d') halved once at every "
+      "viewport size; size its pass by \"scale\" 0.5 of the level above (or another whole number "
+      "of halvings of what level 0 is sized from)",
+      "@bad/level_expand/effect.json:13:48: error: 'level_expand/g' as level 0 of "
+      "'level_expand/twice': 'level_expand/f' writes that level already",
+      "@bad/level_expand/effect.json:13:48: error: 'level_expand/g' as level 0 of "
+      "'level_expand/twice' is the effect's result, which the next effect reads as a texture of "
+      "its own"}},
     // an index out of range without a fallback
     {"no_fallback.chain.json",
      {"@bad/no_fallback/effect.json:4:73: error: 'down[i-1]' is -1 at i=0, outside 0..1, and the "

@@ -3,8 +3,8 @@
 
     validate_schemas.py REPO_ROOT
 
-Every effects/*/effect.json, assets/chains/*.json and the fixtures under tests/effect/fixtures/
-must validate; the bad files listed in MUST_FAIL must not (so the schemas stay as strict as the
+Every effects/*/effect.json, assets/chains/*.json, the fixtures under tests/effect/fixtures/ and
+the chains of tests/golden/chains/ must validate; the bad files listed in MUST_FAIL must not (so the schemas stay as strict as the
 loader where a schema can be). Exits 1 listing every problem. Run by fx_test_effect through
 Debian's /usr/bin/python3 with python3-jsonschema (tools/install-deps.sh installs it).
 """
@@ -22,7 +22,8 @@ except ImportError:
 MUST_FAIL = {
     "effect": ["unknown_key", "wrong_type", "unknown_format", "no_passes", "size_both",
                "bad_computed", "glsl_names", "pass_names", "input_type", "repeat_type",
-               "repeat_too_many", "many_errors", "scene_buffer", "missing_texture_file"],
+               "repeat_too_many", "many_errors", "scene_buffer", "missing_texture_file",
+               "level_syntax", "level_use"],
     "chain": ["unknown_key", "wrong_types", "instance_name", "not_an_object"],
 }
 
@@ -41,7 +42,8 @@ def main():
 
     good = {
         "effect": files("effects/*/effect.json") + files("tests/effect/fixtures/effects/*/effect.json"),
-        "chain": files("assets/chains/*.json") + files("tests/effect/fixtures/chains/*.json"),
+        "chain": files("assets/chains/*.json") + files("tests/effect/fixtures/chains/*.json") +
+                 files("tests/golden/chains/*.chain.json"),
     }
     problems = []
     for kind, paths in good.items():

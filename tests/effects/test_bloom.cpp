@@ -130,15 +130,17 @@ TEST_CASE("bloom: the pyramid expands as down[i-1] / up[i-1] with fallbacks") {
       if (b.sampler == sampler) return b.resource;
     return std::string("?");
   };
-  CHECK(src("bloom/down[0]", "src") == "bloom/bright");
-  CHECK(src("bloom/down[3]", "src") == "bloom/down[2]");
-  CHECK(src("bloom/up[0]", "coarse") == "bloom/down[3]");
-  CHECK(src("bloom/up[0]", "fine") == "bloom/down[2]");
-  CHECK(src("bloom/up[2]", "fine") == "bloom/down[0]");
-  CHECK(src("bloom/up[3]", "coarse") == "bloom/up[2]");
-  CHECK(src("bloom/up[3]", "fine") == "bloom/bright");
+  // The outputs are the levels of two textures (effects/bloom/effect.json, "level"): bright is
+  // level 0 of down_levels and down[k] level k + 1; up[i] is level N-1-i of up_levels.
+  CHECK(src("bloom/down[0]", "src") == "bloom/down_levels.mip[0]");   // bright
+  CHECK(src("bloom/down[3]", "src") == "bloom/down_levels.mip[3]");   // down[2]
+  CHECK(src("bloom/up[0]", "coarse") == "bloom/down_levels.mip[4]");  // down[3]
+  CHECK(src("bloom/up[0]", "fine") == "bloom/down_levels.mip[3]");    // down[2]
+  CHECK(src("bloom/up[2]", "fine") == "bloom/down_levels.mip[1]");    // down[0]
+  CHECK(src("bloom/up[3]", "coarse") == "bloom/up_levels.mip[1]");    // up[2]
+  CHECK(src("bloom/up[3]", "fine") == "bloom/down_levels.mip[0]");    // bright
   // A non-repeated pass's "up[N-1]" is up's last instance (N counts the referenced pass).
-  CHECK(src("bloom/combine", "bloom") == "bloom/up[3]");
+  CHECK(src("bloom/combine", "bloom") == "bloom/up_levels.mip[0]");  // up[3]
 }
 
 TEST_CASE("bloom: matches the reference in both modes and both qualities (fp32)") {

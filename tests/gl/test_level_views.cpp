@@ -1,8 +1,8 @@
-// Mip levels on real GL (docs/compiler.md, "Subresources"): bloom's two pyramids packed into two
-// textures of levels (effect::packLevels), each level bound as a view of itself alone, render
-// exactly the pixels of the nine separate textures, and every level holds what the shader
-// computes from the levels it reads, checked against the double-precision CPU reference of
-// tests/reference/bloom.h one step at a time.
+// Mip levels on real GL (docs/compiler.md, "Subresources"): bloom's two pyramids as the two
+// textures of levels its effect declares (effect::packLevels), each level bound as a view of
+// itself alone, render exactly the pixels of the nine separate textures of --no-levels, and every
+// level holds what the shader computes from the levels it reads, checked against the
+// double-precision CPU reference of tests/reference/bloom.h one step at a time.
 #include <glad/gl.h>
 
 #include <algorithm>
@@ -10,8 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "engine/effect/chain_annotate.h"
-#include "engine/effect/chain_levels.h"
+#include "engine/effect/chain_expand.h"
 #include "engine/effect/chain_load.h"
 #include "engine/gl/executor.h"
 #include "engine/graph/plan.h"
@@ -21,38 +20,27 @@
 
 namespace {
 
-// Bloom of 4 levels with the plain 2x2 mean downsample (quality box).
-fx::effect::ExpandedChain bloom(fx::effect::PassMode mode) {
+// Bloom of 4 levels with the plain 2x2 mean downsample (quality box), its pyramids as the
+// textures of levels its effect declares ("level") or, with `levels` off, as a texture each.
+fx::effect::ExpandedChain bloom(fx::effect::PassMode mode, bool levels, int count = 4) {
   const std::string root = FXGRAPH_SOURCE_DIR;
+  fx::effect::ExpandOptions options;
+  options.mode = mode;
+  options.levels = levels;
   auto expanded = fx::effect::loadAndExpandChain(
       fx::effect::ChainSource::text(
-          R"({"effects": [{"effect": "bloom", "params": {"levels": 4, "quality": "box",
-              "threshold": 0.5, "intensity": 1.0}}]})",
+          R"({"effects": [{"effect": "bloom", "params": {"levels": )" + std::to_string(count) +
+              R"(, "quality": "box", "threshold": 0.5, "intensity": 1.0}}]})",
           "chain.json"),
-      {root + "/effects"});
+      {root + "/effects"}, options);
   REQUIRE_MESSAGE(expanded.ok(), fx::errorText(expanded));
-  return fx::effect::withMode(std::move(expanded.value()), mode);
+  return std::move(expanded.value());
 }
 
 fx::graph::Plan compiled(const fx::effect::ExpandedChain& chain, int w, int h) {
   auto plan = fx::graph::compile(chain.graph, fx::graph::CompileOptions{w, h});
   REQUIRE_MESSAGE(plan.ok(), fx::errorText(plan));
   return std::move(plan.value());
-}
-
-// The down pyramid (bright, then each half-size step) and the up pyramid (its largest level
-// last) as two textures of levels.
-fx::effect::ExpandedChain packed(fx::effect::ExpandedChain chain, int w, int h) {
-  REQUIRE(fx::effect::packLevels(
-              chain, compiled(chain, w, h),
-              {"bloom/bright", "bloom/down[0]", "bloom/down[1]", "bloom/down[2]", "bloom/down[3]"},
-              "bloom/pyramid")
-              .ok());
-  REQUIRE(fx::effect::packLevels(chain, compiled(chain, w, h),
-                                 {"bloom/up[3]", "bloom/up[2]", "bloom/up[1]", "bloom/up[0]"},
-                                 "bloom/up")
-              .ok());
-  return chain;
 }
 
 // Bright, varied values so the threshold passes part of the picture.
@@ -97,7 +85,7 @@ void checkLevels(const fx::gl::Executor& ex, int w, int h) {
   constexpr int kLevels = 4;
   std::vector<fx::ref::ImageD> down;
   for (int k = 0; k <= kLevels; ++k)
-    down.push_back(level(ex, "bloom/pyramid.mip[" + std::to_string(k) + "]"));
+    down.push_back(level(ex, "bloom/down_levels.mip[" + std::to_string(k) + "]"));
   for (int k = 1; k <= kLevels; ++k) {
     CAPTURE(k);
     CHECK(down[size_t(k)].width == std::max(1, w >> k));
@@ -108,9 +96,10 @@ void checkLevels(const fx::gl::Executor& ex, int w, int h) {
   }
   for (int j = kLevels - 1; j >= 0; --j) {
     CAPTURE(j);
-    const fx::ref::ImageD up = level(ex, "bloom/up.mip[" + std::to_string(j) + "]");
+    const fx::ref::ImageD up = level(ex, "bloom/up_levels.mip[" + std::to_string(j) + "]");
     const fx::ref::ImageD coarse =
-        j == kLevels - 1 ? down[kLevels] : level(ex, "bloom/up.mip[" + std::to_string(j + 1) + "]");
+        j == kLevels - 1 ? down[kLevels]
+                         : level(ex, "bloom/up_levels.mip[" + std::to_string(j + 1) + "]");
     CHECK(fx::ref::maxAbs(up) > 0.05);
     CHECK(stepsOff(up, fx::ref::store(fx::ref::bloomUp(coarse, down[size_t(j)], j > 0), true)) <=
           1.0);
@@ -125,6 +114,19 @@ void render(fx::gl::Executor& ex, const fx::graph::Plan& plan,
   ex.runFrame({});
 }
 
+// Renders the chain of separate textures on `exA` and the one of levels on `exB`: both write the
+// same output.
+void renderBoth(fx::gl::Executor& exA, const fx::graph::Plan& a,
+                const fx::effect::ExpandedChain& separate, fx::gl::Executor& exB,
+                const fx::graph::Plan& b, const fx::effect::ExpandedChain& levels) {
+  render(exA, a, separate);
+  render(exB, b, levels);
+  auto outA = exA.readImage(fx::graph::kOutput), outB = exB.readImage(fx::graph::kOutput);
+  REQUIRE(outA.ok());
+  REQUIRE(outB.ok());
+  CHECK(outA->rgba == outB->rgba);
+}
+
 }  // namespace
 
 TEST_CASE("levels: bloom's pyramids as textures of levels render the pixels of separate ones") {
@@ -135,8 +137,8 @@ TEST_CASE("levels: bloom's pyramids as textures of levels render the pixels of s
       const int w = size.first, h = size.second;
       CAPTURE(fx::graph::passModeName(mode));
       CAPTURE(w);
-      const fx::effect::ExpandedChain separate = bloom(mode);
-      const fx::effect::ExpandedChain levels = packed(separate, w, h);
+      const fx::effect::ExpandedChain separate = bloom(mode, false);
+      const fx::effect::ExpandedChain levels = bloom(mode, true);
       const fx::graph::Plan a = compiled(separate, w, h), b = compiled(levels, w, h);
       CHECK(a.physical.size() == 9);  // bright, 4 down, 4 up
       REQUIRE(b.physical.size() == 2);
@@ -145,16 +147,11 @@ TEST_CASE("levels: bloom's pyramids as textures of levels render the pixels of s
       CHECK(b.physicalBytes == a.unaliasedBytes);  // the same texels, each level counted once
 
       fx::gl::Executor exA, exB;
-      render(exA, a, separate);
-      render(exB, b, levels);
-      auto outA = exA.readImage(fx::graph::kOutput), outB = exB.readImage(fx::graph::kOutput);
-      REQUIRE(outA.ok());
-      REQUIRE(outB.ok());
-      CHECK(outA->rgba == outB->rgba);
+      renderBoth(exA, a, separate, exB, b, levels);
       // Each level is the one the separate texture held.
-      const char* pairs[][2] = {{"bloom/bright", "bloom/pyramid.mip[0]"},
-                                {"bloom/down[2]", "bloom/pyramid.mip[3]"},
-                                {"bloom/up[1]", "bloom/up.mip[2]"}};
+      const char* pairs[][2] = {{"bloom/bright", "bloom/down_levels.mip[0]"},
+                                {"bloom/down[2]", "bloom/down_levels.mip[3]"},
+                                {"bloom/up[1]", "bloom/up_levels.mip[2]"}};
       for (const auto& pair : pairs) {
         const char* name = pair[0];
         const char* level = pair[1];
@@ -173,13 +170,13 @@ TEST_CASE("levels: bloom's pyramids as textures of levels render the pixels of s
 
 TEST_CASE("levels: each level is a one-level view of the storage, made once") {
   fx::test::glContext();
-  const fx::effect::ExpandedChain levels = packed(bloom(fx::effect::PassMode::compute), 64, 48);
+  const fx::effect::ExpandedChain levels = bloom(fx::effect::PassMode::compute, true);
   const fx::graph::Plan plan = compiled(levels, 64, 48);
   fx::gl::Executor ex;
   render(ex, plan, levels);
   for (int k = 0; k < 5; ++k) {
     CAPTURE(k);
-    const uint32_t view = ex.texture("bloom/pyramid.mip[" + std::to_string(k) + "]");
+    const uint32_t view = ex.texture("bloom/down_levels.mip[" + std::to_string(k) + "]");
     GLint minLevel = -1, numLevels = -1, width = 0;
     glGetTextureParameteriv(view, GL_TEXTURE_VIEW_MIN_LEVEL, &minLevel);
     glGetTextureParameteriv(view, GL_TEXTURE_VIEW_NUM_LEVELS, &numLevels);
@@ -193,4 +190,24 @@ TEST_CASE("levels: each level is a one-level view of the storage, made once") {
   REQUIRE(ex.prepare(plan, levels).ok());
   CHECK(ex.stats().textures == textures);
   CHECK(ex.stats().textureAllocations == 2 + 1);  // the two pyramids and `output`
+}
+
+TEST_CASE("levels: past a small viewport's mip chain, the levels are textures of their own") {
+  // 8 levels at 20x12: the chain of 20x12 has 5 levels (20, 10, 5, 2, 1), so each texture keeps
+  // 5 and its last 4 (down) or 3 (up) levels are 1x1 textures, as the separate ones were.
+  fx::test::glContext();
+  const fx::effect::ExpandedChain separate = bloom(fx::effect::PassMode::compute, false, 8);
+  const fx::effect::ExpandedChain levels = bloom(fx::effect::PassMode::compute, true, 8);
+  const fx::graph::Plan a = compiled(separate, 20, 12), b = compiled(levels, 20, 12);
+  const int tex = b.findResource("bloom/down_levels");
+  REQUIRE(tex >= 0);
+  CHECK(b.resources[size_t(tex)].levels == 5);
+  CHECK(b.resources[size_t(b.findResource("bloom/down_levels.mip[6]"))].parent < 0);
+  fx::gl::Executor exA, exB;
+  renderBoth(exA, a, separate, exB, b, levels);
+  auto x = exA.readImage("bloom/down[6]"), y = exB.readImage("bloom/down_levels.mip[7]");
+  REQUIRE(x.ok());
+  REQUIRE(y.ok());
+  CHECK(y->width == 1);
+  CHECK(y->rgba == x->rgba);
 }

@@ -53,6 +53,12 @@ CLI::Option* addNoTileFlag(CLI::App& app, bool& noTile) {
                       "Run passes that declare a tile without shared memory (texture reads only)");
 }
 
+CLI::Option* addNoLevelsFlag(CLI::App& app, bool& noLevels) {
+  return app.add_flag("--no-levels", noLevels,
+                      "Give each output that an effect declares as a mip level (\"level\") a "
+                      "texture of its own instead of one texture of levels (the same pixels)");
+}
+
 CLI::Option* addSizeOption(CLI::App& app, SizeArg& size, const std::string& help) {
   auto* option = app.add_option_function<std::string>(
       "--size",

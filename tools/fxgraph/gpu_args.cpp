@@ -14,6 +14,7 @@ gl::RenderSettings GpuArgs::settings() const {
   if (auto shape = effect::parseComputeShape(computeShape)) s.shape = *shape;
   s.fuse = !noFuse;
   s.tile = !noTile;
+  s.levels = !noLevels;
   s.alias = alias;
   return s;
 }
@@ -34,6 +35,7 @@ void addGpuOptions(CLI::App& app, GpuArgs& args) {
       ->check(CLI::IsMember({"fp16", "fp32"}));
   addNoFuseFlag(app, args.noFuse);
   addNoTileFlag(app, args.noTile);
+  addNoLevelsFlag(app, args.noLevels);
   addAliasOption(app, args.alias);
   app.add_option("--compute-shape", args.computeShape,
                  "Workgroup size and pixels per thread of every compute pass, GXxGY[xP], e.g. "

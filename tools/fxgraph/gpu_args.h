@@ -18,6 +18,7 @@ struct GpuArgs {
   std::string computeShape;  // "" keeps the default
   bool noFuse = false;
   bool noTile = false;
+  bool noLevels = false;
   graph::AliasStrategy alias = graph::AliasStrategy::viewClass;
 
   [[nodiscard]] gl::RenderSettings settings() const;

@@ -34,6 +34,7 @@ struct PlanArgs {
   double time = 0.0;
   bool noFuse = false;
   bool noTile = false;
+  bool noLevels = false;
   graph::AliasStrategy alias = graph::AliasStrategy::viewClass;
 };
 
@@ -58,7 +59,7 @@ Result<graph::Plan> planFile(const PlanArgs& args) {
     return graph::compile(graph.value(), options);
   }
   Result<ChainInput> in = loadChainInput(effect::ChainSource::document(doc.value()), args.scene,
-                                         !args.noFuse, !args.noTile);
+                                         !args.noFuse, !args.noTile, !args.noLevels);
   if (!in) return in.errors();
   if (options.viewportWidth == 0)
     defaultSceneSize(in.value(), args.camera, &options.viewportWidth, &options.viewportHeight);
@@ -123,6 +124,7 @@ Command registerPlan(CLI::App& root) {
   addSizeOption(*app, args->size, "Viewport size; default: the file's \"viewport\" or 1920x1080");
   addNoFuseFlag(*app, args->noFuse);
   addNoTileFlag(*app, args->noTile);
+  addNoLevelsFlag(*app, args->noLevels);
   addAliasOption(*app, args->alias);
   auto* json = app->add_flag("--json", args->json, "Print the plan as JSON (the golden format)");
   auto* dot = app->add_flag("--dot", args->dot, "Print the plan as Graphviz DOT");

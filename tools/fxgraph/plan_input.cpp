@@ -31,13 +31,15 @@ InputKind detectInputKind(const json::Document& doc) {
 }
 
 Result<ChainInput> loadChainInput(const effect::ChainSource& source,
-                                  const std::string& sceneOverride, bool fuse, bool tile) {
+                                  const std::string& sceneOverride, bool fuse, bool tile,
+                                  bool levels) {
   auto chain = effect::readChain(source);
   if (!chain) return chain.errors();
   ChainInput in;
   effect::ExpandOptions options;
   options.fuse = fuse;
   options.tile = tile;
+  options.levels = levels;
   const std::string scenePath = !sceneOverride.empty() ? sceneOverride : chain->scene;
   if (!scenePath.empty()) {
     auto scene = scene::loadGltf(scenePath);

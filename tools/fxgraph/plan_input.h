@@ -34,7 +34,8 @@ struct ChainInput {
 };
 [[nodiscard]] Result<ChainInput> loadChainInput(const effect::ChainSource& source,
                                                 const std::string& sceneOverride = "",
-                                                bool fuse = true, bool tile = true);
+                                                bool fuse = true, bool tile = true,
+                                                bool levels = true);
 
 // After a failed load of `source` by plan, render or bench: `first`, the load's own errors,
 // together with every error of the chain's stages (effect::checkChain, with the scene that

@@ -18,8 +18,8 @@ namespace {
 // a 100,000-row table with as many spaces (a longer cell just pushes its line's next columns).
 //
 // The cells are kept end to end in one string (a 100,000-pass plan has 700,000 of them; as a
-// string each, they took three times the memory of the text) and the text is written into one
-// string reserved at its final size.
+// string each, every cell cost 32 bytes or an allocation of its own) and the text is written
+// into one string reserved at about its final size.
 class Table {
  public:
   explicit Table(std::initializer_list<std::string_view> header) : columns_(header.size()) {

@@ -129,6 +129,41 @@ std::optional<PassDesc> readPass(const Node& node, Collector& c, NameCheck& chec
   return p;
 }
 
+// Imports come first in Graph::resources, in the file's order; a declaration overrides the
+// standard descriptor of a scene buffer. Standard imports used but not listed are added by
+// compile() after the declared resources. Returns the names imported.
+std::set<std::string> readImports(const Node& root, const std::vector<ResourceDesc>& declared,
+                                  const std::set<std::string>& known, Graph& g, Collector& c) {
+  std::map<std::string, size_t> declaredAt;  // name -> index in `declared`
+  for (size_t i = 0; i < declared.size(); ++i) declaredAt.emplace(declared[i].name, i);
+  std::set<std::string> imported;
+  auto imports = root.find("imports");
+  if (!imports) return imported;
+  for (auto& [name, element] : readNames(*imports, c)) {
+    if (!imported.insert(name).second) {
+      c.add(element.error(ErrorId::graph_duplicate_import, "duplicate import '" + name + "'"));
+      continue;
+    }
+    if (const auto decl = declaredAt.find(name); decl != declaredAt.end()) {
+      ResourceDesc r = declared[decl->second];
+      r.imported = true;
+      g.resources.push_back(r);
+    } else if (const ResourceDesc* standard = importedDefault(name)) {
+      ResourceDesc r = *standard;
+      r.loc = element.loc();
+      g.resources.push_back(r);
+    } else if (!known.count(name)) {  // declared but invalid: already reported
+      std::vector<std::string> standards;
+      for (const ResourceDesc& r : importedDefaults()) standards.push_back(r.name);
+      c.add(element.error(ErrorId::graph_unknown_import,
+                          "import '" + name + "' is neither a standard import (" +
+                              joinNames(standards) + ") nor declared in 'resources'" +
+                              didYouMean(name, standards)));
+    }
+  }
+  return imported;
+}
+
 }  // namespace
 
 Result<Graph> graphFromDocument(const json::Document& doc) {
@@ -156,36 +191,7 @@ Result<Graph> graphFromDocument(const json::Document& doc) {
     }
   }
 
-  // Imports come first in Graph::resources, in the file's order; a declaration overrides the
-  // standard descriptor of a scene buffer. Standard imports used but not listed are added by
-  // compile() after the declared resources.
-  std::map<std::string, size_t> declaredAt;  // name -> index in `declared`
-  for (size_t i = 0; i < declared.size(); ++i) declaredAt.emplace(declared[i].name, i);
-  std::set<std::string> imported;
-  if (auto imports = root.find("imports")) {
-    for (auto& [name, element] : readNames(*imports, c)) {
-      if (!imported.insert(name).second) {
-        c.add(element.error(ErrorId::graph_duplicate_import, "duplicate import '" + name + "'"));
-        continue;
-      }
-      if (const auto decl = declaredAt.find(name); decl != declaredAt.end()) {
-        ResourceDesc r = declared[decl->second];
-        r.imported = true;
-        g.resources.push_back(r);
-      } else if (const ResourceDesc* standard = importedDefault(name)) {
-        ResourceDesc r = *standard;
-        r.loc = element.loc();
-        g.resources.push_back(r);
-      } else if (!known.count(name)) {  // declared but invalid: already reported
-        std::vector<std::string> standards;
-        for (const ResourceDesc& r : importedDefaults()) standards.push_back(r.name);
-        c.add(element.error(ErrorId::graph_unknown_import,
-                            "import '" + name + "' is neither a standard import (" +
-                                joinNames(standards) + ") nor declared in 'resources'" +
-                                didYouMean(name, standards)));
-      }
-    }
-  }
+  const std::set<std::string> imported = readImports(root, declared, known, g, c);
   g.resources.reserve(g.resources.size() + declared.size());
   for (ResourceDesc& r : declared)
     if (!imported.count(r.name)) g.resources.push_back(std::move(r));

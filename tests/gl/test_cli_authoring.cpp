@@ -11,6 +11,7 @@
 #include <utility>
 #include <vector>
 
+#include "engine/core/image.h"
 #include "tests/cli_runner.h"
 
 namespace {
@@ -153,6 +154,33 @@ TEST_CASE(
                  "gaussian_blur/h after 1 frame; linear values clamped to [0, 1], not "
                  "sRGB-encoded)"));
   CHECK_FALSE(contains(r.err, "warning"));
+}
+
+TEST_CASE("cli authoring: render --resource writes a scaled rgba8 resource at its own size") {
+  // Before, the PNG of an rgba8 resource got the render's size, which read past the resource's
+  // pixels when it was smaller.
+  writeScratch("half8_effects/half8/effect.json",
+               R"({"name": "half8", "passes": [
+                 {"name": "small", "shader": "small.glsl", "format": "rgba8",
+                  "size": {"scale": 0.5, "of": "src"}, "inputs": {"src": "input"}},
+                 {"name": "up", "shader": "up.glsl", "inputs": {"small": "small"}}]})");
+  writeScratch("half8_effects/half8/small.glsl",
+               "vec4 effect(vec2 uv, ivec2 pixel) { return vec4(uv, 0.25, 1.0); }\n");
+  writeScratch("half8_effects/half8/up.glsl",
+               "vec4 effect(vec2 uv, ivec2 pixel) { return fx_sample(small, uv); }\n");
+  const std::string chain = writeScratch(
+      "half8.json", R"({"input": ")" + kRepo +
+                        R"(/assets/images/input_small.png", "effect_path": ["half8_effects"],
+                        "effects": [{"effect": "half8"}]})");
+  const std::string png = (fx::test::scratchDir() / "half8.png").string();
+  const fx::test::CliRun r =
+      fxgraph("render '" + chain + "' --size 40x20 --resource half8/small --out '" + png + "'");
+  REQUIRE_MESSAGE(r.code == 0, r.err);
+  CHECK(contains(r.out, "(20x10, half8/small after 1 frame)"));
+  auto img = fx::loadImage(png, fx::ColorSpace::raw);
+  REQUIRE_MESSAGE(img.ok(), fx::errorText(img));
+  CHECK(img->width == 20);
+  CHECK(img->height == 10);
 }
 
 #endif

@@ -58,8 +58,11 @@ int run(const RenderArgs& args) {
   const std::string& what = args.resource;
   const bool wantFloat = !args.outFloat.empty() || !args.hdr.empty();
   const int index = ex.plan().findResource(what);
-  const bool bytes =
-      index >= 0 && ex.plan().resources[size_t(index)].format == graph::Format::rgba8;
+  const graph::PlanResource* res = index >= 0 ? &ex.plan().resources[size_t(index)] : nullptr;
+  const bool bytes = res && res->format == graph::Format::rgba8;
+  // The file has the resource's size, which differs from the render's for a scaled resource.
+  const int width = res ? res->width : renderer.width();
+  const int height = res ? res->height : renderer.height();
   // An rgba8 resource holds 8-bit values: the float files get them as they are, in [0, 1].
   if (wantFloat && bytes)
     std::fprintf(stderr,
@@ -80,7 +83,7 @@ int run(const RenderArgs& args) {
     if (bytes) {
       auto px = ex.readRgba8(what);
       if (!px) return reportErrors(px.errors());
-      st = savePng(out, renderer.width(), renderer.height(), px->data(), true);
+      st = savePng(out, width, height, px->data(), true);
     } else {
       if (floats.rgba.empty()) floats = ex.readImage(what).value();
       st = savePng(out, floats, false);
@@ -88,8 +91,8 @@ int run(const RenderArgs& args) {
     if (!st) return reportErrors(st.errors());
     // A float resource goes into the PNG as linear values clamped to [0, 1], not encoded to
     // sRGB: what the pass computed, as a debugging view; the message says so.
-    std::printf("wrote %s (%dx%d, %s after %d frame%s%s)\n", out.c_str(), renderer.width(),
-                renderer.height(), what.c_str(), args.frames, args.frames == 1 ? "" : "s",
+    std::printf("wrote %s (%dx%d, %s after %d frame%s%s)\n", out.c_str(), width, height,
+                what.c_str(), args.frames, args.frames == 1 ? "" : "s",
                 bytes ? "" : "; linear values clamped to [0, 1], not sRGB-encoded");
   }
   if (!args.outFloat.empty()) {

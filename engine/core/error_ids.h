@@ -103,12 +103,16 @@
   X(effect_size_of_texture, "a relative size names a texture sampler") \
   X(effect_tile_input, "a tiled pass names a sampler that is not one of its inputs") \
   X(effect_tile_param, "a tile radius names a parameter that is not a float or int") \
-  X(effect_level_malformed, "a pass's level is not TEXTURE.mip[EXPR] with a plain texture name") \
-  X(effect_level_clash, "a texture of levels has the name of a pass output") \
-  X(effect_level_use, "a level is the effect's result, or is read as history or with mipmap filtering") \
-  X(effect_level_format, "the passes that write the levels of one texture differ in format") \
+  X(effect_level_malformed, "a pass's level is not TEXTURE.mip[EXPR] or TEXTURE.layer[EXPR] with a plain texture name") \
+  X(effect_level_clash, "a texture of levels or layers has the name of a pass output") \
+  X(effect_level_use, "a level or layer is the effect's result, or is read as history or with mipmap filtering") \
+  X(effect_level_format, "the passes that write the levels or layers of one texture differ in format") \
   X(effect_level_index, "a level index is out of range, written twice, or leaves a level unwritten") \
   X(effect_level_size, "a level's size is not half the level above it at every viewport size") \
+  X(effect_level_layer_mip, "a pass's level names both a layer and a mip level (TEXTURE.layer[E].mip[E])") \
+  X(effect_level_mixed, "one texture of an effect is written both as mip levels and as array layers") \
+  X(effect_layer_index, "a layer index is out of range, written twice, or leaves a layer unwritten") \
+  X(effect_layer_size, "a layer's size is not that of layer 0 at every viewport size") \
   /* Parameters (engine/effect/params.cpp). */ \
   X(param_unknown, "a chain sets a parameter its effect does not have") \
   X(param_empty_path, "a file parameter is an empty path") \

@@ -347,7 +347,7 @@ class Expander {
         if (!p.levelTexture.empty())
           levelWrites.push_back({instance + "/" + p.levelTexture,
                                  evalIndexExpr(p.levelIndex, i, n, nullptr).value_or(-1),
-                                 prog.output, p.levelLoc});
+                                 prog.output, p.levelLoc, p.levelLayer});
         graph::ResourceDesc res = outputResource(p, prog);
         addParamUniforms(*inst.effect, *inst.entry, prog);
         if (p.tile) addProgramTile(*inst.effect, *inst.entry, *p.tile, prog);

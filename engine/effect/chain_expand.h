@@ -32,9 +32,9 @@ struct ExpandOptions {
   std::optional<ComputeShape> shape;
   // Run passes that declare a tile from shared memory (chain_tile.h); --no-tile turns it off.
   bool tile = true;
-  // Make the outputs that passes declare as mip levels ("level") the levels of one texture
-  // (chain_levels.h); off, each stays a texture of its own, which renders the same pixels
-  // (--no-levels, to compare the two).
+  // Make the outputs that passes declare as mip levels or array layers ("level") the levels or
+  // layers of one texture (chain_levels.h); off, each stays a texture of its own, which renders
+  // the same pixels (--no-levels, to compare the two).
   bool levels = true;
   // The scene's mask names, for entries with "mask" (chain_mask.h); empty: the input has none.
   std::vector<std::string> masks;

@@ -50,56 +50,99 @@ SizeChain sizeChain(const graph::Graph& g, std::string name) {
   return out;
 }
 
-// One texture's levels, in level order; empty with errors added where they do not make one.
-std::vector<const LevelWrite*> levelsOf(const graph::Graph& g, const std::string& texture,
-                                        const std::vector<const LevelWrite*>& writes,
-                                        const std::string& result, Errors& errors) {
+// What differs between the mip levels of a texture and its array layers.
+struct LeafKind {
+  std::string word;  // "level" or "layer"
+  long limit;        // indices 0 .. limit - 1
+  ErrorId indexId, sizeId;
+  int halvingsPerIndex;  // leaf k is leaf 0 halved k times per axis (levels), or 0 times (layers)
+};
+
+LeafKind leafKind(bool layer) {
+  if (layer)
+    return {"layer", graph::kMaxTextureLayers, ErrorId::effect_layer_index,
+            ErrorId::effect_layer_size, 0};
+  return {"level", graph::kMaxTextureLevels, ErrorId::effect_level_index,
+          ErrorId::effect_level_size, 1};
+}
+
+// One texture's writes in index order, each index in range and written once, none missing
+// below the highest and none the effect's result; empty with errors added otherwise.
+std::vector<const LevelWrite*> indexedLeaves(const std::string& texture,
+                                             const std::vector<const LevelWrite*>& writes,
+                                             const std::string& result, const LeafKind& kind,
+                                             Errors& errors) {
   const size_t before = errors.size();
-  std::vector<const LevelWrite*> levels;
+  std::vector<const LevelWrite*> leaves;
   for (const LevelWrite* w : writes) {
-    const std::string what = "'" + w->resource + "' as level " + std::to_string(w->level);
-    if (w->level < 0 || w->level >= graph::kMaxTextureLevels) {
-      errors.push_back(makeError(ErrorId::effect_level_index, w->loc,
-                                 what + " of '" + texture + "': levels are 0 to " +
-                                     std::to_string(graph::kMaxTextureLevels - 1)));
+    const std::string what = "'" + w->resource + "' as " + kind.word + " " +
+                             std::to_string(w->index) + " of '" + texture + "'";
+    if (w->index < 0 || w->index >= kind.limit) {
+      errors.push_back(
+          makeError(kind.indexId, w->loc,
+                    what + ": " + kind.word + "s are 0 to " + std::to_string(kind.limit - 1)));
       continue;
     }
-    if (levels.size() <= size_t(w->level)) levels.resize(size_t(w->level) + 1, nullptr);
-    if (const LevelWrite* other = levels[size_t(w->level)])
-      errors.push_back(makeError(
-          ErrorId::effect_level_index, w->loc,
-          what + " of '" + texture + "': '" + other->resource + "' writes that level already"));
+    if (leaves.size() <= size_t(w->index)) leaves.resize(size_t(w->index) + 1, nullptr);
+    if (const LevelWrite* other = leaves[size_t(w->index)])
+      errors.push_back(
+          makeError(kind.indexId, w->loc,
+                    what + ": '" + other->resource + "' writes that " + kind.word + " already"));
     else
-      levels[size_t(w->level)] = w;
+      leaves[size_t(w->index)] = w;
     if (w->resource == result)
       errors.push_back(makeError(ErrorId::effect_level_use, w->loc,
-                                 what + " of '" + texture +
-                                     "' is the effect's result, which "
-                                     "the next effect reads as a texture of its own"));
+                                 what + " is the effect's result, which "
+                                        "the next effect reads as a texture of its own"));
   }
-  for (size_t k = 0; k < levels.size(); ++k)
-    if (!levels[k])
-      errors.push_back(makeError(ErrorId::effect_level_index, writes.front()->loc,
-                                 "level " + std::to_string(k) + " of '" + texture +
-                                     "' is written by no pass; its levels 0 to " +
-                                     std::to_string(levels.size() - 1) + " must all be written"));
+  for (size_t k = 0; k < leaves.size(); ++k)
+    if (!leaves[k])
+      errors.push_back(makeError(kind.indexId, writes.front()->loc,
+                                 kind.word + " " + std::to_string(k) + " of '" + texture +
+                                     "' is written by no pass; its " + kind.word + "s 0 to " +
+                                     std::to_string(leaves.size() - 1) + " must all be written"));
   if (errors.size() > before) return {};
-  const SizeChain base = sizeChain(g, levels[0]->resource);
-  for (size_t k = 1; k < levels.size(); ++k) {
-    const SizeChain s = sizeChain(g, levels[k]->resource);
-    if (s.root != base.root || s.halvesX != base.halvesX + int(k) ||
-        s.halvesY != base.halvesY + int(k))
-      errors.push_back(makeError(
-          ErrorId::effect_level_size, levels[k]->loc,
-          "'" + levels[k]->resource + "' as level " + std::to_string(k) + " of '" + texture +
-              "' is not the size of level 0 ('" + levels[0]->resource + "') halved " +
-              (k == 1 ? std::string("once") : std::to_string(k) + " times") +
-              " at every viewport size; size its pass by \"scale\" 0.5 "
-              "of the level above (or another whole number of halvings of what level 0 is "
-              "sized from)"));
+  return leaves;
+}
+
+// Adds an error for each leaf whose size is not leaf 0's halved k * halvingsPerIndex times at
+// every viewport size.
+void checkLeafSizes(const graph::Graph& g, const std::string& texture,
+                    const std::vector<const LevelWrite*>& leaves, const LeafKind& kind,
+                    Errors& errors) {
+  const SizeChain base = sizeChain(g, leaves[0]->resource);
+  for (size_t k = 1; k < leaves.size(); ++k) {
+    const SizeChain s = sizeChain(g, leaves[k]->resource);
+    const int more = int(k) * kind.halvingsPerIndex;
+    if (s.root == base.root && s.halvesX == base.halvesX + more && s.halvesY == base.halvesY + more)
+      continue;
+    const std::string what = "'" + leaves[k]->resource + "' as " + kind.word + " " +
+                             std::to_string(k) + " of '" + texture + "' is not the size of " +
+                             kind.word + " 0 ('" + leaves[0]->resource + "')";
+    errors.push_back(makeError(
+        kind.sizeId, leaves[k]->loc,
+        kind.halvingsPerIndex == 0
+            ? what + " at every viewport size; size its pass as layer 0's is sized (the same "
+                     "\"size\", or {\"of\": SAMPLER} of another layer)"
+            : what + " halved " + (k == 1 ? std::string("once") : std::to_string(k) + " times") +
+                  " at every viewport size; size its pass by \"scale\" 0.5 "
+                  "of the level above (or another whole number of halvings of what level 0 is "
+                  "sized from)"));
   }
+}
+
+// One texture's levels or layers, in index order; empty with errors added where they do not
+// make one.
+std::vector<const LevelWrite*> leavesOf(const graph::Graph& g, const std::string& texture,
+                                        const std::vector<const LevelWrite*>& writes,
+                                        const std::string& result, Errors& errors) {
+  const LeafKind kind = leafKind(writes.front()->layer);
+  std::vector<const LevelWrite*> leaves = indexedLeaves(texture, writes, result, kind, errors);
+  if (leaves.empty()) return {};
+  const size_t before = errors.size();
+  checkLeafSizes(g, texture, leaves, kind, errors);
   if (errors.size() > before) return {};
-  return levels;
+  return leaves;
 }
 
 }  // namespace
@@ -114,27 +157,38 @@ Status packLevels(ExpandedChain& chain, const std::vector<LevelWrite>& writes,
     byTexture[w.texture].push_back(&w);
   }
   Errors errors;
-  std::map<std::string, std::string> rename;                // level resource -> the level's name
-  std::map<std::string, std::pair<std::string, int>> base;  // level 0 -> texture, levels
+  std::map<std::string, std::string> rename;  // level resource -> the level's name
+  struct Packed {
+    std::string texture;
+    int count;
+    bool layer;
+  };
+  std::map<std::string, Packed> base;  // level 0 -> its texture
   for (const std::string& texture : order) {
-    const std::vector<const LevelWrite*> levels =
-        levelsOf(g, texture, byTexture[texture], result, errors);
-    if (levels.size() < 2) continue;  // one level: an ordinary texture
-    const int count = int(levels.size());
+    const std::vector<const LevelWrite*> leaves =
+        leavesOf(g, texture, byTexture[texture], result, errors);
+    if (leaves.size() < 2) continue;  // one level: an ordinary texture
+    const int count = int(leaves.size());
+    const bool layer = leaves[0]->layer;
     for (int k = 0; k < count; ++k)
-      rename[levels[size_t(k)]->resource] = graph::subresourceName(texture, count, 1, 0, k);
-    base[levels[0]->resource] = {texture, count};
+      rename[leaves[size_t(k)]->resource] = layer ? graph::subresourceName(texture, 1, count, k, 0)
+                                                  : graph::subresourceName(texture, count, 1, 0, k);
+    base[leaves[0]->resource] = {texture, count, layer};
   }
   if (!errors.empty()) return errors;
 
   std::vector<graph::ResourceDesc> resources;
   for (graph::ResourceDesc& r : g.resources) {
     if (auto it = base.find(r.name); it != base.end()) {
-      r.name = it->second.first;
-      r.levels = it->second.second;
-      // The chain does not know its size yet: at one too small for every level, the levels
-      // past 1x1 are 1x1 textures of their own (graph.h), as the separate textures were.
-      r.levelsPastChain = true;
+      r.name = it->second.texture;
+      if (it->second.layer) {
+        r.layers = it->second.count;  // every layer is layer 0's size: nothing past a chain
+      } else {
+        r.levels = it->second.count;
+        // The chain does not know its size yet: at one too small for every level, the levels
+        // past 1x1 are 1x1 textures of their own (graph.h), as the separate textures were.
+        r.levelsPastChain = true;
+      }
       resources.push_back(std::move(r));
     } else if (!rename.count(r.name)) {
       resources.push_back(std::move(r));

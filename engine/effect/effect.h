@@ -119,10 +119,12 @@ struct PassDesc {
   PassMode mode = PassMode::auto_;
   std::vector<std::pair<std::string, std::string>> defines;  // injected as #define NAME VALUE
   std::optional<PassTile> tile;
-  // "level": "TEXTURE.mip[EXPR]" (docs/effect-format.md, "textures of levels"): each instance's
-  // output is mip level EXPR (over i and N, this pass's own count) of the instance's texture
-  // TEXTURE instead of a texture of its own. Empty: an ordinary output.
+  // "level": "TEXTURE.mip[EXPR]" or "TEXTURE.layer[EXPR]" (docs/effect-format.md, "textures of
+  // levels"): each instance's output is mip level (or, with `levelLayer`, array layer) EXPR
+  // (over i and N, this pass's own count) of the instance's texture TEXTURE instead of a texture
+  // of its own. Empty: an ordinary output.
   std::string levelTexture, levelIndex;
+  bool levelLayer = false;
   SourceLoc levelLoc;
   SourceLoc loc;
 };

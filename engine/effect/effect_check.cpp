@@ -259,15 +259,17 @@ void checkWhen(Check& c, const PassDesc& p) {
                 "', which is not one of its choices");
 }
 
-// Textures of levels ("level": "TEXTURE.mip[EXPR]"): a plain name of its own, one format, and
-// outputs that stay inside the effect as this frame's values (docs/effect-format.md, "textures
-// of levels"). Indices and sizes are checked when the chain expands (chain_levels.cpp).
+// Textures of levels ("level": "TEXTURE.mip[EXPR]") and of layers ("TEXTURE.layer[EXPR]"): a
+// plain name of its own, one kind of subresource, one format, and outputs that stay inside the
+// effect as this frame's values (docs/effect-format.md, "textures of levels"). Indices and sizes
+// are checked when the chain expands (chain_levels.cpp).
 void checkLevels(Check& c) {
   std::map<std::string, const PassDesc*> first;  // texture -> the first pass writing a level
-  std::set<std::string> levelOutputs;
+  std::map<std::string, bool> outputs;           // level output -> whether it is a layer
   for (const PassDesc& p : c.e.passes) {
     if (p.levelTexture.empty()) continue;
-    levelOutputs.insert(p.output);
+    const char* what = p.levelLayer ? "layer" : "level";
+    outputs[p.output] = p.levelLayer;
     if (!isPlainName(p.levelTexture)) {
       c.add(ErrorId::effect_level_malformed, p.levelLoc,
             "texture name '" + p.levelTexture + "' may contain only letters, digits, '_' and '-'");
@@ -275,33 +277,41 @@ void checkLevels(Check& c) {
     }
     if (c.outputs.count(p.levelTexture))
       c.add(ErrorId::effect_level_clash, p.levelLoc,
-            "texture of levels '" + p.levelTexture +
-                "' has the name of a pass output; name it "
-                "apart (for example '" +
-                p.levelTexture + "_levels')");
+            "texture of " + std::string(what) + "s '" + p.levelTexture +
+                "' has the name of a pass output; name it apart (for example '" + p.levelTexture +
+                "_" + what + "s')");
     if (&p == &c.e.passes.back())
       c.add(ErrorId::effect_level_use, p.levelLoc,
-            "pass '" + p.name +
-                "' writes a level, but it is the effect's last pass, whose "
-                "output is the effect's result");
+            "pass '" + p.name + "' writes a " + what +
+                ", but it is the effect's last pass, whose output is the effect's result");
     auto [it, fresh] = first.emplace(p.levelTexture, &p);
-    if (!fresh && it->second->format != p.format)
+    if (fresh) continue;
+    const PassDesc& other = *it->second;
+    if (other.levelLayer != p.levelLayer)
+      c.add(ErrorId::effect_level_mixed, p.levelLoc,
+            "pass '" + p.name + "' writes a " + what + " of '" + p.levelTexture + "', pass '" +
+                other.name + "' a " + (other.levelLayer ? "layer" : "mip level") +
+                "; a texture of an effect has either mip levels or array layers");
+    else if (other.format != p.format)
       c.add(ErrorId::effect_level_format, p.levelLoc,
-            "pass '" + p.name + "' writes a level of '" + p.levelTexture + "' in " +
-                std::string(graph::formatName(p.format)) + ", pass '" + it->second->name + "' in " +
-                std::string(graph::formatName(it->second->format)) +
-                "; the levels of one texture share its format");
+            "pass '" + p.name + "' writes a " + what + " of '" + p.levelTexture + "' in " +
+                std::string(graph::formatName(p.format)) + ", pass '" + other.name + "' in " +
+                std::string(graph::formatName(other.format)) + "; the " + what +
+                "s of one texture share its format");
   }
   for (const PassDesc& p : c.e.passes)
-    for (const PassInput& in : p.inputs)
-      if (levelOutputs.count(in.ref.name) &&
+    for (const PassInput& in : p.inputs) {
+      auto out = outputs.find(in.ref.name);
+      if (out != outputs.end() &&
           (in.ref.kind == SourceKind::history ||
            (in.ref.kind == SourceKind::intermediate && in.filter == Filter::mipmap)))
         c.add(ErrorId::effect_level_use, in.loc,
-              "'" + in.ref.name + "' is a mip level, which is " +
+              "'" + in.ref.name + "' is " + (out->second ? "an array layer" : "a mip level") +
+                  ", which is " +
                   (in.ref.kind == SourceKind::history ? "not kept for the next frame"
                                                       : "not mipmapped itself") +
                   "; read it as this frame's value with 'nearest' or 'linear'");
+    }
 }
 
 void checkPasses(Check& c) {

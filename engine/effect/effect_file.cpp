@@ -166,22 +166,36 @@ PassTile readTile(json::Collector& c, const json::Node& node) {
   return t;
 }
 
-// "level": "TEXTURE.mip[EXPR]": the texture's name (checked with the other names in
-// effect_check.cpp) and an index expression, parsed here as an input's index is.
+// "level": "TEXTURE.mip[EXPR]" or "TEXTURE.layer[EXPR]": the texture's name (checked with the
+// other names in effect_check.cpp) and an index expression, parsed here as an input's index is.
+// A layer's mip level ("TEXTURE.layer[E].mip[E]") is a form of the graph format that effects do
+// not take: an effect's texture has either levels or layers (docs/effect-format.md).
 void readLevel(json::Collector& c, const json::Node& node, PassDesc& p) {
   const std::optional<std::string> text = c.take(json::get<std::string>(node));
   if (!text) return;
   p.levelLoc = node.loc();
   const std::string& s = *text;
-  const size_t dot = s.find(".mip[");
+  const size_t mip = s.find(".mip["), layer = s.find(".layer[");
+  if (mip != std::string::npos && layer != std::string::npos) {
+    c.add(node.error(ErrorId::effect_level_layer_mip,
+                     "level '" + s +
+                         "' names an array layer and a mip level; a texture of an effect has "
+                         "either mip levels (TEXTURE.mip[EXPR]) or layers (TEXTURE.layer[EXPR]), "
+                         "not both"));
+    return;
+  }
+  const size_t dot = layer != std::string::npos ? layer : mip;
+  const size_t open = layer != std::string::npos ? 7 : 5;  // ".layer[" or ".mip["
   if (dot == std::string::npos || dot == 0 || s.back() != ']') {
-    c.add(node.error(
-        ErrorId::effect_level_malformed,
-        "malformed level '" + s + "'; expected TEXTURE.mip[EXPR], e.g. 'pyramid.mip[i+1]'"));
+    c.add(node.error(ErrorId::effect_level_malformed,
+                     "malformed level '" + s +
+                         "'; expected TEXTURE.mip[EXPR] or TEXTURE.layer[EXPR], e.g. "
+                         "'pyramid.mip[i+1]'"));
     return;
   }
   p.levelTexture = s.substr(0, dot);
-  p.levelIndex = s.substr(dot + 5, s.size() - dot - 6);
+  p.levelIndex = s.substr(dot + open, s.size() - dot - open - 1);
+  p.levelLayer = layer != std::string::npos;
   std::string why;
   bool tooDeep = false;
   if (!evalIndexExpr(p.levelIndex, 0, 1, &why, &tooDeep))

@@ -67,10 +67,19 @@ const std::vector<Bad> kBadEffects = {
       "@bad/glsl_names/effect.json:11:68: effect_glsl_name"}},
     // a repeated output's history without an index
     {"history_repeated", {"@bad/history_repeated/effect.json:6:80: effect_repeated_no_index"}},
-    // a level that is not TEXTURE.mip[EXPR], and one whose index does not parse
+    // a level that is not TEXTURE.mip[EXPR], one whose index does not parse, and a layer's mip
+    // level, which effects do not take
     {"level_syntax",
      {"@bad/level_syntax/effect.json:4:48: effect_level_malformed",
-      "@bad/level_syntax/effect.json:5:48: effect_bad_index"}},
+      "@bad/level_syntax/effect.json:5:48: effect_bad_index",
+      "@bad/level_syntax/effect.json:6:48: effect_level_layer_mip"}},
+    // layers of one texture in two formats, a texture written as layers and as a mip level, a
+    // layer read with mipmap filtering and as history
+    {"layer_use",
+     {"@bad/layer_use/effect.json:5:69: effect_level_format",
+      "@bad/layer_use/effect.json:6:48: effect_level_mixed",
+      "@bad/layer_use/effect.json:8:17: effect_level_use",
+      "@bad/layer_use/effect.json:8:59: effect_level_use"}},
     // levels of one texture in two formats, a texture named like an output, a level read as
     // history and with mipmap filtering, a texture name with a space, a level on the last pass
     {"level_use",
@@ -163,9 +172,9 @@ const std::vector<Bad> kBadEffects = {
 };
 
 // Effects that load, and fail only when a chain expands them (their GLSL, their indices).
-const std::vector<std::string> kExpandOnly = {"include_cycle", "include_missing", "level_expand",
-                                              "no_fallback",   "self_forward",    "unbounded_count",
-                                              "version_line"};
+const std::vector<std::string> kExpandOnly = {"include_cycle",   "include_missing", "layer_expand",
+                                              "level_expand",    "no_fallback",     "self_forward",
+                                              "unbounded_count", "version_line"};
 
 // Chains, expanded against the fixture effects and the bad effects above.
 const std::vector<Bad> kBadChains = {
@@ -195,6 +204,14 @@ const std::vector<Bad> kBadChains = {
       "@bad/level_expand/effect.json:10:73: effect_level_size",
       "@bad/level_expand/effect.json:13:48: effect_level_index",
       "@bad/level_expand/effect.json:13:48: effect_level_use"}},
+    // layers checked at expansion: a gap (layers 0, 1 and 3), layer 2048, a layer not the size
+    // of layer 0, a layer written twice, a layer that is the effect's result
+    {"layer_expand.chain.json",
+     {"@bad/layer_expand/effect.json:5:48: effect_layer_index",
+      "@bad/layer_expand/effect.json:8:48: effect_layer_index",
+      "@bad/layer_expand/effect.json:10:72: effect_layer_size",
+      "@bad/layer_expand/effect.json:13:48: effect_layer_index",
+      "@bad/layer_expand/effect.json:13:48: effect_level_use"}},
     // an index out of range without a fallback
     {"no_fallback.chain.json", {"@bad/no_fallback/effect.json:4:73: effect_index_out_of_range"}},
     // a repeated pass reading its own later iteration, once per iteration

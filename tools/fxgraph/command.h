@@ -50,7 +50,8 @@ CLI::Option* addNoFuseFlag(CLI::App& app, bool& noFuse);
 CLI::Option* addAliasOption(CLI::App& app, graph::AliasStrategy& alias);
 // --no-tile: run tiled passes untiled (docs/compiler.md, "Shared-memory tiling").
 CLI::Option* addNoTileFlag(CLI::App& app, bool& noTile);
-// --no-levels: every output an effect declares as a mip level ("level") is a texture of its own.
+// --no-levels: every output an effect declares as a mip level or an array layer ("level") is a
+// texture of its own.
 CLI::Option* addNoLevelsFlag(CLI::App& app, bool& noLevels);
 
 }  // namespace fx::cli

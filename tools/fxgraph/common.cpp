@@ -55,8 +55,9 @@ CLI::Option* addNoTileFlag(CLI::App& app, bool& noTile) {
 
 CLI::Option* addNoLevelsFlag(CLI::App& app, bool& noLevels) {
   return app.add_flag("--no-levels", noLevels,
-                      "Give each output that an effect declares as a mip level (\"level\") a "
-                      "texture of its own instead of one texture of levels (the same pixels)");
+                      "Give each output that an effect declares as a mip level or an array layer "
+                      "(\"level\") a texture of its own instead of one texture of levels or "
+                      "layers (the same pixels)");
 }
 
 CLI::Option* addSizeOption(CLI::App& app, SizeArg& size, const std::string& help) {

@@ -72,54 +72,59 @@ void renderLayered(fx::gl::Executor& ex, const fx::graph::Plan& plan,
 
 std::string layerName(int j) { return "layer_stack/stack.layer[" + std::to_string(j) + "]"; }
 
+// The layered chain against --no-levels in `mode` at w x h: the plans, the output's bytes and
+// each layer's.
+void checkLayeredAgainstSeparate(fx::effect::PassMode mode, int w, int h) {
+  CAPTURE(fx::graph::passModeName(mode));
+  CAPTURE(w);
+  const fx::effect::ExpandedChain separate = layeredChain(mode, false);
+  const fx::effect::ExpandedChain layered = layeredChain(mode, true);
+  const fx::graph::Plan a = layeredPlan(separate, w, h), b = layeredPlan(layered, w, h);
+  CHECK(a.physical.size() == size_t(kStackLayers));  // alive together until combine
+  REQUIRE(b.physical.size() == 1);
+  CHECK(b.physical[0].layers == kStackLayers);
+  CHECK(b.physical[0].levels == 1);
+  CHECK(b.findResource("layer_stack/f[0]") < 0);
+  CHECK(a.findResource("layer_stack/stack") < 0);
+  // The same texels, each layer counted once: three w x h rgba16f images.
+  CHECK(b.physicalBytes == uint64_t(kStackLayers) * uint64_t(w) * uint64_t(h) * 8);
+  CHECK(b.physicalBytes == a.physicalBytes);
+
+  fx::gl::Executor exA, exB;
+  renderLayered(exA, a, separate);
+  renderLayered(exB, b, layered);
+  auto outA = exA.readImage(fx::graph::kOutput), outB = exB.readImage(fx::graph::kOutput);
+  REQUIRE(outA.ok());
+  REQUIRE(outB.ok());
+  CHECK(outA->rgba == outB->rgba);
+
+  // Layer j is instance N-1-j's output: the separate texture's bytes and the CPU's values.
+  const fx::Image input = layerInput(w, h);
+  for (int j = 0; j < kStackLayers; ++j) {
+    CAPTURE(j);
+    const int i = kStackLayers - 1 - j;
+    auto sep = exA.readImage("layer_stack/f[" + std::to_string(i) + "]");
+    auto lay = exB.readImage(layerName(j));
+    REQUIRE(sep.ok());
+    REQUIRE(lay.ok());
+    CHECK(lay->width == w);
+    CHECK(lay->height == h);
+    CHECK(lay->rgba == sep->rgba);
+    const fx::Image want = fx::test::generatedImage(
+        w, h, [&](int x, int y, float* p) { layerFunction(i, input.pixel(x, y), p); });
+    CHECK(lay->rgba == want.rgba);
+  }
+}
+
 }  // namespace
 
 TEST_CASE("layers: three layers of one texture render the bytes of three separate textures") {
   fx::test::glContext();
-  for (fx::effect::PassMode mode :
-       {fx::effect::PassMode::compute, fx::effect::PassMode::fragment}) {
-    for (const std::pair<int, int>& size : {std::pair{64, 48}, std::pair{70, 42}}) {
-      const int w = size.first, h = size.second;
-      CAPTURE(fx::graph::passModeName(mode));
-      CAPTURE(w);
-      const fx::effect::ExpandedChain separate = layeredChain(mode, false);
-      const fx::effect::ExpandedChain layered = layeredChain(mode, true);
-      const fx::graph::Plan a = layeredPlan(separate, w, h), b = layeredPlan(layered, w, h);
-      CHECK(a.physical.size() == size_t(kStackLayers));  // alive together until combine
-      REQUIRE(b.physical.size() == 1);
-      CHECK(b.physical[0].layers == kStackLayers);
-      CHECK(b.physical[0].levels == 1);
-      CHECK(b.findResource("layer_stack/f[0]") < 0);
-      CHECK(a.findResource("layer_stack/stack") < 0);
-      // The same texels, each layer counted once: three w x h rgba16f images.
-      CHECK(b.physicalBytes == uint64_t(kStackLayers) * uint64_t(w) * uint64_t(h) * 8);
-      CHECK(b.physicalBytes == a.physicalBytes);
-
-      fx::gl::Executor exA, exB;
-      renderLayered(exA, a, separate);
-      renderLayered(exB, b, layered);
-      auto outA = exA.readImage(fx::graph::kOutput), outB = exB.readImage(fx::graph::kOutput);
-      REQUIRE(outA.ok());
-      REQUIRE(outB.ok());
-      CHECK(outA->rgba == outB->rgba);
-
-      // Layer j is instance N-1-j's output: the separate texture's bytes and the CPU's values.
-      const fx::Image input = layerInput(w, h);
-      for (int j = 0; j < kStackLayers; ++j) {
-        CAPTURE(j);
-        const int i = kStackLayers - 1 - j;
-        auto sep = exA.readImage("layer_stack/f[" + std::to_string(i) + "]");
-        auto lay = exB.readImage(layerName(j));
-        REQUIRE(sep.ok());
-        REQUIRE(lay.ok());
-        CHECK(lay->width == w);
-        CHECK(lay->height == h);
-        CHECK(lay->rgba == sep->rgba);
-        const fx::Image want = fx::test::generatedImage(
-            w, h, [&](int x, int y, float* p) { layerFunction(i, input.pixel(x, y), p); });
-        CHECK(lay->rgba == want.rgba);
-      }
-    }
+  using fx::effect::PassMode;
+  // Each mode at an even and an odd size.
+  for (PassMode mode : {PassMode::compute, PassMode::fragment}) {
+    checkLayeredAgainstSeparate(mode, 64, 48);
+    checkLayeredAgainstSeparate(mode, 70, 42);
   }
 }
 

@@ -157,17 +157,17 @@ Status packLevels(ExpandedChain& chain, const std::vector<LevelWrite>& writes,
     byTexture[w.texture].push_back(&w);
   }
   Errors errors;
-  std::map<std::string, std::string> rename;  // level resource -> the level's name
+  std::map<std::string, std::string> rename;  // output -> its level's (layer's) name
   struct Packed {
     std::string texture;
     int count;
     bool layer;
   };
-  std::map<std::string, Packed> base;  // level 0 -> its texture
+  std::map<std::string, Packed> base;  // level (layer) 0's output -> its texture
   for (const std::string& texture : order) {
     const std::vector<const LevelWrite*> leaves =
         leavesOf(g, texture, byTexture[texture], result, errors);
-    if (leaves.size() < 2) continue;  // one level: an ordinary texture
+    if (leaves.size() < 2) continue;  // one level or layer: an ordinary texture
     const int count = int(leaves.size());
     const bool layer = leaves[0]->layer;
     for (int k = 0; k < count; ++k)

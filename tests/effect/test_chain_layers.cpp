@@ -5,11 +5,14 @@
 // tests/effect/bad/layer_* (test_bad_files.cpp); the pixels in tests/gl/test_layer_views.cpp.
 #include <doctest/doctest.h>
 
+#include <cstdlib>
+
 #include "engine/effect/chain_expand.h"
 #include "engine/effect/chain_load.h"
 #include "engine/graph/plan.h"
 #include "engine/graph/plan_json.h"
 #include "engine/graph/plan_text.h"
+#include "tests/cli_runner.h"
 
 using namespace fx;
 
@@ -99,3 +102,29 @@ TEST_CASE("layers: two instances get a texture of layers each") {
   CHECK(plan.resources[size_t(second)].layers == 3);
   CHECK(plan.findResource("layer_stack#2/stack.layer[2]") >= 0);
 }
+
+#ifdef FXGRAPH_CLI
+TEST_CASE("layers: fxgraph plan prints the layers under their texture, and --no-levels three") {
+  const std::string fixtures = std::string(FXGRAPH_SOURCE_DIR) + "/tests/effect/fixtures/effects";
+  const std::string chain =
+      test::writeScratch("layers/stack.chain.json", R"({"effects": [{"effect": "layer_stack"}]})");
+  // The child fxgraph finds the fixture through the search path it inherits (library.h).
+  REQUIRE(setenv("FXGRAPH_EFFECT_PATH", fixtures.c_str(), 1) == 0);
+  const test::CliRun text = test::fxgraph("plan --size 64x48 '" + chain + "'");
+  const test::CliRun json = test::fxgraph("plan --size 64x48 --json '" + chain + "'");
+  const test::CliRun separate = test::fxgraph("plan --size 64x48 --no-levels '" + chain + "'");
+  unsetenv("FXGRAPH_EFFECT_PATH");
+  REQUIRE_MESSAGE(text.code == 0, text.err);
+  CHECK(stackHas(text.out, "#0        0..3      3 layers\n"));
+  CHECK(stackHas(text.out, "    layer_stack/stack.layer[0]           64x48            2..3\n"));
+  CHECK(stackHas(text.out, "memory: 72.0 KiB physical, 72.0 KiB unaliased"));
+  REQUIRE(json.code == 0);
+  CHECK(stackHas(json.out, R"("name": "layer_stack/stack.layer[1]")"));
+  CHECK(stackHas(json.out, R"("layers": 3)"));
+  REQUIRE(separate.code == 0);
+  CHECK_FALSE(stackHas(separate.out, "layer_stack/stack"));
+  CHECK(stackHas(separate.out, "  layer_stack/f[2] "));
+  CHECK(stackHas(separate.out, "3 physical textures"));
+  CHECK(stackHas(separate.out, "memory: 72.0 KiB physical, 72.0 KiB unaliased"));
+}
+#endif

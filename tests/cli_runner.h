@@ -11,6 +11,8 @@
 #include <sstream>
 #include <string>
 
+#include "tests/test_files.h"
+
 namespace fx::test {
 
 struct CliRun {
@@ -32,18 +34,10 @@ inline const std::filesystem::path& scratchDir() {
   return dir;
 }
 
-inline std::string readFile(const std::filesystem::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 // Writes `text` to scratchDir()/name (creating folders) and returns the path.
 inline std::string writeScratch(const std::string& name, const std::string& text) {
   const std::filesystem::path p = scratchDir() / name;
-  std::filesystem::create_directories(p.parent_path());
-  std::ofstream(p, std::ios::binary) << text;
+  writeFile(p, text);
   return p.string();
 }
 

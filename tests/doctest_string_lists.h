@@ -23,6 +23,9 @@ struct StringMaker<std::vector<std::string>> {
 
 namespace fx::test {
 
+// Names or messages, printed one per line when a CHECK on them fails.
+using Lines = std::vector<std::string>;
+
 // "file:line:col: error: message" of each error; empty for a good result.
 template <class T>
 std::vector<std::string> errorStrings(const Result<T>& r) {

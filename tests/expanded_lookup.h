@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "engine/effect/program.h"
+#include "engine/graph/plan.h"
 
 namespace fx::test {
 
@@ -35,6 +36,22 @@ inline const effect::PassProgram* findProgram(const effect::ExpandedChain& c,
     if (p.pass == pass || name.find("+" + pass + "+") != std::string::npos) return &p;
   }
   return nullptr;
+}
+
+// The program of the pass named `pass` (as findProgram finds it); the test stops when there is
+// none.
+inline const effect::PassProgram& program(const effect::ExpandedChain& c, const std::string& pass) {
+  const effect::PassProgram* p = findProgram(c, pass);
+  REQUIRE_MESSAGE(p, pass);
+  return *p;
+}
+
+// The chain's graph compiled with `options`; the test stops with the compiler's errors otherwise.
+inline graph::Plan compiledPlan(const effect::ExpandedChain& c,
+                                const graph::CompileOptions& options) {
+  auto plan = graph::compile(c.graph, options);
+  REQUIRE_MESSAGE(plan.ok(), errorText(plan));
+  return std::move(plan.value());
 }
 
 // The names of the passes region `r` confines: its effect passes, or its composite.

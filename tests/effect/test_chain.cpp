@@ -18,6 +18,7 @@ namespace {
 
 using fx::test::pass;
 using fx::test::passNames;
+using fx::test::program;
 
 const graph::ResourceDesc& resource(const ExpandedChain& c, const std::string& name) {
   for (const graph::ResourceDesc& r : c.graph.resources)
@@ -29,12 +30,6 @@ const graph::ResourceDesc& resource(const ExpandedChain& c, const std::string& n
 bool hasResource(const ExpandedChain& c, const std::string& name) {
   return std::any_of(c.graph.resources.begin(), c.graph.resources.end(),
                      [&](const graph::ResourceDesc& r) { return r.name == name; });
-}
-
-const PassProgram& program(const ExpandedChain& c, const std::string& pass) {
-  const PassProgram* p = fx::test::findProgram(c, pass);
-  REQUIRE_MESSAGE(p, pass);
-  return *p;
 }
 
 const UniformValue& uniform(const PassProgram& p, const std::string& name) {

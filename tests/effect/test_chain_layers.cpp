@@ -106,13 +106,14 @@ TEST_CASE("layers: two instances get a texture of layers each") {
 #ifdef FXGRAPH_CLI
 TEST_CASE("layers: fxgraph plan prints the layers under their texture, and --no-levels three") {
   const std::string fixtures = std::string(FXGRAPH_SOURCE_DIR) + "/tests/effect/fixtures/effects";
-  const std::string chain =
-      test::writeScratch("layers/stack.chain.json", R"({"effects": [{"effect": "layer_stack"}]})");
+  const std::string chain = fx::test::writeScratch("layers/stack.chain.json",
+                                                   R"({"effects": [{"effect": "layer_stack"}]})");
   // The child fxgraph finds the fixture through the search path it inherits (library.h).
   REQUIRE(setenv("FXGRAPH_EFFECT_PATH", fixtures.c_str(), 1) == 0);
-  const test::CliRun text = test::fxgraph("plan --size 64x48 '" + chain + "'");
-  const test::CliRun json = test::fxgraph("plan --size 64x48 --json '" + chain + "'");
-  const test::CliRun separate = test::fxgraph("plan --size 64x48 --no-levels '" + chain + "'");
+  const fx::test::CliRun text = fx::test::fxgraph("plan --size 64x48 '" + chain + "'");
+  const fx::test::CliRun json = fx::test::fxgraph("plan --size 64x48 --json '" + chain + "'");
+  const fx::test::CliRun separate =
+      fx::test::fxgraph("plan --size 64x48 --no-levels '" + chain + "'");
   unsetenv("FXGRAPH_EFFECT_PATH");
   REQUIRE_MESSAGE(text.code == 0, text.err);
   CHECK(stackHas(text.out, "#0        0..3      3 layers\n"));

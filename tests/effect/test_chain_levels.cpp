@@ -13,49 +13,42 @@
 #include "engine/effect/chain_load.h"
 #include "engine/graph/plan.h"
 #include "engine/graph/plan_json.h"
+#include "tests/expanded_lookup.h"
+#include "tests/test_files.h"
 
 using namespace fx;
 
+using fx::test::kRepo;
+
 namespace {
 
-const std::string kRoot = FXGRAPH_SOURCE_DIR;
-
-effect::ExpandedChain expand(const std::string& path, bool levels) {
+effect::ExpandedChain expandFile(const std::string& path, bool levels) {
   effect::ExpandOptions options;
   options.levels = levels;
-  auto chain = effect::loadAndExpandChain(path, {kRoot + "/effects"}, options);
+  auto chain = effect::loadAndExpandChain(path, {kRepo + "/effects"}, options);
   REQUIRE_MESSAGE(chain.ok(), errorText(chain));
   return std::move(chain.value());
 }
 
-effect::ExpandedChain expandText(const std::string& text, bool levels = true) {
+effect::ExpandedChain expandTextWithLevels(const std::string& text, bool levels = true) {
   effect::ExpandOptions options;
   options.levels = levels;
   auto chain = effect::loadAndExpandChain(effect::ChainSource::text(text, "chain.json"),
-                                          {kRoot + "/effects"}, options);
+                                          {kRepo + "/effects"}, options);
   REQUIRE_MESSAGE(chain.ok(), errorText(chain));
   return std::move(chain.value());
 }
 
 graph::Plan compiled(const effect::ExpandedChain& chain, int w = 1920, int h = 1080) {
-  auto plan = graph::compile(chain.graph, graph::CompileOptions{w, h});
-  REQUIRE_MESSAGE(plan.ok(), errorText(plan));
-  return std::move(plan.value());
-}
-
-std::string readText(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream out;
-  out << in.rdbuf();
-  return out.str();
+  return fx::test::compiledPlan(chain, {w, h});
 }
 
 }  // namespace
 
 TEST_CASE("levels: bloom's plan matches its golden, two textures of levels") {
-  const std::string dir = kRoot + "/tests/golden/chains/";
-  const graph::Plan plan = compiled(expand(dir + "bloom_levels.chain.json", true));
-  CHECK(graph::planToJsonText(plan) == readText(dir + "bloom_levels.plan.json"));
+  const std::string dir = kRepo + "/tests/golden/chains/";
+  const graph::Plan plan = compiled(expandFile(dir + "bloom_levels.chain.json", true));
+  CHECK(graph::planToJsonText(plan) == fx::test::readFile(dir + "bloom_levels.plan.json"));
   REQUIRE(plan.physical.size() == 2);
   CHECK(plan.physical[0].levels == 6);  // bright and 5 down steps
   CHECK(plan.physical[1].levels == 5);  // 5 up steps, the full-size one at level 0
@@ -66,7 +59,7 @@ TEST_CASE("levels: bloom's plan matches its golden, two textures of levels") {
   CHECK(plan.findResource("bloom/bright") < 0);
 
   // --no-levels: the same chain as 11 textures, the same bytes; each level is counted once.
-  const graph::Plan separate = compiled(expand(dir + "bloom_levels.chain.json", false));
+  const graph::Plan separate = compiled(expandFile(dir + "bloom_levels.chain.json", false));
   CHECK(separate.physical.size() == 11);
   CHECK(separate.findResource("bloom/bright") >= 0);
   CHECK(plan.physicalBytes == separate.physicalBytes);
@@ -78,8 +71,8 @@ TEST_CASE("levels: at odd sizes the levels are the sizes the separate textures h
   const std::string text = R"({"effects": [{"effect": "bloom", "params": {"levels": 8}}]})";
   for (const std::pair<int, int>& size : {std::pair{1, 1}, std::pair{333, 77}}) {
     CAPTURE(size.first);
-    const graph::Plan a = compiled(expandText(text, false), size.first, size.second);
-    const graph::Plan b = compiled(expandText(text), size.first, size.second);
+    const graph::Plan a = compiled(expandTextWithLevels(text, false), size.first, size.second);
+    const graph::Plan b = compiled(expandTextWithLevels(text), size.first, size.second);
     CHECK(a.unaliasedBytes == b.unaliasedBytes);
     if (size.first == 1) {
       // 1x1 has one level: each texture keeps it, and the other 8 levels of each are 1x1
@@ -112,8 +105,8 @@ TEST_CASE("levels: at odd sizes the levels are the sizes the separate textures h
 
 TEST_CASE("levels: a texture that gets one level stays an ordinary texture") {
   // One bloom level: the down texture has bright and down[0], the up texture up[0] alone.
-  const graph::Plan plan =
-      compiled(expandText(R"({"effects": [{"effect": "bloom", "params": {"levels": 1}}]})"));
+  const graph::Plan plan = compiled(
+      expandTextWithLevels(R"({"effects": [{"effect": "bloom", "params": {"levels": 1}}]})"));
   CHECK(plan.findResource("bloom/down_levels.mip[1]") >= 0);
   CHECK(plan.findResource("bloom/up[0]") >= 0);
   CHECK(plan.findResource("bloom/up_levels") < 0);
@@ -121,7 +114,7 @@ TEST_CASE("levels: a texture that gets one level stays an ordinary texture") {
 }
 
 TEST_CASE("levels: two instances get a texture of levels each") {
-  const graph::Plan plan = compiled(expandText(
+  const graph::Plan plan = compiled(expandTextWithLevels(
       R"({"effects": [{"effect": "bloom"}, {"effect": "bloom", "params": {"levels": 3}}]})"));
   const int first = plan.findResource("bloom/down_levels");
   const int second = plan.findResource("bloom#2/down_levels");

@@ -13,11 +13,12 @@
 
 using namespace fx;
 using namespace fx::effect;
-using Names = std::vector<std::string>;
 
 namespace {
 
-Result<ExpandedChain> expandText(const std::string& text, const Names& masks) {
+using Names = std::vector<std::string>;
+
+Result<ExpandedChain> expandWithMasks(const std::string& text, const Names& masks) {
   ExpandOptions options;
   options.scenePass = true;
   options.masks = masks;
@@ -34,8 +35,8 @@ const graph::PassDesc* find(const ExpandedChain& c, const std::string& name) {
 }  // namespace
 
 TEST_CASE("chain mask: a masked entry adds the mask pass and a stencil-tested composite") {
-  auto out =
-      expandText(R"({"effects": [{"effect": "glow", "mask": "window"}]})", {"circle", "window"});
+  auto out = expandWithMasks(R"({"effects": [{"effect": "glow", "mask": "window"}]})",
+                             {"circle", "window"});
   REQUIRE(out.ok());
   const ExpandedChain& c = out.value();
   Names names;
@@ -74,11 +75,11 @@ TEST_CASE("chain mask: a masked entry adds the mask pass and a stencil-tested co
 
 TEST_CASE(
     "chain mask: masks share one stencil, a value each, and a repeated mask keeps its value") {
-  auto out = expandText(R"({"effects": [
+  auto out = expandWithMasks(R"({"effects": [
     {"effect": "glow", "mask": "window"},
     {"effect": "glow", "mask": "circle", "params": {"sigma": 0.5}},
     {"effect": "glow", "mask": "window"}]})",
-                        {"circle", "window"});
+                             {"circle", "window"});
   REQUIRE(out.ok());
   const ExpandedChain& c = out.value();
   CHECK(c.stencilMasks == Names{"window", "circle"});
@@ -104,12 +105,12 @@ TEST_CASE(
 }
 
 TEST_CASE("chain mask: a composite modifies the previous value in place where that is safe") {
-  auto out = expandText(R"({"effects": [
+  auto out = expandWithMasks(R"({"effects": [
     {"effect": "glow"},
     {"effect": "glow", "mask": "window"},
     {"effect": "glow", "area": {"center": [1, 2, 3], "size": 0.5}},
     {"effect": "glow"}]})",
-                        {"window"});
+                             {"window"});
   REQUIRE(out.ok());
   const ExpandedChain& c = out.value();
   // The previous value of both composites is glow/combine, an rgba16f intermediate of the
@@ -172,8 +173,8 @@ TEST_CASE("chain mask: an import, another size or format, or the last entry comp
   CHECK(compositeInPlace(g, "full", graph::Format::rgba16f));
 
   // The last entry, masked after an intermediate: its composite writes the output, not in place.
-  auto out =
-      expandText(R"({"effects": [{"effect": "glow"}, {"effect": "glow", "mask": "w"}]})", {"w"});
+  auto out = expandWithMasks(
+      R"({"effects": [{"effect": "glow"}, {"effect": "glow", "mask": "w"}]})", {"w"});
   REQUIRE(out.ok());
   const graph::PassDesc& comp = *find(out.value(), "glow#2/composite");
   CHECK(comp.modifies.empty());
@@ -182,9 +183,9 @@ TEST_CASE("chain mask: an import, another size or format, or the last entry comp
 }
 
 TEST_CASE("chain mask: an area entry has a composite and no mask pass") {
-  auto out = expandText(R"({"effects": [
+  auto out = expandWithMasks(R"({"effects": [
     {"effect": "glow", "area": {"center": [1, 2, 3], "size": 0.5}}]})",
-                        {});
+                             {});
   REQUIRE(out.ok());
   const ExpandedChain& c = out.value();
   CHECK_FALSE(find(c, "masks"));
@@ -198,19 +199,19 @@ TEST_CASE("chain mask: an area entry has a composite and no mask pass") {
 }
 
 TEST_CASE("chain mask: an effect without a footprint is unbounded") {
-  auto out = expandText(R"({"effects": [{"effect": "trail", "mask": "window"}]})", {"window"});
+  auto out = expandWithMasks(R"({"effects": [{"effect": "trail", "mask": "window"}]})", {"window"});
   REQUIRE(out.ok());
   REQUIRE(out->regions.size() == 1);
   CHECK(out->regions[0].footprint == -1);
 }
 
 TEST_CASE("chain mask: masks declared in the chain, triangulated, hide scene masks") {
-  auto out = expandText(R"({
+  auto out = expandWithMasks(R"({
     "masks": {"window": {"polygons": [[[0, 0, 0], [2, 0, 0], [2, 1, 0], [1, 1, 0], [1, 2, 0],
                                        [0, 2, 0]]]},
               "quad": {"polygons": [[[0, 0, 1], [1, 0, 1], [1, 1, 1], [0, 1, 1]]]}},
     "effects": [{"effect": "glow", "mask": "quad"}, {"effect": "glow", "mask": "window"}]})",
-                        {"window"});
+                             {"window"});
   REQUIRE(out.ok());
   REQUIRE(out->chainMasks.size() == 2);
   // An L of 6 corners is 4 triangles, a quad 2.
@@ -221,9 +222,9 @@ TEST_CASE("chain mask: masks declared in the chain, triangulated, hide scene mas
 }
 
 TEST_CASE("chain mask: an unknown mask name is an error at the mask, with a suggestion") {
-  auto out = expandText(R"({"effects": [
+  auto out = expandWithMasks(R"({"effects": [
     {"effect": "glow", "mask": "windw"}]})",
-                        {"circle", "window"});
+                             {"circle", "window"});
   REQUIRE_FALSE(out.ok());
   CHECK(out.error().str() ==
         "dir/c.json:2:32: error: unknown mask 'windw'; did you mean 'window'? (the masks: "
@@ -231,7 +232,8 @@ TEST_CASE("chain mask: an unknown mask name is an error at the mask, with a sugg
 }
 
 TEST_CASE("chain mask: a pass of an absolute size is not bounded") {
-  auto out = expandText(R"({"effects": [{"effect": "feedback", "mask": "window"}]})", {"window"});
+  auto out =
+      expandWithMasks(R"({"effects": [{"effect": "feedback", "mask": "window"}]})", {"window"});
   REQUIRE(out.ok());
   REQUIRE(out->regions.size() == 1);
   // feedback/stats is 16x1: a statistic, not an image of the screen.

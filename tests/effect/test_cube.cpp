@@ -9,15 +9,16 @@
 #include <string>
 
 #include "engine/effect/cube_lut.h"
+#include "tests/test_files.h"
 
 using fx::effect::CubeLut;
 using fx::effect::loadCube;
 using fx::effect::parseCube;
 using fx::effect::sampleCube;
 
-namespace {
+using fx::test::kRepo;
 
-const std::string kRoot = FXGRAPH_SOURCE_DIR;
+namespace {
 
 // A LUT of size n holding f at every lattice point, over [lo, hi]^3.
 template <class F>
@@ -70,7 +71,7 @@ std::string errorOf(const std::string& text) {
 }  // namespace
 
 TEST_CASE("cube: the bundled identity LUT parses exactly") {
-  auto r = loadCube(kRoot + "/assets/luts/identity_17.cube");
+  auto r = loadCube(kRepo + "/assets/luts/identity_17.cube");
   REQUIRE_MESSAGE(r.ok(), fx::errorText(r));
   const CubeLut& lut = r.value();
   CHECK(lut.title == "identity 17");
@@ -100,7 +101,7 @@ TEST_CASE("cube: the bundled identity LUT parses exactly") {
 }
 
 TEST_CASE("cube: the bundled warm LUT is a plausible grade") {
-  auto r = loadCube(kRoot + "/assets/luts/warm_33.cube");
+  auto r = loadCube(kRepo + "/assets/luts/warm_33.cube");
   REQUIRE_MESSAGE(r.ok(), fx::errorText(r));
   const CubeLut& lut = r.value();
   CHECK(lut.title == "warm 33");
@@ -118,7 +119,7 @@ TEST_CASE("cube: the bundled warm LUT is a plausible grade") {
 }
 
 TEST_CASE("cube: sampleCube is exact at lattice points and trilinear between them") {
-  auto r = loadCube(kRoot + "/assets/luts/warm_33.cube");
+  auto r = loadCube(kRepo + "/assets/luts/warm_33.cube");
   REQUIRE(r.ok());
   const CubeLut& lut = r.value();
   for (int b = 0; b < 33; b += 4)
@@ -167,7 +168,7 @@ TEST_CASE("cube: sampleCube clamps to the domain, and NaN counts as the minimum"
 }
 
 TEST_CASE("cube: sampleCube matches GL_LINEAR + CLAMP_TO_EDGE at u = t*(N-1)/N + 0.5/N") {
-  auto r = loadCube(kRoot + "/assets/luts/warm_33.cube");
+  auto r = loadCube(kRepo + "/assets/luts/warm_33.cube");
   REQUIRE(r.ok());
   const CubeLut& lut = r.value();
   const int n = lut.size;
@@ -223,7 +224,7 @@ TEST_CASE("cube: syntax accepted") {
 
 TEST_CASE("cube: errors from the bad files, with exact file:line:col") {
   auto check = [](const std::string& name, const std::string& where, const std::string& msg) {
-    const std::string path = kRoot + "/tests/effect/bad/" + name;
+    const std::string path = kRepo + "/tests/effect/bad/" + name;
     auto r = loadCube(path);
     REQUIRE_FALSE(r.ok());
     CHECK(r.error().str() == path + where + ": error: " + msg);

@@ -16,9 +16,10 @@
 
 using namespace fx;
 using namespace fx::effect;
-using Names = std::vector<std::string>;
 
 namespace {
+
+using Names = std::vector<std::string>;
 
 std::vector<std::string> libraryPath() {
   std::vector<std::string> path = effect::test::fixtureSearchPath();

@@ -16,16 +16,11 @@
 using namespace fx;
 using namespace fx::effect;
 using namespace fx::effect::test;
+using fx::test::program;
 
 namespace {
 
-const PassProgram& program(const ExpandedChain& c, const std::string& pass) {
-  const PassProgram* p = fx::test::findProgram(c, pass);
-  REQUIRE_MESSAGE(p, pass);
-  return *p;
-}
-
-bool contains(const std::string& s, const std::string& part) {
+bool hasText(const std::string& s, const std::string& part) {
   return s.find(part) != std::string::npos;
 }
 
@@ -75,7 +70,7 @@ TEST_CASE("glsl_wrap: the prelude declares built-ins, parameters, computed unifo
         "uniform vec4 bright_size;",
         "vec4 effect(vec2 uv, ivec2 pixel);\n"}) {
     CAPTURE(decl);
-    CHECK(contains(s, decl));
+    CHECK(hasText(s, decl));
   }
   // Declarations, then the user's source (with its #line mapping), then the wrapper's main.
   CHECK(pos(s, "uniform vec4 bright_size;") < pos(s, "vec4 effect(vec2 uv, ivec2 pixel);\n"));
@@ -86,7 +81,7 @@ TEST_CASE("glsl_wrap: the prelude declares built-ins, parameters, computed unifo
   const size_t after = pos(s, source) + source.size();
   CHECK(s.compare(after, 6, "#line ") == 0);
   CHECK(after < pos(s, "void main()"));
-  CHECK(contains(s, "#version") == (s.find("#version") == 0));  // exactly at the start
+  CHECK(hasText(s, "#version") == (s.find("#version") == 0));  // exactly at the start
   CHECK(s.find("#version", 1) == std::string::npos);
 }
 
@@ -95,34 +90,34 @@ TEST_CASE("glsl_wrap: compute writes the output image and fragment writes fx_out
   const PassProgram& p = program(c, "glow/bright");
   const std::string comp = wrapShader(p, PassMode::compute);
   CHECK(p.shape == kDefaultComputeShape);
-  CHECK(contains(comp, "layout(local_size_x = " + std::to_string(p.shape.groupX) +
-                           ", local_size_y = " + std::to_string(p.shape.groupY) + ") in;\n"));
-  CHECK(contains(comp, "layout(rgba16f, binding = 0) uniform writeonly image2D fx_out_image;\n"));
-  CHECK(contains(comp, "uniform ivec2 fx_origin;"));
-  CHECK(contains(comp, "uniform ivec2 fx_extent;"));
-  CHECK(contains(comp, "imageStore(fx_out_image, p, effect((vec2(p) + 0.5) * fx_texel, p));"));
-  CHECK_FALSE(contains(comp, "fx_out;"));
+  CHECK(hasText(comp, "layout(local_size_x = " + std::to_string(p.shape.groupX) +
+                          ", local_size_y = " + std::to_string(p.shape.groupY) + ") in;\n"));
+  CHECK(hasText(comp, "layout(rgba16f, binding = 0) uniform writeonly image2D fx_out_image;\n"));
+  CHECK(hasText(comp, "uniform ivec2 fx_origin;"));
+  CHECK(hasText(comp, "uniform ivec2 fx_extent;"));
+  CHECK(hasText(comp, "imageStore(fx_out_image, p, effect((vec2(p) + 0.5) * fx_texel, p));"));
+  CHECK_FALSE(hasText(comp, "fx_out;"));
   // Several pixels a thread: a loop one workgroup width apart, each pixel clipped.
   PassProgram wide = p;
   wide.shape = {32, 8, 2};
   const std::string two = wrapShader(wide, PassMode::compute);
-  CHECK(contains(two, "layout(local_size_x = 32, local_size_y = 8) in;\n"));
-  CHECK(contains(two, "const int kGroupX = 32, kPixelsX = 2;"));
-  CHECK(contains(two, "ivec2 local = ivec2(first.x + i * kGroupX, first.y);"));
+  CHECK(hasText(two, "layout(local_size_x = 32, local_size_y = 8) in;\n"));
+  CHECK(hasText(two, "const int kGroupX = 32, kPixelsX = 2;"));
+  CHECK(hasText(two, "ivec2 local = ivec2(first.x + i * kGroupX, first.y);"));
 
   const std::string frag = wrapShader(p, PassMode::fragment);
   CHECK(frag.rfind(
             "#version 450 core\n" + engineLineDirective(p.source, 1) + "#define FX_FRAGMENT 1\n",
             0) == 0);
-  CHECK(contains(frag, "layout(location = 0) out vec4 fx_out;\n"));
-  CHECK(contains(frag, "ivec2 p = ivec2(gl_FragCoord.xy);"));
-  CHECK(contains(frag, "fx_out = effect((vec2(p) + 0.5) * fx_texel, p);"));
-  CHECK_FALSE(contains(frag, "imageStore"));
-  CHECK_FALSE(contains(frag, "local_size_x"));
+  CHECK(hasText(frag, "layout(location = 0) out vec4 fx_out;\n"));
+  CHECK(hasText(frag, "ivec2 p = ivec2(gl_FragCoord.xy);"));
+  CHECK(hasText(frag, "fx_out = effect((vec2(p) + 0.5) * fx_texel, p);"));
+  CHECK_FALSE(hasText(frag, "imageStore"));
+  CHECK_FALSE(hasText(frag, "local_size_x"));
 
   // The last pass writes `output` in the chain's format: rgba8 in the image qualifier.
   const std::string last = wrapShader(program(c, "glow#2/combine"), PassMode::compute);
-  CHECK(contains(last, "layout(rgba8, binding = 0) uniform writeonly image2D fx_out_image;"));
+  CHECK(hasText(last, "layout(rgba8, binding = 0) uniform writeonly image2D fx_out_image;"));
 }
 
 TEST_CASE("glsl_wrap: every parameter type, enum constants, defines, 3D LUTs") {
@@ -134,22 +129,22 @@ TEST_CASE("glsl_wrap: every parameter type, enum constants, defines, 3D LUTs") {
         "uniform vec3 tint;\n", "uniform vec4 fill;\n", "#define LOOK_NEUTRAL 0\n",
         "#define LOOK_WARM 1\n", "#define LOOK_COLD_BLUE 2\n", "uniform sampler2D img;\n"}) {
     CAPTURE(decl);
-    CHECK(contains(s, decl));
+    CHECK(hasText(s, decl));
   }
-  CHECK_FALSE(contains(s, " image;"));  // a file parameter is no uniform
+  CHECK_FALSE(hasText(s, " image;"));  // a file parameter is no uniform
   CHECK(pos(s, "#define LOOK_COLD_BLUE 2\n") < pos(s, "uniform vec2 fx_resolution;"));
 
   const std::string acc = wrapShader(program(c, "feedback/accumulate"), PassMode::compute);
-  CHECK(contains(acc, "#define FX_COMPUTE 1\n#define TAPS 4\n#define WEIGHT 0.5\n"));
-  CHECK(contains(acc, "uniform sampler3D lut;\n"));
-  CHECK(contains(acc, "uniform vec3 lut_domain_min;\n"));
-  CHECK(contains(acc, "uniform vec3 lut_domain_max;\n"));
-  CHECK(contains(acc, "uniform sampler2D prev;\n"));  // history reads are ordinary samplers
-  CHECK(contains(acc, "layout(rgba32f, binding = 0)"));
-  CHECK_FALSE(contains(acc, "noise_domain_min"));
+  CHECK(hasText(acc, "#define FX_COMPUTE 1\n#define TAPS 4\n#define WEIGHT 0.5\n"));
+  CHECK(hasText(acc, "uniform sampler3D lut;\n"));
+  CHECK(hasText(acc, "uniform vec3 lut_domain_min;\n"));
+  CHECK(hasText(acc, "uniform vec3 lut_domain_max;\n"));
+  CHECK(hasText(acc, "uniform sampler2D prev;\n"));  // history reads are ordinary samplers
+  CHECK(hasText(acc, "layout(rgba32f, binding = 0)"));
+  CHECK_FALSE(hasText(acc, "noise_domain_min"));
 
   const std::string stats = wrapShader(program(c, "feedback/stats"), PassMode::compute);
-  CHECK(contains(stats, "layout(r32f, binding = 0)"));
+  CHECK(hasText(stats, "layout(r32f, binding = 0)"));
 }
 
 TEST_CASE("glsl_wrap: compute unless the effect, the caller or the format says fragment") {

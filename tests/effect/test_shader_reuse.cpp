@@ -13,7 +13,7 @@ using fx::effect::test::testDir;
 
 std::string reuse(const std::string& rel) { return testDir() + "/reuse/" + rel; }
 
-bool contains(const std::vector<std::string>& v, const std::string& s) {
+bool listContains(const std::vector<std::string>& v, const std::string& s) {
   return std::find(v.begin(), v.end(), s) != v.end();
 }
 
@@ -44,8 +44,8 @@ TEST_CASE(
   REQUIRE(out->programs.size() == 2);
   for (const PassProgram& p : out->programs) {
     CAPTURE(p.pass);
-    CHECK(contains(p.source.files, reuse("effects/base/scale.glsl")));
-    CHECK(contains(p.source.files, reuse("effects/base/scale_helper.glsl")));
+    CHECK(listContains(p.source.files, reuse("effects/base/scale.glsl")));
+    CHECK(listContains(p.source.files, reuse("effects/base/scale_helper.glsl")));
     CHECK(p.source.text.find("c.SCALE_CHANNELS *= gain;") != std::string::npos);
     // The borrowing effect's parameters are the uniforms: user's gain (0.5), not base's (2).
     bool gain = false;
@@ -56,8 +56,8 @@ TEST_CASE(
   CHECK(out->programs[1].defines ==
         std::vector<std::pair<std::string, std::string>>{{"SCALE_CHANNELS", "a"}});
   // An edit of base's shader or include reloads a chain that uses only `user`.
-  CHECK(contains(out->files, reuse("effects/base/scale.glsl")));
-  CHECK(contains(out->files, reuse("effects/base/scale_helper.glsl")));
+  CHECK(listContains(out->files, reuse("effects/base/scale.glsl")));
+  CHECK(listContains(out->files, reuse("effects/base/scale_helper.glsl")));
 }
 
 TEST_CASE(
@@ -92,5 +92,5 @@ TEST_CASE("shader reuse: sharpen's blur passes are gaussian_blur's shader, not a
   }
   auto out = expandOne("sharpen", fx);
   REQUIRE_MESSAGE(out.ok(), fx::errorText(out));
-  CHECK(contains(out->files, fx + "/gaussian_blur/gaussian.glsl"));
+  CHECK(listContains(out->files, fx + "/gaussian_blur/gaussian.glsl"));
 }

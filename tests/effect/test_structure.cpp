@@ -42,30 +42,34 @@ void flip(T& v, T a, T b) {
 }
 
 PassProgram& prog(ExpandedChain& c) { return c.programs[0]; }
-SamplerBinding& sampler(ExpandedChain& c) { return c.programs[0].samplers[0]; }
-UniformValue& uniform(ExpandedChain& c) { return c.programs[0].uniforms[0]; }
+SamplerBinding& firstSampler(ExpandedChain& c) { return c.programs[0].samplers[0]; }
+UniformValue& firstUniform(ExpandedChain& c) { return c.programs[0].uniforms[0]; }
 ProgramTile& tile(ExpandedChain& c) { return *c.programs[0].tile; }
 graph::PassDesc& pass(ExpandedChain& c) { return c.graph.passes.back(); }
-graph::ResourceDesc& resource(ExpandedChain& c) { return c.graph.resources.back(); }
+graph::ResourceDesc& lastResource(ExpandedChain& c) { return c.graph.resources.back(); }
 
 const std::vector<Edit> kStructural = {
     {"graph outputs", [](ExpandedChain& c) { c.graph.outputs.push_back("x"); }},
-    {"resource name", [](ExpandedChain& c) { resource(c).name += "x"; }},
+    {"resource name", [](ExpandedChain& c) { lastResource(c).name += "x"; }},
     {"resource format",
-     [](ExpandedChain& c) { flip(resource(c).format, graph::Format::r8, graph::Format::rgba8); }},
+     [](ExpandedChain& c) {
+       flip(lastResource(c).format, graph::Format::r8, graph::Format::rgba8);
+     }},
     {"resource size mode",
      [](ExpandedChain& c) {
-       flip(resource(c).size.mode, graph::SizeSpec::Mode::absolute,
+       flip(lastResource(c).size.mode, graph::SizeSpec::Mode::absolute,
             graph::SizeSpec::Mode::viewport);
      }},
-    {"resource scale x", [](ExpandedChain& c) { resource(c).size.scaleX += 0.125; }},
-    {"resource scale y", [](ExpandedChain& c) { resource(c).size.scaleY += 0.125; }},
-    {"resource width", [](ExpandedChain& c) { resource(c).size.width += 1; }},
-    {"resource height", [](ExpandedChain& c) { resource(c).size.height += 1; }},
-    {"resource relative to", [](ExpandedChain& c) { resource(c).size.relativeTo += "x"; }},
-    {"resource history", [](ExpandedChain& c) { resource(c).history = !resource(c).history; }},
-    {"resource imported", [](ExpandedChain& c) { resource(c).imported = !resource(c).imported; }},
-    {"resource mips", [](ExpandedChain& c) { resource(c).mips = !resource(c).mips; }},
+    {"resource scale x", [](ExpandedChain& c) { lastResource(c).size.scaleX += 0.125; }},
+    {"resource scale y", [](ExpandedChain& c) { lastResource(c).size.scaleY += 0.125; }},
+    {"resource width", [](ExpandedChain& c) { lastResource(c).size.width += 1; }},
+    {"resource height", [](ExpandedChain& c) { lastResource(c).size.height += 1; }},
+    {"resource relative to", [](ExpandedChain& c) { lastResource(c).size.relativeTo += "x"; }},
+    {"resource history",
+     [](ExpandedChain& c) { lastResource(c).history = !lastResource(c).history; }},
+    {"resource imported",
+     [](ExpandedChain& c) { lastResource(c).imported = !lastResource(c).imported; }},
+    {"resource mips", [](ExpandedChain& c) { lastResource(c).mips = !lastResource(c).mips; }},
     {"pass name", [](ExpandedChain& c) { pass(c).name += "x"; }},
     {"pass kind",
      [](ExpandedChain& c) {
@@ -118,19 +122,21 @@ const std::vector<Edit> kStructural = {
     {"tile active", [](ExpandedChain& c) { tile(c).active = !tile(c).active; }},
     {"tile packed halves", [](ExpandedChain& c) { tile(c).packedHalves = !tile(c).packedHalves; }},
     {"tile blocker", [](ExpandedChain& c) { tile(c).blocker += "x"; }},
-    {"uniform name", [](ExpandedChain& c) { uniform(c).name += "x"; }},
+    {"uniform name", [](ExpandedChain& c) { firstUniform(c).name += "x"; }},
     {"uniform type",
-     [](ExpandedChain& c) { flip(uniform(c).type, ParamType::vec4, ParamType::float_); }},
-    {"uniform array length", [](ExpandedChain& c) { uniform(c).array.push_back(1); }},
-    {"sampler name", [](ExpandedChain& c) { sampler(c).sampler += "x"; }},
-    {"sampler resource", [](ExpandedChain& c) { sampler(c).resource += "x"; }},
-    {"sampler id", [](ExpandedChain& c) { sampler(c).id.index += 1; }},
-    {"sampler texture", [](ExpandedChain& c) { sampler(c).texture += 1; }},
-    {"sampler history", [](ExpandedChain& c) { sampler(c).history = !sampler(c).history; }},
-    {"sampler 3D", [](ExpandedChain& c) { sampler(c).is3d = !sampler(c).is3d; }},
+     [](ExpandedChain& c) { flip(firstUniform(c).type, ParamType::vec4, ParamType::float_); }},
+    {"uniform array length", [](ExpandedChain& c) { firstUniform(c).array.push_back(1); }},
+    {"sampler name", [](ExpandedChain& c) { firstSampler(c).sampler += "x"; }},
+    {"sampler resource", [](ExpandedChain& c) { firstSampler(c).resource += "x"; }},
+    {"sampler id", [](ExpandedChain& c) { firstSampler(c).id.index += 1; }},
+    {"sampler texture", [](ExpandedChain& c) { firstSampler(c).texture += 1; }},
+    {"sampler history",
+     [](ExpandedChain& c) { firstSampler(c).history = !firstSampler(c).history; }},
+    {"sampler 3D", [](ExpandedChain& c) { firstSampler(c).is3d = !firstSampler(c).is3d; }},
     {"sampler filter",
-     [](ExpandedChain& c) { flip(sampler(c).filter, Filter::mipmap, Filter::linear); }},
-    {"sampler wrap", [](ExpandedChain& c) { flip(sampler(c).wrap, Wrap::mirror, Wrap::clamp); }},
+     [](ExpandedChain& c) { flip(firstSampler(c).filter, Filter::mipmap, Filter::linear); }},
+    {"sampler wrap",
+     [](ExpandedChain& c) { flip(firstSampler(c).wrap, Wrap::mirror, Wrap::clamp); }},
     {"texture path", [](ExpandedChain& c) { c.textures[0].path += "x"; }},
     {"texture 3D", [](ExpandedChain& c) { c.textures[0].lut3d = !c.textures[0].lut3d; }},
     {"texture filter",
@@ -150,7 +156,7 @@ const std::vector<Edit> kStructural = {
 };
 
 const std::vector<Edit> kValues = {
-    {"uniform value", [](ExpandedChain& c) { uniform(c).v[0] += 1; }},
+    {"uniform value", [](ExpandedChain& c) { firstUniform(c).v[0] += 1; }},
     {"region footprint", [](ExpandedChain& c) { c.regions[0].footprint += 3; }},
     {"area centre", [](ExpandedChain& c) { c.regions[0].area->center[0] += 1; }},
     {"area size", [](ExpandedChain& c) { c.regions[0].area->size[1] += 1; }},
@@ -188,10 +194,10 @@ TEST_CASE("structure: values are not structure") {
 
 TEST_CASE("structure: a uniform array's contents are a value, its length is not") {
   ExpandedChain a = base();
-  uniform(a).array = {1, 2, 3};
+  firstUniform(a).array = {1, 2, 3};
   ExpandedChain b = a;
-  uniform(b).array = {4, 5, 6};
+  firstUniform(b).array = {4, 5, 6};
   CHECK(sameStructure(a, b));
-  uniform(b).array.push_back(7);
+  firstUniform(b).array.push_back(7);
   CHECK_FALSE(sameStructure(a, b));
 }

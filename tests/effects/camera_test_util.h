@@ -3,6 +3,7 @@
 // scene.depth are imports.
 #pragma once
 
+#include <cmath>
 #include <string>
 #include <utility>
 
@@ -10,6 +11,9 @@
 #include "tests/reference/camera.h"
 
 namespace fx::test {
+
+// fp32's unit roundoff, 2^-24: the relative error of one rounded operation on the GPU.
+inline const double kFp32Eps = std::ldexp(1.0, -24);
 
 inline ref::Vec3 normalized(const ref::Vec3& v) { return ref::scale(v, 1.0 / ref::length(v)); }
 
@@ -56,13 +60,10 @@ inline Image renderWithDepth(const effect::ExpandedChain& expanded, const Image&
                              int frames = 1) {
   glContext();
   const effect::ExpandedChain chain = effect::withMode(expanded, mode);
-  auto plan = graph::compile(chain.graph, {color.width, color.height});
-  REQUIRE_MESSAGE(plan.ok(), errorText(plan));
+  SceneImports scene;
+  scene.depth = &depth;
   gl::Executor ex;
-  ex.setImportImage(graph::kSceneColor, color, graph::Format::rgba32f);
-  ex.setImportImage(graph::kSceneDepth, depth, graph::Format::r32f);
-  const Status st = ex.prepare(plan.value(), chain);
-  REQUIRE_MESSAGE(st.ok(), errorText(st));
+  prepareWithScene(ex, chain, color, scene);
   const double t0 = in.time;
   for (int f = 0; f < frames; ++f) {
     in.time = t0 + f / 60.0;

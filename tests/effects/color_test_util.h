@@ -16,9 +16,22 @@
 #include <string>
 #include <vector>
 
+#include "engine/effect/cube_lut.h"
 #include "tests/effects/effect_harness.h"
 
 namespace fx::test {
+
+// Values that break careless arithmetic: signed zeros, negatives, tiny and huge magnitudes,
+// fp16's largest value and beyond, the infinities and NaN.
+inline constexpr float kHardValues[] = {0.0f, -0.0f, -1.0f, -1e30f, -kInf, 1e-8f, 1e-4f, 0.18f,
+                                        1.0f, 1e4f,  65504, 7e4f,   1e6f,  3e38f, kInf,  kNaN};
+
+// A .cube file that must load: the test stops with the loader's errors otherwise.
+inline effect::CubeLut loadLut(const std::string& path) {
+  auto lut = effect::loadCube(path);
+  REQUIRE_MESSAGE(lut.ok(), errorText(lut));
+  return std::move(lut.value());
+}
 
 // Renders one frame per entry of `inputs` (all of one size), re-uploading scene.color before
 // each frame, and reads `output` after every frame. Frame f runs at fx_time = f / 60.

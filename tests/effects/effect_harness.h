@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <random>
 #include <string>
 #include <utility>
@@ -18,6 +19,9 @@
 #include "tests/gl/gl_test_context.h"
 
 namespace fx::test {
+
+inline constexpr float kInf = std::numeric_limits<float>::infinity();
+inline constexpr float kNaN = std::numeric_limits<float>::quiet_NaN();
 
 inline std::string repoPath(const std::string& rel) {
   return std::string(FXGRAPH_SOURCE_DIR) + "/" + rel;
@@ -52,6 +56,42 @@ inline Image flatImage(int w, int h, float r, float g = 0.0f, float b = 0.0f, fl
     img.rgba[i] = r, img.rgba[i + 1] = g, img.rgba[i + 2] = b, img.rgba[i + 3] = a;
   }
   return img;
+}
+
+// Every pixel an opaque grey (v, v, v, 1).
+inline Image greyImage(int w, int h, float v) { return flatImage(w, h, v, v, v, 1.0f); }
+
+// Opaque greys with a vertical edge: `left` in the columns x < edge, `right` from there on.
+inline Image greyStep(int w, int h, int edge, float left, float right) {
+  Image img = greyImage(w, h, right);
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < edge; ++x) {
+      float* px = img.pixel(x, y);
+      px[0] = px[1] = px[2] = left;
+    }
+  return img;
+}
+
+// How many channel values of `img` (an Image or a reference's ImageD) are NaN or infinite.
+template <class Img>
+int countNonFinite(const Img& img) {
+  int n = 0;
+  for (auto v : img.rgba) n += std::isfinite(v) ? 0 : 1;
+  return n;
+}
+
+// A number as a chain's parameter value in JSON text (std::to_string's six decimals).
+inline std::string paramText(double v) { return std::to_string(v); }
+
+// A chain of one probe effect of tests/effects (blue_noise_probe, camera_probe, noise_probe),
+// `params` its parameters as the text of a JSON object, writing rgba32f. A load error ends the
+// test case.
+inline effect::ExpandedChain probeChain(const std::string& probe, const std::string& params) {
+  auto chain = chainFromText(R"({"effect_path": [")" + repoPath("tests/effects") +
+                             R"("], "output_format": "rgba32f", "effects": [{"effect": ")" + probe +
+                             R"(", "params": )" + params + "}]}");
+  REQUIRE_MESSAGE(chain.ok(), errorText(chain));
+  return std::move(chain.value());
 }
 
 struct RenderResult {
@@ -95,6 +135,21 @@ struct SceneImports {
   const Image* normal = nullptr;
 };
 
+// Plans `chain` at scene.color's size and prepares `ex` with scene.color (rgba32f) and the scene
+// imports that `scene` holds. A plan or prepare failure ends the test case.
+inline void prepareWithScene(gl::Executor& ex, const effect::ExpandedChain& chain,
+                             const Image& color, const SceneImports& scene) {
+  auto plan = graph::compile(chain.graph, {color.width, color.height});
+  REQUIRE_MESSAGE(plan.ok(), errorText(plan));
+  ex.setImportImage(graph::kSceneColor, color, graph::Format::rgba32f);
+  if (scene.depth) ex.setImportImage(graph::kSceneDepth, *scene.depth, graph::Format::r32f);
+  if (scene.velocity)
+    ex.setImportImage(graph::kSceneVelocity, *scene.velocity, graph::Format::rgba32f);
+  if (scene.normal) ex.setImportImage(graph::kSceneNormal, *scene.normal, graph::Format::rgba32f);
+  const Status st = ex.prepare(plan.value(), chain);
+  REQUIRE_MESSAGE(st.ok(), errorText(st));
+}
+
 // Renders `frames` frames of `expanded` in `mode` over scene.color `color` with the scene
 // imports, every frame with the frame inputs `in` (the camera's built-ins, planes and time), and
 // reads back the output and scene.color. A plan, prepare or read-back failure ends the test case.
@@ -103,16 +158,8 @@ inline RenderResult renderWithScene(const effect::ExpandedChain& expanded, const
                                     const gl::FrameInputs& in = {}, int frames = 1) {
   glContext();
   const effect::ExpandedChain chain = effect::withMode(expanded, mode);
-  auto plan = graph::compile(chain.graph, {color.width, color.height});
-  REQUIRE_MESSAGE(plan.ok(), errorText(plan));
   gl::Executor ex;
-  ex.setImportImage(graph::kSceneColor, color, graph::Format::rgba32f);
-  if (scene.depth) ex.setImportImage(graph::kSceneDepth, *scene.depth, graph::Format::r32f);
-  if (scene.velocity)
-    ex.setImportImage(graph::kSceneVelocity, *scene.velocity, graph::Format::rgba32f);
-  if (scene.normal) ex.setImportImage(graph::kSceneNormal, *scene.normal, graph::Format::rgba32f);
-  const Status st = ex.prepare(plan.value(), chain);
-  REQUIRE_MESSAGE(st.ok(), errorText(st));
+  prepareWithScene(ex, chain, color, scene);
   for (int f = 0; f < frames; ++f) ex.runFrame(in);
   RenderResult r;
   auto out = ex.readImage(graph::kOutput);

@@ -38,8 +38,8 @@ BloomParams withPath(BloomParams p, const std::string& quality) {
   return p;
 }
 
-std::string chainFor(const BloomParams& p, const std::string& quality,
-                     const std::string& format = "rgba32f") {
+std::string bloomChainJson(const BloomParams& p, const std::string& quality,
+                           const std::string& format = "rgba32f") {
   return fx::test::oneEffectChain(
       "bloom",
       "\"threshold\": " + std::to_string(p.threshold) + ", \"knee\": " + std::to_string(p.knee) +
@@ -86,15 +86,15 @@ double fastBound(const BloomParams& p, double largestStored, double e) {
 // roundings of 2^-24 x. Hardware keeps 8 fractional bits of the weight (NVIDIA; the Direct3D
 // minimum): the fractions 1/2 of the downsample are on that grid, the tent's 5/6, 3/10, 7/10
 // and 1/6 are not, and a tap placed a hair low truncates a whole step, so e = 2^-8.
-double filterStep(int side) {
+double bloomFilterStep(int side) {
   return fx::test::isLlvmpipe() ? 4.0 * std::ldexp(1.0, -24) * (side + 3) : std::ldexp(1.0, -8);
 }
 
 // fp32 expansion in both modes against the reference, every pixel, within `tol` absolute for
 // exact and `tol` plus fastBound for fast.
-void checkFp32(const fx::Image& input, const BloomParams& p, const std::string& quality,
-               double tol) {
-  auto chain = fx::test::chainFromText(chainFor(p, quality), fx::test::fp32Options());
+void checkBloomFp32(const fx::Image& input, const BloomParams& p, const std::string& quality,
+                    double tol) {
+  auto chain = fx::test::chainFromText(bloomChainJson(p, quality), fx::test::fp32Options());
   REQUIRE_MESSAGE(chain.ok(), fx::errorText(chain));
   fx::test::renderEachMode(chain.value(), input, [&](PassMode mode, const RenderResult& r) {
     CHECK(r.passes.size() == size_t(2 + 2 * p.levels));
@@ -102,7 +102,7 @@ void checkFp32(const fx::Image& input, const BloomParams& p, const std::string& 
         fx::ref::bloom(fx::ref::toDouble(r.input), withPath(p, quality));
     const double bound =
         tol + (isFast(quality) ? fastBound(p, ref.largestStored,
-                                           filterStep(std::max(input.width, input.height)))
+                                           bloomFilterStep(std::max(input.width, input.height)))
                                : 0.0);
     const Diff d = fx::test::compareRef(r.output, ref.output);
     fx::test::reportDiff("bloom " + quality + " " + sizeName(input) + " levels " +
@@ -121,7 +121,7 @@ void checkFp32(const fx::Image& input, const BloomParams& p, const std::string& 
 TEST_CASE("bloom: the pyramid expands as down[i-1] / up[i-1] with fallbacks") {
   BloomParams p;
   p.levels = 4;
-  auto chain = fx::test::chainFromText(chainFor(p, "exact"));
+  auto chain = fx::test::chainFromText(bloomChainJson(p, "exact"));
   REQUIRE_MESSAGE(chain.ok(), fx::errorText(chain));
   auto src = [&](const std::string& pass, const std::string& sampler) {
     const fx::effect::PassProgram* prog = fx::test::findProgram(chain.value(), pass);
@@ -151,10 +151,10 @@ TEST_CASE("bloom: matches the reference in both modes and both qualities (fp32)"
   const fx::Image input = hdrNoise(128, 96, 31);
   for (const char* quality : kQualities) {
     BloomParams p{1.0, 0.5, 0.8, 5};  // threshold, knee, intensity, levels
-    checkFp32(input, p, quality, 1e-4);
+    checkBloomFp32(input, p, quality, 1e-4);
     p.knee = 0.0;  // hard threshold
     p.levels = 3;
-    checkFp32(input, p, quality, 1e-4);
+    checkBloomFp32(input, p, quality, 1e-4);
   }
 }
 
@@ -166,9 +166,9 @@ TEST_CASE("bloom: 1x1 and odd sizes, more levels than the pyramid has") {
   for (const char* quality : kQualities) {
     BloomParams p{0.5, 0.5, 1.0, 8};  // threshold, knee, intensity, levels
     for (auto [w, h] : {std::pair{1, 1}, {3, 5}, {67, 33}, {2, 1}, {1, 7}, {129, 65}})
-      checkFp32(hdrNoise(w, h, uint32_t(w * 31 + h)), p, quality, 1e-4);
+      checkBloomFp32(hdrNoise(w, h, uint32_t(w * 31 + h)), p, quality, 1e-4);
     p.levels = 1;
-    checkFp32(hdrNoise(67, 33, 2), p, quality, 1e-4);
+    checkBloomFp32(hdrNoise(67, 33, 2), p, quality, 1e-4);
   }
 }
 
@@ -180,7 +180,7 @@ TEST_CASE("bloom: a flat image above the threshold adds exactly intensity * its 
   // Bilinear weights sum to 1 up to fp32 rounding, so the fast path keeps the constant too.
   const BloomParams p{1.0, 0.0, 0.5, 4};  // threshold, knee, intensity, levels
   for (const char* quality : kQualities) {
-    auto chain = fx::test::chainFromText(chainFor(p, quality), fx::test::fp32Options());
+    auto chain = fx::test::chainFromText(bloomChainJson(p, quality), fx::test::fp32Options());
     REQUIRE(chain.ok());
     fx::test::renderEachMode(chain.value(), input, [&](PassMode, const RenderResult& r) {
       const Diff d = fx::test::compare(
@@ -216,7 +216,7 @@ TEST_CASE("bloom: NaN, Inf, 1e6 and 70000 pixels do not spread") {
       const bool fp32 = variant == std::string("fp32");
       const bool fp16in = variant == std::string("fp16in");
       auto chain = fx::test::chainFromText(
-          chainFor(p, quality), fp32 ? fx::test::fp32Options() : fx::effect::ExpandOptions{});
+          bloomChainJson(p, quality), fp32 ? fx::test::fp32Options() : fx::effect::ExpandOptions{});
       REQUIRE(chain.ok());
       const fx::test::RenderOptions how{
           1, fp16in ? fx::graph::Format::rgba16f : fx::graph::Format::rgba32f};
@@ -268,7 +268,7 @@ TEST_CASE("bloom: NaN, Inf, 1e6 and 70000 pixels do not spread") {
             // thousands, so both bounds scale with the largest stored value S.
             const double tol =
                 (fp32 ? fp32Bound(p, ref.largestStored) : fp16Bound(p, ref.largestStored)) +
-                (isFast(quality) ? fastBound(p, ref.largestStored, filterStep(64)) : 0.0);
+                (isFast(quality) ? fastBound(p, ref.largestStored, bloomFilterStep(64)) : 0.0);
             double worst = 0.0;
             for (int y = 0; y < input.height; ++y)
               for (int x = 0; x < input.width; ++x)
@@ -294,14 +294,15 @@ TEST_CASE("bloom: native rgba16f pyramid within the fp16 round-toward-zero bound
   const fx::Image input = hdrNoise(96, 72, 5);
   const BloomParams p{1.0, 0.5, 1.0, 5};  // threshold, knee, intensity, levels
   for (const char* quality : kQualities) {
-    auto chain = fx::test::chainFromText(chainFor(p, quality));
+    auto chain = fx::test::chainFromText(bloomChainJson(p, quality));
     REQUIRE(chain.ok());
     const fx::test::RenderOptions how{1, fx::graph::Format::rgba16f};
     fx::test::renderEachMode(chain.value(), input, how, [&](PassMode mode, const RenderResult& r) {
       const fx::ref::BloomResult ref =
           fx::ref::bloom(fx::ref::toDouble(r.input), withPath(p, quality), true);
-      const double tol = fp16Bound(p, ref.largestStored) +
-                         (isFast(quality) ? fastBound(p, ref.largestStored, filterStep(96)) : 0.0);
+      const double tol =
+          fp16Bound(p, ref.largestStored) +
+          (isFast(quality) ? fastBound(p, ref.largestStored, bloomFilterStep(96)) : 0.0);
       const Diff d = fx::test::compareRef(r.output, ref.output);
       fx::test::reportDiff(std::string("bloom ") + quality + " fp16 " + fx::test::modeName(mode) +
                                " (tol " + std::to_string(tol) + ")",
@@ -322,7 +323,7 @@ TEST_CASE("bloom: a 1x1 image of 1e6 saturates every level at 65504, never Inf")
   for (const char* quality : kQualities)
     for (bool fp32 : {true, false}) {
       auto chain = fx::test::chainFromText(
-          chainFor(p, quality), fp32 ? fx::test::fp32Options() : fx::effect::ExpandOptions{});
+          bloomChainJson(p, quality), fp32 ? fx::test::fp32Options() : fx::effect::ExpandOptions{});
       REQUIRE(chain.ok());
       fx::test::renderEachMode(chain.value(), input, [&](PassMode, const RenderResult& r) {
         const fx::ref::BloomResult ref =
@@ -349,13 +350,6 @@ fx::Image brightDots(int w, int h) {
   return img;
 }
 
-double maxDiff(const ImageD& a, const ImageD& b) {
-  double worst = 0.0;
-  for (size_t k = 0; k < a.rgba.size(); ++k)
-    worst = std::max(worst, std::abs(a.rgba[k] - b.rgba[k]));
-  return worst;
-}
-
 }  // namespace
 
 TEST_CASE("bloom: fast against exact on this GPU, within the bound of its filter") {
@@ -364,8 +358,8 @@ TEST_CASE("bloom: fast against exact on this GPU, within the bound of its filter
   // the bloom itself) fail it; on hardware it is the 8-bit-weight bound.
   const BloomParams p{1.0, 0.5, 0.8, 6};  // threshold, knee, intensity, levels
   for (const fx::Image& input : {hdrNoise(128, 96, 4), brightDots(67, 45)}) {
-    auto exact = fx::test::chainFromText(chainFor(p, "exact"), fx::test::fp32Options());
-    auto fast = fx::test::chainFromText(chainFor(p, "fast"), fx::test::fp32Options());
+    auto exact = fx::test::chainFromText(bloomChainJson(p, "exact"), fx::test::fp32Options());
+    auto fast = fx::test::chainFromText(bloomChainJson(p, "fast"), fx::test::fp32Options());
     REQUIRE(exact.ok());
     REQUIRE(fast.ok());
     fx::test::forEachMode([&](PassMode mode) {
@@ -374,8 +368,8 @@ TEST_CASE("bloom: fast against exact on this GPU, within the bound of its filter
       REQUIRE_MESSAGE(a.ok(), fx::errorText(a));
       REQUIRE_MESSAGE(b.ok(), fx::errorText(b));
       const double s = fx::ref::bloom(fx::ref::toDouble(a->input), p).largestStored;
-      const double tol =
-          fastBound(p, s, filterStep(std::max(input.width, input.height))) + 2 * fp32Bound(p, s);
+      const double tol = fastBound(p, s, bloomFilterStep(std::max(input.width, input.height))) +
+                         2 * fp32Bound(p, s);
       const Diff d = fx::test::compare(
           b->output, [&](int x, int y, int c) { return double(a->output.pixel(x, y)[c]); });
       fx::test::reportDiff("bloom fast vs exact " + sizeName(input) + " " +
@@ -398,10 +392,10 @@ TEST_CASE("bloom: the fast path's taps, modelled on the CPU, are the exact filte
     const ImageD in = fx::ref::toDouble(input);
     const fx::ref::BloomResult exact = fx::ref::bloom(in, p);
     const fx::ref::BloomResult model = fx::ref::bloom(in, p, false, fx::ref::bloomExactFilter);
-    const double same = maxDiff(model.output, exact.output);
+    const double same = fx::ref::maxAbsDiff(model.output, exact.output);
     CHECK_MESSAGE(same <= 1e-12 * (1 + exact.largestStored), same);
     const fx::ref::BloomResult hw = fx::ref::bloom(in, p, false, fx::ref::bloomTruncatedFilter8);
-    const double worst = maxDiff(hw.output, exact.output);
+    const double worst = fx::ref::maxAbsDiff(hw.output, exact.output);
     const double bound = fastBound(p, exact.largestStored, std::ldexp(1.0, -8));
     fx::test::reportDiff("bloom 8-bit model vs exact " + sizeName(input) + " (S " +
                              std::to_string(exact.largestStored) + ", bound " +

@@ -12,13 +12,6 @@ using fx::ref::BloomParams;
 using fx::ref::BloomPath;
 using fx::ref::ImageD;
 
-double maxDiff(const ImageD& a, const ImageD& b) {
-  double worst = 0.0;
-  for (size_t k = 0; k < a.rgba.size(); ++k)
-    worst = std::max(worst, std::abs(a.rgba[k] - b.rgba[k]));
-  return worst;
-}
-
 ImageD hdr(int w, int h, uint32_t seed) {
   ImageD img = fx::ref::toDouble(fx::test::noiseImage(w, h, seed, 0.0f, 1.0f));
   for (size_t k = 0; k < img.rgba.size(); ++k)
@@ -38,7 +31,7 @@ TEST_CASE("bloom dual_kawase: every tap's fraction is on the 8-bit filter grid")
   for (const ImageD& in : {hdr(128, 96, 4), hdr(67, 45, 2), hdr(5, 3, 1)}) {
     const fx::ref::BloomResult exact = fx::ref::bloom(in, p);
     const fx::ref::BloomResult rounded = fx::ref::bloom(in, p, false, fx::ref::bloomRoundedFilter8);
-    CHECK(maxDiff(rounded.output, exact.output) <= 1e-12 * (1 + exact.largestStored));
+    CHECK(fx::ref::maxAbsDiff(rounded.output, exact.output) <= 1e-12 * (1 + exact.largestStored));
   }
 }
 

@@ -70,13 +70,8 @@ double lowFrequencyShare(const std::vector<std::vector<double>>& g) {
   return (low / lowCount) / (all / allCount);
 }
 
-fx::effect::ExpandedChain probeChain(const std::string& what) {
-  auto chain = fx::test::chainFromText(
-      R"({"effect_path": [")" + fx::test::repoPath("tests/effects") +
-      R"("], "output_format": "rgba32f", "effects": [{"effect": "blue_noise_probe", "params": {"what": ")" +
-      what + R"("}}]})");
-  REQUIRE_MESSAGE(chain.ok(), fx::errorText(chain));
-  return std::move(chain.value());
+fx::effect::ExpandedChain blueNoiseProbe(const std::string& what) {
+  return fx::test::probeChain("blue_noise_probe", R"({"what": ")" + what + "\"}");
 }
 
 // The R2 shift of frame f, in double: floor(64 frac(f / g)), floor(64 frac(f / g^2)) with the
@@ -163,7 +158,7 @@ TEST_CASE("blue noise: fx_blue_noise reads the file, repeating; fx_blue_noise_fr
   for (const char* what : {"blue", "blue_frame"}) {
     CAPTURE(what);
     fx::test::sequenceEachMode(
-        probeChain(what), frames, [&](PassMode, const std::vector<fx::Image>& out) {
+        blueNoiseProbe(what), frames, [&](PassMode, const std::vector<fx::Image>& out) {
           for (int f = 0; f < int(out.size()); ++f) {
             CAPTURE(f);
             const std::array<int, 2> s =
@@ -189,7 +184,7 @@ TEST_CASE("gradient noise: matches the reference, 0 on the lattice, within [-1.1
   const int w = 61, h = 45;
   const std::vector<fx::Image> frames(3, fx::test::blankImage(w, h));
   fx::test::sequenceEachMode(
-      probeChain("gradient"), frames, [&](PassMode, const std::vector<fx::Image>& out) {
+      blueNoiseProbe("gradient"), frames, [&](PassMode, const std::vector<fx::Image>& out) {
         for (int f = 0; f < int(out.size()); ++f) {
           int wrong = 0, outside = 0, lattice = 0;
           for (int y = 0; y < h; ++y)

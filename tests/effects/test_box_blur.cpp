@@ -10,7 +10,7 @@ using fx::ref::ImageD;
 using fx::test::Diff;
 using fx::test::RenderResult;
 
-std::string chainFor(int radius, int iterations, const std::string& format = "rgba32f") {
+std::string boxBlurChainJson(int radius, int iterations, const std::string& format = "rgba32f") {
   return fx::test::oneEffectChain(
       "box_blur",
       "\"radius\": " + std::to_string(radius) + ", \"iterations\": " + std::to_string(iterations),
@@ -25,7 +25,8 @@ TEST_CASE("box_blur: k iterations match the reference in both modes (fp32, 1e-4 
   for (const auto& item : {std::pair{1, 1}, {1, 3}, {3, 2}}) {
     const auto& radius = std::get<0>(item);
     const auto& iterations = std::get<1>(item);
-    auto chain = fx::test::chainFromText(chainFor(radius, iterations), fx::test::fp32Options());
+    auto chain =
+        fx::test::chainFromText(boxBlurChainJson(radius, iterations), fx::test::fp32Options());
     REQUIRE_MESSAGE(chain.ok(), fx::errorText(chain));
     // One pass per iteration, each reading the previous one (the first reads the input).
     REQUIRE(chain->programs.size() == size_t(iterations));
@@ -47,7 +48,7 @@ TEST_CASE("box_blur: k iterations match the reference in both modes (fp32, 1e-4 
 
 TEST_CASE("box_blur: radius 0 is the identity, exactly") {
   const fx::Image input = fx::test::noiseImage(67, 33, 4, -3.0f, 3.0f);
-  auto chain = fx::test::chainFromText(chainFor(0, 3), fx::test::fp32Options());
+  auto chain = fx::test::chainFromText(boxBlurChainJson(0, 3), fx::test::fp32Options());
   REQUIRE(chain.ok());
   fx::test::checkIdentity(chain.value(), input);
 }
@@ -58,7 +59,7 @@ TEST_CASE("box_blur: 1x1 and odd sizes (clamp-to-edge)") {
     const auto& w = std::get<0>(item);
     const auto& h = std::get<1>(item);
     const fx::Image input = fx::test::noiseImage(w, h, uint32_t(w + 7 * h), 0.0f, 1.0f);
-    auto chain = fx::test::chainFromText(chainFor(4, 2), fx::test::fp32Options());
+    auto chain = fx::test::chainFromText(boxBlurChainJson(4, 2), fx::test::fp32Options());
     REQUIRE(chain.ok());
     fx::test::renderEachMode(chain.value(), input, [&](PassMode, const RenderResult& r) {
       const Diff d =
@@ -72,7 +73,7 @@ TEST_CASE("box_blur: 1x1 and odd sizes (clamp-to-edge)") {
 TEST_CASE("box_blur: rgba8 output within 1 LSB") {
   // fp32 intermediates, the last pass writes rgba8 (checkRgba8 says why 1 LSB).
   const fx::Image input = fx::test::noiseImage(64, 64, 5, 0.0f, 1.0f);
-  auto chain = fx::test::chainFromText(chainFor(2, 2, "rgba8"), fx::test::fp32Options());
+  auto chain = fx::test::chainFromText(boxBlurChainJson(2, 2, "rgba8"), fx::test::fp32Options());
   REQUIRE(chain.ok());
   fx::test::checkRgba8(chain.value(), input, "box",
                        [](const ImageD& in) { return fx::ref::boxBlur(in, 2, 2); });
@@ -83,7 +84,7 @@ TEST_CASE("box_blur: native rgba16f pipeline within the fp16 round-toward-zero b
   // three truncating stores, emulated by the reference. Bound (checkFp16Pipeline's
   // derivation): 3 * 2^-10 * M, M = max |input|.
   const fx::Image input = fx::test::noiseImage(72, 50, 9, 0.0f, 2.0f);
-  auto chain = fx::test::chainFromText(chainFor(2, 3, "rgba16f"));
+  auto chain = fx::test::chainFromText(boxBlurChainJson(2, 3, "rgba16f"));
   REQUIRE(chain.ok());
   fx::test::checkFp16Pipeline(chain.value(), input, "box", 3, [](const ImageD& in) {
     return fx::ref::store(fx::ref::boxBlur(in, 2, 3, true), true);

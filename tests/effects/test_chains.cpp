@@ -21,12 +21,6 @@ fx::effect::ExpandOptions fp32() {
   return o;
 }
 
-fx::effect::CubeLut loadLut(const std::string& path) {
-  auto lut = fx::effect::loadCube(path);
-  REQUIRE_MESSAGE(lut.ok(), fx::errorText(lut));
-  return std::move(lut.value());
-}
-
 // One pixel through a stage; `err` accumulates the tolerance of the stages run so far.
 struct Stage {
   std::string json;  // the chain entry
@@ -34,8 +28,8 @@ struct Stage {
 };
 
 // Every stage's reference. Parameters are float-exact in JSON (the GPU sees the same values).
-struct Stages {
-  fx::effect::CubeLut warm = loadLut(fx::test::repoPath("assets/luts/warm_33.cube"));
+struct ChainStages {
+  fx::effect::CubeLut warm = fx::test::loadLut(fx::test::repoPath("assets/luts/warm_33.cube"));
   int width = 0, height = 0;
 
   Stage negative(double amount, const std::string& name = "") const {
@@ -150,7 +144,7 @@ void checkTwice(const std::vector<Stage>& stages, const fx::Image& input, const 
 
 TEST_CASE("chains: negative, color_grade and tint_gradient in three orders match the composition") {
   const fx::Image input = fx::test::noiseImage(72, 40, 41, 0.0f, 1.2f);
-  Stages s;
+  ChainStages s;
   s.width = input.width;
   s.height = input.height;
   const fx::ref::TintParams tint{{1.0, 0.75, 0.5}, {0.5, 0.75, 1.0}, 30.0, 30.0, 0.75};
@@ -179,7 +173,7 @@ TEST_CASE("chains: negative, color_grade and tint_gradient in three orders match
 
 TEST_CASE("chains: the same effect twice (negative and negative#2, tint twice, two LUTs)") {
   const fx::Image input = fx::test::noiseImage(45, 31, 42, -0.5f, 1.5f);
-  Stages s;
+  ChainStages s;
   s.width = input.width;
   s.height = input.height;
   SUBCASE("negative twice") {
@@ -200,8 +194,9 @@ TEST_CASE("chains: the same effect twice (negative and negative#2, tint twice, t
         fx::test::writeCube("chain_square", 5, dmin, dmax, [](double r, double g, double b) {
           return std::array<double, 3>{0.5 * r * r, g, 1.0 - 0.25 * b};
         });
-    const fx::effect::CubeLut lutA = loadLut(fx::test::repoPath("assets/luts/warm_33.cube"));
-    const fx::effect::CubeLut lutB = loadLut(other);
+    const fx::effect::CubeLut lutA =
+        fx::test::loadLut(fx::test::repoPath("assets/luts/warm_33.cube"));
+    const fx::effect::CubeLut lutB = fx::test::loadLut(other);
     const fx::ref::ColorGradeParams a{&lutA, false, 1.0, 1.0, 0.0, 1.0, 0.0, {1, 1, 1}};
     const fx::ref::ColorGradeParams b{&lutB, false, 1.0, 1.0, 0.0, 1.0, 0.0, {1, 1, 1}};
     auto chain = fx::test::chainFromText(

@@ -23,7 +23,7 @@ fx::effect::ExpandedChain aberrationChain(const AberrationParams& p) {
   return std::move(chain.value());
 }
 
-AberrationParams floatParams(AberrationParams p) {
+AberrationParams chromaticAberrationFloatParams(AberrationParams p) {
   for (double* v : {&p.amount, &p.distortion, &p.centerX, &p.centerY}) *v = float(*v);
   return p;
 }
@@ -37,9 +37,9 @@ double tolerance(const AberrationParams& p, double range, double magnitude) {
   return 2.0 * (6e-5 * range + p.samples * 1.2e-7 * magnitude);
 }
 
-void checkAgainstReference(const AberrationParams& set, const fx::Image& input, double range,
-                           double magnitude) {
-  const AberrationParams p = floatParams(set);
+void checkChromaticAberrationAgainstReference(const AberrationParams& set, const fx::Image& input,
+                                              double range, double magnitude) {
+  const AberrationParams p = chromaticAberrationFloatParams(set);
   fx::test::renderEachMode(
       aberrationChain(p), input, [&](PassMode, const fx::test::RenderResult& r) {
         const fx::ref::ImageD in = fx::ref::toDouble(r.input);
@@ -70,7 +70,7 @@ TEST_CASE("chromatic_aberration: sample counts, amounts and distortion match the
     CAPTURE(p.amount);
     CAPTURE(p.samples);
     CAPTURE(p.distortion);
-    checkAgainstReference(p, input, 3.0, 2.0);
+    checkChromaticAberrationAgainstReference(p, input, 3.0, 2.0);
   }
 }
 
@@ -134,7 +134,7 @@ TEST_CASE("chromatic_aberration: NaN, +-Inf, 1e6, negatives and alpha 0 stay fin
   const float hard[] = {nan, inf, -inf, 1e6f, -1e6f, -0.5f};
   for (int k = 0; k < 48 * 32; k += 7) input.rgba[size_t(4 * k + k % 3)] = hard[k % 6];
   for (int k = 0; k < 48 * 32; k += 5) input.rgba[size_t(4 * k + 3)] = 0.0f;
-  const AberrationParams p = floatParams({0.1, 8, 0.2, 0.5, 0.5});
+  const AberrationParams p = chromaticAberrationFloatParams({0.1, 8, 0.2, 0.5, 0.5});
   fx::test::renderEachMode(
       aberrationChain(p), input, [&](PassMode, const fx::test::RenderResult& r) {
         const fx::ref::ImageD in = fx::ref::toDouble(r.input);
@@ -159,8 +159,8 @@ TEST_CASE("chromatic_aberration: 1x1 and odd sizes, footprint unbounded") {
     const auto& h = std::get<1>(item);
     CAPTURE(w);
     CAPTURE(h);
-    checkAgainstReference({0.08, 6, 0.2, 0.5, 0.5}, fx::test::noiseImage(w, h, 74, 0.0f, 1.0f), 1.0,
-                          1.0);
+    checkChromaticAberrationAgainstReference({0.08, 6, 0.2, 0.5, 0.5},
+                                             fx::test::noiseImage(w, h, 74, 0.0f, 1.0f), 1.0, 1.0);
   }
   auto desc =
       fx::effect::loadEffectFile(fx::test::repoPath("effects/chromatic_aberration/effect.json"));

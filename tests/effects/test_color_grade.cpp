@@ -33,17 +33,11 @@ fx::effect::ExpandedChain gradeChain(const ColorGradeParams& p, const std::strin
   return std::move(chain.value());
 }
 
-ColorGradeParams floatParams(ColorGradeParams p) {
+ColorGradeParams colorGradeFloatParams(ColorGradeParams p) {
   for (double* v : {&p.lutStrength, &p.contrast, &p.brightness, &p.saturation, &p.hueShift})
     *v = float(*v);
   for (double& v : p.balance) v = float(v);
   return p;
-}
-
-fx::effect::CubeLut loadLut(const std::string& path) {
-  auto lut = fx::effect::loadCube(path);
-  REQUIRE_MESSAGE(lut.ok(), fx::errorText(lut));
-  return std::move(lut.value());
 }
 
 // Bound on |GPU - sampleCube| from the filter's fixed-point arithmetic. A trilinear result is
@@ -95,7 +89,7 @@ TEST_CASE("color_grade: balance, brightness, contrast, saturation and hue match 
   };
   const fx::Image input = gradeInput(61, 37, 3, -0.5f, 4.0f);
   for (const ColorGradeParams& set : sets) {
-    const ColorGradeParams p = floatParams(set);
+    const ColorGradeParams p = colorGradeFloatParams(set);
     const auto chain = gradeChain(p, lut);
     CAPTURE(p.contrast);
     CAPTURE(p.hueShift);
@@ -150,7 +144,7 @@ TEST_CASE("color_grade: LUT lookups match cube_lut.h's sampleCube within the fil
   };
   for (const Case& k : {Case{fx::test::repoPath("assets/luts/warm_33.cube"), -0.2f, 1.3f},
                         Case{nonlinear, -0.6f, 2.4f}}) {
-    const fx::effect::CubeLut lut = loadLut(k.path);
+    const fx::effect::CubeLut lut = fx::test::loadLut(k.path);
     const std::array<double, 3> bound = lutFilterBound(lut);
     ColorGradeParams p{&lut, false, 1.0, 1.0, 0.0, 1.0, 0.0, {1, 1, 1}};
     const auto chain = gradeChain(p, k.path);
@@ -191,9 +185,10 @@ TEST_CASE("color_grade: the sRGB LUT space with partial strength and adjustments
   // Tolerance: the filter bound carried through the sRGB EOTF (its slope at the looked-up
   // value, times the strength) plus 1e-5 relative to max(|ref|, 0.1) for fp32 and pow.
   const std::string path = fx::test::repoPath("assets/luts/warm_33.cube");
-  const fx::effect::CubeLut lut = loadLut(path);
+  const fx::effect::CubeLut lut = fx::test::loadLut(path);
   const std::array<double, 3> bound = lutFilterBound(lut);
-  const ColorGradeParams p = floatParams({&lut, true, 0.6, 1.2, 0.25, 1.3, 20.0, {1.05, 1, 0.9}});
+  const ColorGradeParams p =
+      colorGradeFloatParams({&lut, true, 0.6, 1.2, 0.25, 1.3, 20.0, {1.05, 1, 0.9}});
   const auto chain = gradeChain(p, path);
   const fx::Image input = gradeInput(64, 64, 9, -0.2f, 3.0f);
   auto eotfSlope = [](double v) {
@@ -247,9 +242,10 @@ TEST_CASE("color_grade: the defaults are an identity, for HDR values and negativ
 TEST_CASE("color_grade: NaN, Inf, 1e6 and fp16 overflow give finite values within 65504") {
   const fx::Image input = fx::test::gradeHardInputs();
   const std::string path = fx::test::repoPath("assets/luts/warm_33.cube");
-  const fx::effect::CubeLut lut = loadLut(path);
+  const fx::effect::CubeLut lut = fx::test::loadLut(path);
   const std::array<double, 3> bound = lutFilterBound(lut);
-  const ColorGradeParams p = floatParams({&lut, true, 1.0, 2.2, 1.0, 2.0, 30.0, {1.2, 1, 0.7}});
+  const ColorGradeParams p =
+      colorGradeFloatParams({&lut, true, 1.0, 2.2, 1.0, 2.0, 30.0, {1.2, 1, 0.7}});
   const auto chain = gradeChain(p, path);
   fx::test::renderEachMode(chain, input, [&](PassMode, const RenderResult& r) {
     fx::test::checkFiniteWithinHalf(r.output);
@@ -270,8 +266,9 @@ TEST_CASE("color_grade: NaN, Inf, 1e6 and fp16 overflow give finite values withi
 
 TEST_CASE("color_grade: 1x1 and odd sizes") {
   const std::string path = fx::test::repoPath("assets/luts/warm_33.cube");
-  const fx::effect::CubeLut lut = loadLut(path);
-  const ColorGradeParams p = floatParams({&lut, false, 0.8, 1.1, 0.0, 1.2, -20.0, {1, 1, 1}});
+  const fx::effect::CubeLut lut = fx::test::loadLut(path);
+  const ColorGradeParams p =
+      colorGradeFloatParams({&lut, false, 0.8, 1.1, 0.0, 1.2, -20.0, {1, 1, 1}});
   const auto chain = gradeChain(p, path);
   const std::array<double, 3> bound = lutFilterBound(lut);
   for (const auto& item : {std::pair{1, 1}, std::pair{37, 19}, std::pair{255, 3}}) {

@@ -20,7 +20,7 @@ const char* kChain = R"({"effects": [
   {"effect": "tonemap"}
 ]})";
 
-fx::Image render(const ComputeShape& shape, const fx::Image& input) {
+fx::Image renderComputeShape(const ComputeShape& shape, const fx::Image& input) {
   fx::effect::ExpandOptions options;
   options.shape = shape;
   auto chain = fx::test::chainFromText(kChain, options);
@@ -46,10 +46,10 @@ TEST_CASE("every compute shape renders the default shape's bits, odd sizes and 1
     const auto& w = std::get<0>(item);
     const auto& h = std::get<1>(item);
     const fx::Image input = fx::test::noiseImage(w, h, 11, 0.0f, 4.0f);
-    const fx::Image expected = render(fx::effect::kDefaultComputeShape, input);
+    const fx::Image expected = renderComputeShape(fx::effect::kDefaultComputeShape, input);
     for (const ComputeShape& s : shapes) {
       INFO("size " << w << "x" << h << ", shape " << fx::effect::computeShapeName(s));
-      CHECK(sameBits(render(s, input), expected));
+      CHECK(sameBits(renderComputeShape(s, input), expected));
     }
   }
 }

@@ -13,13 +13,13 @@
 
 namespace {
 
+using fx::test::kFp32Eps;
+
 using fx::effect::PassMode;
 using fx::ref::CameraParams;
 using fx::ref::DepthFogParams;
 
-const double kEps = std::ldexp(1.0, -24);  // fp32's unit roundoff
-
-std::string chainFor(const DepthFogParams& p) {
+std::string depthFogChainJson(const DepthFogParams& p) {
   auto n = [](double v) { return fx::test::jsonNumber(v); };
   return R"({"output_format": "rgba32f", "effects": [{"effect": "depth_fog", "params": {"mode": ")" +
          std::string(p.height ? "height" : "exponential") + R"(", "color": [)" + n(p.color[0]) +
@@ -29,8 +29,8 @@ std::string chainFor(const DepthFogParams& p) {
          R"("}}]})";
 }
 
-fx::effect::ExpandedChain chain(const DepthFogParams& p) {
-  auto c = fx::test::chainFromText(chainFor(p));
+fx::effect::ExpandedChain depthFogChain(const DepthFogParams& p) {
+  auto c = fx::test::chainFromText(depthFogChainJson(p));
   REQUIRE_MESSAGE(c.ok(), fx::errorText(c));
   return std::move(c.value());
 }
@@ -65,7 +65,7 @@ double distanceRelTol(const CameraParams& c, double d) {
   const double num = ndc * p[15] - p[14], den = ndc * p[11] - p[10];
   const double rel = (2.0 * std::abs(ndc * p[15]) + std::abs(p[14])) / std::abs(num) +
                      (2.0 * std::abs(ndc * p[11]) + std::abs(p[10])) / std::abs(den) + 3.0;
-  return 4.0 * kEps * rel + 64.0 * kEps;
+  return 4.0 * kFp32Eps * rel + 64.0 * kFp32Eps;
 }
 
 // The bound on T = exp(-tau) at one pixel. tau's relative error: the distance's (relD); the
@@ -85,16 +85,17 @@ double fogTol(const DepthFogParams& p, const CameraParams& c, double u, double v
   const fx::ref::Vec3 pos = fx::ref::worldPosition(c, u, v, d), ray = fx::ref::viewRay(c, u, v);
   const double yLow = std::min(pos[1], pos[1] - ray[1] * len);
   const double tau = fx::ref::opticalDepth(p, len, yLow, ray[1]);
-  double rel = relD + 8.0 * kEps + 1.4e-8;
+  double rel = relD + 8.0 * kFp32Eps + 1.4e-8;
   if (p.height) {
     const double k = p.heightFalloff;
-    const double dy = 64.0 * kEps * (fx::ref::length(pos) + fx::ref::length(c.eye)) + len * relD;
+    const double dy =
+        64.0 * kFp32Eps * (fx::ref::length(pos) + fx::ref::length(c.eye)) + len * relD;
     const double x = k * std::abs(ray[1]) * len;
     rel += k * dy + std::min(1.0, x / 2.0) * relD +
-           64.0 * kEps * std::min(1.0 / std::max(std::abs(ray[1]), 1e-300), k * len / 2.0);
+           64.0 * kFp32Eps * std::min(1.0 / std::max(std::abs(ray[1]), 1e-300), k * len / 2.0);
   }
   const double t = std::exp(-tau);
-  return 4.0 * (t * tau * rel + (3.0 + 2.0 * tau) * kEps * t) + 4.0 * kEps;
+  return 4.0 * (t * tau * rel + (3.0 + 2.0 * tau) * kFp32Eps * t) + 4.0 * kFp32Eps;
 }
 
 }  // namespace
@@ -112,8 +113,8 @@ TEST_CASE("depth_fog: a plane in uniform fog keeps exp(-density * distance)") {
   // The float depth of the plane still means 12 m to 1e-4: what the GPU reads.
   CHECK(fx::ref::linearDepth(c, d) == doctest::Approx(z).epsilon(1e-4));
   fx::test::forEachMode([&](PassMode mode) {
-    const fx::Image out = fx::test::renderWithDepth(chain(p), constantColor(w, h, 1.0f), depth,
-                                                    fx::test::cameraInputs(c, c), mode);
+    const fx::Image out = fx::test::renderWithDepth(depthFogChain(p), constantColor(w, h, 1.0f),
+                                                    depth, fx::test::cameraInputs(c, c), mode);
     int wrong = 0;
     for (int y = 0; y < h; ++y)
       for (int x = 0; x < w; ++x) {
@@ -166,8 +167,8 @@ TEST_CASE("depth_fog: height fog on a wall matches the reference, the level row 
   const fx::Image depth = planeDepth(c, w, h, 30.0);
   const fx::Image color = fx::test::noiseImage(w, h, 11, 0.0f, 2.0f);
   fx::test::forEachMode([&](PassMode mode) {
-    const fx::Image out =
-        fx::test::renderWithDepth(chain(p), color, depth, fx::test::cameraInputs(c, c), mode);
+    const fx::Image out = fx::test::renderWithDepth(depthFogChain(p), color, depth,
+                                                    fx::test::cameraInputs(c, c), mode);
     int wrong = 0;
     double worst = 0;
     for (int y = 0; y < h; ++y)
@@ -176,7 +177,7 @@ TEST_CASE("depth_fog: height fog on a wall matches the reference, the level row 
         const double d = depth.pixel(x, y)[0];
         const double t = fx::ref::fogTransmittance(p, c, u, v, d).transmittance;
         // The colour mix scales T's error by |in - colour| <= 2.
-        const double tol = 2.0 * fogTol(p, c, u, v, d) + 8.0 * kEps;
+        const double tol = 2.0 * fogTol(p, c, u, v, d) + 8.0 * kFp32Eps;
         for (int k = 0; k < 3; ++k) {
           const double want = fx::ref::fogChannel(p, color.pixel(x, y)[k], k, t);
           const double e = std::abs(out.pixel(x, y)[k] - want);
@@ -193,7 +194,8 @@ TEST_CASE("depth_fog: height fog on a wall matches the reference, the level row 
       const double len = fx::ref::viewDistance(c, u, 0.5, d) - p.start;
       const double t = std::exp(-p.density * std::exp(-0.5 * (eyeHeight - 0.25)) * len);
       const double want = fx::ref::fogChannel(p, color.pixel(x, mid)[0], 0, t);
-      CHECK(std::abs(out.pixel(x, mid)[0] - want) <= 2.0 * fogTol(p, c, u, 0.5, d) + 8.0 * kEps);
+      CHECK(std::abs(out.pixel(x, mid)[0] - want) <=
+            2.0 * fogTol(p, c, u, 0.5, d) + 8.0 * kFp32Eps);
     }
   });
 }
@@ -220,8 +222,8 @@ TEST_CASE("depth_fog: the sky is fog colour or kept; no NaN from the far plane o
       CAPTURE(keep);
       CAPTURE(height);
       fx::test::forEachMode([&](PassMode mode) {
-        const fx::Image out =
-            fx::test::renderWithDepth(chain(p), color, depth, fx::test::cameraInputs(c, c), mode);
+        const fx::Image out = fx::test::renderWithDepth(depthFogChain(p), color, depth,
+                                                        fx::test::cameraInputs(c, c), mode);
         int nan = 0, skyWrong = 0;
         for (int y = 0; y < h; ++y)
           for (int x = 0; x < w; ++x)
@@ -252,8 +254,8 @@ TEST_CASE("depth_fog: zero density and a start beyond the surface are the identi
     late.height = false;
     for (const DepthFogParams& p : {none, late})
       fx::test::forEachMode([&](PassMode mode) {
-        const fx::Image out =
-            fx::test::renderWithDepth(chain(p), color, depth, fx::test::cameraInputs(c, c), mode);
+        const fx::Image out = fx::test::renderWithDepth(depthFogChain(p), color, depth,
+                                                        fx::test::cameraInputs(c, c), mode);
         CHECK(out.rgba == color.rgba);
       });
   }

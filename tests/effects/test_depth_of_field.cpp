@@ -20,29 +20,31 @@ namespace {
 using fx::effect::PassMode;
 using fx::ref::DofParams;
 
-std::string num(double v) { return std::to_string(v); }
-
-std::string chainFor(const DofParams& p, const std::string& extra = "") {
+std::string depthOfFieldChainJson(const DofParams& p, const std::string& extra = "") {
   return fx::test::oneEffectChain(
-      "depth_of_field",
-      std::string("\"mode\": \"") + (p.manual ? "manual" : "physical") +
-          "\", \"focal_length\": " + num(p.focalLength) + ", \"f_number\": " + num(p.fNumber) +
-          ", \"focus_distance\": " + num(p.focusDistance) +
-          ", \"sensor_height\": " + num(p.sensorHeight) + ", \"near_start\": " + num(p.nearStart) +
-          ", \"near_end\": " + num(p.nearEnd) + ", \"far_start\": " + num(p.farStart) +
-          ", \"far_end\": " + num(p.farEnd) + ", \"max_radius\": " + num(p.maxRadius) + extra);
+      "depth_of_field", std::string("\"mode\": \"") + (p.manual ? "manual" : "physical") +
+                            "\", \"focal_length\": " + fx::test::paramText(p.focalLength) +
+                            ", \"f_number\": " + fx::test::paramText(p.fNumber) +
+                            ", \"focus_distance\": " + fx::test::paramText(p.focusDistance) +
+                            ", \"sensor_height\": " + fx::test::paramText(p.sensorHeight) +
+                            ", \"near_start\": " + fx::test::paramText(p.nearStart) +
+                            ", \"near_end\": " + fx::test::paramText(p.nearEnd) +
+                            ", \"far_start\": " + fx::test::paramText(p.farStart) +
+                            ", \"far_end\": " + fx::test::paramText(p.farEnd) +
+                            ", \"max_radius\": " + fx::test::paramText(p.maxRadius) + extra);
 }
 
-fx::effect::ExpandedChain expand(const DofParams& p, const std::string& extra = "",
-                                 bool fp32 = true) {
-  auto chain = fx::test::chainFromText(
-      chainFor(p, extra), fp32 ? fx::test::fp32Options() : fx::effect::ExpandOptions{});
+fx::effect::ExpandedChain expandDepthOfField(const DofParams& p, const std::string& extra = "",
+                                             bool fp32 = true) {
+  auto chain =
+      fx::test::chainFromText(depthOfFieldChainJson(p, extra),
+                              fp32 ? fx::test::fp32Options() : fx::effect::ExpandOptions{});
   REQUIRE_MESSAGE(chain.ok(), fx::errorText(chain));
   return chain.value();
 }
 
 // A colour image and its window depth (channel 0), in image order (top row first).
-struct Scene {
+struct DofScene {
   fx::Image color, depth;
 };
 
@@ -57,8 +59,8 @@ fx::Image depthColumns(int w, int h, const std::function<double(int)>& d) {
 }
 
 // Renders with scene.color and scene.depth as imports and the camera's clip planes of `p`.
-fx::Image render(const fx::effect::ExpandedChain& expanded, const Scene& s, PassMode mode,
-                 const DofParams& p) {
+fx::Image renderDepthOfField(const fx::effect::ExpandedChain& expanded, const DofScene& s,
+                             PassMode mode, const DofParams& p) {
   // The camera a scene would set: a glTF perspective camera with the clip planes of `p` at the
   // origin, looking down -z; fx_linear_depth reads fx_proj and fx_far.
   fx::ref::CameraParams camera;
@@ -78,15 +80,9 @@ fx::Image render(const fx::effect::ExpandedChain& expanded, const Scene& s, Pass
 }
 
 template <class Check>
-void renderEachMode(const fx::effect::ExpandedChain& chain, const Scene& s, const DofParams& p,
+void renderEachMode(const fx::effect::ExpandedChain& chain, const DofScene& s, const DofParams& p,
                     Check&& check) {
-  fx::test::forEachMode([&](PassMode mode) { check(render(chain, s, mode, p)); });
-}
-
-int nonFinite(const fx::Image& img) {
-  int n = 0;
-  for (float v : img.rgba) n += std::isfinite(v) ? 0 : 1;
-  return n;
+  fx::test::forEachMode([&](PassMode mode) { check(renderDepthOfField(chain, s, mode, p)); });
 }
 
 // The manual ranges of the layer tests: full near blur (-16 px) at 1 m, sharp from 2 m to 8 m,
@@ -102,8 +98,8 @@ constexpr double kNearZ = 1.0, kSharpZ = 5.0;  // and the far plane (window dept
 
 // A depth step at column `step`: the left columns at window depth dl, the rest at dr; colours
 // red on the left, blue on the right.
-Scene stepScene(int w, int h, int step, double dl, double dr) {
-  Scene s;
+DofScene stepScene(int w, int h, int step, double dl, double dr) {
+  DofScene s;
   s.color = flatImage(w, h, 0, 0, 1, 1);
   for (int y = 0; y < h; ++y)
     for (int x = 0; x < step; ++x) s.color.pixel(x, y)[2] = 0, s.color.pixel(x, y)[0] = 1;
@@ -128,7 +124,7 @@ TEST_CASE("depth_of_field: the CoC of fronto-parallel planes is the thin lens's 
       p.maxRadius = 32.0;
       if (variant == 1) p.fNumber = 0.7, p.sensorHeight = 8.0;  // many bands clamp at 32
       if (variant == 2) p = layers();
-      Scene s;
+      DofScene s;
       s.color = fx::test::noiseImage(128, height, 3);
       auto depthOf = [&](int x) {
         const int band = x / 16;
@@ -137,7 +133,7 @@ TEST_CASE("depth_of_field: the CoC of fronto-parallel planes is the thin lens's 
       s.depth = depthColumns(128, height, depthOf);
       CAPTURE(height);
       CAPTURE(variant);
-      renderEachMode(expand(p, ", \"view\": \"coc\""), s, p, [&](const fx::Image& out) {
+      renderEachMode(expandDepthOfField(p, ", \"view\": \"coc\""), s, p, [&](const fx::Image& out) {
         int bad = 0;
         for (int x = 0; x < 128; ++x) {
           const double z = fx::ref::dofViewDistance(p, depthOf(x));
@@ -168,13 +164,13 @@ TEST_CASE("depth_of_field: focus on the plane and CoC 0 everywhere are the ident
   const DofParams cases[] = {focus, zero, allSharp};
   for (int k = 0; k < 3; ++k) {
     const DofParams& p = cases[k];
-    Scene s{color, {}};
+    DofScene s{color, {}};
     CAPTURE(k);
     if (k == 0)
       s.depth = depthColumns(64, 48, [&](int) { return fx::ref::dofWindowDepth(p, 5.5); });
     else  // every depth from the near plane to the far plane
       s.depth = depthColumns(64, 48, [](int x) { return x / 63.0; });
-    renderEachMode(expand(p, "", false), s, p, [&](const fx::Image& out) {
+    renderEachMode(expandDepthOfField(p, "", false), s, p, [&](const fx::Image& out) {
       CHECK(fx::test::checkNear(out, fx::ref::toDouble(color), 0.0, 0.0, "identity") == 0);
     });
   }
@@ -190,9 +186,9 @@ TEST_CASE("depth_of_field: a sharp foreground gets no halo from the blurred back
   // red at weight 1e-3 / 16, far below the 1e-3 checked).
   const DofParams p = layers();
   for (int step : {48, 49}) {
-    const Scene s = stepScene(96, 32, step, fx::ref::dofWindowDepth(p, kSharpZ), 1.0);
+    const DofScene s = stepScene(96, 32, step, fx::ref::dofWindowDepth(p, kSharpZ), 1.0);
     CAPTURE(step);
-    renderEachMode(expand(p), s, p, [&](const fx::Image& out) {
+    renderEachMode(expandDepthOfField(p), s, p, [&](const fx::Image& out) {
       for (int x = 0; x < 96; ++x) {
         const float* o = out.pixel(x, 16);
         CAPTURE(x);
@@ -220,9 +216,9 @@ TEST_CASE("depth_of_field: a blurred foreground spreads over the sharp backgroun
   const DofParams p = layers();
   for (int step : {48, 60}) {
     CAPTURE(step);
-    const Scene s = stepScene(96, 32, step, fx::ref::dofWindowDepth(p, kNearZ),
-                              fx::ref::dofWindowDepth(p, kSharpZ));
-    renderEachMode(expand(p), s, p, [&](const fx::Image& out) {
+    const DofScene s = stepScene(96, 32, step, fx::ref::dofWindowDepth(p, kNearZ),
+                                 fx::ref::dofWindowDepth(p, kSharpZ));
+    renderEachMode(expandDepthOfField(p), s, p, [&](const fx::Image& out) {
       double worst = 0.0;
       for (int x = 0; x < 96; ++x) {
         const float* o = out.pixel(x, 16);
@@ -251,10 +247,10 @@ TEST_CASE("depth_of_field: the far field blurs a colour edge by a disc of the Co
   // quality is within 0.05 of it (measured: low 0.036, medium 0.018, high 0.014). Red and blue
   // always sum to 1: the normalised weights make a blend of the two and nothing else.
   const DofParams p = layers();
-  const Scene s = stepScene(96, 32, 48, 1.0, 1.0);
+  const DofScene s = stepScene(96, 32, 48, 1.0, 1.0);
   for (const std::string quality : {"low", "medium", "high"}) {
     CAPTURE(quality);
-    renderEachMode(expand(p, ", \"quality\": \"" + quality + "\""), s, p,
+    renderEachMode(expandDepthOfField(p, ", \"quality\": \"" + quality + "\""), s, p,
                    [&](const fx::Image& out) {
                      double worst = 0.0;
                      for (int x = 0; x < 96; ++x) {
@@ -278,17 +274,17 @@ TEST_CASE("depth_of_field: no NaN at the far plane, from NaN depth or from NaN a
   const fx::Image color = fx::test::withHardValues(fx::test::noiseImage(64, 48, 7, -0.5f, 4.0f));
   const DofParams p = layers();
   for (double z : {0.0, kNearZ}) {
-    Scene s{color, depthColumns(64, 48, [&](int) {
-              return z == 0.0 ? 1.0 : fx::ref::dofWindowDepth(p, z);
-            })};
+    DofScene s{color, depthColumns(64, 48, [&](int) {
+                 return z == 0.0 ? 1.0 : fx::ref::dofWindowDepth(p, z);
+               })};
     if (z == 0.0) {
       s.depth.pixel(3, 3)[0] = std::nanf("");
       s.depth.pixel(20, 7)[0] = INFINITY;
     }
     CAPTURE(z);
     for (bool fp32 : {true, false})
-      renderEachMode(expand(p, "", fp32), s, p,
-                     [&](const fx::Image& out) { CHECK(nonFinite(out) == 0); });
+      renderEachMode(expandDepthOfField(p, "", fp32), s, p,
+                     [&](const fx::Image& out) { CHECK(fx::test::countNonFinite(out) == 0); });
   }
 }
 
@@ -301,11 +297,11 @@ TEST_CASE("depth_of_field: 1x1 and odd sizes blur a uniform colour to itself") {
   for (const auto& item : {std::pair{1, 1}, {1, 3}, {3, 1}, {2, 2}, {37, 23}, {5, 64}, {130, 7}}) {
     const auto& w = std::get<0>(item);
     const auto& h = std::get<1>(item);
-    Scene s{flatImage(w, h, 0.5f, 0.25f, 2.0f, 1.0f), fx::test::noiseImage(w, h, 11)};
+    DofScene s{flatImage(w, h, 0.5f, 0.25f, 2.0f, 1.0f), fx::test::noiseImage(w, h, 11)};
     CAPTURE(w);
     CAPTURE(h);
-    renderEachMode(expand(p), s, p, [&](const fx::Image& out) {
-      CHECK(nonFinite(out) == 0);
+    renderEachMode(expandDepthOfField(p), s, p, [&](const fx::Image& out) {
+      CHECK(fx::test::countNonFinite(out) == 0);
       CHECK(fx::test::checkNear(out, fx::ref::toDouble(s.color), 0.0, 1e-5, "uniform") == 0);
     });
   }
@@ -317,17 +313,18 @@ TEST_CASE("depth_of_field: pixels beyond the declared footprint do not change th
   // out bit for bit the same. The changes are the worst for reach: foreground at the full near
   // CoC, which widens the tiles' gather radius.
   const DofParams p = layers();
-  Scene a{fx::test::noiseImage(256, 48, 21), fx::test::noiseImage(256, 48, 22, 0.9f, 1.0f)};
-  Scene b = a;
+  DofScene a{fx::test::noiseImage(256, 48, 21), fx::test::noiseImage(256, 48, 22, 0.9f, 1.0f)};
+  DofScene b = a;
   for (int y = 0; y < 48; ++y)
     for (int x = 0; x < 256; ++x)
       if (x < 20 || x >= 236) {
         b.color.pixel(x, y)[0] = 50.0f;
         b.depth.pixel(x, y)[0] = float(fx::ref::dofWindowDepth(p, kNearZ));
       }
-  const fx::effect::ExpandedChain chain = expand(p);
+  const fx::effect::ExpandedChain chain = expandDepthOfField(p);
   fx::test::forEachMode([&](PassMode mode) {
-    const fx::Image ra = render(chain, a, mode, p), rb = render(chain, b, mode, p);
+    const fx::Image ra = renderDepthOfField(chain, a, mode, p),
+                    rb = renderDepthOfField(chain, b, mode, p);
     int differ = 0;
     for (int y = 0; y < 48; ++y)
       for (int x = 120; x < 136; ++x)

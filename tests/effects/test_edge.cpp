@@ -12,16 +12,17 @@ using fx::effect::PassMode;
 using fx::ref::EdgeParams;
 using fx::ref::ImageD;
 
-std::string num(double v) { return std::to_string(v); }
-
-std::string chainFor(const EdgeParams& p) {
+std::string edgeChainJson(const EdgeParams& p) {
   return fx::test::oneEffectChain(
-      "edge", std::string("\"operator\": \"") + (p.scharr ? "scharr" : "sobel") + "\", \"luma\": " +
-                  (p.luma ? "true" : "false") + ", \"threshold\": " + num(p.threshold) +
-                  ", \"softness\": " + num(p.softness) + ", \"color\": [" + num(p.color[0]) + ", " +
-                  num(p.color[1]) + ", " + num(p.color[2]) + "], \"image\": " + num(p.image) +
-                  ", \"geometry\": " + (p.geometry ? "1" : "0") + ", \"depth_threshold\": " +
-                  num(p.depthThreshold) + ", \"crease_angle\": " + num(p.creaseAngle));
+      "edge", std::string("\"operator\": \"") + (p.scharr ? "scharr" : "sobel") +
+                  "\", \"luma\": " + (p.luma ? "true" : "false") +
+                  ", \"threshold\": " + fx::test::paramText(p.threshold) +
+                  ", \"softness\": " + fx::test::paramText(p.softness) + ", \"color\": [" +
+                  fx::test::paramText(p.color[0]) + ", " + fx::test::paramText(p.color[1]) + ", " +
+                  fx::test::paramText(p.color[2]) + "], \"image\": " +
+                  fx::test::paramText(p.image) + ", \"geometry\": " + (p.geometry ? "1" : "0") +
+                  ", \"depth_threshold\": " + fx::test::paramText(p.depthThreshold) +
+                  ", \"crease_angle\": " + fx::test::paramText(p.creaseAngle));
 }
 
 // The fp32 error bound of the edge effect for output values <= m. Display luma goes through
@@ -44,7 +45,7 @@ fx::test::RenderResult renderWith(const fx::effect::ExpandedChain& expanded, con
 }
 
 void checkLuma(const fx::Image& input, const EdgeParams& p, const std::string& what) {
-  auto chain = fx::test::chainFromText(chainFor(p), fx::test::fp32Options());
+  auto chain = fx::test::chainFromText(edgeChainJson(p), fx::test::fp32Options());
   REQUIRE_MESSAGE(chain.ok(), fx::errorText(chain));
   fx::test::renderEachMode(
       chain.value(), input, [&](PassMode mode, const fx::test::RenderResult& r) {
@@ -125,7 +126,7 @@ TEST_CASE("edge: a step of the threshold's height is an edge, a smaller one is n
       p.threshold = threshold;
       p.softness = 0.0;
       p.color = {1.0, 0.0, 0.0};
-      auto chain = fx::test::chainFromText(chainFor(p), fx::test::fp32Options());
+      auto chain = fx::test::chainFromText(edgeChainJson(p), fx::test::fp32Options());
       REQUIRE(chain.ok());
       fx::test::renderEachMode(chain.value(), img, [&](PassMode, const fx::test::RenderResult& r) {
         for (int x = 0; x < 16; ++x) {
@@ -154,7 +155,7 @@ TEST_CASE("edge: NaN, Inf, 1e6, negatives and alpha 0; 1x1 and odd sizes") {
   for (float& v : flat.rgba) v = 0.3f;
   p.threshold = 1e-3;
   p.softness = 0.0;
-  auto chain = fx::test::chainFromText(chainFor(p), fx::test::fp32Options());
+  auto chain = fx::test::chainFromText(edgeChainJson(p), fx::test::fp32Options());
   REQUIRE(chain.ok());
   fx::test::checkIdentity(chain.value(), flat);
 }
@@ -167,7 +168,7 @@ TEST_CASE("edge: geometry edges from depth and normals match the reference in bo
   EdgeParams p;
   p.geometry = true;
   p.color = {1.0, 0.0, 0.0};
-  auto chain = fx::test::chainFromText(chainFor(p), fx::test::fp32Options());
+  auto chain = fx::test::chainFromText(edgeChainJson(p), fx::test::fp32Options());
   REQUIRE_MESSAGE(chain.ok(), fx::errorText(chain));
   const ImageD depth = fx::ref::toDouble(g.depth), normal = fx::ref::toDouble(g.normal);
   fx::test::forEachMode([&](PassMode mode) {
@@ -194,10 +195,10 @@ TEST_CASE("edge: geometry edges from depth and normals match the reference in bo
 
 TEST_CASE("edge: without geometry the chain reads no scene buffer; with it, depth and normal") {
   EdgeParams p;
-  auto luma = fx::test::chainFromText(chainFor(p));
+  auto luma = fx::test::chainFromText(edgeChainJson(p));
   REQUIRE(luma.ok());
   p.geometry = true;
-  auto geom = fx::test::chainFromText(chainFor(p));
+  auto geom = fx::test::chainFromText(edgeChainJson(p));
   REQUIRE(geom.ok());
   auto reads = [](const fx::effect::ExpandedChain& c, const std::string& name) {
     for (const auto& pass : c.graph.passes)

@@ -25,16 +25,10 @@ fx::effect::ExpandedChain grainChain(const GrainParams& p) {
   return std::move(chain.value());
 }
 
-GrainParams floatParams(GrainParams p) {
+GrainParams filmGrainFloatParams(GrainParams p) {
   p.amount = float(p.amount);
   p.size = float(p.size);
   return p;
-}
-
-fx::Image flatImage(int w, int h, float v) {
-  fx::Image img = fx::test::blankImage(w, h);
-  for (size_t k = 0; k < img.rgba.size(); ++k) img.rgba[k] = k % 4 == 3 ? 1.0f : v;
-  return img;
 }
 
 // The grain the GPU applied at every pixel of a flat grey image: (out / v - 1) / scale in
@@ -84,8 +78,8 @@ double lagCorrelation(const std::vector<double>& g, int w, int lag) {
 // sensitivity to a weight at most 4 |n| <= 14, so g is within 7e-4; 2e-3 allows twice that plus
 // inversesqrt's few ulps. The output then differs by scale * that (times |c| in linear space)
 // plus an ulp of the colour.
-void checkAgainstReference(const GrainParams& set, const fx::Image& input, int frames) {
-  const GrainParams p = floatParams(set);
+void checkFilmGrainAgainstReference(const GrainParams& set, const fx::Image& input, int frames) {
+  const GrainParams p = filmGrainFloatParams(set);
   const std::vector<fx::Image> inputs(size_t(frames), input);
   fx::test::sequenceEachMode(
       grainChain(p), inputs, [&](PassMode, const std::vector<fx::Image>& out) {
@@ -120,7 +114,7 @@ TEST_CASE("film_grain: linear and display grain match the reference on every fra
     CAPTURE(p.amount);
     CAPTURE(p.size);
     CAPTURE(p.display);
-    checkAgainstReference(p, p.display ? display : linear, 3);
+    checkFilmGrainAgainstReference(p, p.display ? display : linear, 3);
   }
 }
 
@@ -137,8 +131,8 @@ TEST_CASE("film_grain: the mean is kept and the variance follows the luminance r
     for (double v : levels[display ? 1 : 0]) {
       CAPTURE(display);
       CAPTURE(v);
-      const GrainParams p = floatParams({0.1, 2.0, display, 3});
-      const std::vector<fx::Image> inputs(2, flatImage(w, h, float(v)));
+      const GrainParams p = filmGrainFloatParams({0.1, 2.0, display, 3});
+      const std::vector<fx::Image> inputs(2, fx::test::greyImage(w, h, float(v)));
       fx::test::sequenceEachMode(grainChain(p), inputs,
                                  [&](PassMode, const std::vector<fx::Image>& out) {
                                    std::vector<double> g = grainOf(p, out[0], float(v));
@@ -160,7 +154,7 @@ TEST_CASE("film_grain: the mean is kept and the variance follows the luminance r
   for (float v : {0.0f, 1.0f})
     for (bool display : {false, true}) {
       if (!display && v == 1.0f) continue;
-      const fx::Image flat = flatImage(32, 32, v);
+      const fx::Image flat = fx::test::greyImage(32, 32, v);
       fx::test::renderEachMode(
           grainChain({0.5, 1.0, display, 0}), flat,
           [&](PassMode, const fx::test::RenderResult& r) { CHECK(r.output.rgba == r.input.rgba); });
@@ -169,10 +163,10 @@ TEST_CASE("film_grain: the mean is kept and the variance follows the luminance r
 
 TEST_CASE("film_grain: frame N differs from N+1, a frame renders the same twice, seeds differ") {
   const int w = 128, h = 128;
-  const GrainParams p = floatParams({0.2, 1.5, false, 0});
+  const GrainParams p = filmGrainFloatParams({0.2, 1.5, false, 0});
   GrainParams other = p;
   other.seed = 1;
-  const std::vector<fx::Image> inputs(3, flatImage(w, h, 0.18f));
+  const std::vector<fx::Image> inputs(3, fx::test::greyImage(w, h, 0.18f));
   fx::test::forEachMode([&](PassMode mode) {
     auto a = fx::test::renderSequence(grainChain(p), inputs, mode);
     auto b = fx::test::renderSequence(grainChain(p), inputs, mode);
@@ -204,11 +198,11 @@ TEST_CASE("film_grain: the size sets the correlation length") {
   // Pixels whose lattice cells are two or more apart share no lattice value, so at a lag of
   // 2 size + 1 pixels the grain is uncorrelated; neighbours correlate more for bigger grain.
   const int w = 256, h = 128;
-  const std::vector<fx::Image> inputs(1, flatImage(w, h, 0.5f));
+  const std::vector<fx::Image> inputs(1, fx::test::greyImage(w, h, 0.5f));
   double lag1[2] = {0, 0};
   int i = 0;
   for (double size : {1.0, 4.0}) {
-    const GrainParams p = floatParams({0.1, size, true, 5});
+    const GrainParams p = filmGrainFloatParams({0.1, size, true, 5});
     auto out = fx::test::renderSequence(grainChain(p), inputs, PassMode::compute);
     REQUIRE(out.ok());
     const std::vector<double> g = grainOf(p, out.value()[0], 0.5);
@@ -235,7 +229,7 @@ TEST_CASE("film_grain: NaN, +-Inf, 1e6, negatives and alpha 0, and amount 0 is t
     }
   for (bool display : {false, true}) {
     CAPTURE(display);
-    const GrainParams p = floatParams({0.3, 1.0, display, 0});
+    const GrainParams p = filmGrainFloatParams({0.3, 1.0, display, 0});
     fx::test::renderEachMode(grainChain(p), input, [&](PassMode, const fx::test::RenderResult& r) {
       for (int y = 0; y < 8; ++y)
         for (int x = 0; x < 16; ++x) {
@@ -275,8 +269,10 @@ TEST_CASE("film_grain: 1x1 and odd sizes, footprint 0") {
     const auto& h = std::get<1>(item);
     CAPTURE(w);
     CAPTURE(h);
-    checkAgainstReference({0.2, 1.7, false, 4}, fx::test::noiseImage(w, h, 64, 0.0f, 2.0f), 2);
-    checkAgainstReference({0.2, 3.0, true, 4}, fx::test::noiseImage(w, h, 65, 0.0f, 1.0f), 2);
+    checkFilmGrainAgainstReference({0.2, 1.7, false, 4}, fx::test::noiseImage(w, h, 64, 0.0f, 2.0f),
+                                   2);
+    checkFilmGrainAgainstReference({0.2, 3.0, true, 4}, fx::test::noiseImage(w, h, 65, 0.0f, 1.0f),
+                                   2);
   }
   auto desc = fx::effect::loadEffectFile(fx::test::repoPath("effects/film_grain/effect.json"));
   REQUIRE(desc.ok());

@@ -12,7 +12,7 @@ using fx::ref::ImageD;
 using fx::test::Diff;
 using fx::test::RenderResult;
 
-std::string chainFor(const FrostParams& p, const std::string& format = "rgba32f") {
+std::string frostChainJson(const FrostParams& p, const std::string& format = "rgba32f") {
   return fx::test::oneEffectChain("frost",
                                   "\"frequency\": " + std::to_string(p.frequency) +
                                       ", \"amount\": " + std::to_string(p.amount) +
@@ -29,22 +29,23 @@ const fx::Image& noise() {
   return img;
 }
 
-std::string describe(const fx::Image& in, const FrostParams& p) {
+std::string describeFrostCase(const fx::Image& in, const FrostParams& p) {
   return std::to_string(in.width) + "x" + std::to_string(in.height) + " f" +
          std::to_string(p.frequency) + " a" + std::to_string(p.amount) + " b" +
          std::to_string(p.blur);
 }
 
-void checkFp32(const fx::Image& input, const FrostParams& p, double tol) {
-  auto chain = fx::test::chainFromText(chainFor(p), fx::test::fp32Options());
+void checkFrostFp32(const fx::Image& input, const FrostParams& p, double tol) {
+  auto chain = fx::test::chainFromText(frostChainJson(p), fx::test::fp32Options());
   REQUIRE_MESSAGE(chain.ok(), fx::errorText(chain));
   fx::test::renderEachMode(chain.value(), input, [&](PassMode mode, const RenderResult& r) {
     CHECK(r.passes.size() == 2);
     const ImageD ref = fx::ref::frost(fx::ref::toDouble(r.input), noise(), p);
     const Diff d = fx::test::compareRef(r.output, ref);
-    fx::test::reportDiff("frost " + describe(input, p) + " " + fx::test::modeName(mode), d);
+    fx::test::reportDiff("frost " + describeFrostCase(input, p) + " " + fx::test::modeName(mode),
+                         d);
     CHECK(!d.nonFinite);
-    CHECK_MESSAGE(d.maxAbs <= tol, describe(input, p)
+    CHECK_MESSAGE(d.maxAbs <= tol, describeFrostCase(input, p)
                                        << ": " << d.maxAbs << " at " << d.x << "," << d.y);
   });
 }
@@ -79,14 +80,14 @@ TEST_CASE("frost: matches the reference in both modes (fp32, 1e-4 absolute)") {
   // differences are fp32 roundings of the bilinear weights and the offset (~1e-7 of `amount`
   // pixels) times the image gradient (noise: up to ~1 per pixel), and of the box sum.
   const fx::Image input = fx::test::noiseImage(96, 80, 41);
-  checkFp32(input, {2.0, 2.0, 1}, 1e-4);
-  checkFp32(input, {0.37, 5.5, 0}, 1e-4);  // 0.37 rounds to 95 / 256
-  checkFp32(input, {3.3, 1.0, 2}, 1e-4);
+  checkFrostFp32(input, {2.0, 2.0, 1}, 1e-4);
+  checkFrostFp32(input, {0.37, 5.5, 0}, 1e-4);  // 0.37 rounds to 95 / 256
+  checkFrostFp32(input, {3.3, 1.0, 2}, 1e-4);
 }
 
 TEST_CASE("frost: odd sizes, offsets reaching past the borders (clamp-to-edge)") {
   for (auto [w, h] : {std::pair{1, 1}, {3, 5}, {67, 33}})
-    checkFp32(fx::test::noiseImage(w, h, uint32_t(3 * w + h)), {1.5, 3.0, 1}, 1e-4);
+    checkFrostFp32(fx::test::noiseImage(w, h, uint32_t(3 * w + h)), {1.5, 3.0, 1}, 1e-4);
 }
 
 TEST_CASE("frost: the noise really moves pixels, and amount 0 with blur 0 is the identity") {
@@ -99,7 +100,7 @@ TEST_CASE("frost: the noise really moves pixels, and amount 0 with blur 0 is the
     change = std::max(change, std::abs(moved.rgba[k] - in.rgba[k]));
   CHECK(change > 0.1);
   // GPU side: no offset and no blur must give the input back exactly (bilinear weight 0).
-  auto chain = fx::test::chainFromText(chainFor({2.0, 0.0, 0}), fx::test::fp32Options());
+  auto chain = fx::test::chainFromText(frostChainJson({2.0, 0.0, 0}), fx::test::fp32Options());
   REQUIRE(chain.ok());
   fx::test::checkIdentity(chain.value(), input);
 }
@@ -110,7 +111,7 @@ TEST_CASE("frost: native rgba16f pipeline within the fp16 round-toward-zero boun
   // reads and means never exceed it).
   const fx::Image input = fx::test::noiseImage(70, 52, 12, 0.0f, 3.0f);
   const FrostParams p{2.0, 2.0, 1};
-  auto chain = fx::test::chainFromText(chainFor(p, "rgba16f"));
+  auto chain = fx::test::chainFromText(frostChainJson(p, "rgba16f"));
   REQUIRE(chain.ok());
   fx::test::checkFp16Pipeline(chain.value(), input, "frost", 2, [&](const ImageD& in) {
     return fx::ref::store(fx::ref::frost(in, noise(), p, true), true);

@@ -25,7 +25,7 @@ std::string chainText(const char* format, double amount) {
       "lut_strength": 0}}]})";
 }
 
-fx::effect::ExpandedChain expand(const std::string& text, bool fuse, bool fp32) {
+fx::effect::ExpandedChain expandFusion(const std::string& text, bool fuse, bool fp32) {
   fx::effect::ExpandOptions options;
   options.fuse = fuse;
   options.fp32 = fp32;
@@ -35,7 +35,8 @@ fx::effect::ExpandedChain expand(const std::string& text, bool fuse, bool fp32) 
   return std::move(chain).value();
 }
 
-fx::Image render(const fx::effect::ExpandedChain& chain, const fx::Image& input, PassMode mode) {
+fx::Image renderFusion(const fx::effect::ExpandedChain& chain, const fx::Image& input,
+                       PassMode mode) {
   auto r = fx::test::renderChain(chain, input, mode);
   REQUIRE_MESSAGE(r.ok(), fx::errorText(r));
   return r->output;
@@ -72,9 +73,9 @@ double reference(const fx::Image& in, int x, int y, int c) {
 TEST_CASE("fusion: in fp32 the fused chain equals the unfused one to an ulp, both modes") {
   const fx::Image input = fx::test::noiseImage(67, 45, 5, 0.0f, 1.5f);
   const std::string text = chainText("rgba32f", 0.5);
-  const auto fused = expand(text, true, true), unfused = expand(text, false, true);
+  const auto fused = expandFusion(text, true, true), unfused = expandFusion(text, false, true);
   fx::test::forEachMode([&](PassMode mode) {
-    const fx::Image a = render(fused, input, mode), b = render(unfused, input, mode);
+    const fx::Image a = renderFusion(fused, input, mode), b = renderFusion(unfused, input, mode);
     double worst = 0;
     for (size_t k = 0; k < a.rgba.size(); ++k) worst = std::max(worst, ulps(a.rgba[k], b.rgba[k]));
     MESSAGE("fp32 fused vs unfused: " << worst << " ulp");
@@ -85,9 +86,9 @@ TEST_CASE("fusion: in fp32 the fused chain equals the unfused one to an ulp, bot
 TEST_CASE("fusion: in fp16 the fused chain is closer to the double-precision reference") {
   const fx::Image input = fx::test::noiseImage(67, 45, 6, 0.0f, 1.5f);
   const std::string text = chainText("rgba16f", 0.5);
-  const auto fused = expand(text, true, false), unfused = expand(text, false, false);
+  const auto fused = expandFusion(text, true, false), unfused = expandFusion(text, false, false);
   fx::test::forEachMode([&](PassMode mode) {
-    const fx::Image a = render(fused, input, mode), b = render(unfused, input, mode);
+    const fx::Image a = renderFusion(fused, input, mode), b = renderFusion(unfused, input, mode);
     double maxA = 0, maxB = 0, sumA = 0, sumB = 0;
     for (int y = 0; y < input.height; ++y)
       for (int x = 0; x < input.width; ++x)
@@ -109,8 +110,8 @@ TEST_CASE("fusion: in fp16 the fused chain is closer to the double-precision ref
 
 TEST_CASE("fusion: a uniform-only update reaches each member of a fused pass") {
   const fx::Image input = fx::test::noiseImage(33, 17, 7, 0.0f, 1.0f);
-  const auto before = expand(chainText("rgba32f", 0.5), true, true);
-  const auto after = expand(chainText("rgba32f", 0.125), true, true);
+  const auto before = expandFusion(chainText("rgba32f", 0.5), true, true);
+  const auto after = expandFusion(chainText("rgba32f", 0.125), true, true);
   fx::test::glContext();
   for (PassMode mode : {PassMode::compute, PassMode::fragment}) {
     INFO("mode: " << fx::test::modeName(mode));
@@ -126,7 +127,7 @@ TEST_CASE("fusion: a uniform-only update reaches each member of a fused pass") {
     ex.runFrame({});
     auto updated = ex.readImage(fx::graph::kOutput);
     REQUIRE(updated.ok());
-    CHECK(updated->rgba == render(after, input, mode).rgba);
-    CHECK(updated->rgba != render(before, input, mode).rgba);
+    CHECK(updated->rgba == renderFusion(after, input, mode).rgba);
+    CHECK(updated->rgba != renderFusion(before, input, mode).rgba);
   }
 }

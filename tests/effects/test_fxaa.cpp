@@ -11,7 +11,7 @@ using fx::effect::PassMode;
 using fx::ref::FxaaParams;
 using fx::ref::ImageD;
 
-std::string chainFor(const FxaaParams& p) {
+std::string fxaaChainJson(const FxaaParams& p) {
   return fx::test::oneEffectChain(
       "fxaa", "\"search_steps\": " + std::to_string(p.searchSteps) +
                   ", \"edge_threshold\": " + std::to_string(p.edgeThreshold) +
@@ -40,7 +40,7 @@ fx::Image shapes(int w, int h, const float a[3], const float b[3]) {
 // Every pixel that is not fragile (see tests/reference/fxaa.h) within its own bound; fragile
 // ones within the colours around them, and few. Returns the number of pixels FXAA changed.
 int checkFxaa(const fx::Image& input, const FxaaParams& p, const std::string& what) {
-  auto chain = fx::test::chainFromText(chainFor(p));
+  auto chain = fx::test::chainFromText(fxaaChainJson(p));
   REQUIRE_MESSAGE(chain.ok(), fx::errorText(chain));
   int changed = 0;
   fx::test::renderEachMode(
@@ -90,16 +90,10 @@ TEST_CASE("fxaa: search steps are a quality setting: 1 to 12 all match the refer
 TEST_CASE("fxaa: a straight edge and a flat image stay as they are (sub-pixel off)") {
   // A straight vertical edge has no ends within reach: both searches run to the end, the
   // distances are equal and the edge blend is 0.5 - 1/2 = 0; with subpix 0 nothing changes.
-  fx::Image img = fx::test::noiseImage(40, 24, 1);
-  for (int y = 0; y < 24; ++y)
-    for (int x = 0; x < 40; ++x) {
-      float* px = img.pixel(x, y);
-      px[0] = px[1] = px[2] = x < 20 ? 0.9f : 0.1f;
-      px[3] = 1.0f;
-    }
+  fx::Image img = fx::test::greyStep(40, 24, 20, 0.9f, 0.1f);
   FxaaParams p;
   p.subpix = 0.0;
-  auto chain = fx::test::chainFromText(chainFor(p));
+  auto chain = fx::test::chainFromText(fxaaChainJson(p));
   REQUIRE(chain.ok());
   fx::test::checkIdentity(chain.value(), img);
   fx::Image flat = fx::test::noiseImage(9, 9, 2);

@@ -12,14 +12,14 @@ using fx::ref::ImageD;
 using fx::test::Diff;
 using fx::test::RenderResult;
 
-std::string chainFor(double sigma, const std::string& format = "rgba32f") {
+std::string gaussianBlurChainJson(double sigma, const std::string& format = "rgba32f") {
   return fx::test::oneEffectChain("gaussian_blur", "\"sigma\": " + std::to_string(sigma), format);
 }
 
 // Renders the fp32 chain in both modes and checks every pixel (borders included) against the
 // reference within `tol` absolute.
-void checkFp32(const fx::Image& input, double sigma, double tol) {
-  auto chain = fx::test::chainFromText(chainFor(sigma), fx::test::fp32Options());
+void checkGaussianBlurFp32(const fx::Image& input, double sigma, double tol) {
+  auto chain = fx::test::chainFromText(gaussianBlurChainJson(sigma), fx::test::fp32Options());
   REQUIRE_MESSAGE(chain.ok(), fx::errorText(chain));
   fx::test::renderEachMode(chain.value(), input, [&](PassMode mode, const RenderResult& r) {
     CHECK(r.passes.size() == 2);
@@ -41,7 +41,7 @@ TEST_CASE("gaussian_blur: matches the reference in both modes (fp32, 1e-4 absolu
   // Noise in [-1, 2): every pixel differs from its neighbours, so a wrong weight, tap or border
   // shows. The reference sums in double; fp32 rounds each of at most 2 * 43 + 2 products.
   const fx::Image input = fx::test::noiseImage(97, 64, 7, -1.0f, 2.0f);
-  for (double sigma : {0.6, 2.5, 7.0}) checkFp32(input, sigma, 1e-4);
+  for (double sigma : {0.6, 2.5, 7.0}) checkGaussianBlurFp32(input, sigma, 1e-4);
 }
 
 TEST_CASE("gaussian_blur: the reference's weights are the engine's") {
@@ -49,7 +49,7 @@ TEST_CASE("gaussian_blur: the reference's weights are the engine's") {
   // on every weight, or the GPU result would be compared with a different kernel.
   for (double sigma : {0.0, 1e-6, 1e-3, 0.3, 1.0, 2.5, 20.0}) {
     const std::vector<double> w = fx::ref::gaussianWeights(sigma);
-    auto chain = fx::test::chainFromText(chainFor(sigma));
+    auto chain = fx::test::chainFromText(gaussianBlurChainJson(sigma));
     REQUIRE(chain.ok());
     const fx::effect::PassProgram* h = fx::test::findProgram(chain.value(), "gaussian_blur/h");
     REQUIRE(h != nullptr);
@@ -68,7 +68,7 @@ TEST_CASE("gaussian_blur: a constant image stays constant to 1e-6") {
   fx::Image input = fx::test::noiseImage(64, 48, 1);
   for (size_t k = 0; k < input.rgba.size(); ++k) input.rgba[k] = k % 4 == 3 ? 1.0f : 0.7f;
   for (double sigma : {1.0, 5.0, 20.0}) {
-    auto chain = fx::test::chainFromText(chainFor(sigma), fx::test::fp32Options());
+    auto chain = fx::test::chainFromText(gaussianBlurChainJson(sigma), fx::test::fp32Options());
     REQUIRE(chain.ok());
     fx::test::renderEachMode(chain.value(), input, [&](PassMode, const RenderResult& r) {
       const Diff d =
@@ -84,7 +84,7 @@ TEST_CASE("gaussian_blur: sigma 0 and 1e-6 are the identity, exactly") {
   const fx::Image input = fx::test::noiseImage(67, 33, 3, -5.0f, 5.0f);
   for (double sigma : {0.0, 1e-6}) {
     CAPTURE(sigma);
-    auto chain = fx::test::chainFromText(chainFor(sigma), fx::test::fp32Options());
+    auto chain = fx::test::chainFromText(gaussianBlurChainJson(sigma), fx::test::fp32Options());
     REQUIRE(chain.ok());
     fx::test::checkIdentity(chain.value(), input);
   }
@@ -95,7 +95,7 @@ TEST_CASE("gaussian_blur: 1x1 and odd sizes, kernels wider than the image (clamp
   // pixel, which is what the reference's clamp-to-edge must reproduce.
   for (auto [w, h] : {std::pair{1, 1}, {3, 5}, {67, 33}, {1, 64}}) {
     const fx::Image input = fx::test::noiseImage(w, h, uint32_t(w * 100 + h), 0.0f, 4.0f);
-    for (double sigma : {1.5, 20.0}) checkFp32(input, sigma, 1e-4);
+    for (double sigma : {1.5, 20.0}) checkGaussianBlurFp32(input, sigma, 1e-4);
   }
 }
 
@@ -107,7 +107,7 @@ TEST_CASE("gaussian_blur: native rgba16f pipeline within the fp16 round-toward-z
   // 2^-10 M passes through undamped. Bound: 2 stores * 2^-10 * M, M = max |input| = 4.
   const fx::Image input = fx::test::noiseImage(80, 61, 11, 0.0f, 4.0f);
   const double sigma = 3.0;
-  auto chain = fx::test::chainFromText(chainFor(sigma, "rgba16f"));
+  auto chain = fx::test::chainFromText(gaussianBlurChainJson(sigma, "rgba16f"));
   REQUIRE(chain.ok());
   fx::test::checkFp16Pipeline(
       chain.value(), input, "gaussian", 2,

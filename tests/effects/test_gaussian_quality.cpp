@@ -42,7 +42,7 @@ const Setting kSettings[] = {{"exact", "3sigma"},         {"linear", "3sigma"},
                              {"exact", "3sigma", "half"}, {"linear", "3sigma", "half"},
                              {"exact", "4sigma", "half"}, {"linear", "4sigma", "half"}};
 
-std::string chainFor(double sigma, const Setting& s) {
+std::string gaussianQualityChainJson(double sigma, const Setting& s) {
   return fx::test::oneEffectChain(
       "gaussian_blur", "\"sigma\": " + fx::test::jsonNumber(sigma) + ", \"taps\": \"" + s.taps +
                            "\", \"truncation\": \"" + s.truncation + "\", \"resolution\": \"" +
@@ -59,7 +59,7 @@ fx::effect::ExpandOptions options(bool tile) {
 // texel coordinate x (at most the side plus the radius, 63) goes to uv = x * (1 / side) and back
 // in fp32, about 4 roundings of 2^-24 x. Hardware keeps 8 fractional bits (NVIDIA, the Direct3D
 // minimum): 2^-8 if it truncates.
-double filterStep(int side) {
+double gaussianQualityFilterStep(int side) {
   return fx::test::isLlvmpipe() ? 4.0 * std::ldexp(1.0, -24) * (side + 64) : std::ldexp(1.0, -8);
 }
 
@@ -107,12 +107,14 @@ void forEachPath(const std::string& chainText, const fx::Image& input, Check&& c
 // where linear taps ran, linearBound for this GPU's filter.
 void checkSetting(const fx::Image& input, double sigma, const Setting& s) {
   forEachPath(
-      chainFor(sigma, s), input, [&](const std::string& how, bool bilinear, const RenderResult& r) {
+      gaussianQualityChainJson(sigma, s), input,
+      [&](const std::string& how, bool bilinear, const RenderResult& r) {
         const ImageD in = fx::ref::toDouble(r.input);
         const ImageD ref = fx::ref::gaussianBlur(in, sigma, s.quality());
         const double tol =
             1e-4 + (s.quality().linear && bilinear
-                        ? linearBound(filterStep(std::max(in.width, in.height)), spreadOf(in))
+                        ? linearBound(gaussianQualityFilterStep(std::max(in.width, in.height)),
+                                      spreadOf(in))
                         : 0.0);
         const Diff d = fx::test::compareRef(r.output, ref);
         fx::test::reportDiff("gaussian " + s.name() + " sigma " + std::to_string(sigma) + " " +
@@ -187,8 +189,10 @@ TEST_CASE("gaussian_blur quality: 3sigma against 4sigma at a hard edge of contra
                        {refDiff, 0, 0, 0, 0, false});
   CHECK(refDiff > 3e-3);
   CHECK(refDiff < 4e-3);
-  auto c3 = fx::test::chainFromText(chainFor(sigma, {"exact", "3sigma"}), fx::test::fp32Options());
-  auto c4 = fx::test::chainFromText(chainFor(sigma, {"exact", "4sigma"}), fx::test::fp32Options());
+  auto c3 = fx::test::chainFromText(gaussianQualityChainJson(sigma, {"exact", "3sigma"}),
+                                    fx::test::fp32Options());
+  auto c4 = fx::test::chainFromText(gaussianQualityChainJson(sigma, {"exact", "4sigma"}),
+                                    fx::test::fp32Options());
   REQUIRE(c3.ok());
   REQUIRE(c4.ok());
   fx::test::forEachMode([&](PassMode mode) {
@@ -244,11 +248,11 @@ TEST_CASE(
     fx::test::reportDiff("gaussian smooth " + s.name() + " reference vs exact/4sigma (steps)",
                          {refDiff * 255, 0, 0, 0, 0, false});
     CHECK_MESSAGE(refDiff <= 1.0 / 255.0, s.name() << ": " << refDiff * 255 << " steps");
-    forEachPath(chainFor(sigma, s), input,
+    forEachPath(gaussianQualityChainJson(sigma, s), input,
                 [&](const std::string& how, bool bilinear, const RenderResult& r) {
-                  const double tol =
-                      1e-4 +
-                      (s.quality().linear && bilinear ? linearBound(filterStep(128), 0.1) : 0.0);
+                  const double tol = 1e-4 + (s.quality().linear && bilinear
+                                                 ? linearBound(gaussianQualityFilterStep(128), 0.1)
+                                                 : 0.0);
                   const double d =
                       inside([&](int x, int y, int c) { return double(r.output.pixel(x, y)[c]); });
                   CHECK_MESSAGE(d <= refDiff + tol, s.name() << " " << how << ": " << d);
@@ -270,7 +274,8 @@ TEST_CASE("gaussian_blur quality: sigma 0 and 1e-6 are the identity at full reso
         checkSetting(input, sigma, s);
         continue;
       }
-      auto chain = fx::test::chainFromText(chainFor(sigma, s), fx::test::fp32Options());
+      auto chain =
+          fx::test::chainFromText(gaussianQualityChainJson(sigma, s), fx::test::fp32Options());
       REQUIRE(chain.ok());
       fx::test::checkIdentity(chain.value(), input);
     }
@@ -295,7 +300,7 @@ TEST_CASE("gaussian_blur quality: NaN and Inf spread over the kernel's square, a
     const int radius = int(s.quality().fourSigma ? fx::ref::gaussianWeights4(kernelSigma).size()
                                                  : fx::ref::gaussianWeights(kernelSigma).size()) -
                        1;
-    forEachPath(chainFor(sigma, s), input,
+    forEachPath(gaussianQualityChainJson(sigma, s), input,
                 [&](const std::string& how, bool bilinear, const RenderResult& r) {
                   CAPTURE(s.name());
                   CAPTURE(how);
@@ -330,7 +335,7 @@ TEST_CASE("gaussian_blur quality: resolution picks the passes (\"when\") and hal
   const fx::Image input = fx::test::noiseImage(67, 33, 1);
   for (const char* resolution : {"full", "half"}) {
     const Setting s{"exact", "3sigma", resolution};
-    auto chain = fx::test::chainFromText(chainFor(3.0, s), fx::test::fp32Options());
+    auto chain = fx::test::chainFromText(gaussianQualityChainJson(3.0, s), fx::test::fp32Options());
     REQUIRE_MESSAGE(chain.ok(), fx::errorText(chain));
     fx::test::renderEachMode(chain.value(), input, [&](PassMode, const RenderResult& r) {
       std::vector<std::string> names;

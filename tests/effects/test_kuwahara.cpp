@@ -13,16 +13,11 @@ using fx::ref::ImageD;
 using fx::ref::KuwaharaMethod;
 using fx::ref::KuwaharaParams;
 
-const char* methodName(KuwaharaMethod m) {
-  return m == KuwaharaMethod::classic       ? "classic"
-         : m == KuwaharaMethod::generalised ? "generalised"
-                                            : "anisotropic";
-}
-
-std::string chainFor(const KuwaharaParams& p) {
+std::string kuwaharaChainJson(const KuwaharaParams& p) {
   return fx::test::oneEffectChain(
-      "kuwahara", std::string("\"method\": \"") + methodName(p.method) + "\", \"radius\": " +
-                      std::to_string(p.radius) + ", \"sectors\": " + std::to_string(p.sectors) +
+      "kuwahara", std::string("\"method\": \"") + fx::ref::kuwaharaMethodName(p.method) +
+                      "\", \"radius\": " + std::to_string(p.radius) +
+                      ", \"sectors\": " + std::to_string(p.sectors) +
                       ", \"sharpness\": " + std::to_string(p.sharpness) +
                       ", \"smoothing\": " + std::to_string(p.smoothing));
 }
@@ -31,13 +26,14 @@ std::string chainFor(const KuwaharaParams& p) {
 // (tests/reference/kuwahara.h derives it), fragile ones few.
 void checkKuwahara(const fx::Image& input, const KuwaharaParams& p, const std::string& what,
                    int fragileDivisor = 50) {
-  auto chain = fx::test::chainFromText(chainFor(p), fx::test::fp32Options());
+  auto chain = fx::test::chainFromText(kuwaharaChainJson(p), fx::test::fp32Options());
   REQUIRE_MESSAGE(chain.ok(), fx::errorText(chain));
   fx::test::renderEachMode(
       chain.value(), input, [&](PassMode mode, const fx::test::RenderResult& r) {
         const ImageD in = fx::ref::toDouble(r.input);
         const fx::ref::KuwaharaResult ref = fx::ref::kuwahara(in, p);
-        const std::string w = what + " " + methodName(p.method) + " " + fx::test::modeName(mode);
+        const std::string w =
+            what + " " + fx::ref::kuwaharaMethodName(p.method) + " " + fx::test::modeName(mode);
         auto tol = [&](int x, int y, int c, double) {
           const size_t id = size_t(y) * size_t(in.width) + size_t(x);
           if (ref.fragile[id]) return std::numeric_limits<double>::infinity();
@@ -54,7 +50,7 @@ void checkKuwahara(const fx::Image& input, const KuwaharaParams& p, const std::s
 
 // Noise of +-noise on a few flat patches (scale times colours in [0.1, 0.9]) with edges between
 // them: what the filter is for.
-fx::Image patches(int w, int h, uint32_t seed, float noise, float scale = 1.0f) {
+fx::Image kuwaharaPatches(int w, int h, uint32_t seed, float noise, float scale = 1.0f) {
   fx::Image img = fx::test::noiseImage(w, h, seed, -noise, noise);
   for (int y = 0; y < h; ++y)
     for (int x = 0; x < w; ++x) {
@@ -67,14 +63,11 @@ fx::Image patches(int w, int h, uint32_t seed, float noise, float scale = 1.0f) 
   return img;
 }
 
-const KuwaharaMethod kMethods[] = {KuwaharaMethod::classic, KuwaharaMethod::generalised,
-                                   KuwaharaMethod::anisotropic};
-
 }  // namespace
 
 TEST_CASE("kuwahara: all three methods match the reference in both modes (fp32)") {
-  const fx::Image input = patches(48, 40, 3, 0.15f);
-  for (KuwaharaMethod m : kMethods) {
+  const fx::Image input = kuwaharaPatches(48, 40, 3, 0.15f);
+  for (KuwaharaMethod m : fx::ref::kKuwaharaMethods) {
     KuwaharaParams p;
     p.method = m;
     p.radius = 3;
@@ -83,7 +76,7 @@ TEST_CASE("kuwahara: all three methods match the reference in both modes (fp32)"
 }
 
 TEST_CASE("kuwahara: sectors and radius are quality settings that all match the reference") {
-  const fx::Image input = patches(40, 32, 5, 0.1f);
+  const fx::Image input = kuwaharaPatches(40, 32, 5, 0.1f);
   for (int sectors : {4, 5, 16})
     for (int radius : {1, 5}) {
       KuwaharaParams p;
@@ -106,8 +99,8 @@ TEST_CASE("kuwahara: bright flat regions (100 to 900 +- 0.01) keep their varianc
   // random square and the sector weights would be random: errors of ~1e-3, against a bound here of
   // a few ulps of 1000 (6e-5 each). The shifted sums keep the deviations, ~0.01, and their squares
   // exact enough.
-  const fx::Image input = patches(40, 32, 7, 0.01f, 1000.0f);
-  for (KuwaharaMethod m : kMethods) {
+  const fx::Image input = kuwaharaPatches(40, 32, 7, 0.01f, 1000.0f);
+  for (KuwaharaMethod m : fx::ref::kKuwaharaMethods) {
     KuwaharaParams p;
     p.method = m;
     p.radius = 3;
@@ -121,28 +114,28 @@ TEST_CASE("kuwahara: bright flat regions (100 to 900 +- 0.01) keep their varianc
 TEST_CASE("kuwahara: a flat image is unchanged; NaN, Inf, 1e6, negatives, alpha 0; small sizes") {
   fx::Image flat = fx::test::noiseImage(11, 9, 1);
   for (float& v : flat.rgba) v = 0.375f;  // every mean is 0.375 exactly, every variance 0
-  for (KuwaharaMethod m : kMethods) {
+  for (KuwaharaMethod m : fx::ref::kKuwaharaMethods) {
     KuwaharaParams p;
     p.method = m;
-    auto chain = fx::test::chainFromText(chainFor(p), fx::test::fp32Options());
+    auto chain = fx::test::chainFromText(kuwaharaChainJson(p), fx::test::fp32Options());
     REQUIRE(chain.ok());
     fx::test::checkIdentity(chain.value(), flat);
   }
   // Non-finite pixels pass through and are left out of their neighbours' sums, so exactly they
   // stay non-finite; 1e6 and negatives are ordinary values (the tensor compresses them).
-  const fx::Image hard = fx::test::withHardValues(patches(48, 40, 9, 0.1f));
-  for (KuwaharaMethod m : kMethods) {
+  const fx::Image hard = fx::test::withHardValues(kuwaharaPatches(48, 40, 9, 0.1f));
+  for (KuwaharaMethod m : fx::ref::kKuwaharaMethods) {
     KuwaharaParams p;
     p.method = m;
     p.radius = 2;
     checkKuwahara(hard, p, "hard values");
   }
   for (auto [w, h] : {std::pair{1, 1}, {3, 5}, {1, 11}, {23, 2}})
-    for (KuwaharaMethod m : kMethods) {
+    for (KuwaharaMethod m : fx::ref::kKuwaharaMethods) {
       KuwaharaParams p;
       p.method = m;
       p.radius = 3;
-      checkKuwahara(patches(w, h, uint32_t(w + h), 0.2f), p,
+      checkKuwahara(kuwaharaPatches(w, h, uint32_t(w + h), 0.2f), p,
                     std::to_string(w) + "x" + std::to_string(h));
     }
 }

@@ -20,30 +20,27 @@ using fx::effect::PassMode;
 using fx::ref::ImageD;
 using fx::ref::LensStarsParams;
 
-std::string num(double v) { return std::to_string(v); }
-
-std::string chainFor(const LensStarsParams& p) {
+std::string lensStarsChainJson(const LensStarsParams& p) {
   const char* q = p.taps == 3 ? "low" : p.taps == 5 ? "high" : "medium";
   return fx::test::oneEffectChain(
-      "lens_stars",
-      "\"threshold\": " + num(p.threshold) + ", \"knee\": " + num(p.knee) +
-          ", \"intensity\": " + num(p.intensity) + ", \"streaks\": " + std::to_string(p.streaks) +
-          ", \"angle\": " + num(p.angle) + ", \"streak_length\": " + num(p.streakLength) +
-          ", \"quality\": \"" + q + "\", \"ghosts\": " + std::to_string(p.ghosts) +
-          ", \"ghost_dispersal\": " + num(p.ghostDispersal) + ", \"halo\": " + num(p.halo) +
-          ", \"halo_width\": " + num(p.haloWidth) +
-          ", \"ghost_intensity\": " + num(p.ghostIntensity));
+      "lens_stars", "\"threshold\": " + fx::test::paramText(p.threshold) +
+                        ", \"knee\": " + fx::test::paramText(p.knee) +
+                        ", \"intensity\": " + fx::test::paramText(p.intensity) + ", \"streaks\": " +
+                        std::to_string(p.streaks) + ", \"angle\": " + fx::test::paramText(p.angle) +
+                        ", \"streak_length\": " + fx::test::paramText(p.streakLength) +
+                        ", \"quality\": \"" + q + "\", \"ghosts\": " + std::to_string(p.ghosts) +
+                        ", \"ghost_dispersal\": " + fx::test::paramText(p.ghostDispersal) +
+                        ", \"halo\": " + fx::test::paramText(p.halo) +
+                        ", \"halo_width\": " + fx::test::paramText(p.haloWidth) +
+                        ", \"ghost_intensity\": " + fx::test::paramText(p.ghostIntensity));
 }
 
-fx::effect::ExpandedChain expand(const LensStarsParams& p, bool fp32 = true) {
+fx::effect::ExpandedChain expandLensStars(const LensStarsParams& p, bool fp32 = true) {
   auto chain = fx::test::chainFromText(
-      chainFor(p), fp32 ? fx::test::fp32Options() : fx::effect::ExpandOptions{});
+      lensStarsChainJson(p), fp32 ? fx::test::fp32Options() : fx::effect::ExpandOptions{});
   REQUIRE_MESSAGE(chain.ok(), fx::errorText(chain));
   return chain.value();
 }
-
-// The GL-order double image of an image-order input and back.
-ImageD toGl(const fx::Image& img) { return fx::ref::flipY(fx::ref::toDouble(img)); }
 
 // A black image with one pixel of value v (image order: (x, y) from the top).
 fx::Image onePixel(int w, int h, int x, int y, float v) {
@@ -51,12 +48,6 @@ fx::Image onePixel(int w, int h, int x, int y, float v) {
   float* p = img.pixel(x, y);
   p[0] = p[1] = p[2] = v;
   return img;
-}
-
-int nonFinite(const fx::Image& img) {
-  int n = 0;
-  for (float v : img.rgba) n += std::isfinite(v) ? 0 : 1;
-  return n;
 }
 
 }  // namespace
@@ -77,15 +68,16 @@ TEST_CASE("lens_stars: the GPU is the reference, with and without ghosts and hal
     if (variant == 2) p.streaks = 5, p.taps = 5, p.ghosts = 4, p.halo = 1.0;
     if (variant == 3) p.streaks = 1, p.angle = -90.0, p.ghosts = 1;
     CAPTURE(variant);
-    fx::test::renderEachMode(expand(p), in, [&](PassMode, const fx::test::RenderResult& r) {
-      const ImageD ref = fx::ref::flipY(fx::ref::lensStars(toGl(r.input), p));
-      const double v = 40.0 - p.threshold;
-      const int bad = fx::test::checkNearBy(
-          r.output, ref,
-          [&](int, int, int, double want) { return 1e-6 * v + 1e-6 * std::abs(want); },
-          "lens_stars", 3);
-      CHECK(bad == 0);
-    });
+    fx::test::renderEachMode(
+        expandLensStars(p), in, [&](PassMode, const fx::test::RenderResult& r) {
+          const ImageD ref = fx::ref::flipY(fx::ref::lensStars(fx::ref::toGlOrder(r.input), p));
+          const double v = 40.0 - p.threshold;
+          const int bad = fx::test::checkNearBy(
+              r.output, ref,
+              [&](int, int, int, double want) { return 1e-6 * v + 1e-6 * std::abs(want); },
+              "lens_stars", 3);
+          CHECK(bad == 0);
+        });
   }
 }
 
@@ -108,45 +100,46 @@ TEST_CASE("lens_stars: one bright pixel makes N equal streaks carrying intensity
     p.streaks = n, p.angle = 0.0, p.streakLength = 12.0, p.intensity = 0.5;
     CAPTURE(n);
     const fx::Image in = onePixel(w, h, sx, sy, v);
-    fx::test::renderEachMode(expand(p), in, [&](PassMode, const fx::test::RenderResult& r) {
-      const ImageD out = toGl(r.output);
-      const double cx = 2 * (sx / 2) + 1.0, cy = 2 * ((h - 1 - sy) / 2) + 1.0;
-      const double pi = std::acos(-1.0);
-      double total = 0.0;
-      std::vector<double> arm(size_t(n), 0.0);
-      int stray = 0;
-      for (int y = 0; y < h; ++y)
-        for (int x = 0; x < w; ++x) {
-          double add = out.at(x, y, 0) - (x == sx && y == h - 1 - sy ? v : 0.0);
-          total += add;
-          const double dx = x + 0.5 - cx, dy = y + 0.5 - cy, r2 = std::hypot(dx, dy);
-          // Arm k runs along -(cos, sin) of direction k: light runs backwards.
-          double nearest = 1e9;
-          int k = 0;
-          for (int j = 0; j < n; ++j) {
-            const double th = 2.0 * pi * j / n + pi;
-            const double along = dx * std::cos(th) + dy * std::sin(th);
-            const double side = std::abs(-dx * std::sin(th) + dy * std::cos(th));
-            const double d = along > 0 ? side : r2;
-            if (d < nearest) nearest = d, k = j;
+    fx::test::renderEachMode(
+        expandLensStars(p), in, [&](PassMode, const fx::test::RenderResult& r) {
+          const ImageD out = fx::ref::toGlOrder(r.output);
+          const double cx = 2 * (sx / 2) + 1.0, cy = 2 * ((h - 1 - sy) / 2) + 1.0;
+          const double pi = std::acos(-1.0);
+          double total = 0.0;
+          std::vector<double> arm(size_t(n), 0.0);
+          int stray = 0;
+          for (int y = 0; y < h; ++y)
+            for (int x = 0; x < w; ++x) {
+              double add = out.at(x, y, 0) - (x == sx && y == h - 1 - sy ? v : 0.0);
+              total += add;
+              const double dx = x + 0.5 - cx, dy = y + 0.5 - cy, r2 = std::hypot(dx, dy);
+              // Arm k runs along -(cos, sin) of direction k: light runs backwards.
+              double nearest = 1e9;
+              int k = 0;
+              for (int j = 0; j < n; ++j) {
+                const double th = 2.0 * pi * j / n + pi;
+                const double along = dx * std::cos(th) + dy * std::sin(th);
+                const double side = std::abs(-dx * std::sin(th) + dy * std::cos(th));
+                const double d = along > 0 ? side : r2;
+                if (d < nearest) nearest = d, k = j;
+              }
+              if (r2 > 3.0) arm[size_t(k)] += add;
+              if ((nearest > 8.0 || r2 > 2 * 64 + 4) && std::abs(add) > 1e-6 * v && ++stray <= 3)
+                MESSAGE("stray light at " << x << ", " << y << ": " << add);
+            }
+          CHECK(stray == 0);
+          const double want = p.intensity * (v - p.threshold);
+          CHECK(std::abs(total - want) <= 1e-4 * want);
+          double mean = 0.0;
+          for (double a : arm) mean += a / n;
+          for (int k = 0; k < n; ++k) {
+            CAPTURE(k);
+            CHECK(std::abs(arm[size_t(k)] - mean) <= (n == 4 ? 1e-4 : 0.03) * mean);
           }
-          if (r2 > 3.0) arm[size_t(k)] += add;
-          if ((nearest > 8.0 || r2 > 2 * 64 + 4) && std::abs(add) > 1e-6 * v && ++stray <= 3)
-            MESSAGE("stray light at " << x << ", " << y << ": " << add);
-        }
-      CHECK(stray == 0);
-      const double want = p.intensity * (v - p.threshold);
-      CHECK(std::abs(total - want) <= 1e-4 * want);
-      double mean = 0.0;
-      for (double a : arm) mean += a / n;
-      for (int k = 0; k < n; ++k) {
-        CAPTURE(k);
-        CHECK(std::abs(arm[size_t(k)] - mean) <= (n == 4 ? 1e-4 : 0.03) * mean);
-      }
-      if (std::getenv("FX_EFFECT_ERRORS"))
-        MESSAGE(n << " streaks: total " << total << " of " << want << ", arm 0 " << arm[0]
-                  << " mean " << mean);
-    });
+          if (std::getenv("FX_EFFECT_ERRORS"))
+            MESSAGE(n << " streaks: total " << total << " of " << want << ", arm 0 " << arm[0]
+                      << " mean " << mean);
+        });
   }
 }
 
@@ -160,17 +153,18 @@ TEST_CASE("lens_stars: NaN and Inf are contained; nothing bright or intensity 0 
   p.ghosts = 3, p.halo = 1.0;
   for (bool fp32 : {true, false}) {
     CAPTURE(fp32);
-    fx::test::renderEachMode(expand(p, fp32), in, [&](PassMode, const fx::test::RenderResult& r) {
-      for (int y = 0; y < 48; ++y)
-        for (int x = 0; x < 64; ++x)
-          for (int c = 0; c < 3; ++c) {
-            const float i = r.input.pixel(x, y)[c], o = r.output.pixel(x, y)[c];
-            if (std::isfinite(i))
-              CHECK_MESSAGE(std::isfinite(o), x << ", " << y);
-            else
-              CHECK((std::isnan(i) == std::isnan(o) && (std::isnan(i) || i == o)));
-          }
-    });
+    fx::test::renderEachMode(
+        expandLensStars(p, fp32), in, [&](PassMode, const fx::test::RenderResult& r) {
+          for (int y = 0; y < 48; ++y)
+            for (int x = 0; x < 64; ++x)
+              for (int c = 0; c < 3; ++c) {
+                const float i = r.input.pixel(x, y)[c], o = r.output.pixel(x, y)[c];
+                if (std::isfinite(i))
+                  CHECK_MESSAGE(std::isfinite(o), x << ", " << y);
+                else
+                  CHECK((std::isnan(i) == std::isnan(o) && (std::isnan(i) || i == o)));
+              }
+        });
   }
   const fx::Image dim = fx::test::noiseImage(37, 23, 4, 0.0f, 0.7f);
   LensStarsParams off;
@@ -178,7 +172,8 @@ TEST_CASE("lens_stars: NaN and Inf are contained; nothing bright or intensity 0 
   zero.intensity = 0.0;
   for (const LensStarsParams& q : {off, zero})
     fx::test::renderEachMode(
-        expand(q), q.intensity == 0.0 ? in : dim, [&](PassMode, const fx::test::RenderResult& r) {
+        expandLensStars(q), q.intensity == 0.0 ? in : dim,
+        [&](PassMode, const fx::test::RenderResult& r) {
           CHECK(fx::test::checkNear(r.output, fx::ref::toDouble(r.input), 0.0, 0.0, "id") == 0);
         });
 }
@@ -193,13 +188,14 @@ TEST_CASE("lens_stars: 1x1 and odd sizes match the reference") {
     fx::Image in = fx::test::noiseImage(w, h, 9, 0.0f, 6.0f);
     LensStarsParams p;
     p.ghosts = 2, p.halo = 0.5;
-    fx::test::renderEachMode(expand(p), in, [&](PassMode, const fx::test::RenderResult& r) {
-      CHECK(nonFinite(r.output) == 0);
-      const ImageD ref = fx::ref::flipY(fx::ref::lensStars(toGl(r.input), p));
-      CHECK(fx::test::checkNearBy(
-                r.output, ref,
-                [](int, int, int, double want) { return 1e-4 + 1e-6 * std::abs(want); }, "odd",
-                3) == 0);
-    });
+    fx::test::renderEachMode(
+        expandLensStars(p), in, [&](PassMode, const fx::test::RenderResult& r) {
+          CHECK(fx::test::countNonFinite(r.output) == 0);
+          const ImageD ref = fx::ref::flipY(fx::ref::lensStars(fx::ref::toGlOrder(r.input), p));
+          CHECK(fx::test::checkNearBy(
+                    r.output, ref,
+                    [](int, int, int, double want) { return 1e-4 + 1e-6 * std::abs(want); }, "odd",
+                    3) == 0);
+        });
   }
 }

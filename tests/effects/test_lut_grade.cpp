@@ -59,12 +59,6 @@ fx::effect::ExpandedChain lutChain(const std::string& lutPath, bool srgb, bool t
   return std::move(chain.value());
 }
 
-fx::effect::CubeLut loadLut(const std::string& path) {
-  auto lut = fx::effect::loadCube(path);
-  REQUIRE_MESSAGE(lut.ok(), fx::errorText(lut));
-  return std::move(lut.value());
-}
-
 ColorGradeParams lutOnly(const fx::effect::CubeLut* lut, bool srgb, bool tetrahedral) {
   ColorGradeParams p;
   p.lut = lut;
@@ -91,7 +85,7 @@ TEST_CASE("color_grade: tetrahedral lookups match sampleTetrahedral in fp32") {
   // coordinate and the weighted sum, ~1e-7 relative; 1e-5 relative to max(|ref|, 0.1) is the
   // same tolerance as the grade's other fp32 checks. Inputs beyond the domain on both sides.
   const std::string path = curvedLut();
-  const fx::effect::CubeLut lut = loadLut(path);
+  const fx::effect::CubeLut lut = fx::test::loadLut(path);
   const ColorGradeParams p = lutOnly(&lut, false, true);
   const auto chain = lutChain(path, false, true);
   const fx::Image input = fx::test::noiseImage(97, 41, 5, -0.6f, 2.2f);
@@ -119,7 +113,7 @@ TEST_CASE("color_grade: tetrahedral is exact at lattice points") {
         for (double& x : v) x = std::round(x * 1024.0) / 1024.0;
         return v;
       });
-  const fx::effect::CubeLut lut = loadLut(path);
+  const fx::effect::CubeLut lut = fx::test::loadLut(path);
   const int n = lut.size;
   fx::Image input = fx::test::blankImage(n * n, n);
   for (int b = 0; b < n; ++b)
@@ -187,7 +181,7 @@ TEST_CASE("color_grade: tetrahedral keeps the hard-input behaviour") {
   // to the pixel's scale (no filter term: the fetches are exact).
   const fx::Image input = fx::test::gradeHardInputs();
   const std::string path = fx::test::repoPath("assets/luts/warm_33.cube");
-  const fx::effect::CubeLut lut = loadLut(path);
+  const fx::effect::CubeLut lut = fx::test::loadLut(path);
   ColorGradeParams p{&lut, true, 1.0, float(2.2), 1.0, 2.0, 30.0, {float(1.2), 1, float(0.7)}};
   p.tetrahedral = true;
   const auto chain =
@@ -213,8 +207,8 @@ TEST_CASE("color_grade: the committed grade-look LUTs are the reference's bake")
   // look's saturated corners reach |v| = 8 in encoded units).
   for (int size : {17, 33}) {
     CAPTURE(size);
-    const fx::effect::CubeLut lut =
-        loadLut(fx::test::repoPath("assets/luts/grade_look_" + std::to_string(size) + ".cube"));
+    const fx::effect::CubeLut lut = fx::test::loadLut(
+        fx::test::repoPath("assets/luts/grade_look_" + std::to_string(size) + ".cube"));
     REQUIRE(lut.size == size);
     double worst = 0;
     for (int b = 0; b < size; ++b)

@@ -15,19 +15,20 @@ using fx::effect::PassMode;
 using fx::ref::ImageD;
 using fx::ref::MotionBlurParams;
 
-const char* qualityName(int samples) {
+const char* motionBlurQualityName(int samples) {
   return samples == 6 ? "low" : samples == 16 ? "high" : samples == 32 ? "ultra" : "medium";
 }
 
-std::string chainFor(const MotionBlurParams& p, bool animated = false) {
+std::string motionBlurChainJson(const MotionBlurParams& p, bool animated = false) {
   return fx::test::oneEffectChain(
-      "motion_blur", "\"shutter\": " + std::to_string(p.shutter) + ", \"max_blur\": " +
-                         std::to_string(p.maxBlur) + ", \"quality\": \"" + qualityName(p.samples) +
+      "motion_blur", "\"shutter\": " + std::to_string(p.shutter) +
+                         ", \"max_blur\": " + std::to_string(p.maxBlur) + ", \"quality\": \"" +
+                         motionBlurQualityName(p.samples) +
                          "\", \"depth_softness\": " + std::to_string(p.depthSoftness) +
                          ", \"animated_noise\": " + (animated ? "true" : "false"));
 }
 
-struct Scene {
+struct BlurScene {
   fx::Image color, velocity, depth;
 };
 
@@ -42,8 +43,8 @@ float windowDepth(double z) {
 
 // Renders `frames` frames (the last is compared) of the chain with the scene's three buffers
 // as imports, in `mode`.
-fx::test::RenderResult render(const fx::effect::ExpandedChain& expanded, const Scene& s,
-                              PassMode mode, int frames = 1) {
+fx::test::RenderResult renderMotionBlur(const fx::effect::ExpandedChain& expanded,
+                                        const BlurScene& s, PassMode mode, int frames = 1) {
   // The camera a scene would set: fx_linear_depth reads the projection (a glTF perspective
   // camera with the planes 0.1 and 100 of windowDepth above), and still, so that the previous
   // frame's matrices are this frame's.
@@ -56,15 +57,15 @@ fx::test::RenderResult render(const fx::effect::ExpandedChain& expanded, const S
 // The GPU against the reference in each mode (fp32 intermediates): every pixel that is not
 // fragile within its tolerance. Returns nothing; `more` sees each render.
 template <class More>
-void checkReference(const Scene& s, const MotionBlurParams& p, const std::string& what,
+void checkReference(const BlurScene& s, const MotionBlurParams& p, const std::string& what,
                     More&& more) {
-  auto chain = fx::test::chainFromText(chainFor(p), fx::test::fp32Options());
+  auto chain = fx::test::chainFromText(motionBlurChainJson(p), fx::test::fp32Options());
   REQUIRE_MESSAGE(chain.ok(), fx::errorText(chain));
   const fx::ref::MotionBlurResult ref = fx::ref::motionBlur(
       fx::ref::toDouble(s.color), fx::ref::toDouble(s.velocity), fx::ref::toDouble(s.depth), p);
   CHECK(ref.fragileCount * 50 <= s.color.width * s.color.height);
   fx::test::forEachMode([&](PassMode mode) {
-    const fx::test::RenderResult r = render(chain.value(), s, mode);
+    const fx::test::RenderResult r = renderMotionBlur(chain.value(), s, mode);
     int bad = 0;
     double worst = 0.0;
     for (int y = 0; y < s.color.height; ++y)
@@ -89,9 +90,9 @@ void checkReference(const Scene& s, const MotionBlurParams& p, const std::string
 }
 
 // A uniform field: every pixel moves by `v` pixels per frame at view depth 5.
-Scene uniformScene(const fx::Image& color, double vx, double vy) {
-  Scene s{color, flatImage(color.width, color.height, float(vx), float(vy)),
-          flatImage(color.width, color.height, windowDepth(5.0))};
+BlurScene uniformScene(const fx::Image& color, double vx, double vy) {
+  BlurScene s{color, flatImage(color.width, color.height, float(vx), float(vy)),
+              flatImage(color.width, color.height, windowDepth(5.0))};
   return s;
 }
 
@@ -121,15 +122,15 @@ TEST_CASE("motion_blur: zero velocity is the identity, exactly, in both modes") 
     MotionBlurParams p;
     p.samples = samples;
     p.shutter = 1.0;
-    auto chain = fx::test::chainFromText(chainFor(p));
+    auto chain = fx::test::chainFromText(motionBlurChainJson(p));
     REQUIRE_MESSAGE(chain.ok(), fx::errorText(chain));
-    Scene s{fx::test::noiseImage(45, 29, 3, -1.0f, 8.0f), flatImage(45, 29, 0.0f),
-            fx::test::noiseImage(45, 29, 4)};
+    BlurScene s{fx::test::noiseImage(45, 29, 3, -1.0f, 8.0f), flatImage(45, 29, 0.0f),
+                fx::test::noiseImage(45, 29, 4)};
     // A velocity below half a pixel each way after the shutter is no blur either.
     for (float v : {0.0f, 0.9f}) {
       s.velocity = flatImage(45, 29, v, -v);
       fx::test::forEachMode([&](PassMode mode) {
-        const fx::test::RenderResult r = render(chain.value(), s, mode);
+        const fx::test::RenderResult r = renderMotionBlur(chain.value(), s, mode);
         CHECK(r.passes.size() == 5);
         const fx::test::Diff d = fx::test::compare(
             r.output, [&](int x, int y, int c) { return double(r.input.pixel(x, y)[c]); });
@@ -154,7 +155,7 @@ TEST_CASE("motion_blur: a uniform velocity is the box blur along it (reference a
   for (const Case& k : {Case{24.0, 0.0, 10}, Case{-20.0, 12.0, 32}, Case{13.0, -5.0, 6}}) {
     MotionBlurParams p;
     p.samples = k.samples;
-    const Scene s = uniformScene(color, k.vx, k.vy);
+    const BlurScene s = uniformScene(color, k.vx, k.vy);
     const double hx = k.vx * 0.5 * p.shutter;
     const std::string what = "uniform (" + std::to_string(k.vx) + ", " + std::to_string(k.vy) + ")";
     checkReference(s, p, what, [&](PassMode, const fx::test::RenderResult& r) {
@@ -174,7 +175,7 @@ TEST_CASE("motion_blur: velocities past max_blur clamp to it, direction kept") {
   MotionBlurParams p;
   p.maxBlur = 16;
   p.samples = 32;
-  const Scene s = uniformScene(edges(64, 9), 400.0, 0.0);
+  const BlurScene s = uniformScene(edges(64, 9), 400.0, 0.0);
   checkReference(s, p, "clamped", [&](PassMode, const fx::test::RenderResult& r) {
     double worst = 0.0;
     for (int x = 0; x < 64; ++x)
@@ -190,8 +191,8 @@ TEST_CASE("motion_blur: a moving object blurs, the still background stays sharp 
   // A textured square at view depth 2 moving right at 16 pixels per frame (a half-vector of 4)
   // over a still, textured background at depth 20.
   const int w = 72, h = 40;
-  Scene s{fx::test::noiseImage(w, h, 7, 0.0f, 2.0f), flatImage(w, h, 0.0f),
-          flatImage(w, h, windowDepth(20))};
+  BlurScene s{fx::test::noiseImage(w, h, 7, 0.0f, 2.0f), flatImage(w, h, 0.0f),
+              flatImage(w, h, windowDepth(20))};
   auto inObject = [](int x, int y) { return x >= 28 && x < 44 && y >= 12 && y < 28; };
   for (int y = 0; y < h; ++y)
     for (int x = 0; x < w; ++x)
@@ -236,8 +237,8 @@ TEST_CASE(
   // offset d <= reach - 1/2 the weight 1 there too, so the two differ only by the samples beyond:
   // |fast - full| <= (number of samples with |t| reach > reach - 1/2) / n * max |C_Y - C_X|.
   const int w = 40, h = 24;
-  Scene s{fx::test::noiseImage(w, h, 21, 0.0f, 1.0f), flatImage(w, h, 0.0f),
-          fx::test::noiseImage(w, h, 22, 0.9f, 0.999f)};
+  BlurScene s{fx::test::noiseImage(w, h, 21, 0.0f, 1.0f), flatImage(w, h, 0.0f),
+              fx::test::noiseImage(w, h, 22, 0.9f, 0.999f)};
   for (int y = 0; y < h; ++y)
     for (int x = 0; x < w; ++x) {
       // Every length differs (by >= 1e-3), so the longest is unambiguous in fp32 as well.
@@ -267,11 +268,11 @@ TEST_CASE("motion_blur: native rgba16f intermediates give the same box blur") {
   // are exact, and a uniform depth rounds to one value, so f = 1/2 exactly and the bound of the
   // fp32 case holds unchanged.
   MotionBlurParams p;
-  auto chain = fx::test::chainFromText(chainFor(p));
+  auto chain = fx::test::chainFromText(motionBlurChainJson(p));
   REQUIRE(chain.ok());
-  const Scene s = uniformScene(edges(48, 10), 24.0, 12.0);
+  const BlurScene s = uniformScene(edges(48, 10), 24.0, 12.0);
   fx::test::forEachMode([&](PassMode mode) {
-    const fx::test::RenderResult r = render(chain.value(), s, mode);
+    const fx::test::RenderResult r = renderMotionBlur(chain.value(), s, mode);
     double worst = 0.0;
     for (int y = 0; y < 10; ++y)
       for (int x = 0; x < 48; ++x)
@@ -285,8 +286,8 @@ TEST_CASE("motion_blur: odd sizes, 1x1 and camera-like rotation match the refere
   // A velocity field that turns around the centre (a camera roll) with depth noise: the neighbour
   // max, the pixel's own direction and the depth weights all differ from pixel to pixel.
   for (auto [w, h] : {std::pair{37, 23}, std::pair{9, 17}}) {
-    Scene s{fx::test::noiseImage(w, h, 11, 0.0f, 3.0f), flatImage(w, h, 0.0f),
-            fx::test::noiseImage(w, h, 12, 0.9f, 0.999f)};
+    BlurScene s{fx::test::noiseImage(w, h, 11, 0.0f, 3.0f), flatImage(w, h, 0.0f),
+                fx::test::noiseImage(w, h, 12, 0.9f, 0.999f)};
     for (int y = 0; y < h; ++y)
       for (int x = 0; x < w; ++x) {
         // Not quite symmetric, so that no two lengths tie for a tile's longest (fp32 and double
@@ -300,21 +301,21 @@ TEST_CASE("motion_blur: odd sizes, 1x1 and camera-like rotation match the refere
     checkReference(s, p, std::to_string(w) + "x" + std::to_string(h),
                    [](PassMode, const fx::test::RenderResult&) {});
   }
-  Scene one{flatImage(1, 1, 0.25f, 0.5f, 0.75f, 1.0f), flatImage(1, 1, 300.0f, -7.0f),
-            flatImage(1, 1, 0.5f)};
+  BlurScene one{flatImage(1, 1, 0.25f, 0.5f, 0.75f, 1.0f), flatImage(1, 1, 300.0f, -7.0f),
+                flatImage(1, 1, 0.5f)};
   MotionBlurParams p;
-  auto chain = fx::test::chainFromText(chainFor(p));
+  auto chain = fx::test::chainFromText(motionBlurChainJson(p));
   REQUIRE(chain.ok());
   fx::test::forEachMode([&](PassMode mode) {
-    const fx::test::RenderResult r = render(chain.value(), one, mode);
+    const fx::test::RenderResult r = renderMotionBlur(chain.value(), one, mode);
     for (int c = 0; c < 4; ++c) CHECK(r.output.pixel(0, 0)[c] == one.color.pixel(0, 0)[c]);
   });
 }
 
 TEST_CASE("motion_blur: NaN and Inf in colour, velocity and depth never spread") {
   const int w = 40, h = 24;
-  Scene s{fx::test::noiseImage(w, h, 5, 0.0f, 1.0f), flatImage(w, h, 10.0f, 3.0f),
-          fx::test::noiseImage(w, h, 6, 0.95f, 0.999f)};
+  BlurScene s{fx::test::noiseImage(w, h, 5, 0.0f, 1.0f), flatImage(w, h, 10.0f, 3.0f),
+              fx::test::noiseImage(w, h, 6, 0.95f, 0.999f)};
   const float nan = std::nanf(""), inf = INFINITY;
   s.color.pixel(10, 10)[0] = nan;
   s.color.pixel(20, 12)[1] = inf;
@@ -326,10 +327,10 @@ TEST_CASE("motion_blur: NaN and Inf in colour, velocity and depth never spread")
   s.depth.pixel(12, 3)[0] = nan;
   s.depth.pixel(18, 19)[0] = -inf;
   MotionBlurParams p;
-  auto chain = fx::test::chainFromText(chainFor(p, true));
+  auto chain = fx::test::chainFromText(motionBlurChainJson(p, true));
   REQUIRE(chain.ok());
   fx::test::forEachMode([&](PassMode mode) {
-    const fx::test::RenderResult r = render(chain.value(), s, mode, 3);
+    const fx::test::RenderResult r = renderMotionBlur(chain.value(), s, mode, 3);
     for (int y = 0; y < h; ++y)
       for (int x = 0; x < w; ++x)
         for (int c = 0; c < 4; ++c) {
@@ -347,7 +348,7 @@ TEST_CASE("motion_blur: NaN and Inf in colour, velocity and depth never spread")
 TEST_CASE("motion_blur: the scene renders velocity and depth for it, and no normals") {
   fx::effect::ExpandOptions o;
   o.scenePass = true;
-  auto chain = fx::test::chainFromText(chainFor(MotionBlurParams{}), o);
+  auto chain = fx::test::chainFromText(motionBlurChainJson(MotionBlurParams{}), o);
   REQUIRE_MESSAGE(chain.ok(), fx::errorText(chain));
   std::vector<std::string> written;
   for (const auto& pass : chain.value().graph.passes)

@@ -13,21 +13,23 @@ using fx::effect::PassMode;
 using fx::ref::ImageD;
 using fx::ref::NeonParams;
 
-std::string num(double v) { return std::to_string(v); }
-
-std::string chainFor(const NeonParams& p) {
+std::string neonChainJson(const NeonParams& p) {
   const fx::ref::EdgeParams& e = p.edge;
   return fx::test::oneEffectChain(
-      "neon",
-      std::string("\"operator\": \"") + (e.scharr ? "scharr" : "sobel") +
-          "\", \"luma\": " + (e.luma ? "true" : "false") + ", \"threshold\": " + num(e.threshold) +
-          ", \"softness\": " + num(e.softness) + ", \"geometry\": " + (e.geometry ? "1" : "0") +
-          ", \"hue_source\": \"" + (p.imageHue ? "image" : "hue") + "\", \"hue\": " + num(p.hue) +
-          ", \"hue_speed\": " + num(p.hueSpeed) + ", \"hue_spread\": " + num(p.hueSpread) +
-          ", \"grey_saturation\": " + num(p.greySaturation) +
-          ", \"saturation\": " + num(p.saturation) + ", \"lightness\": " + num(p.lightness) +
-          ", \"intensity\": " + num(p.intensity) + ", \"glow\": " + num(p.glow) +
-          ", \"glow_radius\": " + num(p.glowRadius) + ", \"background\": " + num(p.background));
+      "neon", std::string("\"operator\": \"") + (e.scharr ? "scharr" : "sobel") +
+                  "\", \"luma\": " + (e.luma ? "true" : "false") +
+                  ", \"threshold\": " + fx::test::paramText(e.threshold) +
+                  ", \"softness\": " + fx::test::paramText(e.softness) +
+                  ", \"geometry\": " + (e.geometry ? "1" : "0") + ", \"hue_source\": \"" +
+                  (p.imageHue ? "image" : "hue") + "\", \"hue\": " + fx::test::paramText(p.hue) +
+                  ", \"hue_speed\": " + fx::test::paramText(p.hueSpeed) +
+                  ", \"hue_spread\": " + fx::test::paramText(p.hueSpread) +
+                  ", \"grey_saturation\": " + fx::test::paramText(p.greySaturation) +
+                  ", \"saturation\": " + fx::test::paramText(p.saturation) +
+                  ", \"lightness\": " + fx::test::paramText(p.lightness) + ", \"intensity\": " +
+                  fx::test::paramText(p.intensity) + ", \"glow\": " + fx::test::paramText(p.glow) +
+                  ", \"glow_radius\": " + fx::test::paramText(p.glowRadius) +
+                  ", \"background\": " + fx::test::paramText(p.background));
 }
 
 // The fp32 bound of neon at a pixel whose input magnitude is m (u = 2^-24):
@@ -58,7 +60,7 @@ double neonTol(const NeonParams& p, double m) {
 // the output against the reference everywhere, NaN and Inf exactly.
 void checkNeon(const fx::Image& input, const NeonParams& p, const std::string& what,
                int frames = 1) {
-  auto chain = fx::test::chainFromText(chainFor(p), fx::test::fp32Options());
+  auto chain = fx::test::chainFromText(neonChainJson(p), fx::test::fp32Options());
   REQUIRE_MESSAGE(chain.ok(), fx::errorText(chain));
   fx::test::renderEachMode(chain.value(), input, {frames, fx::graph::Format::rgba32f},
                            [&](PassMode mode, const fx::test::RenderResult& r) {
@@ -74,7 +76,7 @@ void checkNeon(const fx::Image& input, const NeonParams& p, const std::string& w
 }
 
 // Colour patches with noise, and exact greys: what lines are drawn between.
-fx::Image patches(int w, int h, uint32_t seed, float noise) {
+fx::Image neonPatches(int w, int h, uint32_t seed, float noise) {
   fx::Image img = fx::test::noiseImage(w, h, seed, -noise, noise);
   const float base[4][3] = {
       {0.8f, 0.2f, 0.1f}, {0.1f, 0.5f, 0.9f}, {0.3f, 0.3f, 0.3f}, {2.0f, 2.0f, 2.0f}};
@@ -112,7 +114,7 @@ TEST_CASE("neon: Sobel and Scharr lines of a spread hue match the reference in b
 }
 
 TEST_CASE("neon: the hue turns with fx_time") {
-  const fx::Image input = patches(40, 32, 3, 0.05f);
+  const fx::Image input = neonPatches(40, 32, 3, 0.05f);
   NeonParams p = testParams();
   p.hueSpeed = 240.0;
   p.time = 30.0 / 60.0;  // the 31st frame: the hue has turned by 120 degrees
@@ -129,7 +131,7 @@ TEST_CASE("neon: the hue turns with fx_time") {
 }
 
 TEST_CASE("neon: the image's hue, boosted; grey (undefined HSL hue) takes the hue parameter") {
-  const fx::Image input = patches(48, 40, 5, 0.05f);
+  const fx::Image input = neonPatches(48, 40, 5, 0.05f);
   NeonParams p = testParams();
   p.imageHue = true;
   checkNeon(input, p, "image hue");
@@ -142,19 +144,13 @@ TEST_CASE("neon: the image's hue, boosted; grey (undefined HSL hue) takes the hu
   checkNeon(nearGrey, p, "near grey");
   // Exact greys: a step from 0.2 to 0.6. The lines must have hue 120 (pure green, exactly 0 in
   // red and blue), not the hue 0 (red) that RGB to HSL reports for grey.
-  fx::Image step = fx::test::noiseImage(16, 8, 1);
-  for (int y = 0; y < 8; ++y)
-    for (int x = 0; x < 16; ++x) {
-      float* px = step.pixel(x, y);
-      px[0] = px[1] = px[2] = x < 8 ? 0.2f : 0.6f;
-      px[3] = 1.0f;
-    }
+  fx::Image step = fx::test::greyStep(16, 8, 8, 0.2f, 0.6f);
   NeonParams g = p;
   g.hue = 120.0;
   g.hueSpread = 0.0;
   g.background = 0.0;
   g.glow = 0.0;
-  auto chain = fx::test::chainFromText(chainFor(g), fx::test::fp32Options());
+  auto chain = fx::test::chainFromText(neonChainJson(g), fx::test::fp32Options());
   REQUIRE(chain.ok());
   fx::test::renderEachMode(chain.value(), step, [&](PassMode, const fx::test::RenderResult& r) {
     for (int x : {7, 8}) {
@@ -181,7 +177,7 @@ TEST_CASE("neon: NaN, Inf, 1e6, negatives and alpha 0; 1x1 and odd sizes; intens
   NeonParams off = testParams();
   off.intensity = 0.0;
   off.background = 1.0;
-  auto chain = fx::test::chainFromText(chainFor(off), fx::test::fp32Options());
+  auto chain = fx::test::chainFromText(neonChainJson(off), fx::test::fp32Options());
   REQUIRE(chain.ok());
   fx::test::renderEachMode(chain.value(), hard, [&](PassMode, const fx::test::RenderResult& r) {
     CHECK(fx::test::checkNear(r.output, fx::ref::toDouble(r.input), 0.0, 0.0, "off") == 0);
@@ -206,7 +202,7 @@ TEST_CASE("neon: geometry lines from depth and normal imports match the referenc
     }
   NeonParams p = testParams();
   p.edge.geometry = true;
-  auto chain = fx::test::chainFromText(chainFor(p), fx::test::fp32Options());
+  auto chain = fx::test::chainFromText(neonChainJson(p), fx::test::fp32Options());
   REQUIRE_MESSAGE(chain.ok(), fx::errorText(chain));
   const ImageD dd = fx::ref::toDouble(depth), nd = fx::ref::toDouble(normal);
   fx::test::forEachMode([&](PassMode mode) {

@@ -8,14 +8,10 @@ namespace {
 
 using fx::effect::PassMode;
 
-fx::effect::ExpandedChain probeChain(const std::string& what, int lane = 0, int stream = 0) {
-  auto chain = fx::test::chainFromText(
-      R"({"effect_path": [")" + fx::test::repoPath("tests/effects") +
-      R"("], "output_format": "rgba32f", "effects": [{"effect": "noise_probe", "params": {"what": ")" +
-      what + R"(", "lane": )" + std::to_string(lane) + R"(, "stream": )" + std::to_string(stream) +
-      "}}]}");
-  REQUIRE_MESSAGE(chain.ok(), fx::errorText(chain));
-  return std::move(chain.value());
+fx::effect::ExpandedChain noiseProbe(const std::string& what, int lane = 0, int stream = 0) {
+  return fx::test::probeChain("noise_probe", R"({"what": ")" + what + R"(", "lane": )" +
+                                                 std::to_string(lane) + R"(, "stream": )" +
+                                                 std::to_string(stream) + "}");
 }
 
 // The 32-bit value a probe wrote as two 16-bit halves in channels c and c + 1.
@@ -65,7 +61,7 @@ TEST_CASE("noise: pcg, pcg3d and pcg4d match the reference bit for bit, on every
       CAPTURE(lane);
       const int stream = 12345;
       fx::test::sequenceEachMode(
-          probeChain(what, lane, stream), frames, [&](PassMode, const std::vector<fx::Image>& out) {
+          noiseProbe(what, lane, stream), frames, [&](PassMode, const std::vector<fx::Image>& out) {
             int wrong = 0;
             for (int f = 0; f < int(out.size()); ++f)
               for (int y = 0; y < out[0].height; ++y)
@@ -100,7 +96,7 @@ TEST_CASE("noise: white noise is uniform below 1, exact, and uncorrelated across
   const int w = 256, h = 256;
   const std::vector<fx::Image> frames(1, fx::test::blankImage(w, h));
   fx::test::sequenceEachMode(
-      probeChain("white", 0, 7), frames, [&](PassMode, const std::vector<fx::Image>& out) {
+      noiseProbe("white", 0, 7), frames, [&](PassMode, const std::vector<fx::Image>& out) {
         const fx::Image& img = out[0];
         int wrong = 0, outside = 0;
         for (int y = 0; y < h; ++y)
@@ -144,9 +140,9 @@ TEST_CASE("noise: frame N and N+1 differ, a frame renders the same twice, stream
   const int w = 128, h = 96;
   const std::vector<fx::Image> frames(3, fx::test::blankImage(w, h));
   fx::test::forEachMode([&](PassMode mode) {
-    auto a = fx::test::renderSequence(probeChain("white", 0, 3), frames, mode);
-    auto b = fx::test::renderSequence(probeChain("white", 0, 3), frames, mode);
-    auto other = fx::test::renderSequence(probeChain("white", 0, 4), frames, mode);
+    auto a = fx::test::renderSequence(noiseProbe("white", 0, 3), frames, mode);
+    auto b = fx::test::renderSequence(noiseProbe("white", 0, 3), frames, mode);
+    auto other = fx::test::renderSequence(noiseProbe("white", 0, 4), frames, mode);
     REQUIRE(a.ok());
     REQUIRE(b.ok());
     REQUIRE(other.ok());
@@ -172,7 +168,7 @@ TEST_CASE("noise: frame N and N+1 differ, a frame renders the same twice, stream
 TEST_CASE("noise: interleaved gradient noise matches the fp32 reference and changes per frame") {
   const std::vector<fx::Image> frames(4, fx::test::blankImage(67, 45));
   fx::test::sequenceEachMode(
-      probeChain("ign"), frames, [&](PassMode, const std::vector<fx::Image>& out) {
+      noiseProbe("ign"), frames, [&](PassMode, const std::vector<fx::Image>& out) {
         double worst = 0, mean = 0;
         for (int f = 0; f < 4; ++f)
           for (int y = 0; y < 45; ++y)

@@ -36,7 +36,7 @@ fx::effect::ExpandedChain posterizeChain(const PosterizeParams& p,
 // within about 1e-5 (steps closer than 1e-4 are skipped), and converting back (cubes, matrices
 // with coefficients up to 4, the sRGB encode's pow) leaves the output within 2e-4 of the
 // double-precision value; on [0, 1] that is 0.05 of an 8-bit step.
-double checkAgainstReference(const PosterizeParams& p, const fx::Image& input) {
+double checkPosterizeAgainstReference(const PosterizeParams& p, const fx::Image& input) {
   double skippedShare = 0;
   fx::test::renderEachMode(
       posterizeChain(p), input, [&](PassMode, const fx::test::RenderResult& r) {
@@ -72,12 +72,6 @@ double checkAgainstReference(const PosterizeParams& p, const fx::Image& input) {
   return skippedShare;
 }
 
-fx::Image flatImage(int w, int h, float v) {
-  fx::Image img = fx::test::blankImage(w, h);
-  for (size_t k = 0; k < img.rgba.size(); ++k) img.rgba[k] = k % 4 == 3 ? 1.0f : v;
-  return img;
-}
-
 }  // namespace
 
 TEST_CASE("posterize: rgb and Oklab lightness, every dither, match the reference") {
@@ -88,7 +82,7 @@ TEST_CASE("posterize: rgb and Oklab lightness, every dither, match the reference
         CAPTURE(oklab);
         CAPTURE(ditherName(d));
         CAPTURE(levels);
-        const double skipped = checkAgainstReference({levels, oklab, d}, input);
+        const double skipped = checkPosterizeAgainstReference({levels, oklab, d}, input);
         CHECK(skipped < 0.01);  // the check compares nearly every pixel
       }
 }
@@ -102,7 +96,7 @@ TEST_CASE("posterize: levels = 1 is one level and levels = 256 keeps 8-bit value
                                for (size_t k = 0; k < r.output.rgba.size(); ++k)
                                  CHECK(r.output.rgba[k] == (k % 4 == 3 ? r.input.rgba[k] : 0.5f));
                              });
-    checkAgainstReference({1, true, d}, input);  // Oklab: L = 0.5, hue and chroma kept
+    checkPosterizeAgainstReference({1, true, d}, input);  // Oklab: L = 0.5, hue and chroma kept
   }
   // Every 8-bit value k / 255 through 256 levels without dithering: the same value, exactly in
   // an rgba8 output and to the division's rounding in rgba32f.
@@ -134,7 +128,7 @@ TEST_CASE("posterize: dithering keeps a flat region's mean, greys stay grey") {
   const double step = 1.0 / (levels - 1);
   for (float v : {0.1f, 0.37f, 0.5f, 0.81f}) {
     CAPTURE(v);
-    const fx::Image flat = flatImage(64, 64, v);
+    const fx::Image flat = fx::test::greyImage(64, 64, v);
     fx::test::renderEachMode(posterizeChain({levels, false, Dither::ordered}), flat,
                              [&](PassMode, const fx::test::RenderResult& r) {
                                for (int ty = 0; ty < 8; ++ty)
@@ -197,7 +191,8 @@ TEST_CASE("posterize: NaN, +-Inf, 1e6, negatives and alpha 0") {
                   CHECK(r.output.pixel(x, y)[c] ==
                         (c == 3 ? input.pixel(x, y)[3] : expected[(x + c) % 8]));
           });
-      checkAgainstReference({levels, true, d}, input);  // Oklab: finite, the reference's values
+      checkPosterizeAgainstReference({levels, true, d},
+                                     input);  // Oklab: finite, the reference's values
     }
 }
 
@@ -208,8 +203,8 @@ TEST_CASE("posterize: 1x1 and odd sizes, the Bayer matrix and Oklab (CPU), footp
     CAPTURE(w);
     CAPTURE(h);
     const fx::Image input = fx::test::noiseImage(w, h, 54, 0.0f, 1.0f);
-    checkAgainstReference({3, false, Dither::ordered}, input);
-    checkAgainstReference({8, true, Dither::noise}, input);
+    checkPosterizeAgainstReference({3, false, Dither::ordered}, input);
+    checkPosterizeAgainstReference({8, true, Dither::noise}, input);
   }
   // The closed form is the recursive Bayer matrix: a permutation of 0..63 whose top-left 2x2 is
   // [0 2; 3 1] times 16, and every 2x2 block holds one value from each quarter of the range.

@@ -16,8 +16,8 @@ using fx::test::RenderResult;
 
 const double kUlp = std::ldexp(1.0, -24);  // fp32 unit roundoff
 
-std::string chainFor(const std::string& method, double amount, double radius,
-                     const std::string& format = "rgba32f") {
+std::string sharpenChainJson(const std::string& method, double amount, double radius,
+                             const std::string& format = "rgba32f") {
   return fx::test::oneEffectChain("sharpen",
                                   "\"method\": \"" + method +
                                       "\", \"amount\": " + std::to_string(amount) +
@@ -46,9 +46,10 @@ double casTol(double m) { return 512.0 * kUlp * m; }
 // `hard`: the input holds 1e6 among values near 1, and a bound scaled by max |input| would be
 // loose for the ordinary pixels. Rounding errors are relative to the magnitudes summed, so the
 // bound for m = 1 is taken both as absolute and as relative to the result.
-void checkAgainstReference(const fx::Image& input, const std::string& method, double amount,
-                           double radius, bool hard = false) {
-  auto chain = fx::test::chainFromText(chainFor(method, amount, radius), fx::test::fp32Options());
+void checkSharpenAgainstReference(const fx::Image& input, const std::string& method, double amount,
+                                  double radius, bool hard = false) {
+  auto chain =
+      fx::test::chainFromText(sharpenChainJson(method, amount, radius), fx::test::fp32Options());
   REQUIRE_MESSAGE(chain.ok(), fx::errorText(chain));
   fx::test::renderEachMode(chain.value(), input, [&](PassMode mode, const RenderResult& r) {
     const ImageD in = fx::ref::toDouble(r.input);
@@ -71,14 +72,14 @@ TEST_CASE("sharpen: unsharp mask matches the reference in both modes (fp32)") {
   // weight, tap, border or the floor at min(x, 0) shows.
   const fx::Image input = fx::test::noiseImage(71, 45, 5, -1.0f, 2.0f);
   for (auto [amount, radius] : {std::pair{0.6, 1.0}, {2.5, 3.5}, {4.0, 0.4}})
-    checkAgainstReference(input, "unsharp", amount, radius);
+    checkSharpenAgainstReference(input, "unsharp", amount, radius);
 }
 
 TEST_CASE("sharpen: contrast-adaptive sharpen matches the reference in both modes (fp32)") {
   // Mostly positive noise (the adaptation is sqrt(min / max)) with some negatives, where the
   // weight must fall to 0; amounts below, at and above 1 (which acts as 1).
   const fx::Image input = fx::test::noiseImage(64, 47, 9, -0.1f, 1.5f);
-  for (double amount : {0.3, 1.0, 3.0}) checkAgainstReference(input, "cas", amount, 1.0);
+  for (double amount : {0.3, 1.0, 3.0}) checkSharpenAgainstReference(input, "cas", amount, 1.0);
 }
 
 TEST_CASE("sharpen: CAS sharpens a flat area fully and an area spanning to black not at all") {
@@ -88,7 +89,7 @@ TEST_CASE("sharpen: CAS sharpens a flat area fully and an area spanning to black
   for (size_t k = 0; k < img.rgba.size(); ++k) img.rgba[k] = k % 4 == 3 ? 1.0f : 0.5f;
   img.pixel(4, 4)[0] = 0.6f;  // a detail on flat grey
   img.pixel(1, 1)[1] = 0.0f;  // black in green
-  auto chain = fx::test::chainFromText(chainFor("cas", 1.0, 1.0), fx::test::fp32Options());
+  auto chain = fx::test::chainFromText(sharpenChainJson("cas", 1.0, 1.0), fx::test::fp32Options());
   REQUIRE(chain.ok());
   fx::test::renderEachMode(chain.value(), img, [&](PassMode, const RenderResult& r) {
     // amp = sqrt(0.5 / 0.6), w = -amp / 5: the detail grows to (0.6 + 2w) / (1 + 4w).
@@ -104,7 +105,8 @@ TEST_CASE("sharpen: amount 0 (both methods) and radius 0 (unsharp) are the ident
   fx::Image input = fx::test::withHardValues(fx::test::noiseImage(41, 37, 3, -5.0f, 5.0f));
   for (const char* method : {"unsharp", "cas"}) {
     CAPTURE(method);
-    auto chain = fx::test::chainFromText(chainFor(method, 0.0, 2.0), fx::test::fp32Options());
+    auto chain =
+        fx::test::chainFromText(sharpenChainJson(method, 0.0, 2.0), fx::test::fp32Options());
     REQUIRE(chain.ok());
     fx::test::renderEachMode(chain.value(), input, [&](PassMode, const RenderResult& r) {
       CHECK(r.output.rgba.size() == r.input.rgba.size());
@@ -115,7 +117,8 @@ TEST_CASE("sharpen: amount 0 (both methods) and radius 0 (unsharp) are the ident
     });
   }
   // Radius 0: the borrowed Gaussian is the single weight 1, so x - blur(x) is exactly 0.
-  auto chain = fx::test::chainFromText(chainFor("unsharp", 4.0, 0.0), fx::test::fp32Options());
+  auto chain =
+      fx::test::chainFromText(sharpenChainJson("unsharp", 4.0, 0.0), fx::test::fp32Options());
   REQUIRE(chain.ok());
   fx::test::checkIdentity(chain.value(), fx::test::noiseImage(41, 37, 4, -5.0f, 5.0f));
 }
@@ -125,9 +128,10 @@ TEST_CASE("sharpen: NaN, Inf, 1e6, negatives and alpha 0 stay where they are (bo
   // counts non-finite neighbours as the centre. So exactly the planted NaN and Inf channels are
   // non-finite in the output, and 1e6 sharpens like any value (tolerances scale with it).
   const fx::Image input = fx::test::withHardValues(fx::test::noiseImage(48, 40, 8, 0.0f, 1.0f));
-  checkAgainstReference(input, "unsharp", 1.5, 1.5, true);
-  checkAgainstReference(input, "cas", 1.0, 1.0, true);
-  auto chain = fx::test::chainFromText(chainFor("unsharp", 1.5, 1.5), fx::test::fp32Options());
+  checkSharpenAgainstReference(input, "unsharp", 1.5, 1.5, true);
+  checkSharpenAgainstReference(input, "cas", 1.0, 1.0, true);
+  auto chain =
+      fx::test::chainFromText(sharpenChainJson("unsharp", 1.5, 1.5), fx::test::fp32Options());
   REQUIRE(chain.ok());
   fx::test::renderEachMode(chain.value(), input, [&](PassMode, const RenderResult& r) {
     int nonFinite = 0;
@@ -142,8 +146,8 @@ TEST_CASE("sharpen: NaN, Inf, 1e6, negatives and alpha 0 stay where they are (bo
 TEST_CASE("sharpen: 1x1 and odd sizes (clamp-to-edge)") {
   for (auto [w, h] : {std::pair{1, 1}, {3, 5}, {1, 17}, {67, 33}}) {
     const fx::Image input = fx::test::noiseImage(w, h, uint32_t(w * 31 + h), 0.0f, 3.0f);
-    checkAgainstReference(input, "unsharp", 1.0, 4.0);
-    checkAgainstReference(input, "cas", 0.7, 1.0);
+    checkSharpenAgainstReference(input, "unsharp", 1.0, 4.0);
+    checkSharpenAgainstReference(input, "cas", 0.7, 1.0);
   }
 }
 
@@ -154,7 +158,7 @@ TEST_CASE("sharpen: native rgba16f pipeline within the fp16 round-toward-zero bo
   // so the blur is off by <= 2 ulps, which the combine scales by the amount a; the output store
   // adds 1 ulp of the result, which is <= (1 + 2a) m. Total (1 + 4a) ulps: 4 for a = 0.6.
   const fx::Image input = fx::test::noiseImage(80, 61, 13, 0.0f, 4.0f);
-  auto chain = fx::test::chainFromText(chainFor("unsharp", 0.6, 2.0, "rgba16f"));
+  auto chain = fx::test::chainFromText(sharpenChainJson("unsharp", 0.6, 2.0, "rgba16f"));
   REQUIRE(chain.ok());
   fx::test::checkFp16Pipeline(chain.value(), input, "unsharp", 4, [](const ImageD& in) {
     return fx::ref::store(fx::ref::unsharpMask(in, 2.0, 0.6, true), true);

@@ -27,7 +27,7 @@ using fx::ref::ImageD;
 using fx::ref::SsaoParams;
 using fx::ref::Vec3;
 
-const char* qualityName(int slices) {
+const char* ssaoQualityName(int slices) {
   return slices == 2 ? "low" : slices == 4 ? "high" : slices == 8 ? "ultra" : "medium";
 }
 
@@ -37,20 +37,20 @@ SsaoParams withQuality(SsaoParams p, const std::string& q) {
   return p;
 }
 
-std::string chainFor(const SsaoParams& p, const std::string& view = "ao") {
+std::string ssaoChainJson(const SsaoParams& p, const std::string& view = "ao") {
   return fx::test::oneEffectChain(
       "ssao",
       "\"radius\": " + std::to_string(p.radius) + ", \"falloff\": " + std::to_string(p.falloff) +
           ", \"strength\": " + std::to_string(p.strength) + ", \"quality\": \"" +
-          qualityName(p.slices) + "\", \"max_radius_px\": " + std::to_string(p.maxRadiusPx) +
+          ssaoQualityName(p.slices) + "\", \"max_radius_px\": " + std::to_string(p.maxRadiusPx) +
           ", \"denoise\": " + std::to_string(p.denoise) + ", \"view\": \"" + view +
           "\", \"resolution\": \"" + (p.half ? "half" : "full") + "\"");
 }
 
-fx::effect::ExpandedChain expand(const SsaoParams& p, const std::string& view = "ao",
-                                 bool fp32 = true) {
+fx::effect::ExpandedChain expandSsao(const SsaoParams& p, const std::string& view = "ao",
+                                     bool fp32 = true) {
   auto chain = fx::test::chainFromText(
-      chainFor(p, view), fp32 ? fx::test::fp32Options() : fx::effect::ExpandOptions{});
+      ssaoChainJson(p, view), fp32 ? fx::test::fp32Options() : fx::effect::ExpandOptions{});
   REQUIRE_MESSAGE(chain.ok(), fx::errorText(chain));
   return chain.value();
 }
@@ -62,13 +62,13 @@ struct HalfSpace {
 
 // A scene in GL order: window depth (channel 0) and world normal (w = 1 on geometry), as a
 // camera sees the union of the half-spaces (the nearest entry along each pixel's ray).
-struct Scene {
+struct SsaoScene {
   CameraParams cam;
   ImageD depth, normal;
 };
 
-Scene rayCast(const CameraParams& cam, int w, int h, const std::vector<HalfSpace>& solids) {
-  Scene s{cam, ImageD(w, h), ImageD(w, h)};
+SsaoScene rayCast(const CameraParams& cam, int w, int h, const std::vector<HalfSpace>& solids) {
+  SsaoScene s{cam, ImageD(w, h), ImageD(w, h)};
   const double hy = fx::ref::halfHeight(cam), hx = hy * cam.aspect;
   for (int y = 0; y < h; ++y)
     for (int x = 0; x < w; ++x) {
@@ -107,7 +107,6 @@ fx::Image toImage(const ImageD& gl) {
   for (size_t k = 0; k < img.rgba.size(); ++k) out.rgba[k] = float(img.rgba[k]);
   return out;
 }
-ImageD toGl(const fx::Image& img) { return fx::ref::flipY(fx::ref::toDouble(img)); }
 
 // The blue noise as fx_blue_noise reads it at GL pixel (x, y): the file's row 63 - y.
 const fx::ref::SsaoNoise& blueNoise() {
@@ -128,21 +127,22 @@ const fx::ref::SsaoNoise& blueNoise() {
 
 // Renders the chain over the scene (colour: `color`, in image order) and returns the output in
 // GL order.
-ImageD render(const fx::effect::ExpandedChain& expanded, const Scene& s, const fx::Image& color,
-              PassMode mode) {
+ImageD renderSsao(const fx::effect::ExpandedChain& expanded, const SsaoScene& s,
+                  const fx::Image& color, PassMode mode) {
   const fx::Image depth = toImage(s.depth), normal = toImage(s.normal);
   fx::test::SceneImports scene;
   scene.depth = &depth, scene.normal = &normal;
-  return toGl(
+  return fx::ref::toGlOrder(
       fx::test::renderWithScene(expanded, color, scene, mode, fx::test::cameraInputs(s.cam, s.cam))
           .output);
 }
 
-ImageD renderAo(const SsaoParams& p, const Scene& s, PassMode mode) {
-  return render(expand(p), s, fx::test::flatImage(s.depth.width, s.depth.height, 1, 1, 1, 1), mode);
+ImageD renderAo(const SsaoParams& p, const SsaoScene& s, PassMode mode) {
+  return renderSsao(expandSsao(p), s,
+                    fx::test::flatImage(s.depth.width, s.depth.height, 1, 1, 1, 1), mode);
 }
 
-CameraParams perspective(int w, int h) {
+CameraParams ssaoCamera(int w, int h) {
   CameraParams c;
   c.aspect = double(w) / h;
   return c;
@@ -166,12 +166,6 @@ std::vector<HalfSpace> groove(double cx) {
 
 const HalfSpace kFacing{{0, 0, -5}, {0, 0, 1}};
 const HalfSpace kFloor{{0, -1, 0}, {0, 1, 0}};
-
-int nonFinite(const ImageD& img) {
-  int n = 0;
-  for (double v : img.rgba) n += std::isfinite(v) ? 0 : 1;
-  return n;
-}
 
 bool printErrors() { return std::getenv("FX_EFFECT_ERRORS") != nullptr; }
 
@@ -201,8 +195,8 @@ TEST_CASE("ssao: the GPU is the reference's GTAO estimate, raw and denoised, at 
   // moves a slice's visibility by its derivative, at most 1, times that: 2e-3 covers it with
   // the denoise's normalised average adding nothing (measured: 1e-4).
   const int w = 96, h = 64;
-  std::vector<Scene> scenes;
-  scenes.push_back(rayCast(perspective(w, h), w, h, {kFloor, groove(0.3)[0], groove(0.3)[1]}));
+  std::vector<SsaoScene> scenes;
+  scenes.push_back(rayCast(ssaoCamera(w, h), w, h, {kFloor, groove(0.3)[0], groove(0.3)[1]}));
   scenes.push_back(rayCast(ortho(w, h), w, h, groove(0.05)));
   for (const std::string q : {"low", "medium", "high", "ultra"})
     for (int denoise : {0, 3}) {
@@ -232,8 +226,8 @@ TEST_CASE(
   // share of taps on the other side of an edge). Sizes are odd so the last column and row of
   // pixels have no texel of their own.
   const int w = 97, h = 65;
-  std::vector<Scene> scenes;
-  scenes.push_back(rayCast(perspective(w, h), w, h, {kFloor, groove(0.3)[0], groove(0.3)[1]}));
+  std::vector<SsaoScene> scenes;
+  scenes.push_back(rayCast(ssaoCamera(w, h), w, h, {kFloor, groove(0.3)[0], groove(0.3)[1]}));
   scenes.push_back(rayCast(ortho(w, h), w, h, groove(0.05)));
   for (const std::string q : {"low", "medium"})
     for (int denoise : {0, 2}) {
@@ -259,8 +253,9 @@ TEST_CASE("ssao: half resolution stays close to full resolution and keeps planes
   // (measured 0.0087 in both modes) and no NaN; on a plane facing the camera both are 1 within the
   // facing test's bound for 3 slices (3e-4) plus fp32.
   const int w = 96, h = 64;
-  const Scene groove3 = rayCast(perspective(w, h), w, h, {kFloor, groove(0.3)[0], groove(0.3)[1]});
-  const Scene facing = rayCast(perspective(w, h), w, h, {kFacing});
+  const SsaoScene groove3 =
+      rayCast(ssaoCamera(w, h), w, h, {kFloor, groove(0.3)[0], groove(0.3)[1]});
+  const SsaoScene facing = rayCast(ssaoCamera(w, h), w, h, {kFacing});
   SsaoParams full = SsaoParams{}, half = SsaoParams{};
   full.radius = half.radius = 1.5;
   half.half = true;
@@ -269,7 +264,7 @@ TEST_CASE("ssao: half resolution stays close to full resolution and keeps planes
     double sum = 0.0;
     for (int y = 0; y < h; ++y)
       for (int x = 0; x < w; ++x) sum += std::abs(a.at(x, y, 0) - b.at(x, y, 0));
-    CHECK(nonFinite(b) == 0);
+    CHECK(fx::test::countNonFinite(b) == 0);
     CHECK(sum / (w * h) < 0.02);
     if (printErrors()) MESSAGE("half against full: mean " << sum / (w * h));
     const ImageD f = renderAo(half, facing, mode);
@@ -311,8 +306,8 @@ TEST_CASE("ssao: a plane facing the camera and a floor seen at a grazing angle a
   for (const std::string q : {"low", "medium", "high", "ultra"}) {
     CAPTURE(q);
     const SsaoParams p = withQuality(SsaoParams{}, q);
-    const Scene facing = rayCast(perspective(w, h), w, h, {kFacing});
-    const Scene floor = rayCast(perspective(w, h), w, h, {kFloor});
+    const SsaoScene facing = rayCast(ssaoCamera(w, h), w, h, {kFacing});
+    const SsaoScene floor = rayCast(ssaoCamera(w, h), w, h, {kFloor});
     fx::test::forEachMode([&](PassMode mode) {
       const ImageD a = renderAo(p, facing, mode), b = renderAo(p, floor, mode);
       double worstA = 0.0, sumB = 0.0, minB = 1.0;
@@ -352,7 +347,7 @@ TEST_CASE("ssao: the crease of a 90-degree groove gives the estimator's analytic
   const CameraParams cam = ortho(w, h);
   const double px = 2.0 * cam.ymag / h;  // metres per pixel
   const double cx = -cam.ymag * cam.aspect + 48.5 * px;
-  const Scene s = rayCast(cam, w, h, groove(cx));
+  const SsaoScene s = rayCast(cam, w, h, groove(cx));
   for (const std::string q : {"medium", "ultra"}) {
     SsaoParams p = withQuality(SsaoParams{}, q);
     p.denoise = 0, p.radius = 2.0;
@@ -399,24 +394,24 @@ TEST_CASE("ssao: the sky and the far plane are unoccluded and finite; strength 0
   // depth: AO 1 exactly, so the colour passes through bit for bit; strength 0 too.
   const int w = 40, h = 40;
   const fx::Image color = fx::test::withHardValues(fx::test::noiseImage(w, h, 3, -0.5f, 4.0f));
-  Scene sky{perspective(w, h), ImageD(w, h), ImageD(w, h)};
+  SsaoScene sky{ssaoCamera(w, h), ImageD(w, h), ImageD(w, h)};
   for (double& v : sky.depth.rgba) v = 1.0;
   sky.depth.at(3, 3, 0) = NAN, sky.depth.at(7, 9, 0) = INFINITY;
-  CameraParams inf = perspective(w, h);
+  CameraParams inf = ssaoCamera(w, h);
   inf.zfar = 0.0;
-  Scene far = rayCast(inf, w, h, {kFacing});
+  SsaoScene far = rayCast(inf, w, h, {kFacing});
   for (double& v : far.depth.rgba) v = v > 0.0 ? 1.0 - 1e-7 : v;
   SsaoParams off;
   off.strength = 0.0;
-  const Scene floor = rayCast(perspective(w, h), w, h, {kFloor, kFacing});
+  const SsaoScene floor = rayCast(ssaoCamera(w, h), w, h, {kFloor, kFacing});
   for (bool fp32 : {true, false})
     fx::test::forEachMode([&](PassMode mode) {
       CAPTURE(fp32);
-      for (const Scene* s : {&sky, &far}) {
-        const ImageD out = render(expand(SsaoParams{}, "image", fp32), *s, color, mode);
+      for (const SsaoScene* s : {&sky, &far}) {
+        const ImageD out = renderSsao(expandSsao(SsaoParams{}, "image", fp32), *s, color, mode);
         CHECK(fx::test::checkNear(toImage(out), fx::ref::toDouble(color), 0.0, 0.0, "sky") == 0);
       }
-      const ImageD out = render(expand(off, "image", fp32), floor, color, mode);
+      const ImageD out = renderSsao(expandSsao(off, "image", fp32), floor, color, mode);
       CHECK(fx::test::checkNear(toImage(out), fx::ref::toDouble(color), 0.0, 0.0, "off") == 0);
     });
 }
@@ -424,7 +419,7 @@ TEST_CASE("ssao: the sky and the far plane are unoccluded and finite; strength 0
 TEST_CASE("ssao: NaN, Inf and extreme depths and normals stay finite; bad colour passes") {
   const int w = 48, h = 40;
   const fx::Image color = fx::test::withHardValues(fx::test::noiseImage(w, h, 5, -0.5f, 4.0f));
-  Scene s = rayCast(perspective(w, h), w, h, {kFloor, groove(0.0)[0], groove(0.0)[1]});
+  SsaoScene s = rayCast(ssaoCamera(w, h), w, h, {kFloor, groove(0.0)[0], groove(0.0)[1]});
   s.depth.at(10, 10, 0) = NAN, s.depth.at(20, 12, 0) = INFINITY, s.depth.at(30, 5, 0) = -INFINITY;
   s.depth.at(5, 20, 0) = 1e6, s.depth.at(15, 25, 0) = -3.0, s.depth.at(25, 30, 0) = 0.0;
   s.normal.at(11, 11, 0) = NAN, s.normal.at(21, 13, 1) = INFINITY, s.normal.at(31, 6, 2) = 0.0;
@@ -432,8 +427,10 @@ TEST_CASE("ssao: NaN, Inf and extreme depths and normals stay finite; bad colour
   for (bool fp32 : {true, false})
     fx::test::forEachMode([&](PassMode mode) {
       CAPTURE(fp32);
-      CHECK(nonFinite(render(expand(SsaoParams{}, "ao", fp32), s, color, mode)) == 0);
-      const fx::Image out = toImage(render(expand(SsaoParams{}, "image", fp32), s, color, mode));
+      CHECK(fx::test::countNonFinite(
+                renderSsao(expandSsao(SsaoParams{}, "ao", fp32), s, color, mode)) == 0);
+      const fx::Image out =
+          toImage(renderSsao(expandSsao(SsaoParams{}, "image", fp32), s, color, mode));
       for (int y = 0; y < h; ++y)
         for (int x = 0; x < w; ++x)
           for (int c = 0; c < 4; ++c) {
@@ -454,14 +451,14 @@ TEST_CASE("ssao: 1x1 and odd sizes") {
     const auto& h = std::get<1>(item);
     CAPTURE(w);
     CAPTURE(h);
-    const Scene s = rayCast(perspective(w, h), w, h, {kFacing});
+    const SsaoScene s = rayCast(ssaoCamera(w, h), w, h, {kFacing});
     for (bool half : {false, true}) {
       CAPTURE(half);
       SsaoParams p;
       p.half = half;
       fx::test::forEachMode([&](PassMode mode) {
         const ImageD out = renderAo(p, s, mode);
-        CHECK(nonFinite(out) == 0);
+        CHECK(fx::test::countNonFinite(out) == 0);
         for (int y = 0; y < h; ++y)
           for (int x = 0; x < w; ++x) CHECK(std::abs(out.at(x, y, 0) - 1.0) <= 5e-3);
       });
@@ -480,7 +477,7 @@ TEST_CASE("ssao: a 1-pixel camera move changes the occlusion little (bounded fli
   b.eye[0] += 2.0 * a.ymag / h;
   std::vector<HalfSpace> solids = groove(0.1);
   solids.push_back({{0, -2.5, 0}, {0, 1, 0}});
-  const Scene sa = rayCast(a, w, h, solids), sb = rayCast(b, w, h, solids);
+  const SsaoScene sa = rayCast(a, w, h, solids), sb = rayCast(b, w, h, solids);
   const SsaoParams p;
   fx::test::forEachMode([&](PassMode mode) {
     const ImageD ra = renderAo(p, sa, mode), rb = renderAo(p, sb, mode);

@@ -17,8 +17,8 @@ using fx::effect::ComputeShape;
 using fx::effect::ExpandedChain;
 using fx::effect::PassMode;
 
-ExpandedChain expand(const std::string& effects, bool tile, std::optional<ComputeShape> shape = {},
-                     bool fp32 = false) {
+ExpandedChain expandTiling(const std::string& effects, bool tile,
+                           std::optional<ComputeShape> shape = {}, bool fp32 = false) {
   fx::effect::ExpandOptions options;
   options.tile = tile;
   options.shape = shape;
@@ -36,14 +36,14 @@ std::string noteOf(const ExpandedChain& chain, const std::string& pass) {
 
 bool startsWith(const std::string& s, const std::string& prefix) { return s.rfind(prefix, 0) == 0; }
 
-fx::Image render(const ExpandedChain& chain, const fx::Image& input) {
+fx::Image renderTiling(const ExpandedChain& chain, const fx::Image& input) {
   auto r = fx::test::renderChain(chain, input, PassMode::compute);
   REQUIRE_MESSAGE(r.ok(), fx::errorText(r));
   return r->output;
 }
 
 // Bit-equal, with any NaN equal to any NaN (their payloads are not part of a result).
-bool sameBits(const fx::Image& a, const fx::Image& b) {
+bool sameBitsOrBothNaN(const fx::Image& a, const fx::Image& b) {
   if (a.width != b.width || a.height != b.height || a.rgba.size() != b.rgba.size()) return false;
   for (size_t i = 0; i < a.rgba.size(); ++i)
     if (!(std::isnan(a.rgba[i]) && std::isnan(b.rgba[i])) &&
@@ -56,9 +56,10 @@ bool sameBits(const fx::Image& a, const fx::Image& b) {
 // really ran tiled.
 void checkTiledMatches(const std::string& effects, const std::string& pass, const fx::Image& input,
                        std::optional<ComputeShape> shape = {}) {
-  const ExpandedChain tiled = expand(effects, true, shape);
+  const ExpandedChain tiled = expandTiling(effects, true, shape);
   REQUIRE_MESSAGE(startsWith(noteOf(tiled, pass), "tiled along"), noteOf(tiled, pass));
-  CHECK(sameBits(render(tiled, input), render(expand(effects, false, shape), input)));
+  CHECK(sameBitsOrBothNaN(renderTiling(tiled, input),
+                          renderTiling(expandTiling(effects, false, shape), input)));
 }
 
 const char* kGaussian = R"({"effect": "gaussian_blur", "params": {"sigma": %s}})";
@@ -77,7 +78,7 @@ std::string box(int radius) {
 }  // namespace
 
 TEST_CASE("tiling: the plan says which passes run tiled, with what shape, and why others do not") {
-  const ExpandedChain g = expand(gaussian("2.0"), true);
+  const ExpandedChain g = expandTiling(gaussian("2.0"), true);
   CHECK(noteOf(g, "gaussian_blur/h") ==
         "tiled along x, apron <= 60 px, 32x8x4 groups, 31744 B shared");
   CHECK(noteOf(g, "gaussian_blur/v") ==
@@ -89,16 +90,17 @@ TEST_CASE("tiling: the plan says which passes run tiled, with what shape, and wh
   CHECK(noteOf(frag, "gaussian_blur/h").find("fragment") != std::string::npos);
   CHECK(startsWith(noteOf(fx::effect::withMode(frag, PassMode::compute), "gaussian_blur/h"),
                    "tiled along x"));
-  CHECK(noteOf(expand(gaussian("2.0"), false), "gaussian_blur/v") ==
+  CHECK(noteOf(expandTiling(gaussian("2.0"), false), "gaussian_blur/v") ==
         "not tiled: tiling is off (--no-tile)");
   // fp32 intermediates take twice the shared memory: the column pass's apron no longer fits.
-  CHECK(noteOf(expand(gaussian("2.0"), true, {}, true), "gaussian_blur/v") ==
+  CHECK(noteOf(expandTiling(gaussian("2.0"), true, {}, true), "gaussian_blur/v") ==
         "not tiled: an apron of 60 px with 16x16 groups needs 34816 bytes of shared memory, more "
         "than the 32768 GL guarantees");
-  CHECK(noteOf(expand(box(3), true), "box_blur/box[1]") ==
+  CHECK(noteOf(expandTiling(box(3), true), "box_blur/box[1]") ==
         "tiled along x and y, apron <= 16 px, 16x16 groups, 18432 B shared");
-  CHECK(noteOf(expand(R"({"effect": "tile_helper_probe"})", true), "tile_helper_probe/probe") ==
-        "not tiled: it passes 'src' to neighbour(), which has no fx_tile_t overload");
+  CHECK(
+      noteOf(expandTiling(R"({"effect": "tile_helper_probe"})", true), "tile_helper_probe/probe") ==
+      "not tiled: it passes 'src' to neighbour(), which has no fx_tile_t overload");
 }
 
 TEST_CASE("tiling: tiled blurs render the untiled bits at odd sizes, radius 0 and the largest") {
@@ -131,7 +133,7 @@ TEST_CASE("tiling: reads past the declared radius and between texels come from t
 TEST_CASE("tiling: a tiled pass heads a fused run, and forced compute shapes tile too") {
   const std::string chain =
       gaussian("3.0") + R"(, {"effect": "negative", "params": {"amount": 0.5}})";
-  const ExpandedChain fused = expand(chain, true);
+  const ExpandedChain fused = expandTiling(chain, true);
   CHECK(startsWith(noteOf(fused, "gaussian_blur/v+negative/invert"), "tiled along y"));
   const fx::Image input = fx::test::noiseImage(77, 41, 8, 0.0f, 3.0f);
   checkTiledMatches(chain, "gaussian_blur/v+negative/invert", input);
@@ -144,8 +146,8 @@ TEST_CASE("tiling: a tiled pass heads a fused run, and forced compute shapes til
 
 TEST_CASE("tiling: NaN, Inf and values past half range pass through the tile as through texels") {
   fx::Image input = fx::test::noiseImage(40, 23, 3, 0.0f, 1.0f);
-  const float kInf = std::numeric_limits<float>::infinity();
-  const float hard[] = {std::nanf(""), kInf, -kInf, 1e6f, -1e6f, 65504.0f, 7e4f};
+  const float hard[] = {std::nanf(""), fx::test::kInf, -fx::test::kInf, 1e6f, -1e6f, 65504.0f,
+                        7e4f};
   for (size_t k = 0; k < std::size(hard); ++k)
     input.pixel(int(3 + 5 * k), int(2 + 3 * k))[k % 4] = hard[k];
   checkTiledMatches(gaussian("2.0"), "gaussian_blur/v", input);

@@ -27,7 +27,7 @@ fx::effect::ExpandedChain tintChain(const TintParams& p) {
   return std::move(chain.value());
 }
 
-TintParams floatParams(TintParams p) {
+TintParams tintGradientFloatParams(TintParams p) {
   for (double* v : {&p.hueSpeed, &p.angle, &p.amount}) *v = float(*v);
   for (double& v : p.colorA) v = float(v);
   for (double& v : p.colorB) v = float(v);
@@ -46,7 +46,7 @@ double tintRef(const TintParams& p, const fx::Image& in, int x, int y, int c, in
 // Renders `frames` frames over `input` and checks each against the reference; returns the worst
 // relative error.
 double checkFrames(const TintParams& set, const fx::Image& input, int frames, double tol) {
-  const TintParams p = floatParams(set);
+  const TintParams p = tintGradientFloatParams(set);
   const auto chain = tintChain(p);
   const std::vector<fx::Image> inputs(size_t(frames), input);
   double worst = 0;
@@ -102,7 +102,8 @@ TEST_CASE("tint_gradient: grey colours (HSL saturation 0) give no NaN and match 
   }
   MESSAGE("tint_gradient greys: worst relative error " << worst);
   // A grey tint is that grey on every frame, whatever the hue turn.
-  const TintParams grey = floatParams({{0.5, 0.5, 0.5}, {0.5, 0.5, 0.5}, 90.0, 0.0, 1.0});
+  const TintParams grey =
+      tintGradientFloatParams({{0.5, 0.5, 0.5}, {0.5, 0.5, 0.5}, 90.0, 0.0, 1.0});
   fx::Image ones = fx::test::blankImage(8, 8);
   for (float& v : ones.rgba) v = 1.0f;
   auto out = fx::test::renderSequence(tintChain(grey), {ones, ones, ones}, PassMode::compute);

@@ -34,7 +34,7 @@ fx::effect::ExpandedChain tonemapChain(const fx::ref::TonemapParams& p, const ch
   return std::move(chain.value());
 }
 
-fx::ref::TonemapParams floatParams(fx::ref::TonemapParams p) {
+fx::ref::TonemapParams tonemapFloatParams(fx::ref::TonemapParams p) {
   p.exposure = float(p.exposure);
   p.white = float(p.white);
   p.hableWhite = float(p.hableWhite);
@@ -47,18 +47,16 @@ double refChannel(const fx::ref::TonemapParams& p, const fx::Image& in, int x, i
 }
 
 // Hard values, as greys and as one channel of a colour.
-const float kInf = std::numeric_limits<float>::infinity();
-const float kNaN = std::numeric_limits<float>::quiet_NaN();
-const float kHard[] = {0.0f, -0.0f, -1.0f, -1e30f, -kInf, 1e-8f, 1e-4f, 0.18f,
-                       1.0f, 1e4f,  65504, 7e4f,   1e6f,  3e38f, kInf,  kNaN};
 
 fx::Image hardImage() {
-  const int n = int(std::size(kHard));
+  const int n = int(std::size(fx::test::kHardValues));
   fx::Image img = fx::test::blankImage(n, 4);
   for (int x = 0; x < n; ++x) {
-    const float v = kHard[x];
-    const float rows[4][4] = {
-        {v, v, v, 1.0f}, {v, 0.5f, 0.25f, kNaN}, {2.0f, v, 0.1f, v}, {0.05f, 0.3f, v, -1.0f}};
+    const float v = fx::test::kHardValues[x];
+    const float rows[4][4] = {{v, v, v, 1.0f},
+                              {v, 0.5f, 0.25f, fx::test::kNaN},
+                              {2.0f, v, 0.1f, v},
+                              {0.05f, 0.3f, v, -1.0f}};
     for (int y = 0; y < 4; ++y) std::memcpy(img.pixel(x, y), rows[y], sizeof rows[y]);
   }
   return img;
@@ -71,7 +69,7 @@ TEST_CASE("tonemap: every operator matches its reference into rgba8 within 1 LSB
   // land on the other side of a rounding boundary, hence 1 LSB and no less.
   const fx::Image input = fx::test::logNoiseImage(64, 48, 7, 1e-4, 2e3);
   for (Tonemap op : kOps) {
-    const fx::ref::TonemapParams p = floatParams({op, 0.7, 3.0, 8.0});
+    const fx::ref::TonemapParams p = tonemapFloatParams({op, 0.7, 3.0, 8.0});
     const auto chain = tonemapChain(p, "rgba8");
     const std::string opName = tonemapName(op);
     CAPTURE(opName);
@@ -93,7 +91,7 @@ TEST_CASE("tonemap: the encoded curve matches its reference in fp32") {
   const double kTol = 1e-5;
   const fx::Image input = fx::test::logNoiseImage(64, 48, 8, 1e-5, 5e3);
   for (Tonemap op : kOps) {
-    const fx::ref::TonemapParams p = floatParams({op, -0.3, 6.0, 11.2});
+    const fx::ref::TonemapParams p = tonemapFloatParams({op, -0.3, 6.0, 11.2});
     const auto chain = tonemapChain(p, "rgba32f");
     const std::string opName = tonemapName(op);
     CAPTURE(opName);
@@ -109,7 +107,7 @@ TEST_CASE("tonemap: the encoded curve matches its reference in fp32") {
 TEST_CASE("tonemap: 0, negatives, 1e-8, 1e4, fp16 overflow, Inf and NaN give finite [0, 1]") {
   const fx::Image input = hardImage();
   for (Tonemap op : kOps) {
-    const fx::ref::TonemapParams p = floatParams({op, 0.0, 4.0, 11.2});
+    const fx::ref::TonemapParams p = tonemapFloatParams({op, 0.0, 4.0, 11.2});
     for (const std::string format : {"rgba8", "rgba32f"}) {
       const auto chain = tonemapChain(p, format.c_str());
       const std::string opName = tonemapName(op);
@@ -126,7 +124,7 @@ TEST_CASE("tonemap: 0, negatives, 1e-8, 1e4, fp16 overflow, Inf and NaN give fin
         // Every operator sends 0 to 0 (aces_hill and agx through their final clamp), and
         // negatives, -Inf and NaN are 0 before the curve: identical to the 0 column.
         for (int x = 0; x < out.width; ++x) {
-          const float v = kHard[x];
+          const float v = fx::test::kHardValues[x];
           if (!(std::isnan(v) || v <= 0.0f)) continue;
           for (int c = 0; c < 3; ++c) CHECK(out.pixel(x, 0)[c] == out.pixel(0, 0)[c]);
         }
@@ -156,7 +154,7 @@ TEST_CASE("tonemap: monotonic on a grey ramp from 1e-8 to 1e4, and per channel f
   for (Tonemap op : kOps) {
     const std::string opName = tonemapName(op);
     CAPTURE(opName);
-    const fx::ref::TonemapParams p = floatParams({op, 0.0, 4.0, 11.2});
+    const fx::ref::TonemapParams p = tonemapFloatParams({op, 0.0, 4.0, 11.2});
     // Operators that mix channels (matrices, the PBR Neutral offset and desaturation) are only
     // monotonic along the grey axis; the per-channel ones are monotonic in every channel.
     const bool perChannel = op == Tonemap::reinhard || op == Tonemap::reinhard_extended ||
@@ -197,7 +195,7 @@ TEST_CASE("tonemap: 1x1 and odd sizes") {
     const auto& w = std::get<0>(item);
     const auto& h = std::get<1>(item);
     const fx::Image input = fx::test::logNoiseImage(w, h, 11, 1e-3, 1e2);
-    const fx::ref::TonemapParams p = floatParams({Tonemap::agx, 1.0, 4.0, 11.2});
+    const fx::ref::TonemapParams p = tonemapFloatParams({Tonemap::agx, 1.0, 4.0, 11.2});
     const auto chain = tonemapChain(p, "rgba8");
     CAPTURE(w);
     CAPTURE(h);

@@ -23,7 +23,7 @@ const Tonemap kBaked[] = {Tonemap::reinhard,       Tonemap::reinhard_extended,
                           Tonemap::hable,          Tonemap::agx};
 const int kSizes[] = {256, 1024, 4096};
 
-std::string chainText(const TonemapParams& p, const char* format) {
+std::string curveChainText(const TonemapParams& p, const char* format) {
   std::ostringstream s;
   s.precision(17);
   s << R"({"effects": [{"effect": "tonemap", "params": {"operator": ")" << tonemapName(p.op)
@@ -34,10 +34,10 @@ std::string chainText(const TonemapParams& p, const char* format) {
   return s.str();
 }
 
-fx::effect::ExpandedChain tonemapChain(const TonemapParams& p, const char* format) {
+fx::effect::ExpandedChain curveTonemapChain(const TonemapParams& p, const char* format) {
   fx::effect::ExpandOptions options;
   options.fp32 = true;
-  auto chain = fx::test::chainFromText(chainText(p, format), options);
+  auto chain = fx::test::chainFromText(curveChainText(p, format), options);
   REQUIRE_MESSAGE(chain.ok(), fx::errorText(chain));
   return std::move(chain.value());
 }
@@ -152,11 +152,6 @@ double filterBound(const TonemapParams& p) {
 // outputs, so it is carried through encodedBound like the other errors of the curve.
 constexpr double kFp32Curve = 1e-6;
 
-const float kInf = std::numeric_limits<float>::infinity();
-const float kNaN = std::numeric_limits<float>::quiet_NaN();
-const float kHard[] = {0.0f, -0.0f, -1.0f, -1e30f, -kInf, 1e-8f, 1e-4f, 0.18f,
-                       1.0f, 1e4f,  65504, 7e4f,   1e6f,  3e38f, kInf,  kNaN};
-
 }  // namespace
 
 TEST_CASE("tonemap lut: the LUT emulation stays within the derived bound of the curve") {
@@ -200,7 +195,7 @@ TEST_CASE("tonemap lut: the GPU matches the reference's LUT emulation") {
       CAPTURE(name);
       CAPTURE(n);
       const double filter = filterBound(p) + kFp32Curve;
-      const auto chain = tonemapChain(p, "rgba32f");
+      const auto chain = curveTonemapChain(p, "rgba32f");
       fx::test::renderEachMode(chain, input, [&](PassMode mode, const RenderResult& r) {
         const auto w =
             fx::test::worstOf(r.output, 3, [&](int x, int y, int c, double g, double* ref) {
@@ -234,7 +229,7 @@ TEST_CASE("tonemap lut: the GPU matches the analytic curve within the derived bo
       CAPTURE(n);
       const double inside = interpBound(p) + filterBound(p) + kFp32Curve;
       const double outside = inside + tailBound(p);
-      const auto chain = tonemapChain(p, "rgba32f");
+      const auto chain = curveTonemapChain(p, "rgba32f");
       fx::test::renderEachMode(chain, input, [&](PassMode mode, const RenderResult& r) {
         double worst = 0;
         const auto w =
@@ -261,11 +256,13 @@ TEST_CASE("tonemap lut: NaN, Inf, negatives and 0 are treated as the analytic pa
   // are 0, which the LUT maps to the curve at 0 exactly (its linear segment starts there): the
   // same encoded 0 as the analytic path, bit for bit; +Inf is the clamped 65504 like 7e4 and
   // 1e6. Everything is finite and in [0, 1]; alpha is the analytic path's, exactly.
-  fx::Image input = fx::test::blankImage(int(std::size(kHard)), 4);
+  fx::Image input = fx::test::blankImage(int(std::size(fx::test::kHardValues)), 4);
   for (int x = 0; x < input.width; ++x) {
-    const float v = kHard[x];
-    const float rows[4][4] = {
-        {v, v, v, 1.0f}, {v, 0.5f, 0.25f, kNaN}, {2.0f, v, 0.1f, v}, {0.05f, 0.3f, v, -1.0f}};
+    const float v = fx::test::kHardValues[x];
+    const float rows[4][4] = {{v, v, v, 1.0f},
+                              {v, 0.5f, 0.25f, fx::test::kNaN},
+                              {2.0f, v, 0.1f, v},
+                              {0.05f, 0.3f, v, -1.0f}};
     for (int y = 0; y < 4; ++y) std::memcpy(input.pixel(x, y), rows[y], sizeof rows[y]);
   }
   for (Tonemap op : kBaked) {
@@ -274,8 +271,8 @@ TEST_CASE("tonemap lut: NaN, Inf, negatives and 0 are treated as the analytic pa
     analytic.lutSize = 0;
     const std::string name = tonemapName(op);
     CAPTURE(name);
-    const auto lutChain = tonemapChain(p, "rgba32f");
-    const auto refChain = tonemapChain(analytic, "rgba32f");
+    const auto lutChain = curveTonemapChain(p, "rgba32f");
+    const auto refChain = curveTonemapChain(analytic, "rgba32f");
     fx::test::forEachMode([&](PassMode mode) {
       auto a = fx::test::renderChain(lutChain, input, mode);
       auto b = fx::test::renderChain(refChain, input, mode);
@@ -285,7 +282,7 @@ TEST_CASE("tonemap lut: NaN, Inf, negatives and 0 are treated as the analytic pa
       for (float v : a->output.rgba) inRange &= v >= 0.0f && v <= 1.0f;  // false for NaN
       CHECK(inRange);
       for (int x = 0; x < input.width; ++x) {
-        const float v = kHard[x];
+        const float v = fx::test::kHardValues[x];
         for (int y = 0; y < 4; ++y) CHECK(a->output.pixel(x, y)[3] == b->output.pixel(x, y)[3]);
         if (std::isnan(v) || v <= 0.0f)
           for (int c = 0; c < 3; ++c) {
@@ -326,13 +323,14 @@ TEST_CASE("tonemap lut: pbr_neutral stays analytic with curve lut") {
   TonemapParams p = lutParams(Tonemap::pbr_neutral, 256);
   TonemapParams analytic = p;
   analytic.lutSize = 0;
-  fx::test::renderEachMode(tonemapChain(p, "rgba32f"), input, [&](PassMode, const RenderResult& r) {
-    const auto w = fx::test::relativeError(
-        r.output,
-        [&](int x, int y, int c) {
-          return fx::ref::tonemap(analytic, r.input.pixel(x, y))[size_t(c)];
-        },
-        0.1, 3);
-    CHECK_MESSAGE(w.err <= 1e-5, w.str());
-  });
+  fx::test::renderEachMode(
+      curveTonemapChain(p, "rgba32f"), input, [&](PassMode, const RenderResult& r) {
+        const auto w = fx::test::relativeError(
+            r.output,
+            [&](int x, int y, int c) {
+              return fx::ref::tonemap(analytic, r.input.pixel(x, y))[size_t(c)];
+            },
+            0.1, 3);
+        CHECK_MESSAGE(w.err <= 1e-5, w.str());
+      });
 }

@@ -23,7 +23,7 @@ fx::effect::ExpandedChain vignetteChain(const VignetteParams& p) {
   return std::move(chain.value());
 }
 
-VignetteParams floatParams(VignetteParams p) {
+VignetteParams vignetteFloatParams(VignetteParams p) {
   for (double* v : {&p.radius, &p.softness, &p.strength}) *v = float(*v);
   return p;
 }
@@ -39,8 +39,8 @@ double gainAt(const VignetteParams& p, const fx::Image& img, int x, int y) {
 // slope * that (vignetteSlope), and the product c * gain adds half an ulp. 4e-6 * (1 + slope)
 // relative to |c| leaves a factor of ten for GPUs' less exact sqrt and division. Pixels whose
 // distance is within 1e-5 of a hard edge (softness 0) may fall either side and are skipped.
-void checkAgainstReference(const VignetteParams& set, const fx::Image& input) {
-  const VignetteParams p = floatParams(set);
+void checkVignetteAgainstReference(const VignetteParams& set, const fx::Image& input) {
+  const VignetteParams p = vignetteFloatParams(set);
   fx::test::renderEachMode(vignetteChain(p), input, [&](PassMode, const fx::test::RenderResult& r) {
     const double slope = fx::ref::vignetteSlope(p);
     const bool hardEdge = !p.optical && p.softness == 0.0;
@@ -73,7 +73,7 @@ TEST_CASE("vignette: both falloffs, round and elliptical, match the reference") 
     CAPTURE(p.optical);
     CAPTURE(p.radius);
     CAPTURE(p.softness);
-    checkAgainstReference(p, input);
+    checkVignetteAgainstReference(p, input);
   }
 }
 
@@ -89,7 +89,7 @@ TEST_CASE("vignette: zero radius and hard edges give no NaN and the reference va
     CAPTURE(p.optical);
     CAPTURE(p.radius);
     CAPTURE(p.softness);
-    checkAgainstReference(p, input);
+    checkVignetteAgainstReference(p, input);
   }
   // Radius 0 at full strength leaves every pixel off the exact centre black: an even-sized
   // image has no pixel at d = 0, so all of it is 0.
@@ -114,7 +114,7 @@ TEST_CASE("vignette: NaN, +-Inf, 1e6, negatives and alpha 0") {
       for (int c = 0; c < 3; ++c) p[c] = values[(x / 2 + c) % 8];
       p[3] = (x + y) % 3 == 0 ? 0.0f : 0.5f;
     }
-  const VignetteParams p = floatParams({false, 0.5, 0.0, 1.0, false});
+  const VignetteParams p = vignetteFloatParams({false, 0.5, 0.0, 1.0, false});
   VignetteParams partial = p;
   partial.radius = 0.0;
   partial.softness = 2.0;
@@ -157,8 +157,8 @@ TEST_CASE("vignette: 1x1 and odd sizes, strength 0 is the identity, footprint 0"
     CAPTURE(w);
     CAPTURE(h);
     const fx::Image input = fx::test::noiseImage(w, h, 43, -1.0f, 4.0f);
-    checkAgainstReference({}, input);
-    checkAgainstReference({true, 0.7, 0.0, 1.0, true}, input);
+    checkVignetteAgainstReference({}, input);
+    checkVignetteAgainstReference({true, 0.7, 0.0, 1.0, true}, input);
     VignetteParams off;
     off.strength = 0.0;
     fx::test::renderEachMode(

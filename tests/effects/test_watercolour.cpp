@@ -18,36 +18,29 @@ using fx::ref::KuwaharaMethod;
 using fx::ref::StageResult;
 using fx::ref::WatercolourParams;
 
-std::string num(double v) { return std::to_string(v); }
-
-const char* methodName(KuwaharaMethod m) {
-  return m == KuwaharaMethod::classic       ? "classic"
-         : m == KuwaharaMethod::generalised ? "generalised"
-                                            : "anisotropic";
-}
-
-std::string chainFor(const WatercolourParams& p) {
+std::string watercolourChainJson(const WatercolourParams& p) {
   const fx::ref::KuwaharaParams& k = p.abstraction;
   return fx::test::oneEffectChain(
-      "watercolour", std::string("\"method\": \"") + methodName(k.method) + "\", \"radius\": " +
-                         std::to_string(k.radius) + ", \"sectors\": " + std::to_string(k.sectors) +
-                         ", \"sharpness\": " + num(k.sharpness) +
-                         ", \"smoothing\": " + num(k.smoothing) + ", \"wobble\": " + num(p.wobble) +
-                         ", \"wobble_scale\": " + num(p.wobbleScale) +
-                         ", \"edge_darkening\": " + num(p.edgeDarkening) +
-                         ", \"granulation\": " + num(p.granulation) + ", \"flow\": " + num(p.flow) +
-                         ", \"flow_scale\": " + num(p.flowScale) + ", \"paper\": " + num(p.paper) +
-                         ", \"paper_scale\": " + num(p.paperScale));
+      "watercolour",
+      std::string("\"method\": \"") + fx::ref::kuwaharaMethodName(k.method) + "\", \"radius\": " +
+          std::to_string(k.radius) + ", \"sectors\": " + std::to_string(k.sectors) +
+          ", \"sharpness\": " + fx::test::paramText(k.sharpness) + ", \"smoothing\": " +
+          fx::test::paramText(k.smoothing) + ", \"wobble\": " + fx::test::paramText(p.wobble) +
+          ", \"wobble_scale\": " + fx::test::paramText(p.wobbleScale) +
+          ", \"edge_darkening\": " + fx::test::paramText(p.edgeDarkening) + ", \"granulation\": " +
+          fx::test::paramText(p.granulation) + ", \"flow\": " + fx::test::paramText(p.flow) +
+          ", \"flow_scale\": " + fx::test::paramText(p.flowScale) + ", \"paper\": " +
+          fx::test::paramText(p.paper) + ", \"paper_scale\": " + fx::test::paramText(p.paperScale));
 }
 
-struct Stages {
+struct WatercolourStages {
   fx::Image input, abstraction, wobbled, output;
 };
 
 // One frame of the chain with its intermediate stages read back. The stages must still hold
 // their values after the frame: no later resource may share their physical textures.
-Stages renderStages(const fx::effect::ExpandedChain& expanded, const fx::Image& input,
-                    PassMode mode) {
+WatercolourStages renderStages(const fx::effect::ExpandedChain& expanded, const fx::Image& input,
+                               PassMode mode) {
   fx::test::glContext();
   const fx::effect::ExpandedChain chain = fx::effect::withMode(expanded, mode);
   auto plan = fx::graph::compile(chain.graph, {input.width, input.height});
@@ -64,7 +57,7 @@ Stages renderStages(const fx::effect::ExpandedChain& expanded, const fx::Image& 
   ex.setImportImage(fx::graph::kSceneColor, input, fx::graph::Format::rgba32f);
   REQUIRE(ex.prepare(plan.value(), chain).ok());
   ex.runFrame({});
-  Stages s;
+  WatercolourStages s;
   auto read = [&](const std::string& name, fx::Image* to) {
     auto img = ex.readImage(name);
     REQUIRE_MESSAGE(img.ok(), fx::errorText(img));
@@ -93,10 +86,10 @@ int checkStage(const fx::Image& gpu, const StageResult& ref, const std::string& 
 // Every stage in both modes. Fragile pixels: kuwahara's own (its test bounds their number),
 // and the wobble's, which need a non-finite texel next to a texel line: at most a few.
 void checkWatercolour(const fx::Image& input, const WatercolourParams& p, const std::string& what) {
-  auto chain = fx::test::chainFromText(chainFor(p), fx::test::fp32Options());
+  auto chain = fx::test::chainFromText(watercolourChainJson(p), fx::test::fp32Options());
   REQUIRE_MESSAGE(chain.ok(), fx::errorText(chain));
   fx::test::forEachMode([&](PassMode mode) {
-    const Stages s = renderStages(chain.value(), input, mode);
+    const WatercolourStages s = renderStages(chain.value(), input, mode);
     const std::string w = what + " " + fx::test::modeName(mode);
     const ImageD in = fx::ref::toDouble(s.input);
     const fx::ref::KuwaharaResult k = fx::ref::kuwahara(in, p.abstraction);
@@ -120,7 +113,7 @@ void checkWatercolour(const fx::Image& input, const WatercolourParams& p, const 
 }
 
 // Flat patches with noise of +-noise (times scale) and edges between them.
-fx::Image patches(int w, int h, uint32_t seed, float noise, float scale = 1.0f) {
+fx::Image watercolourPatches(int w, int h, uint32_t seed, float noise, float scale = 1.0f) {
   fx::Image img = fx::test::noiseImage(w, h, seed, -noise, noise);
   for (int y = 0; y < h; ++y)
     for (int x = 0; x < w; ++x) {
@@ -141,17 +134,14 @@ WatercolourParams small() {
   return p;
 }
 
-const KuwaharaMethod kMethods[] = {KuwaharaMethod::classic, KuwaharaMethod::generalised,
-                                   KuwaharaMethod::anisotropic};
-
 }  // namespace
 
 TEST_CASE("watercolour: every stage matches its reference in both modes, all three abstractions") {
-  const fx::Image input = patches(48, 40, 3, 0.1f);
-  for (KuwaharaMethod m : kMethods) {
+  const fx::Image input = watercolourPatches(48, 40, 3, 0.1f);
+  for (KuwaharaMethod m : fx::ref::kKuwaharaMethods) {
     WatercolourParams p = small();
     p.abstraction.method = m;
-    checkWatercolour(input, p, methodName(m));
+    checkWatercolour(input, p, fx::ref::kuwaharaMethodName(m));
   }
 }
 
@@ -163,7 +153,7 @@ TEST_CASE("watercolour: edges darken, flat washes stay flat without noise, wobbl
   p.wobble = 0.0;
   p.granulation = p.flow = p.paper = 0.0;
   p.edgeDarkening = 2.0;
-  auto chain = fx::test::chainFromText(chainFor(p), fx::test::fp32Options());
+  auto chain = fx::test::chainFromText(watercolourChainJson(p), fx::test::fp32Options());
   REQUIRE(chain.ok());
   fx::test::checkIdentity(chain.value(), flat);
   // A step from 0.2 to 0.8 in every channel (Kuwahara keeps it): the two columns at it darken by
@@ -182,7 +172,7 @@ TEST_CASE("watercolour: edges darken, flat washes stay flat without noise, wobbl
   // With the noises on, a flat wash is no longer flat (granulation, flow and paper show).
   WatercolourParams noisy = p;
   noisy.granulation = 0.3;
-  auto textured = fx::test::chainFromText(chainFor(noisy), fx::test::fp32Options());
+  auto textured = fx::test::chainFromText(watercolourChainJson(noisy), fx::test::fp32Options());
   REQUIRE(textured.ok());
   fx::test::renderEachMode(textured.value(), flat, [&](PassMode, const fx::test::RenderResult& r) {
     float lo = 1, hi = 0;
@@ -199,16 +189,16 @@ TEST_CASE("watercolour: bright flat regions, NaN, Inf, 1e6, negatives and alpha 
   // values above 1 that the pigment leaves alone.
   WatercolourParams p = small();
   p.abstraction.method = KuwaharaMethod::generalised;
-  checkWatercolour(patches(40, 32, 7, 0.01f, 1000.0f), p, "bright +- 0.01");
+  checkWatercolour(watercolourPatches(40, 32, 7, 0.01f, 1000.0f), p, "bright +- 0.01");
   // Non-finite pixels pass through every stage and are left out of their neighbours'.
-  for (KuwaharaMethod m : kMethods) {
+  for (KuwaharaMethod m : fx::ref::kKuwaharaMethods) {
     WatercolourParams h = small();
     h.abstraction.method = m;
     h.abstraction.radius = 2;
-    checkWatercolour(fx::test::withHardValues(patches(48, 40, 9, 0.1f)), h,
-                     std::string("hard values ") + methodName(m));
+    checkWatercolour(fx::test::withHardValues(watercolourPatches(48, 40, 9, 0.1f)), h,
+                     std::string("hard values ") + fx::ref::kuwaharaMethodName(m));
   }
   for (auto [w, h] : {std::pair{1, 1}, {3, 5}, {1, 11}, {23, 2}})
-    checkWatercolour(patches(w, h, uint32_t(w + h), 0.2f), p,
+    checkWatercolour(watercolourPatches(w, h, uint32_t(w + h), 0.2f), p,
                      std::to_string(w) + "x" + std::to_string(h));
 }

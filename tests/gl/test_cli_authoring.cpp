@@ -16,11 +16,7 @@
 
 namespace {
 
-using fx::test::contains;
-using fx::test::fxgraph;
-using fx::test::writeScratch;
-
-const std::string kRepo = FXGRAPH_SOURCE_DIR;
+using namespace fx::test;  // fxgraph(), contains(), writeScratch(), kRepo
 
 std::vector<std::string> lines(const std::string& text) {
   std::vector<std::string> out;

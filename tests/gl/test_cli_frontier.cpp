@@ -12,11 +12,7 @@
 
 namespace {
 
-using fx::test::contains;
-using fx::test::fxgraph;
-using fx::test::writeScratch;
-
-const std::string kRepo = FXGRAPH_SOURCE_DIR;
+using namespace fx::test;  // fxgraph(), contains(), writeScratch(), kRepo
 
 // A spec around an inline chain of one blur; `settings` and `reference` are JSON text.
 std::string spec(const std::string& name, const std::string& outputFormat,

@@ -11,11 +11,7 @@
 
 namespace {
 
-using fx::test::contains;
-using fx::test::fxgraph;
-using fx::test::writeScratch;
-
-const std::string kRepo = FXGRAPH_SOURCE_DIR;
+using namespace fx::test;  // fxgraph(), contains(), writeScratch(), kRepo
 
 std::string negativeChain() {
   return writeScratch("neg.json", R"({"input": ")" + kRepo +

@@ -11,6 +11,7 @@
 #include "engine/effect/glsl_source.h"
 #include "engine/gl/executor.h"
 #include "engine/graph/plan.h"
+#include "tests/expanded_lookup.h"
 #include "tests/gl/gl_test_context.h"
 
 namespace {
@@ -34,17 +35,12 @@ fx::Image flat(int w, int h, float v) {
 const char* kTwoNegatives = R"({"fuse": false, "effects": [{"effect": "negative"},
   {"effect": "negative", "params": {"amount": 0.5}}]})";
 
-fx::graph::Plan compiled(const fx::effect::ExpandedChain& chain, int w, int h) {
-  auto plan = fx::graph::compile(chain.graph, {w, h});
-  REQUIRE(plan.ok());
-  return std::move(plan.value());
-}
-
 // kTwoNegatives compiled at w x h, and an executor (not prepared yet) whose scene.color is
 // flat(w, h, value) in rgba16f.
 struct TwoNegatives {
   TwoNegatives(int w, int h, float value, fx::effect::PassMode mode = fx::effect::PassMode::auto_)
-      : chain(fx::effect::withMode(expand(kTwoNegatives), mode)), plan(compiled(chain, w, h)) {
+      : chain(fx::effect::withMode(expand(kTwoNegatives), mode)),
+        plan(fx::test::compiledPlan(chain, {w, h})) {
     ex.setImportImage(fx::graph::kSceneColor, flat(w, h, value), fx::graph::Format::rgba16f);
   }
   fx::gl::HeadlessContext& context = fx::test::glContext();  // first: the executor needs it
@@ -120,7 +116,7 @@ TEST_CASE("preparing for validate compiles every program and allocates no textur
   // 130-byte effect with a 16384x16384 pass took 19.8 s and 2.1 GB to validate.
   (void)fx::test::glContext();  // the executor needs a context
   const fx::effect::ExpandedChain chain = expand(kTwoNegatives);
-  const fx::graph::Plan plan = compiled(chain, 4096, 4096);
+  const fx::graph::Plan plan = fx::test::compiledPlan(chain, {4096, 4096});
   fx::gl::Executor ex;
   fx::gl::ExecutorOptions options;
   options.timers = false;

@@ -16,15 +16,12 @@
 #include "tests/expanded_lookup.h"
 #include "tests/gl/gl_test_context.h"
 #include "tests/gl/hot_reload_wait.h"
+#include "tests/test_files.h"
 
 namespace fs = std::filesystem;
+using fx::test::writeFile;
 
 namespace {
-
-void write(const fs::path& path, const std::string& text) {
-  fs::create_directories(path.parent_path());
-  std::ofstream(path, std::ios::binary) << text;
-}
 
 // A grey PFM (3 channels, little-endian floats), 2x2.
 std::string pfm(float v) {
@@ -48,37 +45,37 @@ std::string chainJson(float gain, const std::string& tex = "") {
 }
 
 // Three effects: a (r += libValue() from an include), b (g *= gain), c (b = a texture's value).
-struct Fixture {
+struct ThreeEffects {
   fs::path dir;
   fx::Image input;
-  Fixture() {
+  ThreeEffects() {
     std::random_device rd;
     dir = fs::temp_directory_path() / ("fx_reload_" + std::to_string(rd()));
     const fs::path fx = dir / "effects";
-    write(fx / "common/lib.glsl", "float libValue() { return 0.5; }\n");
-    write(
+    writeFile(fx / "common/lib.glsl", "float libValue() { return 0.5; }\n");
+    writeFile(
         fx / "a/effect.json",
         R"({"name": "a", "passes": [{"name": "p", "shader": "a.glsl", "inputs": {"src": "input"}}]})");
-    write(fx / "a/a.glsl", aGlsl(""));
-    write(fx / "b/effect.json", R"({"name": "b", "params": {"gain": {"type": "float",
+    writeFile(fx / "a/a.glsl", aGlsl(""));
+    writeFile(fx / "b/effect.json", R"({"name": "b", "params": {"gain": {"type": "float",
   "default": 1.0, "min": 0.0, "max": 4.0}}, "passes": [{"name": "p", "shader": "b.glsl",
   "inputs": {"src": "input"}}]})");
-    write(fx / "b/b.glsl",
-          "vec4 effect(vec2 uv, ivec2 pixel) {\n  vec4 c = fx_fetch(src, pixel);\n  return "
-          "vec4(c.r, c.g * gain, c.ba);\n}\n");
-    write(fx / "c/effect.json", R"({"name": "c", "params": {"tex": {"type": "file",
+    writeFile(fx / "b/b.glsl",
+              "vec4 effect(vec2 uv, ivec2 pixel) {\n  vec4 c = fx_fetch(src, pixel);\n  return "
+              "vec4(c.r, c.g * gain, c.ba);\n}\n");
+    writeFile(fx / "c/effect.json", R"({"name": "c", "params": {"tex": {"type": "file",
   "default": "pattern.pfm"}}, "textures": {"tex": {"param": "tex"}}, "passes": [{"name": "p",
   "shader": "c.glsl", "inputs": {"src": "input", "tex": {"from": "texture:tex"}}}]})");
-    write(fx / "c/c.glsl",
-          "vec4 effect(vec2 uv, ivec2 pixel) {\n  vec4 c = fx_fetch(src, pixel);\n  return "
-          "vec4(c.rg, fx_sample(tex, uv).r, c.a);\n}\n");
-    write(fx / "c/pattern.pfm", pfm(0.125f));
-    write(fx / "c/pattern2.pfm", pfm(0.25f));
-    write(dir / "chain.json", chainJson(1.0f));
+    writeFile(fx / "c/c.glsl",
+              "vec4 effect(vec2 uv, ivec2 pixel) {\n  vec4 c = fx_fetch(src, pixel);\n  return "
+              "vec4(c.rg, fx_sample(tex, uv).r, c.a);\n}\n");
+    writeFile(fx / "c/pattern.pfm", pfm(0.125f));
+    writeFile(fx / "c/pattern2.pfm", pfm(0.25f));
+    writeFile(dir / "chain.json", chainJson(1.0f));
     input.width = input.height = 4;
     input.rgba.assign(4 * 4 * 4, 0.25f);
   }
-  ~Fixture() {
+  ~ThreeEffects() {
     std::error_code ec;
     fs::remove_all(dir, ec);
   }
@@ -110,7 +107,7 @@ const fx::FileWatchOptions kWatch{fx::WatchBackend::automatic, 15};
 
 TEST_CASE("hot reload: edits, broken edits and recovery") {
   fx::test::glContext();
-  Fixture f;
+  ThreeEffects f;
   fx::gl::ChainRenderer renderer;
   fx::gl::ChainFileTarget target(renderer, f.path("chain.json"), f.settings());
   fx::gl::HotReloader hr(target, kWatch);
@@ -121,7 +118,7 @@ TEST_CASE("hot reload: edits, broken edits and recovery") {
   CHECK(px[2] == near(0.125));
 
   SUBCASE("a GLSL edit changes the next frame, compiling only its program") {
-    write(f.path("effects/a/a.glsl"), aGlsl(" - 0.25"));
+    writeFile(f.path("effects/a/a.glsl"), aGlsl(" - 0.25"));
     auto r = fx::test::waitReload(hr);
     CHECK(r.ok);
     CHECK(r.programCompiles == 1);
@@ -129,7 +126,8 @@ TEST_CASE("hot reload: edits, broken edits and recovery") {
     CHECK(frame(renderer)[0] == near(0.5));
   }
   SUBCASE("a broken edit keeps the old pixels and reports file and line; a fix recovers") {
-    write(f.path("effects/a/a.glsl"), "vec4 effect(vec2 uv, ivec2 pixel) {\n\n  return nope;\n}\n");
+    writeFile(f.path("effects/a/a.glsl"),
+              "vec4 effect(vec2 uv, ivec2 pixel) {\n\n  return nope;\n}\n");
     auto r = fx::test::waitReload(hr);
     CHECK_FALSE(r.ok);
     REQUIRE_FALSE(hr.errors().empty());
@@ -137,24 +135,25 @@ TEST_CASE("hot reload: edits, broken edits and recovery") {
     CHECK(fs::path(e.loc.file).filename() == "a.glsl");
     CHECK(e.loc.line == 3);
     CHECK(frame(renderer)[0] == near(0.75));
-    write(f.path("effects/a/a.glsl"), aGlsl(" + 0.125"));
+    writeFile(f.path("effects/a/a.glsl"), aGlsl(" + 0.125"));
     CHECK(fx::test::waitReload(hr).ok);
     CHECK(hr.errors().empty());
     CHECK(frame(renderer)[0] == near(0.875));
   }
   SUBCASE("an include edit recompiles its dependants only") {
-    write(f.path("effects/common/lib.glsl"), "float libValue() { return 0.0; }\n");
+    writeFile(f.path("effects/common/lib.glsl"), "float libValue() { return 0.0; }\n");
     auto r = fx::test::waitReload(hr);
     CHECK(r.ok);
     CHECK(r.programCompiles == 1);
     CHECK(frame(renderer)[0] == near(0.25));
   }
   SUBCASE("a new include is watched after the reload that added it") {
-    write(f.path("effects/common/extra.glsl"), "float extra() { return 0.125; }\n");
-    write(f.path("effects/a/a.glsl"), "#include \"../common/extra.glsl\"\n" + aGlsl(" + extra()"));
+    writeFile(f.path("effects/common/extra.glsl"), "float extra() { return 0.125; }\n");
+    writeFile(f.path("effects/a/a.glsl"),
+              "#include \"../common/extra.glsl\"\n" + aGlsl(" + extra()"));
     CHECK(fx::test::waitReload(hr).ok);
     CHECK(frame(renderer)[0] == near(0.875));
-    write(f.path("effects/common/extra.glsl"), "float extra() { return 0.0; }\n");
+    writeFile(f.path("effects/common/extra.glsl"), "float extra() { return 0.0; }\n");
     auto r = fx::test::waitReload(hr);
     CHECK(r.ok);
     CHECK(r.programCompiles == 1);
@@ -162,7 +161,7 @@ TEST_CASE("hot reload: edits, broken edits and recovery") {
   }
   SUBCASE("a parameter value edit refreshes uniforms only: nothing allocated or compiled") {
     const fx::gl::ExecutorStats before = renderer.executor().stats();
-    write(f.path("chain.json"), chainJson(2.0f));
+    writeFile(f.path("chain.json"), chainJson(2.0f));
     auto r = fx::test::waitReload(hr);
     CHECK(r.ok);
     CHECK(r.uniformsOnly);
@@ -172,7 +171,7 @@ TEST_CASE("hot reload: edits, broken edits and recovery") {
     // The running chain holds the new values too: a later full prepare keeps them.
     CHECK(fx::test::findProgram(renderer.chain(), "b/p")->uniforms.front().v[0] ==
           doctest::Approx(2.0));
-    write(f.path("effects/b/effect.json"), R"({"name": "b", "params": {"gain": {"type": "float",
+    writeFile(f.path("effects/b/effect.json"), R"({"name": "b", "params": {"gain": {"type": "float",
   "default": 3.0}}, "passes": [{"name": "p", "shader": "b.glsl", "inputs": {"src": "input"}}]})");
     r = fx::test::waitReload(hr);  // an effect JSON edit of a default: the override still wins
     CHECK(r.ok);
@@ -180,7 +179,7 @@ TEST_CASE("hot reload: edits, broken edits and recovery") {
     CHECK(frame(renderer)[1] == near(0.5));
   }
   SUBCASE("a chain JSON edit that changes the structure re-prepares") {
-    write(f.path("chain.json"), chainJson(1.0f, "effects/c/pattern2.pfm"));
+    writeFile(f.path("chain.json"), chainJson(1.0f, "effects/c/pattern2.pfm"));
     auto r = fx::test::waitReload(hr);
     CHECK(r.ok);
     CHECK_FALSE(r.uniformsOnly);
@@ -189,20 +188,20 @@ TEST_CASE("hot reload: edits, broken edits and recovery") {
   }
   SUBCASE("invalid effect JSON reports file:line:col and keeps running; a fix recovers") {
     const std::string effect = f.path("effects/b/effect.json");
-    write(effect, "{\"name\": \"b\",\n  \"passes\": [,]}");
+    writeFile(effect, "{\"name\": \"b\",\n  \"passes\": [,]}");
     CHECK_FALSE(fx::test::waitReload(hr).ok);
     REQUIRE_FALSE(hr.errors().empty());
     CHECK(fs::path(hr.errors().front().loc.file).filename() == "effect.json");
     CHECK(hr.errors().front().loc.line == 2);
     CHECK(hr.errors().front().loc.col > 0);
     CHECK(frame(renderer)[1] == near(0.25));
-    write(effect, R"({"name": "b", "params": {"gain": {"type": "float", "default": 1.0}},
+    writeFile(effect, R"({"name": "b", "params": {"gain": {"type": "float", "default": 1.0}},
       "passes": [{"name": "p", "shader": "b.glsl", "inputs": {"src": "input"}}]})");
     CHECK(fx::test::waitReload(hr).ok);
     CHECK(frame(renderer)[1] == near(0.25));
   }
   SUBCASE("a save by temp file and rename is seen") {
-    write(f.path("effects/a/a.glsl.swp"), aGlsl(" + 0.25"));
+    writeFile(f.path("effects/a/a.glsl.swp"), aGlsl(" + 0.25"));
     fs::rename(f.path("effects/a/a.glsl.swp"), f.path("effects/a/a.glsl"));
     CHECK(fx::test::waitReload(hr).ok);
     CHECK(frame(renderer)[0] == near(1.0));
@@ -211,22 +210,22 @@ TEST_CASE("hot reload: edits, broken edits and recovery") {
     fs::remove(f.path("effects/a/a.glsl"));
     CHECK_FALSE(fx::test::waitReload(hr).ok);
     CHECK(frame(renderer)[0] == near(0.75));
-    write(f.path("effects/a/a.glsl"), aGlsl(" - 0.5"));
+    writeFile(f.path("effects/a/a.glsl"), aGlsl(" - 0.5"));
     CHECK(fx::test::waitReload(hr).ok);
     CHECK(frame(renderer)[0] == near(0.25));
   }
   SUBCASE("a texture edit re-uploads; a half-written one keeps the old texture") {
-    write(f.path("effects/c/pattern.pfm"), pfm(0.375f));
+    writeFile(f.path("effects/c/pattern.pfm"), pfm(0.375f));
     auto r = fx::test::waitReload(hr);
     CHECK(r.ok);
     CHECK_FALSE(r.uniformsOnly);  // only a prepare uploads it
     CHECK(r.programCompiles == 0);
     CHECK(frame(renderer)[2] == near(0.375));
-    write(f.path("effects/c/pattern.pfm"), pfm(0.5f).substr(0, 20));
+    writeFile(f.path("effects/c/pattern.pfm"), pfm(0.5f).substr(0, 20));
     CHECK_FALSE(fx::test::waitReload(hr).ok);
     CHECK(hr.errors().front().message.find("truncated") != std::string::npos);
     CHECK(frame(renderer)[2] == near(0.375));
-    write(f.path("effects/c/pattern.pfm"), pfm(0.5f));
+    writeFile(f.path("effects/c/pattern.pfm"), pfm(0.5f));
     CHECK(fx::test::waitReload(hr).ok);
     CHECK(frame(renderer)[2] == near(0.5));
   }
@@ -234,15 +233,15 @@ TEST_CASE("hot reload: edits, broken edits and recovery") {
 
 TEST_CASE("hot reload: a chain broken at start loads once fixed") {
   fx::test::glContext();
-  Fixture f;
-  write(f.path("chain.json"), "{\"effects\": [\n  {\"effect\": }]}");
+  ThreeEffects f;
+  writeFile(f.path("chain.json"), "{\"effects\": [\n  {\"effect\": }]}");
   fx::gl::ChainRenderer renderer;
   fx::gl::ChainFileTarget target(renderer, f.path("chain.json"), f.settings());
   fx::gl::HotReloader hr(target, kWatch);
   CHECK_FALSE(hr.load().ok());
   CHECK_FALSE(hr.running());
   CHECK(hr.errors().front().loc.line == 2);
-  write(f.path("chain.json"), chainJson(1.0f));
+  writeFile(f.path("chain.json"), chainJson(1.0f));
   CHECK(fx::test::waitReload(hr).ok);
   CHECK(hr.running());
   CHECK(frame(renderer)[0] == near(0.75));
@@ -250,7 +249,7 @@ TEST_CASE("hot reload: a chain broken at start loads once fixed") {
 
 TEST_CASE("hot reload: object counts stay flat over 200 reload cycles") {
   fx::test::glContext();
-  Fixture f;
+  ThreeEffects f;
   fx::gl::ChainRenderer renderer;
   fx::gl::ChainFileTarget target(renderer, f.path("chain.json"), f.settings());
   fx::gl::HotReloader hr(target, kWatch);
@@ -260,12 +259,12 @@ TEST_CASE("hot reload: object counts stay flat over 200 reload cycles") {
   for (int k = 0; k < 200; ++k) {
     // Alternate two shader versions and two texture contents; every 10th cycle is broken.
     const bool broken = k % 10 == 9;
-    write(a, broken ? std::string("vec4 effect(vec2 uv, ivec2 pixel) { return x; }\n")
-                    : aGlsl(k % 2 ? " + 0.125" : ""));
-    if (k % 4 == 0) write(tex, pfm(k % 8 ? 0.25f : 0.125f));
+    writeFile(a, broken ? std::string("vec4 effect(vec2 uv, ivec2 pixel) { return x; }\n")
+                        : aGlsl(k % 2 ? " + 0.125" : ""));
+    if (k % 4 == 0) writeFile(tex, pfm(k % 8 ? 0.25f : 0.125f));
     // Switching c's texture between two files: the one left behind must be freed.
-    write(f.path("chain.json"),
-          chainJson(k % 2 ? 2.0f : 1.0f, k % 4 < 2 ? "" : "effects/c/pattern2.pfm"));
+    writeFile(f.path("chain.json"),
+              chainJson(k % 2 ? 2.0f : 1.0f, k % 4 < 2 ? "" : "effects/c/pattern2.pfm"));
     std::vector<std::string> changed = {a, f.path("chain.json")};
     if (k % 4 == 0) changed.push_back(tex);
     auto r = hr.reload(changed);
@@ -283,9 +282,9 @@ TEST_CASE("hot reload: object counts stay flat over 200 reload cycles") {
 
 TEST_CASE("hot reload: the chain's input image is its source: watched, and a change loads it") {
   fx::test::glContext();
-  Fixture f;
-  write(f.path("in.pfm"), pfm(0.25f));
-  write(f.path("chain.json"), R"({"input": "in.pfm", "effects": [{"effect": "b"}]})");
+  ThreeEffects f;
+  writeFile(f.path("in.pfm"), pfm(0.25f));
+  writeFile(f.path("chain.json"), R"({"input": "in.pfm", "effects": [{"effect": "b"}]})");
   fx::gl::RenderSettings settings = f.settings();
   settings.inputImage = {};  // the chain's "input", read from disk
   fx::gl::ChainRenderer renderer;
@@ -297,7 +296,7 @@ TEST_CASE("hot reload: the chain's input image is its source: watched, and a cha
   CHECK(fx::FileWatcher::normalize(renderer.sourceFiles()[0]) ==
         fx::FileWatcher::normalize(f.path("in.pfm")));
   CHECK(frame(renderer)[1] == near(0.25));
-  write(f.path("in.pfm"), pfm(0.5f));
+  writeFile(f.path("in.pfm"), pfm(0.5f));
   auto r = fx::test::waitReload(hr);
   CHECK(r.ok);
   CHECK_FALSE(r.uniformsOnly);
@@ -306,7 +305,7 @@ TEST_CASE("hot reload: the chain's input image is its source: watched, and a cha
 
 TEST_CASE("hot reload: a chain held in memory renders, and its errors name the path it is given") {
   fx::test::glContext();
-  Fixture f;
+  ThreeEffects f;
   const std::string path = f.path("edited.json");  // never written
   fx::gl::ChainRenderer renderer;
   fx::gl::ChainFileTarget good(renderer, fx::effect::ChainSource::text(chainJson(2.0f), path),

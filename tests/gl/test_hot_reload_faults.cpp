@@ -14,15 +14,12 @@
 #include "engine/gl/hot_reload.h"
 #include "tests/gl/gl_test_context.h"
 #include "tests/gl/hot_reload_wait.h"
+#include "tests/test_files.h"
 
 namespace fs = std::filesystem;
+using fx::test::writeFile;
 
 namespace {
-
-void write(const fs::path& path, const std::string& text) {
-  fs::create_directories(path.parent_path());
-  std::ofstream(path, std::ios::binary) << text;
-}
 
 // r += `add`: the first pixel's red tells which version of the shader runs.
 std::string shader(const std::string& add) {
@@ -35,18 +32,18 @@ const char* kEffect =
     R"({"name": "a", "params": {"k": {"type": "float", "default": 0.0}},
   "passes": [{"name": "p", "shader": "a.glsl", "inputs": {"src": "input"}}]})";
 
-struct Fixture {
+struct FaultFixture {
   fs::path dir;
   fx::gl::ChainRenderer renderer;
   std::unique_ptr<fx::gl::ChainFileTarget> target;
   std::unique_ptr<fx::gl::HotReloader> hr;
 
-  Fixture() {
+  FaultFixture() {
     std::random_device rd;
     dir = fs::temp_directory_path() / ("fx_reload_faults_" + std::to_string(rd()));
-    write(dir / "effects/a/effect.json", kEffect);
-    write(dir / "effects/a/a.glsl", shader("0.25"));
-    write(dir / "chain.json", R"({"effects": [{"effect": "a"}]})");
+    writeFile(dir / "effects/a/effect.json", kEffect);
+    writeFile(dir / "effects/a/a.glsl", shader("0.25"));
+    writeFile(dir / "chain.json", R"({"effects": [{"effect": "a"}]})");
     fx::gl::RenderSettings s;
     s.inputImage.width = s.inputImage.height = 4;
     s.inputImage.rgba.assign(64, 0.25f);
@@ -56,7 +53,7 @@ struct Fixture {
     hr = std::make_unique<fx::gl::HotReloader>(
         *target, fx::FileWatchOptions{fx::WatchBackend::automatic, 15});
   }
-  ~Fixture() {
+  ~FaultFixture() {
     std::error_code ec;
     fs::permissions(glsl(), fs::perms::owner_all, ec);
     fs::remove_all(dir, ec);
@@ -90,15 +87,15 @@ struct Fixture {
 
 TEST_CASE("hot reload faults: the last good state renders through every fault, then recovers") {
   fx::test::glContext();
-  Fixture f;
+  FaultFixture f;
   REQUIRE_MESSAGE(f.hr->load().ok(), fx::formatErrors(f.hr->errors()));
   REQUIRE(f.red() == doctest::Approx(0.5).epsilon(0.6 / 255));
 
   SUBCASE("an effect JSON truncated mid-write") {
     const fs::path json = f.dir / "effects/a/effect.json";
-    write(json, std::string(kEffect).substr(0, 40));
+    writeFile(json, std::string(kEffect).substr(0, 40));
     f.expectKept(json, 0.5f);
-    write(json, kEffect);
+    writeFile(json, kEffect);
     f.expectRecovered(0.5f);
   }
   SUBCASE("a shader replaced by a directory") {
@@ -107,7 +104,7 @@ TEST_CASE("hot reload faults: the last good state renders through every fault, t
     // The effect's "shader" value names a file that is not one: the error is at that value.
     f.expectKept(f.dir / "effects/a/effect.json", 0.5f);
     fs::remove_all(f.glsl());
-    write(f.glsl(), shader("0.5"));
+    writeFile(f.glsl(), shader("0.5"));
     f.expectRecovered(0.75f);
   }
   SUBCASE("a shader made unreadable") {
@@ -119,11 +116,11 @@ TEST_CASE("hot reload faults: the last good state renders through every fault, t
     fs::permissions(f.glsl(), fs::perms::none);
     f.expectKept(f.glsl(), 0.5f, true);  // a mode change need not be a watcher event: reload now
     fs::permissions(f.glsl(), fs::perms::owner_all);
-    write(f.glsl(), shader("0.5"));
+    writeFile(f.glsl(), shader("0.5"));
     f.expectRecovered(0.75f);
   }
   SUBCASE("a shader replaced by a symlink to another file of the effect, then by a broken one") {
-    write(f.dir / "effects/a/alt.glsl", shader("0.125"));
+    writeFile(f.dir / "effects/a/alt.glsl", shader("0.125"));
     fs::remove(f.glsl());
     fs::create_symlink("alt.glsl", f.glsl());
     CHECK(fx::test::waitReload(*f.hr).ok);  // a link inside the search path is a file like any
@@ -132,20 +129,20 @@ TEST_CASE("hot reload faults: the last good state renders through every fault, t
     fs::create_symlink("missing.glsl", f.glsl());
     f.expectKept(f.glsl(), 0.375f);
     fs::remove(f.glsl());
-    write(f.glsl(), shader("0.5"));
+    writeFile(f.glsl(), shader("0.5"));
     f.expectRecovered(0.75f);
   }
   SUBCASE("an editor that renames the file away and writes a new one") {
     fs::rename(f.glsl(), f.dir / "effects/a/a.glsl~");
-    write(f.glsl(), shader("0.0625"));
+    writeFile(f.glsl(), shader("0.0625"));
     f.expectRecovered(0.3125f);
   }
   SUBCASE("a shader of 10 MB") {
     std::string big = shader("0.5");
     big.append(size_t(10) << 20, ' ');
-    write(f.glsl(), big);
+    writeFile(f.glsl(), big);
     f.expectKept(f.glsl(), 0.5f);
-    write(f.glsl(), shader("0.5"));
+    writeFile(f.glsl(), shader("0.5"));
     f.expectRecovered(0.75f);
   }
 }

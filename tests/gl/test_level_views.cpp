@@ -14,6 +14,7 @@
 #include "engine/effect/chain_load.h"
 #include "engine/gl/executor.h"
 #include "engine/graph/plan.h"
+#include "tests/expanded_lookup.h"
 #include "tests/gl/gl_test_context.h"
 #include "tests/gl/gl_test_image.h"
 #include "tests/reference/bloom.h"
@@ -37,14 +38,8 @@ fx::effect::ExpandedChain bloom(fx::effect::PassMode mode, bool levels, int coun
   return std::move(expanded.value());
 }
 
-fx::graph::Plan compiled(const fx::effect::ExpandedChain& chain, int w, int h) {
-  auto plan = fx::graph::compile(chain.graph, fx::graph::CompileOptions{w, h});
-  REQUIRE_MESSAGE(plan.ok(), fx::errorText(plan));
-  return std::move(plan.value());
-}
-
 // Bright, varied values so the threshold passes part of the picture.
-fx::Image pattern(int w, int h) {
+fx::Image brightPattern(int w, int h) {
   return fx::test::generatedImage(w, h, [&](int x, int y, float* p) {
     p[0] = 1.5f * std::sin(0.37f * float(x) + 0.11f * float(y)) + 1.0f;
     p[1] = float(x) / float(w - 1) * 2.0f;
@@ -106,9 +101,9 @@ void checkLevels(const fx::gl::Executor& ex, int w, int h) {
   }
 }
 
-void render(fx::gl::Executor& ex, const fx::graph::Plan& plan,
-            const fx::effect::ExpandedChain& chain) {
-  ex.setImportImage(fx::graph::kSceneColor, pattern(plan.width, plan.height),
+void renderOnPattern(fx::gl::Executor& ex, const fx::graph::Plan& plan,
+                     const fx::effect::ExpandedChain& chain) {
+  ex.setImportImage(fx::graph::kSceneColor, brightPattern(plan.width, plan.height),
                     fx::graph::Format::rgba16f);
   REQUIRE(ex.prepare(plan, chain).ok());
   ex.runFrame({});
@@ -119,8 +114,8 @@ void render(fx::gl::Executor& ex, const fx::graph::Plan& plan,
 void renderBoth(fx::gl::Executor& exA, const fx::graph::Plan& a,
                 const fx::effect::ExpandedChain& separate, fx::gl::Executor& exB,
                 const fx::graph::Plan& b, const fx::effect::ExpandedChain& levels) {
-  render(exA, a, separate);
-  render(exB, b, levels);
+  renderOnPattern(exA, a, separate);
+  renderOnPattern(exB, b, levels);
   auto outA = exA.readImage(fx::graph::kOutput), outB = exB.readImage(fx::graph::kOutput);
   REQUIRE(outA.ok());
   REQUIRE(outB.ok());
@@ -139,7 +134,8 @@ TEST_CASE("levels: bloom's pyramids as textures of levels render the pixels of s
       CAPTURE(w);
       const fx::effect::ExpandedChain separate = bloom(mode, false);
       const fx::effect::ExpandedChain levels = bloom(mode, true);
-      const fx::graph::Plan a = compiled(separate, w, h), b = compiled(levels, w, h);
+      const fx::graph::Plan a = fx::test::compiledPlan(separate, {w, h}),
+                            b = fx::test::compiledPlan(levels, {w, h});
       CHECK(a.physical.size() == 9);  // bright, 4 down, 4 up
       REQUIRE(b.physical.size() == 2);
       CHECK(b.physical[0].levels == 5);
@@ -171,9 +167,9 @@ TEST_CASE("levels: bloom's pyramids as textures of levels render the pixels of s
 TEST_CASE("levels: each level is a one-level view of the storage, made once") {
   fx::test::glContext();
   const fx::effect::ExpandedChain levels = bloom(fx::effect::PassMode::compute, true);
-  const fx::graph::Plan plan = compiled(levels, 64, 48);
+  const fx::graph::Plan plan = fx::test::compiledPlan(levels, {64, 48});
   fx::gl::Executor ex;
-  render(ex, plan, levels);
+  renderOnPattern(ex, plan, levels);
   for (int k = 0; k < 5; ++k) {
     CAPTURE(k);
     const uint32_t view = ex.texture("bloom/down_levels.mip[" + std::to_string(k) + "]");
@@ -198,7 +194,8 @@ TEST_CASE("levels: past a small viewport's mip chain, the levels are textures of
   fx::test::glContext();
   const fx::effect::ExpandedChain separate = bloom(fx::effect::PassMode::compute, false, 8);
   const fx::effect::ExpandedChain levels = bloom(fx::effect::PassMode::compute, true, 8);
-  const fx::graph::Plan a = compiled(separate, 20, 12), b = compiled(levels, 20, 12);
+  const fx::graph::Plan a = fx::test::compiledPlan(separate, {20, 12}),
+                        b = fx::test::compiledPlan(levels, {20, 12});
   const int tex = b.findResource("bloom/down_levels");
   REQUIRE(tex >= 0);
   CHECK(b.resources[size_t(tex)].levels == 5);

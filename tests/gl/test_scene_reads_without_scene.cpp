@@ -12,7 +12,7 @@
 
 namespace {
 
-const std::string kRepo = FXGRAPH_SOURCE_DIR;
+using fx::test::kRepo;
 
 fx::Errors refusals(const std::string& text) {
   auto chain = fx::effect::loadAndExpandChain(fx::effect::ChainSource::text(text, "reads.json"),

@@ -12,6 +12,7 @@
 #include "engine/effect/chain_load.h"
 #include "engine/gl/executor.h"
 #include "engine/graph/plan.h"
+#include "tests/expanded_lookup.h"
 #include "tests/gl/gl_test_context.h"
 #include "tests/gl/gl_test_image.h"
 
@@ -30,17 +31,15 @@ fx::effect::ExpandedChain formatHops(fx::effect::PassMode mode) {
   return fx::effect::withMode(std::move(expanded.value()), mode);
 }
 
-fx::graph::Plan compiled(const fx::effect::ExpandedChain& chain, AliasStrategy alias) {
+fx::graph::Plan compiledWithAlias(const fx::effect::ExpandedChain& chain, AliasStrategy alias) {
   fx::graph::CompileOptions options{64, 48};
   options.alias = alias;
-  auto plan = fx::graph::compile(chain.graph, options);
-  REQUIRE(plan.ok());
-  return std::move(plan.value());
+  return fx::test::compiledPlan(chain, options);
 }
 
 // Values from -1 to 2 that differ in every channel of every pixel, so each format's rounding
 // and clamping shows.
-fx::Image pattern(int w, int h) {
+fx::Image formatPattern(int w, int h) {
   return fx::test::generatedImage(w, h, [&](int x, int y, float* p) {
     p[0] = 1.5f * std::sin(0.37f * float(x) + 0.11f * float(y)) + 0.5f;
     p[1] = float(x) / float(w - 1) * 2.0f;
@@ -54,8 +53,8 @@ struct Rendered {
   fx::graph::Plan plan;
 };
 
-void render(Rendered& r, const fx::effect::ExpandedChain& chain, int frames) {
-  r.ex.setImportImage(fx::graph::kSceneColor, pattern(r.plan.width, r.plan.height),
+void renderFrames(Rendered& r, const fx::effect::ExpandedChain& chain, int frames) {
+  r.ex.setImportImage(fx::graph::kSceneColor, formatPattern(r.plan.width, r.plan.height),
                       fx::graph::Format::rgba16f);
   REQUIRE(r.ex.prepare(r.plan, chain).ok());
   for (int f = 0; f < frames; ++f) r.ex.runFrame({});
@@ -78,8 +77,8 @@ TEST_CASE("view-class aliasing renders the pixels of descriptor aliasing, in bot
     CAPTURE(fx::graph::passModeName(mode));
     const fx::effect::ExpandedChain chain = formatHops(mode);
     Rendered byView, byDescriptor;
-    byView.plan = compiled(chain, AliasStrategy::viewClass);
-    byDescriptor.plan = compiled(chain, AliasStrategy::descriptor);
+    byView.plan = compiledWithAlias(chain, AliasStrategy::viewClass);
+    byDescriptor.plan = compiledWithAlias(chain, AliasStrategy::descriptor);
 
     // Four intermediates of four 32-bit formats: two storages with two views each, against four
     // textures.
@@ -89,8 +88,8 @@ TEST_CASE("view-class aliasing renders the pixels of descriptor aliasing, in bot
     CHECK(byView.plan.physicalBytes * 2 == byDescriptor.plan.physicalBytes);
 
     // Two frames: the second runs on storages the first left full of other formats' bits.
-    render(byView, chain, 2);
-    render(byDescriptor, chain, 2);
+    renderFrames(byView, chain, 2);
+    renderFrames(byDescriptor, chain, 2);
     std::vector<std::string> compared = lastResidents(byView.plan);
     compared.push_back(fx::graph::kOutput);
     for (const std::string& name : compared) {
@@ -113,8 +112,8 @@ TEST_CASE("views are made once per storage and format and deleted with their sto
   fx::test::glContext();
   const fx::effect::ExpandedChain chain = formatHops(fx::effect::PassMode::compute);
   auto r = std::make_unique<Rendered>();
-  r->plan = compiled(chain, AliasStrategy::viewClass);
-  render(*r, chain, 1);
+  r->plan = compiledWithAlias(chain, AliasStrategy::viewClass);
+  renderFrames(*r, chain, 1);
   // Two storages, the views of the two residents of other formats and `output` (not provided,
   // so taken from the pool) are pool textures; scene.color is the executor's own upload. Only
   // the storages and `output` allocate memory.

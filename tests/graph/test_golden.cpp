@@ -17,6 +17,7 @@
 #include "engine/graph/plan.h"
 #include "engine/graph/plan_diff.h"
 #include "engine/graph/plan_json.h"
+#include "tests/test_files.h"
 
 namespace fs = std::filesystem;
 using namespace fx::graph;
@@ -25,13 +26,6 @@ namespace {
 
 const fs::path kRoot = FXGRAPH_SOURCE_DIR;
 const std::string kDir = "tests/golden";  // relative, as update-goldens.sh passes it to fxgraph
-
-std::string readText(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream out;
-  out << in.rdbuf();
-  return out.str();
-}
 
 std::vector<std::string> scenarios() {
   std::vector<std::string> names;
@@ -50,7 +44,7 @@ std::vector<std::string> scenarios() {
 fx::Result<Plan> compileScenario(const std::string& name,
                                  AliasStrategy alias = AliasStrategy::viewClass) {
   const std::string rel = kDir + "/" + name + ".graph.json";
-  fx::Result<Graph> graph = parseGraph(readText(kRoot / rel), rel);
+  fx::Result<Graph> graph = parseGraph(fx::test::readFile(kRoot / rel), rel);
   if (!graph) return graph.errors();
   CompileOptions options;
   options.alias = alias;
@@ -65,7 +59,8 @@ std::string joined(const std::vector<std::string>& lines) {
 
 // Compares a compiled plan with the golden plan file `path`; a failed check shows the differences.
 void matchesGolden(const Plan& plan, const fs::path& path) {
-  fx::Result<fx::json::Document> golden = fx::json::Document::parse(readText(path), path.string());
+  fx::Result<fx::json::Document> golden =
+      fx::json::Document::parse(fx::test::readFile(path), path.string());
   if (!golden.ok()) FAIL(fx::formatErrors(golden.errors()));
   const fx::json::Value& expected = golden->root().value();
   const fx::json::Value actual = planToJson(plan);
@@ -100,7 +95,8 @@ TEST_CASE("golden: every scenario matches its golden") {
         FAIL_CHECK(name << " compiled, but " << err.filename() << " expects errors");
         continue;
       }
-      const std::string expected = readText(err), actual = fx::formatErrors(result.errors());
+      const std::string expected = fx::test::readFile(err),
+                        actual = fx::formatErrors(result.errors());
       if (actual != expected)
         FAIL_CHECK("errors differ from " << err.filename() << "\nexpected:\n"
                                          << expected << "actual:\n"

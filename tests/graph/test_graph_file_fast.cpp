@@ -13,18 +13,12 @@
 #include "engine/core/json_doc.h"
 #include "engine/graph/graph_file.h"
 #include "tests/graph/graph_compare.h"
+#include "tests/test_files.h"
 
 namespace fs = std::filesystem;
 using namespace fx::graph;
 
 namespace {
-
-std::string readText(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
 
 fx::Result<Graph> readThroughDocument(const std::string& text, const std::string& file) {
   auto doc = fx::json::Document::parse(text, file);
@@ -54,7 +48,7 @@ TEST_CASE("the fast reader agrees with the Document reader on every graph file i
       const std::string name = entry.path().filename().string();
       if (dir == std::string("tests/golden") && name.find(".graph.json") == std::string::npos)
         continue;
-      const std::string text = readText(entry.path());
+      const std::string text = fx::test::readFile(entry.path());
       ++files;
       valid += readThroughDocument(text, name).ok() ? 1 : 0;
       taken += agrees(text, name) ? 1 : 0;

@@ -13,19 +13,12 @@ using fx::graph::test::planPass;
 using fx::graph::test::samplePlan;
 using fx::json::Value;
 
-namespace {
-
-std::vector<std::string> diff(const Value& expected, const Value& actual) {
-  return diffPlanJson(expected, actual);
-}
-
-}  // namespace
-
 TEST_CASE("plan diff: equal plans, and key order does not matter") {
   const Value plan = planToJson(samplePlan());
-  CHECK(diff(plan, plan).empty());
+  CHECK(diffPlanJson(plan, plan).empty());
   Value reordered = Value::parse(R"({"memory": {"unaliased_bytes": 1, "physical_bytes": 2}})");
-  CHECK(diff(Value::parse(R"({"memory": {"physical_bytes": 2, "unaliased_bytes": 1}})"), reordered)
+  CHECK(diffPlanJson(Value::parse(R"({"memory": {"physical_bytes": 2, "unaliased_bytes": 1}})"),
+                     reordered)
             .empty());
 }
 
@@ -37,7 +30,7 @@ TEST_CASE("plan diff: field changes name the pass or resource") {
   changed.resources[4].physical = 0;
   changed.physicalBytes = 40960;
   changed.width = 128;
-  CHECK(diff(planToJson(samplePlan()), planToJson(changed)) ==
+  CHECK(diffPlanJson(planToJson(samplePlan()), planToJson(changed)) ==
         std::vector<std::string>{
             "size: expected [64,32], got [128,32]",
             "passes[1] \"taa\": reads: expected [\"half\",\"taa\"], got [\"half\"]",
@@ -53,7 +46,7 @@ TEST_CASE("plan diff: passes matched by name report insertions, removals and ord
   std::swap(changed.passes[0], changed.passes[1]);
   changed.passes.erase(changed.passes.begin() + 2);  // debug
   changed.passes.push_back(planPass("extra", "", {}, {}));
-  CHECK(diff(planToJson(samplePlan()), planToJson(changed)) ==
+  CHECK(diffPlanJson(planToJson(samplePlan()), planToJson(changed)) ==
         std::vector<std::string>{
             "passes: missing \"debug\" (expected at [2])",
             "passes: unexpected \"extra\" at [3]",
@@ -65,22 +58,22 @@ TEST_CASE("plan diff: arrays without names compare by position") {
   Plan changed = samplePlan();
   changed.physical[1].bytes = 65536;
   changed.physical.pop_back();
-  CHECK(diff(planToJson(samplePlan()), planToJson(changed)) ==
+  CHECK(diffPlanJson(planToJson(samplePlan()), planToJson(changed)) ==
         std::vector<std::string>{"physical: expected 2 elements, got 1"});
   changed = samplePlan();
   changed.physical[1].bytes = 65536;
   changed.physical[0].resources = {1, 2};
   CHECK(
-      diff(planToJson(samplePlan()), planToJson(changed)) ==
+      diffPlanJson(planToJson(samplePlan()), planToJson(changed)) ==
       std::vector<std::string>{"physical[0].resources: expected [\"half\"], got [\"half\",\"taa\"]",
                                "physical[1].bytes: expected 32768, got 65536"});
 }
 
 TEST_CASE("plan diff: type changes and top-level keys") {
-  CHECK(
-      diff(Value::parse(R"({"a": 1, "b": [1]})"), Value::parse(R"({"a": "1", "c": 2, "b": {}})")) ==
-      std::vector<std::string>{"a: expected 1, got \"1\"", "b: expected [1], got {}",
-                               "plan: unexpected key \"c\" (got 2)"});
-  CHECK(diff(Value::parse("[]"), Value::parse("{}")) ==
+  CHECK(diffPlanJson(Value::parse(R"({"a": 1, "b": [1]})"),
+                     Value::parse(R"({"a": "1", "c": 2, "b": {}})")) ==
+        std::vector<std::string>{"a: expected 1, got \"1\"", "b: expected [1], got {}",
+                                 "plan: unexpected key \"c\" (got 2)"});
+  CHECK(diffPlanJson(Value::parse("[]"), Value::parse("{}")) ==
         std::vector<std::string>{"plan: expected [], got {}"});
 }

@@ -14,7 +14,7 @@ namespace {
 
 // s -> a -> b -> fin (output); a -> dbg1 -> dbg2 (culled); shot reads A as a side effect; c
 // reuses B's texture after B's last reader.
-Plan samplePlan() {
+Plan planWithCulledBranch() {
   GraphBuilder b;
   b.res("A").res("B").res("C").res("D1").res("D2");
   b.pass("s", {}, {kSceneColor}).kind(PassKind::scene);
@@ -40,7 +40,7 @@ std::string why(const Plan& plan, const std::string& name) {
 }  // namespace
 
 TEST_CASE("why: a culled pass, with the chain of reasons") {
-  const Plan plan = samplePlan();
+  const Plan plan = planWithCulledBranch();
   CHECK(why(plan, "dbg1") ==
         "pass 'dbg1' (#3) is culled: nothing that reaches an output or a side effect reads what "
         "it writes\n"
@@ -49,7 +49,7 @@ TEST_CASE("why: a culled pass, with the chain of reasons") {
 }
 
 TEST_CASE("why: a kept pass, with one path to its root") {
-  const Plan plan = samplePlan();
+  const Plan plan = planWithCulledBranch();
   CHECK(why(plan, "b") ==
         "pass 'b' (#2) runs:\n"
         "  it writes 'B', read by 'c' (#5), which runs:\n"
@@ -59,7 +59,7 @@ TEST_CASE("why: a kept pass, with one path to its root") {
 }
 
 TEST_CASE("why: a resource's texture, who shares it and why the others do not") {
-  const Plan plan = samplePlan();
+  const Plan plan = planWithCulledBranch();
   // A lives 1..7 (the side effect reads it last); B 2..5; C 5..6, so C cannot take B's texture
   // (both are used at pass 5) and every same-descriptor resource overlaps A.
   const std::string a = why(plan, "A");

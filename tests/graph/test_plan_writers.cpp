@@ -17,14 +17,6 @@ using fx::json::Value;
 using fx::graph::test::planPass;
 using fx::graph::test::samplePlan;
 
-namespace {
-
-std::vector<std::string> diff(const Value& expected, const Value& actual) {
-  return diffPlanJson(expected, actual);
-}
-
-}  // namespace
-
 TEST_CASE("plan json: keys, order and names") {
   CHECK(planToJsonText(samplePlan()) == R"({
   "size": [64, 32],
@@ -180,7 +172,7 @@ TEST_CASE("plan json: text parses back to the same value") {
   const Value original = planToJson(samplePlan());
   auto doc = fx::json::Document::parse(planToJsonText(samplePlan()), "golden.json");
   REQUIRE(doc.ok());
-  CHECK(diff(doc->root().value(), original).empty());
+  CHECK(diffPlanJson(doc->root().value(), original).empty());
   CHECK(doc->root().value() == original);
 }
 

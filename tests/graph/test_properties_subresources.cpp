@@ -31,7 +31,7 @@ struct Random {
 // Passes in declaration order. Each writes one unwritten leaf (often from the level above it),
 // a plain resource, or a texture whole; reads written leaves, whole textures whose leaves are
 // all written and plain resources; and sometimes modifies a written leaf in place.
-Random randomGraph(uint32_t seed) {
+Random randomSubresourceGraph(uint32_t seed) {
   std::mt19937 rng(seed);
   auto pick = [&](int n) { return int(rng() % uint32_t(n)); };
   Random out;
@@ -241,7 +241,7 @@ TEST_CASE("properties: 2000 random graphs with mip levels and array layers") {
   int textures = 0, leavesCulled = 0, wholeReads = 0;
   for (uint32_t seed = 1; seed <= 2000; ++seed) {
     CAPTURE(seed);
-    const Random in = randomGraph(seed);
+    const Random in = randomSubresourceGraph(seed);
     auto r = compile(in.graph);
     if (!r.ok()) {
       for (const auto& e : r.errors()) MESSAGE(e.str());

@@ -11,17 +11,14 @@
 
 using namespace fx::graph;
 using fx::graph::test::GraphBuilder;
+using fx::graph::test::hasText;
 
 namespace {
 
-const PlanResource& resource(const Plan& plan, const std::string& name) {
+const PlanResource& requireResource(const Plan& plan, const std::string& name) {
   const int r = plan.findResource(name);
   REQUIRE(r >= 0);
   return plan.resources[size_t(r)];
-}
-
-bool contains(const std::string& text, const std::string& part) {
-  return text.find(part) != std::string::npos;
 }
 
 // a (rgba8) -> b (rgba16f) -> c (r32f) -> output: a and c are 32-bit and disjoint.
@@ -61,12 +58,13 @@ TEST_CASE("view classes: a storage serves two formats; by descriptor they do not
   REQUIRE(view.ok());
   CHECK(view->alias == AliasStrategy::viewClass);
   REQUIRE(view->physical.size() == 2);
-  CHECK(resource(view.value(), "c").physical == resource(view.value(), "a").physical);
-  const PhysicalTexture& shared = view->physical[size_t(resource(view.value(), "a").physical)];
+  CHECK(requireResource(view.value(), "c").physical == requireResource(view.value(), "a").physical);
+  const PhysicalTexture& shared =
+      view->physical[size_t(requireResource(view.value(), "a").physical)];
   CHECK(shared.format == Format::rgba8);  // the first resident's
   CHECK(shared.views == std::vector<Format>{Format::r32f});
   CHECK(shared.bytes == 64 * 32 * 4);
-  CHECK(view->physical[size_t(resource(view.value(), "b").physical)].views.empty());
+  CHECK(view->physical[size_t(requireResource(view.value(), "b").physical)].views.empty());
 
   auto desc = b.compile(64, 32, AliasStrategy::descriptor);
   REQUIRE(desc.ok());
@@ -94,18 +92,18 @@ TEST_CASE("view classes: depth, other sizes, mip chains and history stay apart")
   b.pass("final", {"x"}, {kOutput}).output(kOutput);
   auto r = b.compile(64, 64);
   REQUIRE(r.ok());
-  const int storage = resource(r.value(), "r").physical;
+  const int storage = requireResource(r.value(), "r").physical;
   // 32 bits per texel, but a depth format is viewed only as itself.
-  CHECK(resource(r.value(), "d").physical != storage);
+  CHECK(requireResource(r.value(), "d").physical != storage);
   // 32-bit, at another size.
-  CHECK(resource(r.value(), "half").physical != storage);
+  CHECK(requireResource(r.value(), "half").physical != storage);
   // 32-bit and full size, but a mip chain shares only with mip chains.
-  CHECK(resource(r.value(), "m").physical != storage);
+  CHECK(requireResource(r.value(), "m").physical != storage);
   // rg16f, full size, no mips: the one that takes r's storage.
-  CHECK(resource(r.value(), "x").physical == storage);
+  CHECK(requireResource(r.value(), "x").physical == storage);
   CHECK(r->physical[size_t(storage)].views == std::vector<Format>{Format::rg16f});
   // The history texture is its own, though rgba8 is 32-bit too.
-  const PhysicalTexture& h = r->physical[size_t(resource(r.value(), "h").physical)];
+  const PhysicalTexture& h = r->physical[size_t(requireResource(r.value(), "h").physical)];
   CHECK(h.history);
   CHECK(h.resources.size() == 1);
 }
@@ -124,28 +122,28 @@ TEST_CASE("view classes: the writers show storage against views") {
   auto r = b.compile(64, 32);
   REQUIRE(r.ok());
   const std::string json = planToJsonText(r.value());
-  CHECK(contains(json, "\"alias\": \"view-class\""));
-  CHECK(contains(json, "\"views\": [\"r32f\"]"));
+  CHECK(hasText(json, "\"alias\": \"view-class\""));
+  CHECK(hasText(json, "\"views\": [\"r32f\"]"));
   const std::string text = planToText(r.value());
-  CHECK(contains(text, "physical textures (aliasing by view-class)"));
-  CHECK(contains(text, "#0  rgba8 (32-bit; views r32f)"));
+  CHECK(hasText(text, "physical textures (aliasing by view-class)"));
+  CHECK(hasText(text, "#0  rgba8 (32-bit; views r32f)"));
   const std::string dot = planToDot(r.value());
-  CHECK(contains(dot, "aliasing by view-class"));
-  CHECK(contains(dot, "physical #0 (r32f view)"));
+  CHECK(hasText(dot, "aliasing by view-class"));
+  CHECK(hasText(dot, "physical #0 (r32f view)"));
   // The storage's own format needs no view.
-  CHECK_FALSE(contains(dot, "(rgba8 view)"));
+  CHECK_FALSE(hasText(dot, "(rgba8 view)"));
   auto why = explainInPlan(r.value(), "c");
   REQUIRE(why.ok());
-  CHECK(contains(why.value(),
-                 "'a' (0..1) shares it: their lifetimes are disjoint, and rgba8 and r32f are both "
-                 "in the 32-bit view class, so one storage serves both through texture views"));
+  CHECK(hasText(why.value(),
+                "'a' (0..1) shares it: their lifetimes are disjoint, and rgba8 and r32f are both "
+                "in the 32-bit view class, so one storage serves both through texture views"));
 
   auto d = b.compile(64, 32, AliasStrategy::descriptor);
   REQUIRE(d.ok());
-  CHECK(contains(planToJsonText(d.value()), "\"alias\": \"descriptor\""));
-  CHECK_FALSE(contains(planToJsonText(d.value()), "\"views\""));
-  CHECK(contains(planToText(d.value()), "physical textures (aliasing by descriptor)"));
+  CHECK(hasText(planToJsonText(d.value()), "\"alias\": \"descriptor\""));
+  CHECK_FALSE(hasText(planToJsonText(d.value()), "\"views\""));
+  CHECK(hasText(planToText(d.value()), "physical textures (aliasing by descriptor)"));
   auto whyD = explainInPlan(d.value(), "c");
   REQUIRE(whyD.ok());
-  CHECK(contains(whyD.value(), "another format, size or history"));
+  CHECK(hasText(whyD.value(), "another format, size or history"));
 }

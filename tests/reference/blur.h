@@ -48,6 +48,18 @@ inline ImageD flipY(const ImageD& in) {
   return out;
 }
 
+// An image read back from the GPU (image order) as the GL-order double image the references of
+// those effects work in.
+inline ImageD toGlOrder(const Image& img) { return flipY(toDouble(img)); }
+
+// The largest |a - b| over every channel of two images of one size.
+inline double maxAbsDiff(const ImageD& a, const ImageD& b) {
+  double worst = 0.0;
+  for (size_t k = 0; k < a.rgba.size(); ++k)
+    worst = std::max(worst, std::abs(a.rgba[k] - b.rgba[k]));
+  return worst;
+}
+
 // A result worked out in GL row order (bottom row first), with per-pixel `fragile` and `tol`
 // alongside its `output`, in image order (top row first): what tests compare against.
 template <class Result>

@@ -17,6 +17,15 @@ namespace fx::ref {
 
 enum class KuwaharaMethod { classic, generalised, anisotropic };
 
+// Every method, and each one's name as the effect's "method" parameter spells it.
+inline constexpr KuwaharaMethod kKuwaharaMethods[] = {
+    KuwaharaMethod::classic, KuwaharaMethod::generalised, KuwaharaMethod::anisotropic};
+inline const char* kuwaharaMethodName(KuwaharaMethod m) {
+  return m == KuwaharaMethod::classic       ? "classic"
+         : m == KuwaharaMethod::generalised ? "generalised"
+                                            : "anisotropic";
+}
+
 struct KuwaharaParams {
   KuwaharaMethod method = KuwaharaMethod::anisotropic;
   int radius = 4, sectors = 8;

@@ -88,9 +88,17 @@ struct BufferBuilder {
 };
 
 using fx::test::errorStrings;
+using fx::test::Lines;
 
 inline Result<Scene> loadSample(const std::string& rel, const LoadOptions& o = {}) {
   return loadGltf(samplesDir() + "/" + rel, o);
+}
+
+// A sample model that must load: the test stops with the loader's errors otherwise.
+inline Scene requireSample(const std::string& rel) {
+  auto s = loadSample(rel);
+  REQUIRE_MESSAGE(s.ok(), errorText(s));
+  return std::move(s).value();
 }
 
 inline bool near(const glm::vec3& a, const glm::vec3& b, float eps = 1e-5f) {

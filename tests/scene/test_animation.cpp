@@ -9,12 +9,6 @@ using namespace fx::scene::test;
 
 namespace {
 
-Scene load(const std::string& rel) {
-  auto s = loadSample(rel);
-  REQUIRE_MESSAGE(s.ok(), errorText(s));
-  return std::move(s).value();
-}
-
 glm::vec3 translationOf(const glm::mat4& m) { return glm::vec3(m[3]); }
 
 AnimSampler sampler(Interpolation i, std::vector<float> times, std::vector<glm::vec4> values) {
@@ -33,7 +27,7 @@ glm::vec4 axisAngle(glm::vec3 axis, float angle) {  // quaternion as x, y, z, w
 
 TEST_CASE("animation: BoxAnimated moves its outer node along the file's keyframes") {
   if (!haveSamples()) return;
-  const Scene s = load("BoxAnimated/BoxAnimated.gltf");
+  const Scene s = requireSample("BoxAnimated/BoxAnimated.gltf");
   REQUIRE(s.animations.size() == 1);
   CHECK(s.animations[0].duration == doctest::Approx(3.708329916));
   // Keys of the translation of node 0 (accessors 8 and 9): t = 0, 1.25, 2.5, 3.7083 with
@@ -69,7 +63,7 @@ TEST_CASE("animation: BoxAnimated moves its outer node along the file's keyframe
 
 TEST_CASE("animation: SimpleSkin's joint matrices are identity in the bind pose and move") {
   if (!haveSamples()) return;
-  const Scene s = load("SimpleSkin/SimpleSkin.gltf");
+  const Scene s = requireSample("SimpleSkin/SimpleSkin.gltf");
   REQUIRE(s.skins.size() == 1);
   const Skin& skin = s.skins[0];
   REQUIRE(skin.joints == std::vector<int>{1, 2});

@@ -8,12 +8,6 @@ using namespace fx;
 using namespace fx::scene;
 using namespace fx::scene::test;
 
-namespace {
-
-using Lines = std::vector<std::string>;
-
-}  // namespace
-
 TEST_CASE("bad input: absurd counts and out-of-range references") {
   BufferBuilder b;
   const nlohmann::json base = triangleGltf(b);

@@ -13,8 +13,6 @@ using namespace fx::scene::test;
 
 namespace {
 
-using Lines = std::vector<std::string>;
-
 // The triangle file with buffer 0 replaced by an external one at `uri`.
 std::string withBufferUri(const std::string& name, const std::string& uri) {
   BufferBuilder b;

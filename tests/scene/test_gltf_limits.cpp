@@ -9,12 +9,6 @@ using namespace fx;
 using namespace fx::scene;
 using namespace fx::scene::test;
 
-namespace {
-
-using Lines = std::vector<std::string>;
-
-}  // namespace
-
 TEST_CASE("gltf limits: index fields must be integers from 0 to 2^31 - 1") {
   // -2 indexed materials out of bounds at render; 2147483648 wrapped to a negative int;
   // 4294967296 wrapped to 0; 1.5 and 1e10 were taken as some other index.

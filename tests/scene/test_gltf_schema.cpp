@@ -14,8 +14,6 @@ using namespace fx::scene::test;
 
 namespace {
 
-using Lines = std::vector<std::string>;
-
 // An animation of node 0 whose sampler reads accessor 0 twice: enough for the channel checks.
 void addAnimation(nlohmann::json& g) {
   g["animations"] = {

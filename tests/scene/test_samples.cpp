@@ -29,12 +29,6 @@ const Expected kModels[] = {
     {"DepthOfFieldExample/DepthOfFieldExample.glb", 17, 16, 3, 5, 0, 0, 0, 1},
 };
 
-Scene load(const std::string& rel) {
-  auto s = loadSample(rel);
-  REQUIRE_MESSAGE(s.ok(), errorText(s));
-  return std::move(s).value();
-}
-
 bool allFinite(const glm::vec3& v) {
   return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
 }
@@ -83,7 +77,7 @@ TEST_CASE("samples: all 10 models load with the README's counts") {
 
 TEST_CASE("samples: Box's matrix node and default material factors") {
   if (!haveSamples()) return;
-  const Scene s = load("Box/Box.gltf");
+  const Scene s = requireSample("Box/Box.gltf");
   // Node 0 holds a matrix that turns +Z up into +Y up; node 1 (the mesh) is its child.
   CHECK(s.nodes[0].hasMatrix);
   CHECK(s.nodes[1].parent == 0);
@@ -102,7 +96,7 @@ TEST_CASE("samples: Box's matrix node and default material factors") {
 
 TEST_CASE("samples: BoxTextured's data-URI PNG, sampler and UVs") {
   if (!haveSamples()) return;
-  const Scene s = load("BoxTextured/BoxTextured.gltf");
+  const Scene s = requireSample("BoxTextured/BoxTextured.gltf");
   REQUIRE(s.images.size() == 1);
   CHECK(s.images[0].pixels.width == 211);
   CHECK(s.images[0].pixels.height == 211);
@@ -123,7 +117,7 @@ TEST_CASE("samples: BoxTextured's data-URI PNG, sampler and UVs") {
 
 TEST_CASE("samples: Cameras.gltf's perspective and orthographic cameras") {
   if (!haveSamples()) return;
-  const Scene s = load("Cameras/Cameras.gltf");
+  const Scene s = requireSample("Cameras/Cameras.gltf");
   REQUIRE(s.cameras.size() == 2);
   const Camera& persp = s.cameras[0];
   const Camera& ortho = s.cameras[1];
@@ -169,7 +163,7 @@ TEST_CASE("samples: Cameras.gltf's perspective and orthographic cameras") {
 
 TEST_CASE("samples: CornellBox's emitter reaches emissive strength 100") {
   if (!haveSamples()) return;
-  const Scene s = load("CornellBox/CornellBox.glb");
+  const Scene s = requireSample("CornellBox/CornellBox.glb");
   const Material& light = s.materials[0];
   CHECK(light.name == "Emitter_Light_temp");
   CHECK(light.emissiveFactor == glm::vec3(1.0f));
@@ -184,7 +178,7 @@ TEST_CASE("samples: CornellBox's emitter reaches emissive strength 100") {
 
 TEST_CASE("samples: DepthOfFieldExample gets generated tangents and its required light") {
   if (!haveSamples()) return;
-  const Scene s = load("DepthOfFieldExample/DepthOfFieldExample.glb");
+  const Scene s = requireSample("DepthOfFieldExample/DepthOfFieldExample.glb");
   REQUIRE(s.lights.size() == 1);
   const Light& sun = s.lights[0];
   CHECK(sun.type == Light::Type::directional);
@@ -223,7 +217,7 @@ TEST_CASE("samples: DepthOfFieldExample gets generated tangents and its required
 
 TEST_CASE("samples: FlightHelmet's external images, BLEND lens and file tangents") {
   if (!haveSamples()) return;
-  const Scene s = load("FlightHelmet/FlightHelmet.gltf");
+  const Scene s = requireSample("FlightHelmet/FlightHelmet.gltf");
   size_t blend = 0;
   for (const Material& m : s.materials)
     if (m.alphaMode == AlphaMode::blend) {
@@ -250,7 +244,7 @@ TEST_CASE("samples: FlightHelmet's external images, BLEND lens and file tangents
 
 TEST_CASE("samples: Fox lists its three animations and skins 24 joints") {
   if (!haveSamples()) return;
-  const Scene s = load("Fox/Fox.glb");
+  const Scene s = requireSample("Fox/Fox.glb");
   REQUIRE(s.animations.size() == 3);
   CHECK(s.animations[0].name == "Survey");
   CHECK(s.animations[1].name == "Walk");
@@ -272,7 +266,7 @@ TEST_CASE("samples: Fox lists its three animations and skins 24 joints") {
 
 TEST_CASE("samples: alien.glb's three-level hierarchy and 18 primitives") {
   if (!haveSamples()) return;
-  const Scene s = load("KenneyAlien/alien.glb");
+  const Scene s = requireSample("KenneyAlien/alien.glb");
   size_t prims = 0;
   for (const Mesh& m : s.meshes) prims += m.primitives.size();
   CHECK(prims == 18);
@@ -294,7 +288,7 @@ TEST_CASE("samples: the default camera frames the bounds and the default light s
   if (!haveSamples()) return;
   for (const char* file : {"Box/Box.gltf", "Fox/Fox.glb", "CornellBox/CornellBox.glb"}) {
     CAPTURE(std::string(file));
-    const Scene s = load(file);
+    const Scene s = requireSample(file);
     const Camera& c = s.defaultCamera;
     CHECK(c.node == -1);
     CHECK(c.yfov == doctest::Approx(glm::radians(45.0)));

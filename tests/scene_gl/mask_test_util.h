@@ -13,7 +13,7 @@
 
 namespace fx::test::masks {
 
-constexpr int kW = 640, kH = 360;
+constexpr int kMaskW = 640, kMaskH = 360;
 
 struct Run {
   fx::gl::SceneChainRenderer r;
@@ -30,10 +30,7 @@ inline std::unique_ptr<Run> renderWithMasks(const std::string& name, const std::
       name + ".json", "{\"output_format\": \"rgba16f\", " +
                           (masks.empty() ? "" : "\"masks\": " + masks + ", ") + "\"effects\": [" +
                           effects + "]}");
-  fx::gl::SceneRenderSettings s;
-  s.render.width = kW;
-  s.render.height = kH;
-  s.render.timers = false;
+  fx::gl::SceneRenderSettings s = fx::test::untimedSettings(kMaskW, kMaskH);
   // A masked entry is a fusion barrier (engine/effect/chain_fuse.h): the full-screen references
   // that masked renders are compared with bit for bit run unfused too, rounding alike.
   s.render.fuse = false;
@@ -65,21 +62,21 @@ inline bool samePixel(const fx::Image& a, const fx::Image& b, size_t px) {
 template <class Visible>
 std::vector<bool> projectedMask(Run& run, const std::vector<glm::vec3>& triangles, Visible visible,
                                 size_t* hidden = nullptr) {
-  const fx::gl::SceneView view = run.r.sceneRenderer()->view(0.0, float(kW) / float(kH));
+  const fx::gl::SceneView view = run.r.sceneRenderer()->view(0.0, float(kMaskW) / float(kMaskH));
   const glm::mat4 inv = glm::inverse(view.viewProj);
   std::vector<glm::vec2> tri;
   for (const glm::vec3& v : triangles) {
     const glm::vec4 c = view.viewProj * glm::vec4(v, 1.0f);
-    tri.push_back({(c.x / c.w * 0.5f + 0.5f) * kW, (c.y / c.w * 0.5f + 0.5f) * kH});
+    tri.push_back({(c.x / c.w * 0.5f + 0.5f) * kMaskW, (c.y / c.w * 0.5f + 0.5f) * kMaskH});
   }
   REQUIRE(!tri.empty());
   REQUIRE_MESSAGE(!run.depth.rgba.empty(), "the reference needs a chain that renders scene.depth");
   auto edge = [](glm::vec2 a, glm::vec2 b, glm::vec2 p) {
     return (b.x - a.x) * (p.y - a.y) - (b.y - a.y) * (p.x - a.x);
   };
-  std::vector<bool> in(size_t(kW) * kH, false);
-  for (int y = 0; y < kH; ++y)
-    for (int x = 0; x < kW; ++x) {
+  std::vector<bool> in(size_t(kMaskW) * kMaskH, false);
+  for (int y = 0; y < kMaskH; ++y)
+    for (int x = 0; x < kMaskW; ++x) {
       const glm::vec2 p(float(x) + 0.5f, float(y) + 0.5f);
       bool inside = false;
       for (size_t t = 0; t + 2 < tri.size() && !inside; t += 3) {
@@ -87,10 +84,11 @@ std::vector<bool> projectedMask(Run& run, const std::vector<glm::vec3>& triangle
                     e2 = edge(tri[t + 2], tri[t], p);
         inside = (e0 >= 0 && e1 >= 0 && e2 >= 0) || (e0 <= 0 && e1 <= 0 && e2 <= 0);
       }
-      const size_t px = size_t(kH - 1 - y) * kW + size_t(x);
+      const size_t px = size_t(kMaskH - 1 - y) * kMaskW + size_t(x);
       if (!inside) continue;
       const float d = run.depth.rgba[px * 4];
-      const glm::vec4 w = inv * glm::vec4(p.x / kW * 2 - 1, p.y / kH * 2 - 1, d * 2 - 1, 1.0f);
+      const glm::vec4 w =
+          inv * glm::vec4(p.x / kMaskW * 2 - 1, p.y / kMaskH * 2 - 1, d * 2 - 1, 1.0f);
       in[px] = visible(glm::vec3(w) / w.w);
       if (hidden && !in[px]) ++*hidden;
     }

@@ -40,6 +40,15 @@ struct SceneFrame {
   Image color, depth, velocity, normal;  // read back where rendered; top row first
 };
 
+// Settings that render at width x height without GPU timers (tests read pixels, not times).
+inline gl::SceneRenderSettings untimedSettings(int width, int height) {
+  gl::SceneRenderSettings s;
+  s.render.width = width;
+  s.render.height = height;
+  s.render.timers = false;
+  return s;
+}
+
 // Loads `scene` into a chain with probes for `buffers`, renders one frame at time t (the
 // previous frame at t - dt) and reads back scene.color and every buffer rendered.
 inline Result<SceneFrame> renderScene(const std::string& scene,
@@ -49,10 +58,7 @@ inline Result<SceneFrame> renderScene(const std::string& scene,
   glContext();
   SceneFrame f;
   f.renderer = std::make_unique<gl::SceneChainRenderer>();
-  gl::SceneRenderSettings s;
-  s.render.width = width;
-  s.render.height = height;
-  s.render.timers = false;
+  gl::SceneRenderSettings s = untimedSettings(width, height);
   s.scene = scene;
   s.renderer = options;
   if (Status st = f.renderer->load(probeChain(buffers), s); !st) return st.errors();

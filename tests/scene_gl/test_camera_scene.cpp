@@ -7,7 +7,7 @@
 
 namespace {
 
-constexpr int kW = 96, kH = 54;
+constexpr int kCameraW = 96, kCameraH = 54;
 
 struct ProbeFrame {
   fx::Image out, depth;
@@ -23,10 +23,7 @@ ProbeFrame renderProbe(const std::string& what, double t) {
           "\"camera_probe\", \"params\": {\"what\": \"" +
           what + "\"}}]}");
   fx::gl::SceneChainRenderer renderer;
-  fx::gl::SceneRenderSettings s;
-  s.render.width = kW;
-  s.render.height = kH;
-  s.render.timers = false;
+  fx::gl::SceneRenderSettings s = fx::test::untimedSettings(kCameraW, kCameraH);
   s.scene = fx::test::defaultScene();
   const fx::Status st = renderer.load(chain, s);
   REQUIRE_MESSAGE(st.ok(), fx::errorText(st));
@@ -38,7 +35,7 @@ ProbeFrame renderProbe(const std::string& what, double t) {
   REQUIRE(depth.ok());
   f.out = std::move(out.value());
   f.depth = std::move(depth.value());
-  f.view = renderer.sceneRenderer()->view(t, float(kW) / float(kH));
+  f.view = renderer.sceneRenderer()->view(t, float(kCameraW) / float(kCameraH));
   return f;
 }
 
@@ -49,13 +46,13 @@ TEST_CASE("scene_gl: the camera helpers agree with the scene's view-projection")
   const ProbeFrame world = renderProbe("world", t);
   const glm::mat4 inv = glm::inverse(world.view.viewProj);
   int checked = 0;
-  for (int y = 0; y < kH; ++y)
-    for (int x = 0; x < kW; ++x) {
+  for (int y = 0; y < kCameraH; ++y)
+    for (int x = 0; x < kCameraW; ++x) {
       const float d = world.depth.pixel(x, y)[0];
       if (d >= 1.0f) continue;
-      const glm::vec4 ndc((float(x) + 0.5f) / float(kW) * 2.0f - 1.0f,
-                          (float(kH - 1 - y) + 0.5f) / float(kH) * 2.0f - 1.0f, 2.0f * d - 1.0f,
-                          1.0f);
+      const glm::vec4 ndc((float(x) + 0.5f) / float(kCameraW) * 2.0f - 1.0f,
+                          (float(kCameraH - 1 - y) + 0.5f) / float(kCameraH) * 2.0f - 1.0f,
+                          2.0f * d - 1.0f, 1.0f);
       const glm::vec4 h = inv * ndc;
       const glm::vec3 want = glm::vec3(h) / h.w;
       const float* g = world.out.pixel(x, y);
@@ -66,8 +63,8 @@ TEST_CASE("scene_gl: the camera helpers agree with the scene's view-projection")
       CHECK(double(glm::length(glm::vec3(g[0], g[1], g[2]) - want)) <= tol);
       ++checked;
     }
-  CHECK(checked > kW * kH / 4);
+  CHECK(checked > kCameraW * kCameraH / 4);
   const ProbeFrame eye = renderProbe("eye", t);
-  const float* e = eye.out.pixel(kW / 2, kH / 2);
+  const float* e = eye.out.pixel(kCameraW / 2, kCameraH / 2);
   CHECK(double(glm::length(glm::vec3(e[0], e[1], e[2]) - eye.view.position)) <= 1e-5);
 }

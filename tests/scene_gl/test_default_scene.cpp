@@ -11,7 +11,7 @@
 
 namespace {
 
-const std::string kRepo = FXGRAPH_SOURCE_DIR;
+using fx::test::kRepo;
 
 // Share of pixels whose brightest channel exceeds `level`, and the brightest value.
 std::pair<double, float> above(const fx::Image& img, float level) {
@@ -31,10 +31,7 @@ std::pair<double, float> above(const fx::Image& img, float level) {
 std::unique_ptr<fx::gl::SceneChainRenderer> loadOnItsScene(const std::string& path) {
   fx::test::glContext();
   auto r = std::make_unique<fx::gl::SceneChainRenderer>();
-  fx::gl::SceneRenderSettings s;
-  s.render.width = 160;
-  s.render.height = 90;
-  s.render.timers = false;
+  const fx::gl::SceneRenderSettings s = fx::test::untimedSettings(160, 90);
   REQUIRE_MESSAGE(r->load(kRepo + "/" + path, s).ok(), path);
   REQUIRE(r->scene() != nullptr);
   return r;

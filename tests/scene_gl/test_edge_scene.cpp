@@ -6,10 +6,7 @@
 TEST_CASE("edge: geometry lines on the default scene lie where depth or normals change") {
   fx::test::glContext();
   auto renderer = std::make_unique<fx::gl::SceneChainRenderer>();
-  fx::gl::SceneRenderSettings s;
-  s.render.width = 160;
-  s.render.height = 90;
-  s.render.timers = false;
+  fx::gl::SceneRenderSettings s = fx::test::untimedSettings(160, 90);
   s.scene = fx::test::defaultScene();
   const std::string chain = fx::test::writeScratch(
       "edge_geometry.json",

@@ -10,10 +10,10 @@ namespace {
 
 // The bounding box (GL pixels, y up) of the flagged pixels of a top-row-first flag image.
 fx::PixelRect flaggedBounds(const std::vector<bool>& flags) {
-  fx::PixelRect r{kW, kH, 0, 0};
-  for (int y = 0; y < kH; ++y)
-    for (int x = 0; x < kW; ++x)
-      if (flags[size_t(kH - 1 - y) * kW + size_t(x)])
+  fx::PixelRect r{kMaskW, kMaskH, 0, 0};
+  for (int y = 0; y < kMaskH; ++y)
+    for (int x = 0; x < kMaskW; ++x)
+      if (flags[size_t(kMaskH - 1 - y) * kMaskW + size_t(x)])
         r = {std::min(r.x0, x), std::min(r.y0, y), std::max(r.x1, x + 1), std::max(r.y1, y + 1)};
   return r;
 }
@@ -36,7 +36,7 @@ TEST_CASE("scene_gl: three masks in one stencil carry three different effects") 
   const char* masks[3] = {"window", "circle", "lshape"};
   const float planes[3] = {-5.5f, -11.0f, -11.0f};
   const char* amounts[3] = {"1", "0.5", "0.25"};
-  std::vector<bool> anyMask(size_t(kW) * kH, false);
+  std::vector<bool> anyMask(size_t(kMaskW) * kMaskH, false);
   for (int m = 0; m < 3; ++m) {
     CHECK(region(*masked, size_t(m)).stencil == m + 1);
     auto full =
@@ -83,7 +83,7 @@ TEST_CASE("scene_gl: a masked blur runs inside the mask's bounds grown by its fo
   // itself for the composite; the plan shows the same.
   fx::graph::Plan plan = masked->r.plan();
   fx::effect::annotateBounds(plan, masked->r.chain().chain(), masked->r.executor().regionRects());
-  const fx::PixelRect grown = fx::growRect(rect, 17, kW, kH);
+  const fx::PixelRect grown = fx::growRect(rect, 17, kMaskW, kMaskH);
   for (const char* pass : {"gaussian_blur/h", "gaussian_blur/v"}) {
     const fx::graph::PlanPass& p = plan.passes.at(size_t(plan.findPass(pass)));
     REQUIRE(p.bounds);
@@ -93,7 +93,7 @@ TEST_CASE("scene_gl: a masked blur runs inside the mask's bounds grown by its fo
       plan.passes.at(size_t(plan.findPass("gaussian_blur/composite")));
   REQUIRE(comp.bounds);
   CHECK(*comp.bounds == rect);
-  CHECK(grown.width() * grown.height() < kW * kH / 10);
+  CHECK(grown.width() * grown.height() < kMaskW * kMaskH / 10);
 }
 
 TEST_CASE("scene_gl: a mask declared in the chain changes exactly its projected polygon") {
@@ -129,22 +129,24 @@ TEST_CASE("scene_gl: an area entry changes exactly the screen rectangle of its w
                        R"({"effect": "negative", "area": {"center": [0, 1.5, -8], "size": 1}})");
   auto full = render("full_negative", R"({"effect": "negative"})");
   // The expected rectangle, from the box's 8 corners (all in front of the camera).
-  const fx::gl::SceneView view = masked->r.sceneRenderer()->view(0.0, float(kW) / float(kH));
+  const fx::gl::SceneView view =
+      masked->r.sceneRenderer()->view(0.0, float(kMaskW) / float(kMaskH));
   float x0 = 1e9f, y0 = 1e9f, x1 = -1e9f, y1 = -1e9f;
   for (int k = 0; k < 8; ++k) {
     const glm::vec3 p(k & 1 ? 0.5f : -0.5f, 1.5f + (k & 2 ? 0.5f : -0.5f),
                       -8.0f + (k & 4 ? 0.5f : -0.5f));
     const glm::vec4 c = view.viewProj * glm::vec4(p, 1.0f);
     REQUIRE(c.w > 0);
-    const float sx = (c.x / c.w * 0.5f + 0.5f) * kW, sy = (c.y / c.w * 0.5f + 0.5f) * kH;
+    const float sx = (c.x / c.w * 0.5f + 0.5f) * kMaskW, sy = (c.y / c.w * 0.5f + 0.5f) * kMaskH;
     x0 = std::min(x0, sx), x1 = std::max(x1, sx), y0 = std::min(y0, sy), y1 = std::max(y1, sy);
   }
   const fx::PixelRect expect{int(std::floor(x0)), int(std::floor(y0)), int(std::ceil(x1)),
                              int(std::ceil(y1))};
   CHECK(masked->r.executor().regionRects().at(0) == expect);
-  std::vector<bool> ref(size_t(kW) * kH, false);
+  std::vector<bool> ref(size_t(kMaskW) * kMaskH, false);
   for (int y = expect.y0; y < expect.y1; ++y)
-    for (int x = expect.x0; x < expect.x1; ++x) ref[size_t(kH - 1 - y) * kW + size_t(x)] = true;
+    for (int x = expect.x0; x < expect.x1; ++x)
+      ref[size_t(kMaskH - 1 - y) * kMaskW + size_t(x)] = true;
   const Counts c = compare(*masked, masked->color, full->out, ref);
   MESSAGE("area: " << expect.width() << "x" << expect.height() << " at " << expect.x0 << ","
                    << expect.y0 << ", " << c.changed << " changed");
@@ -156,7 +158,7 @@ TEST_CASE("scene_gl: an area behind the camera changes nothing") {
                        R"({"effect": "negative", "area": {"center": [0, 1.5, 30], "size": 1}})");
   CHECK(masked->r.executor().regionRects().at(0).empty());
   size_t changed = 0;
-  for (size_t px = 0; px < size_t(kW) * kH; ++px)
+  for (size_t px = 0; px < size_t(kMaskW) * kMaskH; ++px)
     changed += !samePixel(masked->out, masked->color, px);
   CHECK(changed == 0);
 }

@@ -68,10 +68,7 @@ TEST_CASE("scene hot reload: glTF and .bin edits reload the scene, broken ones k
   fx::test::glContext();
   SceneCopy c;
   fx::gl::SceneChainRenderer renderer;
-  fx::gl::SceneRenderSettings settings;
-  settings.render.width = 160;
-  settings.render.height = 90;
-  settings.render.timers = false;
+  const fx::gl::SceneRenderSettings settings = fx::test::untimedSettings(160, 90);
   const std::string chain = (c.dir / "chain.json").string();
   REQUIRE_MESSAGE(renderer.load(chain, settings).ok(), "default scene copy loads");
   fx::gl::HotReloader hr(renderer, {fx::WatchBackend::automatic, 15});

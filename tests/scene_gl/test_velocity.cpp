@@ -11,13 +11,14 @@ namespace {
 
 using fx::test::renderScene;
 
-constexpr int kW = 160, kH = 90;
+constexpr int kVelocityW = 160, kVelocityH = 90;
 
 // The world point seen at pixel (x, y), y counted from the top, from scene.depth.
 glm::vec3 worldAt(const fx::Image& depth, int x, int y, const glm::mat4& invViewProj) {
   const float d = depth.pixel(x, y)[0];
-  const glm::vec4 ndc((float(x) + 0.5f) / float(kW) * 2.0f - 1.0f,
-                      (float(kH - 1 - y) + 0.5f) / float(kH) * 2.0f - 1.0f, 2.0f * d - 1.0f, 1.0f);
+  const glm::vec4 ndc((float(x) + 0.5f) / float(kVelocityW) * 2.0f - 1.0f,
+                      (float(kVelocityH - 1 - y) + 0.5f) / float(kVelocityH) * 2.0f - 1.0f,
+                      2.0f * d - 1.0f, 1.0f);
   const glm::vec4 p = invViewProj * ndc;
   return glm::vec3(p) / p.w;
 }
@@ -27,7 +28,7 @@ glm::vec2 pixelMotion(const glm::vec3& now, const glm::vec3& before, const glm::
                       const glm::mat4& prevViewProj) {
   const glm::vec4 a = viewProj * glm::vec4(now, 1.0f);
   const glm::vec4 b = prevViewProj * glm::vec4(before, 1.0f);
-  return (glm::vec2(a) / a.w - glm::vec2(b) / b.w) * 0.5f * glm::vec2(kW, kH);
+  return (glm::vec2(a) / a.w - glm::vec2(b) / b.w) * 0.5f * glm::vec2(kVelocityW, kVelocityH);
 }
 
 // A base64 glTF: a 2 x 2 m quad at z = 0 facing +Z, and a camera at (x, 0, 5) looking down -Z
@@ -84,19 +85,20 @@ TEST_CASE("scene_gl: the slider's velocity matches its analytic motion") {
   // At t = 1 s the slider moves +x at 1.4 m/s (its LINEAR keys are at 0, 2 and 4 s); a frame
   // of dt = 0.1 s moves it 0.14 m, several pixels at 160x90.
   const double t = 1.0, dt = 0.1;
-  auto f = renderScene(fx::test::defaultScene(), {"depth", "velocity"}, kW, kH, t, dt);
+  auto f =
+      renderScene(fx::test::defaultScene(), {"depth", "velocity"}, kVelocityW, kVelocityH, t, dt);
   REQUIRE_MESSAGE(f.ok(), fx::errorText(f));
   fx::gl::SceneRenderer& r = *f->renderer->sceneRenderer();
-  const fx::gl::SceneView now = r.view(t, float(kW) / float(kH));
-  const fx::gl::SceneView before = r.view(t - dt, float(kW) / float(kH));
+  const fx::gl::SceneView now = r.view(t, float(kVelocityW) / float(kVelocityH));
+  const fx::gl::SceneView before = r.view(t - dt, float(kVelocityW) / float(kVelocityH));
   const glm::mat4 inv = glm::inverse(now.viewProj);
   // The slider: a 0.5 x 0.3 x 0.5 box centred at (-0.4 + 1.4 t, 2.7, -2).
   const glm::vec3 centre(float(-0.4 + 1.4 * t), 2.7f, -2.0f), half(0.25f, 0.15f, 0.25f);
   const glm::vec3 step(float(1.4 * dt), 0.0f, 0.0f);
   int checked = 0;
   double worst = 0.0;
-  for (int y = 0; y < kH; ++y)
-    for (int x = 0; x < kW; ++x) {
+  for (int y = 0; y < kVelocityH; ++y)
+    for (int x = 0; x < kVelocityW; ++x) {
       if (f->depth.pixel(x, y)[0] >= 1.0f) continue;
       const glm::vec3 p = worldAt(f->depth, x, y, inv);
       if (glm::any(glm::greaterThan(glm::abs(p - centre), half + 1e-3f))) continue;
@@ -119,14 +121,14 @@ TEST_CASE("scene_gl: the slider's velocity matches its analytic motion") {
 TEST_CASE("scene_gl: a moving camera gives the analytic screen motion") {
   const std::string file = fx::test::writeScratch("sliding_camera.gltf", slidingCameraGltf());
   const double dt = 0.1;
-  auto f = renderScene(file, {"depth", "velocity"}, kW, kH, 0.5, dt);
+  auto f = renderScene(file, {"depth", "velocity"}, kVelocityW, kVelocityH, 0.5, dt);
   REQUIRE_MESSAGE(f.ok(), fx::errorText(f));
   // The camera moves +0.1 m per frame; the quad, 5 m ahead, moves left on screen by
   // 0.1 / 5 * (h / 2) / tan(yfov / 2) pixels, the same everywhere on it.
-  const double expected = -0.1 / 5.0 * (kH / 2.0) / std::tan(0.4);
+  const double expected = -0.1 / 5.0 * (kVelocityH / 2.0) / std::tan(0.4);
   int covered = 0;
-  for (int y = 0; y < kH; ++y)
-    for (int x = 0; x < kW; ++x) {
+  for (int y = 0; y < kVelocityH; ++y)
+    for (int x = 0; x < kVelocityW; ++x) {
       const float* v = f->velocity.pixel(x, y);
       if (f->depth.pixel(x, y)[0] >= 1.0f) {
         CHECK(v[0] == 0.0f);  // cleared where nothing is drawn
@@ -136,13 +138,14 @@ TEST_CASE("scene_gl: a moving camera gives the analytic screen motion") {
       CHECK(v[0] == doctest::Approx(expected).epsilon(2e-3));
       CHECK(std::abs(v[1]) <= 1e-3);
     }
-  CHECK(covered > kW * kH / 10);  // the quad fills 12.5 % of the view
+  CHECK(covered > kVelocityW * kVelocityH / 10);  // the quad fills 12.5 % of the view
 }
 
 TEST_CASE("scene_gl: a static scene with a static camera has exactly zero velocity") {
   if (!fx::test::haveSamples()) return;
   for (const char* model : {"Box/Box.gltf", "Cameras/Cameras.gltf", "CornellBox/CornellBox.glb"}) {
-    auto f = renderScene(fx::test::samplesDir() + "/" + model, {"depth", "velocity"}, kW, kH, 0.3);
+    auto f = renderScene(fx::test::samplesDir() + "/" + model, {"depth", "velocity"}, kVelocityW,
+                         kVelocityH, 0.3);
     REQUIRE_MESSAGE(f.ok(), fx::errorText(f));
     CHECK(fx::test::coverage(f->depth) > 0.05);
     size_t moving = 0;
@@ -153,12 +156,13 @@ TEST_CASE("scene_gl: a static scene with a static camera has exactly zero veloci
 }
 
 TEST_CASE("scene_gl: in the default scene only the animated objects move") {
-  auto f = renderScene(fx::test::defaultScene(), {"velocity"}, kW, kH, 1.0, 1.0 / 60.0);
+  auto f =
+      renderScene(fx::test::defaultScene(), {"velocity"}, kVelocityW, kVelocityH, 1.0, 1.0 / 60.0);
   REQUIRE_MESSAGE(f.ok(), fx::errorText(f));
   size_t moving = 0;
   for (size_t k = 0; k < f->velocity.rgba.size(); k += 4)
     moving += (f->velocity.rgba[k] != 0.0f || f->velocity.rgba[k + 1] != 0.0f) ? 1 : 0;
-  const double share = double(moving) / double(kW * kH);
+  const double share = double(moving) / double(kVelocityW * kVelocityH);
   MESSAGE("default scene: " << share * 100 << " % of pixels move");
   CHECK(share > 0.002);  // mover, slider, bouncer (the hopper's STEP holds still mid-key)
   CHECK(share < 0.05);   // the room, the walls and the camera stay put
@@ -167,8 +171,8 @@ TEST_CASE("scene_gl: in the default scene only the animated objects move") {
 TEST_CASE("scene_gl: skinning moves pixels of a node that itself stands still") {
   if (!fx::test::haveSamples()) return;
   // SimpleSkin animates only a joint's rotation; its mesh node has no animation.
-  auto f = renderScene(fx::test::samplesDir() + "/SimpleSkin/SimpleSkin.gltf", {"velocity"}, kW, kH,
-                       1.0, 0.1);
+  auto f = renderScene(fx::test::samplesDir() + "/SimpleSkin/SimpleSkin.gltf", {"velocity"},
+                       kVelocityW, kVelocityH, 1.0, 0.1);
   REQUIRE_MESSAGE(f.ok(), fx::errorText(f));
   double fastest = 0.0;
   for (size_t k = 0; k < f->velocity.rgba.size(); k += 4)

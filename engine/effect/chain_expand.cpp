@@ -287,6 +287,52 @@ class Expander {
     return res;
   }
 
+  // Iteration i of n of pass `p` of one effect instance: its program, graph pass and output
+  // resource, and its level or layer write. Returns the output's name.
+  std::string expandInstance(Instance& inst, const PassDesc& p, const ShaderSource* src, long i,
+                             long n, std::vector<LevelWrite>& levelWrites) {
+    const std::string& instance = inst.name;
+    const bool repeated = !p.repeat.empty();
+    PassProgram prog;
+    prog.pass = indexed(instance + "/" + p.name, repeated, i);
+    prog.instance = instance;
+    prog.effect = inst.effect->name;
+    prog.iteration = int(i);
+    prog.iterations = int(n);
+    prog.mode = p.mode;
+    prog.defines = p.defines;
+    prog.format = promote(p.format);
+    prog.output = indexed(instance + "/" + p.output, repeated, i);
+    if (src) prog.source = *src;
+    graph::PassDesc gp;
+    gp.name = prog.pass;
+    gp.effect = instance;
+    gp.loc = p.loc;
+    for (const PassInput& in : p.inputs) {
+      SamplerBinding b;
+      b.sampler = in.sampler;
+      b.filter = in.filter;
+      b.wrap = in.wrap;
+      if (!resolveRef(inst, in.ref, i, &b)) continue;
+      if (!b.resource.empty() &&
+          std::find(gp.reads.begin(), gp.reads.end(), b.resource) == gp.reads.end())
+        gp.reads.push_back(b.resource);
+      prog.samplers.push_back(b);
+    }
+    gp.writes.push_back(prog.output);
+    if (!p.levelTexture.empty())
+      levelWrites.push_back({instance + "/" + p.levelTexture,
+                             evalIndexExpr(p.levelIndex, i, n, nullptr).value_or(-1), prog.output,
+                             p.levelLoc, p.levelLayer});
+    graph::ResourceDesc res = outputResource(p, prog);
+    addParamUniforms(*inst.effect, *inst.entry, prog);
+    if (p.tile) addProgramTile(*inst.effect, *inst.entry, *p.tile, prog);
+    out_.graph.resources.push_back(res);
+    out_.graph.passes.push_back(gp);
+    out_.programs.push_back(std::move(prog));
+    return out_.programs.back().output;
+  }
+
   std::string expandEffect(const EffectDesc& effect, const ChainEntry& entry,
                            const std::string& instance, const std::string& input) {
     addFile(effect.file);
@@ -315,47 +361,7 @@ class Expander {
       }
       currentOutput_ = p.output;
       const ShaderSource* src = shader(p);
-      for (long i = 0; i < n; ++i) {
-        const bool repeated = !p.repeat.empty();
-        PassProgram prog;
-        prog.pass = indexed(instance + "/" + p.name, repeated, i);
-        prog.instance = instance;
-        prog.effect = effect.name;
-        prog.iteration = int(i);
-        prog.iterations = int(n);
-        prog.mode = p.mode;
-        prog.defines = p.defines;
-        prog.format = promote(p.format);
-        prog.output = indexed(instance + "/" + p.output, repeated, i);
-        if (src) prog.source = *src;
-        graph::PassDesc gp;
-        gp.name = prog.pass;
-        gp.effect = instance;
-        gp.loc = p.loc;
-        for (const PassInput& in : p.inputs) {
-          SamplerBinding b;
-          b.sampler = in.sampler;
-          b.filter = in.filter;
-          b.wrap = in.wrap;
-          if (!resolveRef(inst, in.ref, i, &b)) continue;
-          if (!b.resource.empty() &&
-              std::find(gp.reads.begin(), gp.reads.end(), b.resource) == gp.reads.end())
-            gp.reads.push_back(b.resource);
-          prog.samplers.push_back(b);
-        }
-        gp.writes.push_back(prog.output);
-        if (!p.levelTexture.empty())
-          levelWrites.push_back({instance + "/" + p.levelTexture,
-                                 evalIndexExpr(p.levelIndex, i, n, nullptr).value_or(-1),
-                                 prog.output, p.levelLoc, p.levelLayer});
-        graph::ResourceDesc res = outputResource(p, prog);
-        addParamUniforms(*inst.effect, *inst.entry, prog);
-        if (p.tile) addProgramTile(*inst.effect, *inst.entry, *p.tile, prog);
-        out_.graph.resources.push_back(res);
-        out_.graph.passes.push_back(gp);
-        out_.programs.push_back(std::move(prog));
-        result = out_.programs.back().output;
-      }
+      for (long i = 0; i < n; ++i) result = expandInstance(inst, p, src, i, n, levelWrites);
       // A pass switched off by "when" may be the last: the result is then the last pass that
       // ran, and some pass must have.
       const bool ranAny = result != input;

@@ -87,10 +87,12 @@ endfunction()
 # translation unit, so the headers they share (nlohmann/json's templates above all) are parsed
 # and instantiated once per eight files instead of once per file; a first `make run` builds a
 # third less (docs/benchmarks.md, "First build"). Files of one module therefore must not define
-# two different functions of one name, even in anonymous namespaces. The tests are not combined:
-# their files repeat helper names. -DFXGRAPH_UNITY=OFF compiles file by file (quicker
-# incremental builds while editing one file).
-option(FXGRAPH_UNITY "Compile the engine, tools and viewer as unity builds" ON)
+# two different functions of one name, even in anonymous namespaces. The test binaries are unity
+# builds too, under the same option (tests/CMakeLists.txt, FX_TEST_UNITY_BATCH files to a unit):
+# 20 units instead of 139 files (docs/benchmarks.md, "Unity builds of the tests", has what was
+# measured). -DFXGRAPH_UNITY=OFF compiles file by file: touching one test file then recompiles
+# that file alone instead of its unit of eight.
+option(FXGRAPH_UNITY "Compile the engine, tools, viewer and tests as unity builds" ON)
 set(CMAKE_UNITY_BUILD ${FXGRAPH_UNITY})
 set(CMAKE_UNITY_BUILD_BATCH_SIZE 8)
 add_subdirectory(engine)

@@ -1,9 +1,23 @@
 include(${doctest_DIR}/doctest.cmake)
 
 # doctest_main.cpp defines doctest's implementation macro before its include: it must not get the
-# precompiled doctest header first.
+# precompiled doctest header first, nor share a unity unit with test files.
 set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/doctest_main.cpp PROPERTIES
-  SKIP_PRECOMPILE_HEADERS ON)
+  SKIP_PRECOMPILE_HEADERS ON SKIP_UNITY_BUILD_INCLUSION ON)
+
+# Unity builds of the test binaries (option FXGRAPH_UNITY, top-level CMakeLists.txt): the files of
+# one binary are compiled FX_TEST_UNITY_BATCH to a unit, so doctest's, nlohmann's and the engine
+# headers' templates are parsed and instantiated once per unit. The files of one folder therefore
+# must not define two helpers, constants or types of one name, even in anonymous namespaces
+# (shared helpers live in the folder's *_util.h headers). docs/benchmarks.md, "Unity builds of
+# the tests", has the measurements behind the batch size.
+set(FX_TEST_UNITY_BATCH 8 CACHE STRING "Test files per unity unit")
+function(fx_test_unity target)
+  if(FXGRAPH_UNITY)
+    set_target_properties(${target} PROPERTIES UNITY_BUILD ON
+                                               UNITY_BUILD_BATCH_SIZE ${FX_TEST_UNITY_BATCH})
+  endif()
+endfunction()
 
 # One doctest binary per engine module: tests/<module>/*.cpp -> fx_test_<module>.
 function(fx_test_suite module)
@@ -16,6 +30,7 @@ function(fx_test_suite module)
   target_include_directories(fx_test_${module} PRIVATE ${PROJECT_SOURCE_DIR})
   target_compile_definitions(fx_test_${module} PRIVATE FXGRAPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   fx_precompile(fx_test_${module} <doctest/doctest.h>)
+  fx_test_unity(fx_test_${module})
   if(TARGET fxgraph)
     target_compile_definitions(fx_test_${module} PRIVATE FXGRAPH_CLI="$<TARGET_FILE:fxgraph>")
     add_dependencies(fx_test_${module} fxgraph)
@@ -55,6 +70,7 @@ if(FX_EFFECT_TESTS)
   target_include_directories(fx_test_effects PRIVATE ${PROJECT_SOURCE_DIR})
   target_compile_definitions(fx_test_effects PRIVATE FXGRAPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   fx_precompile(fx_test_effects <doctest/doctest.h>)
+  fx_test_unity(fx_test_effects)
   doctest_discover_tests(fx_test_effects TEST_PREFIX "effects: " WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 endif()
 

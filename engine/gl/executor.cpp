@@ -60,10 +60,11 @@ Status Executor::prepare(const graph::Plan& plan, const effect::ExpandedChain& c
   // plan (if any) stays as it was.
   if (options.shadersOnly) return Ok{};
 
-  ResourceTable textures = allocateTextures(plan);
+  int failedResource = -1;
+  ResourceTable textures = allocateTextures(plan, &failedResource);
   if (std::optional<TextureKey> failed = pool_.failure()) {
     pool_.abortPlan();
-    return outOfMemory(plan, *failed);
+    return outOfMemory(plan, *failed, failedResource);
   }
   pool_.trim();
   programs_.trimUnused();
@@ -86,21 +87,10 @@ Status Executor::prepare(const graph::Plan& plan, const effect::ExpandedChain& c
   return Ok{};
 }
 
-// The error for a texture the driver could not create: the first resource placed in it, with
-// the texture's size, format and bytes.
-Error Executor::outOfMemory(const graph::Plan& plan, const TextureKey& key) {
-  const graph::PlanResource* named = nullptr;
-  for (const graph::PhysicalTexture& ph : plan.physical)
-    if (ph.format == key.format && ph.width == key.width && ph.height == key.height &&
-        ph.mips == key.mips && ph.levels == key.levels && ph.layers == key.layers &&
-        !ph.resources.empty()) {
-      named = &plan.resources[size_t(ph.resources.front())];
-      break;
-    }
-  for (const graph::PlanResource& r : plan.resources)
-    if (!named && r.imported && r.format == key.format && r.width == key.width &&
-        r.height == key.height)
-      named = &r;
+// The error for a texture the driver could not create, with its size, format and bytes, and the
+// resource it was for: the first resident of the physical texture, or the import, that failed.
+Error Executor::outOfMemory(const graph::Plan& plan, const TextureKey& key, int resource) {
+  const graph::PlanResource* named = resource >= 0 ? &plan.resources[size_t(resource)] : nullptr;
   const double mib =
       double(uint64_t(key.width) * uint64_t(key.height) * graph::bytesPerPixel(key.format)) /
       double(1 << 20);
@@ -160,7 +150,7 @@ Status Executor::preparePasses(const graph::Plan& plan, const effect::ExpandedCh
 
 // Physical textures: one storage per plan physical texture (two for history), shared by its
 // residents, each through a view of its own format where it differs from the storage's.
-ResourceTable Executor::allocateTextures(const graph::Plan& plan) {
+ResourceTable Executor::allocateTextures(const graph::Plan& plan, int* failedResource) {
   pool_.beginPlan();
   ResourceTable table;
   table.slots.resize(plan.resources.size());
@@ -171,7 +161,10 @@ ResourceTable Executor::allocateTextures(const graph::Plan& plan) {
     physical[k].history = ph.history;
     physical[k].textures[0] = pool_.acquire(key);
     if (ph.history) physical[k].textures[1] = pool_.acquire(key);
-    if (pool_.failure()) return table;  // prepare() gives the plan up
+    if (pool_.failure()) {  // prepare() gives the plan up
+      if (!ph.resources.empty()) *failedResource = ph.resources.front();
+      return table;
+    }
   }
   for (size_t r = 0; r < plan.resources.size(); ++r) {
     const graph::PlanResource& res = plan.resources[r];
@@ -193,6 +186,10 @@ ResourceTable Executor::allocateTextures(const graph::Plan& plan) {
       table.slots[r].textures[0] = it != imports_.end() && it->second
                                        ? it->second
                                        : pool_.acquire({res.format, res.width, res.height});
+      if (pool_.failure()) {
+        *failedResource = int(r);
+        return table;
+      }
     }
   }
   // History starts cleared, so the first frame's reads are defined (and fx_history_valid false).

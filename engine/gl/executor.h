@@ -126,8 +126,9 @@ class Executor {
                                      const ExecutorOptions& options,
                                      std::vector<PreparedPass>* passes, std::vector<PassInfo>* info,
                                      std::vector<int>* planPasses);
-  [[nodiscard]] ResourceTable allocateTextures(const graph::Plan& plan);
-  [[nodiscard]] static Error outOfMemory(const graph::Plan& plan, const TextureKey& key);
+  [[nodiscard]] ResourceTable allocateTextures(const graph::Plan& plan, int* failedResource);
+  [[nodiscard]] static Error outOfMemory(const graph::Plan& plan, const TextureKey& key,
+                                         int resource);
   void keepFramebuffers();
   void updateRegions(const FrameInputs& inputs);
   [[nodiscard]] uint32_t framebufferFor(uint32_t texture, graph::Format format);

@@ -3,7 +3,7 @@
 // the plan golden tests/golden/chains/bloom_levels.plan.json (tools/update-goldens.sh writes it
 // with `fxgraph plan --json`), and a texture that gets one level stays an ordinary one. The
 // errors are in tests/effect/bad/level_* (test_bad_files.cpp); the pixels in
-// tests/gl/test_level_views.cpp.
+// tests/gl/test_level_views.cpp; `fxgraph plan` with and without --no-levels at the end.
 #include <doctest/doctest.h>
 
 #include <fstream>
@@ -13,6 +13,7 @@
 #include "engine/effect/chain_load.h"
 #include "engine/graph/plan.h"
 #include "engine/graph/plan_json.h"
+#include "tests/cli_runner.h"
 #include "tests/expanded_lookup.h"
 #include "tests/test_files.h"
 
@@ -124,3 +125,30 @@ TEST_CASE("levels: two instances get a texture of levels each") {
   CHECK(plan.resources[size_t(second)].levels == 4);
   CHECK(plan.findResource("bloom#2/up_levels.mip[2]") >= 0);
 }
+
+#ifdef FXGRAPH_CLI
+TEST_CASE("levels: fxgraph plan prints the mip levels under their texture, and --no-levels 11") {
+  const std::string chain = kRepo + "/tests/golden/chains/bloom_levels.chain.json";
+  const fx::test::CliRun levels = fx::test::fxgraph("plan --size 64x48 '" + chain + "'");
+  const fx::test::CliRun separate =
+      fx::test::fxgraph("plan --size 64x48 --no-levels '" + chain + "'");
+  const auto has = [](const fx::test::CliRun& run, const std::string& part) {
+    return run.out.find(part) != std::string::npos;
+  };
+  REQUIRE_MESSAGE(levels.code == 0, levels.err);
+  CHECK(has(levels, "12 passes (0 culled), 4 resources, 2 physical textures"));
+  CHECK(
+      has(levels, "  bloom/down_levels           rgba16f  64x48  #0        0..10     6 levels\n"));
+  CHECK(has(levels, "    bloom/down_levels.mip[5]           2x1              5..6\n"));
+  CHECK(has(levels, "  #1  rgba16f  64x48  32.0 KiB  bloom/up_levels (5 levels)\n"));
+  CHECK_FALSE(has(levels, "bloom/bright"));
+  REQUIRE_MESSAGE(separate.code == 0, separate.err);
+  CHECK(has(separate, "12 passes (0 culled), 13 resources, 11 physical textures"));
+  CHECK(has(separate, "  bloom/down[4]  rgba16f  2x1    #5        5..6\n"));
+  CHECK_FALSE(has(separate, "_levels"));
+  // The same bytes either way; a texture of levels lives as long as its longest-lived level.
+  const std::string memory = "memory: 64.0 KiB physical, 64.0 KiB unaliased (ratio 1.00); ";
+  CHECK(has(levels, memory + "at most 64.0 KiB alive at once"));
+  CHECK(has(separate, memory + "at most 54.0 KiB alive at once"));
+}
+#endif

@@ -16,6 +16,7 @@
 #include "engine/gl/executor.h"
 #include "engine/graph/plan.h"
 #include "tests/gl/gl_test_context.h"
+#include "tests/gl/gl_test_frames.h"
 #include "tests/gl/gl_test_image.h"
 
 namespace {
@@ -64,10 +65,7 @@ void layerFunction(int i, const float* c, float* out) {
 
 void renderLayered(fx::gl::Executor& ex, const fx::graph::Plan& plan,
                    const fx::effect::ExpandedChain& chain) {
-  ex.setImportImage(fx::graph::kSceneColor, layerInput(plan.width, plan.height),
-                    fx::graph::Format::rgba16f);
-  REQUIRE(ex.prepare(plan, chain).ok());
-  ex.runFrame({});
+  fx::test::runOnImage(ex, plan, chain, layerInput(plan.width, plan.height));
 }
 
 std::string layerName(int j) { return "layer_stack/stack.layer[" + std::to_string(j) + "]"; }

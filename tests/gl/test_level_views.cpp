@@ -16,6 +16,7 @@
 #include "engine/graph/plan.h"
 #include "tests/expanded_lookup.h"
 #include "tests/gl/gl_test_context.h"
+#include "tests/gl/gl_test_frames.h"
 #include "tests/gl/gl_test_image.h"
 #include "tests/reference/bloom.h"
 
@@ -103,10 +104,7 @@ void checkLevels(const fx::gl::Executor& ex, int w, int h) {
 
 void renderOnPattern(fx::gl::Executor& ex, const fx::graph::Plan& plan,
                      const fx::effect::ExpandedChain& chain) {
-  ex.setImportImage(fx::graph::kSceneColor, brightPattern(plan.width, plan.height),
-                    fx::graph::Format::rgba16f);
-  REQUIRE(ex.prepare(plan, chain).ok());
-  ex.runFrame({});
+  fx::test::runOnImage(ex, plan, chain, brightPattern(plan.width, plan.height));
 }
 
 // Renders the chain of separate textures on `exA` and the one of levels on `exB`: both write the

@@ -14,6 +14,7 @@
 #include "engine/graph/plan.h"
 #include "tests/expanded_lookup.h"
 #include "tests/gl/gl_test_context.h"
+#include "tests/gl/gl_test_frames.h"
 #include "tests/gl/gl_test_image.h"
 
 namespace {
@@ -54,10 +55,7 @@ struct Rendered {
 };
 
 void renderFrames(Rendered& r, const fx::effect::ExpandedChain& chain, int frames) {
-  r.ex.setImportImage(fx::graph::kSceneColor, formatPattern(r.plan.width, r.plan.height),
-                      fx::graph::Format::rgba16f);
-  REQUIRE(r.ex.prepare(r.plan, chain).ok());
-  for (int f = 0; f < frames; ++f) r.ex.runFrame({});
+  fx::test::runOnImage(r.ex, r.plan, chain, formatPattern(r.plan.width, r.plan.height), frames);
 }
 
 // The resources that still hold their value after the frame: the last resident of each storage.

@@ -159,7 +159,7 @@ int runViewer(const ViewerArgs& args) {
     s.settings.scene = args.scene;
     s.settings.render.width = args.width;
     s.settings.render.height = args.height;
-    s.settings.render.fuse = args.fuse;
+    s.settings.render.expand.fuse = args.fuse;
     ViewerReload target(s);
     gl::HotReloader hr(target);
     s.reloader = &hr;

@@ -12,7 +12,7 @@ namespace {
 Result<std::unique_ptr<ImageSource>> inputImage(const RenderSettings& settings,
                                                 const effect::ExpandedChain& chain,
                                                 const std::string& chainPath) {
-  const graph::Format format = settings.fp32 ? graph::Format::rgba32f : graph::Format::rgba16f;
+  const graph::Format format = settings.expand.fp32 ? graph::Format::rgba32f : graph::Format::rgba16f;
   if (!settings.inputImage.rgba.empty())
     return std::make_unique<ImageSource>(settings.inputImage, "", format);
   const std::string path = !settings.input.empty() ? settings.input : chain.inputImage;
@@ -29,13 +29,9 @@ Result<std::unique_ptr<ImageSource>> inputImage(const RenderSettings& settings,
 
 Result<effect::ExpandedChain> ChainRenderer::expand(effect::Chain chain,
                                                     const RenderSettings& settings) {
-  effect::ExpandOptions options;
-  options.fp32 = settings.fp32;
-  options.mode = settings.mode;
-  options.shape = settings.shape;
-  options.fuse = settings.fuse;
-  options.tile = settings.tile;
-  options.levels = settings.levels;
+  effect::ExpandOptions options = settings.expand;
+  options.scenePass = false;
+  options.masks.clear();
   if (ScenePassRenderer* pass = settings.scene ? settings.scene->scenePass() : nullptr) {
     options.scenePass = true;
     options.masks = pass->maskNames();
@@ -44,7 +40,7 @@ Result<effect::ExpandedChain> ChainRenderer::expand(effect::Chain chain,
     // A chain without effects expands to its `present` pass alone: scene.color -> output.
     effect::Chain copy;
     copy.file = chain.file;
-    copy.outputFormat = settings.fp32 ? graph::Format::rgba32f : graph::Format::rgba16f;
+    copy.outputFormat = settings.expand.fp32 ? graph::Format::rgba32f : graph::Format::rgba16f;
     effect::EffectLibrary none({});
     return effect::expandChain(copy, none, options);
   }

@@ -11,6 +11,7 @@
 
 #include "engine/core/error.h"
 #include "engine/core/image.h"
+#include "engine/effect/chain_expand.h"
 #include "engine/effect/chain_load.h"
 #include "engine/effect/program.h"
 #include "engine/gl/executor.h"
@@ -23,12 +24,9 @@ struct RenderSettings {
   int width = 0, height = 0;  // 0: the source's (an input image's size; a scene's, scene_pass.h)
   std::string input;          // image file; "" uses the chain's "input"
   Image inputImage;           // used instead of any file when it has pixels (benchmarks: noise)
-  effect::PassMode mode = effect::PassMode::auto_;
-  std::optional<effect::ComputeShape> shape;  // --compute-shape; unset: each pass's default
-  bool fuse = true;                           // false: --no-fuse
-  bool tile = true;                           // false: --no-tile
-  bool levels = true;                         // false: --no-levels
-  bool fp32 = false;                          // promote 16-bit float intermediates to 32-bit
+  // How the chain expands: --mode, --compute-shape, --no-fuse, --no-tile, --no-levels and
+  // --precision fp32. Its scenePass and masks are the renderer's to set: they follow `scene`.
+  effect::ExpandOptions expand;
   graph::AliasStrategy alias = graph::AliasStrategy::viewClass;  // --alias
   std::vector<std::string> searchPath;  // empty: effect::defaultEffectPath()
   bool timers = true;

@@ -33,7 +33,7 @@ inline std::unique_ptr<Run> renderWithMasks(const std::string& name, const std::
   fx::gl::SceneRenderSettings s = fx::test::untimedSettings(kMaskW, kMaskH);
   // A masked entry is a fusion barrier (engine/effect/chain_fuse.h): the full-screen references
   // that masked renders are compared with bit for bit run unfused too, rounding alike.
-  s.render.fuse = false;
+  s.render.expand.fuse = false;
   s.scene = fx::test::defaultScene();
   const fx::Status st = run->r.load(chain, s);
   REQUIRE_MESSAGE(st.ok(), (st.ok() ? "" : st.error().str()));

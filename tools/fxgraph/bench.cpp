@@ -101,7 +101,7 @@ int run(const BenchArgs& args) {
   auto add = [&](const std::string& chain, gl::RenderSettings s, const std::string& label) {
     if (!scenePath.empty() && !s.copyOnly) {
       gl::SceneRenderSettings ss = args.scene.settings(args.gpu);
-      ss.render.mode = s.mode;
+      ss.render.expand.mode = s.expand.mode;
       ss.render.timers = true;
       gl::SceneChainRenderer r;
       if (Status st = r.load(chain, ss); !st)
@@ -126,14 +126,14 @@ int run(const BenchArgs& args) {
   if (args.baselines) {
     for (const char* mode : {"compute", "fragment"}) {
       gl::RenderSettings s = settings;
-      s.mode = mode[0] == 'c' ? effect::PassMode::compute : effect::PassMode::fragment;
+      s.expand.mode = mode[0] == 'c' ? effect::PassMode::compute : effect::PassMode::fragment;
       if (int rc = add(args.chain, s, std::string("baseline: every pass as ") + mode)) return rc;
     }
   }
   // The copy baseline: a chain with no effects is one `present` pass, scene.color -> output.
   const std::string copyChain = "<copy>";
   gl::RenderSettings copy = settings;
-  copy.mode = effect::PassMode::compute;
+  copy.expand.mode = effect::PassMode::compute;
   copy.copyOnly = true;
   if (int rc = add(copyChain, copy, "baseline: compute copy rgba16f -> rgba16f")) return rc;
   const RunTiming& copyRun = runs.back();

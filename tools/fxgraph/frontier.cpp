@@ -48,11 +48,11 @@ gl::RenderSettings renderSettings(const FrontierSpec& spec, const FrontierSettin
   gl::RenderSettings rs;
   rs.width = spec.width;
   rs.height = spec.height;
-  rs.mode = s.mode.value_or(effect::PassMode::auto_);
-  rs.fuse = s.fuse.value_or(true);
-  rs.tile = s.tile.value_or(true);
-  rs.fp32 = reference || s.fp32.value_or(false);
-  if (auto shape = effect::parseComputeShape(s.shape)) rs.shape = *shape;
+  rs.expand.mode = s.mode.value_or(effect::PassMode::auto_);
+  rs.expand.fuse = s.fuse.value_or(true);
+  rs.expand.tile = s.tile.value_or(true);
+  rs.expand.fp32 = reference || s.fp32.value_or(false);
+  if (auto shape = effect::parseComputeShape(s.shape)) rs.expand.shape = *shape;
   rs.timers = true;
   if (spec.input.empty())
     rs.inputImage = noise;

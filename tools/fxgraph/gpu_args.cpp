@@ -7,14 +7,14 @@ gl::RenderSettings GpuArgs::settings() const {
   s.input = input;
   s.width = size.width;
   s.height = size.height;
-  s.mode = mode == "compute"    ? effect::PassMode::compute
-           : mode == "fragment" ? effect::PassMode::fragment
-                                : effect::PassMode::auto_;
-  s.fp32 = precision == "fp32";
-  if (auto shape = effect::parseComputeShape(computeShape)) s.shape = *shape;
-  s.fuse = !noFuse;
-  s.tile = !noTile;
-  s.levels = !noLevels;
+  s.expand.mode = mode == "compute"    ? effect::PassMode::compute
+                  : mode == "fragment" ? effect::PassMode::fragment
+                                       : effect::PassMode::auto_;
+  s.expand.fp32 = precision == "fp32";
+  if (auto shape = effect::parseComputeShape(computeShape)) s.expand.shape = *shape;
+  s.expand.fuse = !noFuse;
+  s.expand.tile = !noTile;
+  s.expand.levels = !noLevels;
   s.alias = alias;
   return s;
 }

@@ -56,8 +56,8 @@ std::unique_ptr<fx::gl::ChainRenderer> load(fx::effect::PassMode mode) {
   fx::gl::RenderSettings settings;
   settings.width = settings.height = kSize;
   settings.inputImage = noise(kSize, kSize);
-  settings.mode = mode;
-  settings.fuse = false;
+  settings.expand.mode = mode;
+  settings.expand.fuse = false;
   settings.timers = false;
   settings.searchPath = {std::string(FXGRAPH_SOURCE_DIR) + "/effects"};
   auto renderer = std::make_unique<fx::gl::ChainRenderer>();

@@ -9,7 +9,8 @@
 # seeds (tests/fuzz/corpus/NAME, only read) plus what earlier runs here found
 # ($FUZZ_BUILD/corpus/NAME, where new inputs go). A crash, a leak, undefined behaviour, an input
 # running past 30 s or a run past 2 GB is a finding: the input is saved as
-# $FUZZ_BUILD/findings/NAME-*, the script goes on with the next harness and exits 1 at the end.
+# $FUZZ_BUILD/findings/NAME-*, the other harnesses go on and the script exits 1 at the end.
+# FUZZ_PARALLEL=n harnesses run at a time (default FUZZ_JOBS), each on one core.
 # docs/reliability.md, "Fuzzing", has the runs made so far.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -44,11 +45,11 @@ for h in "${HARNESSES[@]}"; do targets+=("fuzz_$h"); done
 nice -n 5 cmake --build "$BUILD" -j"$JOBS" --target "${targets[@]}"
 
 mkdir -p "$BUILD/findings"
-failed=()
-for h in "${HARNESSES[@]}"; do
-  work="$BUILD/corpus/$h"
+# One harness: its log in $BUILD/fuzz_NAME.log, its verdict in $BUILD/fuzz_NAME.result.
+fuzz_one() {
+  local h=$1 work="$BUILD/corpus/$1" start
+  rm -f "$BUILD/fuzz_$h.result"
   mkdir -p "$work"
-  echo "== fuzz_$h: ${SECONDS_EACH}s"
   start=$(date +%s)
   # -timeout: one input taking 30 s is a hang (a 66-byte PNG that stb decodes in 2 s under the
   # sanitizers took 12 s on the loaded 2-core box, so 10 s flagged load); -rss_limit_mb: a
@@ -57,11 +58,35 @@ for h in "${HARNESSES[@]}"; do
   if nice -n 10 "$BUILD/tests/fuzz/fuzz_$h" "$work" "tests/fuzz/corpus/$h" \
        -max_total_time="$SECONDS_EACH" -timeout=30 -rss_limit_mb=2048 -max_len=16384 \
        -print_final_stats=1 -artifact_prefix="$BUILD/findings/$h-" > "$BUILD/fuzz_$h.log" 2>&1; then
-    echo "   no finding in $(( $(date +%s) - start ))s: $(grep -E '^stat::number_of_executed_units' "$BUILD/fuzz_$h.log" | awk '{print $2}') inputs"
+    echo "   no finding in $(( $(date +%s) - start ))s: $(grep -E '^stat::number_of_executed_units' "$BUILD/fuzz_$h.log" | awk '{print $2}') inputs" > "$BUILD/fuzz_$h.result"
   else
+    echo "FINDING" > "$BUILD/fuzz_$h.result"
+  fi
+}
+# The harnesses run FUZZ_PARALLEL at a time (default JOBS), each single-threaded on a core of
+# its own: on CI's 2 cores the seven take about four slots of SECONDS_EACH instead of seven.
+parallel=${FUZZ_PARALLEL:-$JOBS}
+echo "== fuzzing ${#HARNESSES[@]} harnesses for ${SECONDS_EACH}s each, $parallel at a time"
+running=0
+for h in "${HARNESSES[@]}"; do
+  fuzz_one "$h" &
+  running=$((running + 1))
+  if [ "$running" -ge "$parallel" ]; then
+    wait -n || true
+    running=$((running - 1))
+  fi
+done
+wait
+failed=()
+for h in "${HARNESSES[@]}"; do
+  echo "== fuzz_$h"
+  result=$(cat "$BUILD/fuzz_$h.result" 2> /dev/null || echo FINDING)
+  if [ "$result" = FINDING ]; then
     echo "   FINDING (see $BUILD/fuzz_$h.log and $BUILD/findings/$h-*)"
     tail -n 30 "$BUILD/fuzz_$h.log"
     failed+=("$h")
+  else
+    echo "$result"
   fi
 done
 if [ ${#failed[@]} -gt 0 ]; then

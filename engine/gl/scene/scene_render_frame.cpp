@@ -90,15 +90,15 @@ void SceneRenderer::sortItems(const scene::FrameTransforms& now, const glm::vec3
     const glm::mat4& model = now.world[size_t(d.node)];
     for (const GpuPrimitive& p : gpu_->meshes()[size_t(d.mesh)]) {
       if (!p.vao) continue;
-      Item item{int(k), &p, 0.0f};
-      if (!gpu_->binding(p.material).blend) {
-        opaque_.push_back(item);
-        continue;
-      }
-      item.distance = glm::length(glm::vec3(model * glm::vec4(p.centre, 1.0f)) - eye);
-      blended_.push_back(item);
+      const float distance = glm::length(glm::vec3(model * glm::vec4(p.centre, 1.0f)) - eye);
+      (gpu_->binding(p.material).blend ? blended_ : opaque_).push_back({int(k), &p, distance});
     }
   }
+  // Opaque surfaces front to back, so that the depth test rejects hidden fragments before they
+  // are shaded: the scene pass is bound by fragment shading (docs/gl-notes.md). Blended ones back
+  // to front, as blending needs. Both sorts are stable: equal distances keep the file's order.
+  std::stable_sort(opaque_.begin(), opaque_.end(),
+                   [](const Item& a, const Item& b) { return a.distance < b.distance; });
   std::stable_sort(blended_.begin(), blended_.end(),
                    [](const Item& a, const Item& b) { return a.distance > b.distance; });
 }

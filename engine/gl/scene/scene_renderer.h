@@ -90,7 +90,7 @@ class SceneRenderer final : public ScenePassRenderer {
   struct Item {  // one primitive of one draw
     int draw = 0;
     const GpuPrimitive* primitive = nullptr;
-    float distance = 0.0f;  // from the camera, for sorting blended items
+    float distance = 0.0f;  // of its bounds centre from the camera, for sorting
   };
 
   SceneRenderer() = default;

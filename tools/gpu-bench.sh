@@ -107,14 +107,19 @@ if part levels; then
 fi
 
 # 5. Every effect of the library alone at its defaults, 1080p and 4K, for its docs/effects page
-# (the chain is generated: one entry, rgba16f output; effects/ is found from the repo root).
+# (the chain is generated: one entry, rgba16f output; effects/ is found from the repo root). An
+# effect that reads depth, normals or velocity, which only a scene renders, runs on the default
+# scene; tools/effect-times.py leaves the scene pass out of its time.
 if part effects; then
   gen=$(mktemp -d)
   for dir in effects/*/; do
     e=$(basename "$dir")
     [ -f "$dir/effect.json" ] || continue
     printf '{"effects": [{"effect": "%s"}], "output_format": "rgba16f"}\n' "$e" > "$gen/$e.json"
-    for size in 1920x1080 3840x2160; do bench "effect_${e}_$size" "$gen/$e.json" --size $size; done
+    for size in 1920x1080 3840x2160; do
+      bench "effect_${e}_$size" "$gen/$e.json" --size $size 2> /dev/null ||
+        bench "effect_${e}_$size" "$gen/$e.json" --size $size --scene assets/scenes/default.gltf
+    done
   done
 fi
 

@@ -12,7 +12,8 @@ namespace {
 Result<std::unique_ptr<ImageSource>> inputImage(const RenderSettings& settings,
                                                 const effect::ExpandedChain& chain,
                                                 const std::string& chainPath) {
-  const graph::Format format = settings.expand.fp32 ? graph::Format::rgba32f : graph::Format::rgba16f;
+  const graph::Format format =
+      settings.expand.fp32 ? graph::Format::rgba32f : graph::Format::rgba16f;
   if (!settings.inputImage.rgba.empty())
     return std::make_unique<ImageSource>(settings.inputImage, "", format);
   const std::string path = !settings.input.empty() ? settings.input : chain.inputImage;

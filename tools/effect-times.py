@@ -23,7 +23,7 @@ UNMEASURED = re.compile(r"^H100 times? at 1080p and 4K: not (yet )?measured"
 
 
 def read_runs(folder):
-    """{effect: {size: (ms, passes, x bound, copy GB/s)}} and the renderer's name: ms is the sum
+    """{effect: {size: (ms, passes, x bound)}} and the renderer's name: ms is the sum
     of the effect's pass medians, x bound that over the sum of their bandwidth bounds."""
     found, renderer = {}, ""
     for name in sorted(os.listdir(folder)):
@@ -41,7 +41,7 @@ def read_runs(folder):
         ms = sum(p["median_ms"] for p in passes)
         bound = sum(p["median_ms"] / p["x_bound"] for p in passes if p.get("x_bound"))
         found.setdefault(m.group(1), {})[m.group(2)] = (
-            ms, len(passes), ms / bound if bound else 0.0, data.get("copy_gbps", 0.0))
+            ms, len(passes), ms / bound if bound else 0.0)
         renderer = data.get("renderer", renderer)
     return found, renderer
 
